@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(rslam VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless asked otherwise: every figure the project reports is measured on an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(RSLAM_BUILD_TESTS "Build the tests" ON)
+option(RSLAM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Layout of the build tree mirrors the install tree, so the CLI finds its plugins the same way in
+# both: <prefix>/bin/rslam and <prefix>/lib/rslam/plugins/*.so.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(RSLAM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/rslam/plugins)
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(Threads REQUIRED)
+
+# Warnings are errors on our own code only (never on third-party headers, included as SYSTEM).
+function(rslam_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)
+endfunction()
+
+add_subdirectory(sdk)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake/rslamPlugin.cmake)
+add_subdirectory(framework)
+add_subdirectory(plugins)
+
+if(RSLAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RSLAM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,176 @@
+// The plugin roles. Streaming roles (source, odometry, features, loop detection, optimizer) are
+// graph nodes: they declare ports and receive messages. Component roles (descriptor,
+// registration, quality, classifier) are services that a node creates through its Context by
+// plugin name, so a loop-closure node can be configured with any registration plugin.
+// Each interface is deliberately small; see docs/plugin-guide.md.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rslam/message.hpp"
+#include "rslam/params.hpp"
+#include "rslam/types.hpp"
+#include "rslam/version.hpp"
+
+namespace rslam {
+
+enum class Role { Source, Odometry, Features, Descriptor, Registration, Quality, Classifier, LoopDetector, Optimizer };
+
+inline const char* toString(Role r) {
+  switch (r) {
+    case Role::Source: return "source";
+    case Role::Odometry: return "odometry";
+    case Role::Features: return "features";
+    case Role::Descriptor: return "descriptor";
+    case Role::Registration: return "registration";
+    case Role::Quality: return "quality";
+    case Role::Classifier: return "classifier";
+    case Role::LoopDetector: return "loop";
+    case Role::Optimizer: return "optimizer";
+  }
+  return "?";
+}
+inline bool isStreamingRole(Role r) {
+  return r == Role::Source || r == Role::Odometry || r == Role::Features || r == Role::LoopDetector ||
+         r == Role::Optimizer;
+}
+
+class Plugin;
+
+enum class LogLevel { Debug, Info, Warn, Error };
+
+// What the runtime offers a plugin instance.
+class RSLAM_API Context {
+ public:
+  virtual ~Context() = default;
+  // The run's seed (config key `seed`), mixed with the node name so nodes draw independent streams.
+  virtual std::uint64_t seed() const = 0;
+  virtual const std::string& nodeName() const = 0;
+  virtual void log(LogLevel level, const std::string& message) = 0;
+  // Resolves a path written in the config relative to the config file's folder.
+  virtual std::string resolvePath(const std::string& path) const = 0;
+  // The run folder, where a plugin may write extra outputs (empty when not recording).
+  virtual std::string runDirectory() const = 0;
+  // Creates a component plugin (e.g. a registration) by name with parameter overrides given as
+  // YAML text (a flow map such as "{ max_iterations: 10 }", or ""); checked against its schema.
+  virtual std::shared_ptr<Plugin> createPlugin(const std::string& plugin_name, Role expected_role,
+                                               const std::string& params_yaml) = 0;
+  // Counters that end up in metrics.json under the node's name (e.g. degraded scans).
+  virtual void count(const std::string& counter, double increment = 1.0) = 0;
+
+  template <typename T>
+  std::shared_ptr<T> create(const std::string& plugin_name, Role expected_role, const std::string& params_yaml = "") {
+    auto p = createPlugin(plugin_name, expected_role, params_yaml);
+    auto typed = std::dynamic_pointer_cast<T>(p);
+    if (!typed)
+      throw std::runtime_error("plugin '" + plugin_name + "' does not implement the interface of role '" +
+                               toString(expected_role) + "'");
+    return typed;
+  }
+};
+
+class RSLAM_API Plugin {
+ public:
+  virtual ~Plugin() = default;
+  // Called once with parameters already validated against the plugin's schema.
+  virtual void configure(const Params& params, Context& context) = 0;
+};
+
+// ---- streaming roles -------------------------------------------------------------------------
+
+class RSLAM_API Node : public Plugin {
+ public:
+  virtual std::vector<PortSpec> inputs() const { return {}; }
+  virtual std::vector<PortSpec> outputs() const = 0;
+  // A message arrived on input port `input_port` (index into inputs()).
+  virtual void process(std::size_t input_port, const Message& msg, Emitter& out) = 0;
+  // All input is done: flush (e.g. a batch optimizer emits its optimised poses here).
+  virtual void finish(Emitter& /*out*/) {}
+};
+
+// A source produces messages in non-decreasing stamp order; the executor merges several sources
+// by stamp. next() emits exactly one message and returns false at the end of the data.
+class RSLAM_API Source : public Node {
+ public:
+  void process(std::size_t, const Message&, Emitter&) final {}
+  virtual bool next(Emitter& out) = 0;
+  // Fraction of the data consumed in [0, 1], or a negative value when unknown (progress bar).
+  virtual double progress() const { return -1.0; }
+};
+
+// Odometry: scans (+ IMU) → a pose per scan (output kind Pose) and keyframes (kind Keyframe).
+class RSLAM_API Odometry : public Node {};
+// Features: scans or keyframes → filtered clouds / keyframes with surface points.
+class RSLAM_API Features : public Node {};
+// Loop detection: keyframes → verified loop constraints (kind Loop).
+class RSLAM_API LoopDetector : public Node {};
+// Optimizer: keyframes + loops → optimised keyframe poses (kind Pose), emitted in finish() or
+// incrementally.
+class RSLAM_API Optimizer : public Node {};
+
+// ---- component roles -------------------------------------------------------------------------
+
+// A place-recognition descriptor: builds a descriptor from keyframes (a submap, newest last, in
+// the newest keyframe's base frame) and compares two of them.
+class RSLAM_API Descriptor : public Plugin {
+ public:
+  struct Match {
+    double distance = 1.0;  // 0 = identical
+    double yaw_rad = 0.0;   // rotation that best aligns query onto candidate
+  };
+  virtual PlaceDescriptor compute(const std::vector<std::shared_ptr<const Keyframe>>& submap) const = 0;
+  virtual Match compare(const PlaceDescriptor& query, const PlaceDescriptor& candidate) const = 0;
+};
+
+// Point sets handed to registration and quality: surface points plus the raw cloud.
+struct AlignmentInput {
+  std::vector<SurfacePoint> surface_points;
+  std::shared_ptr<const RadarCloud> cloud;  // may be null when a method needs only surface points
+};
+
+// What a registration returns: enough for the quality measures and the pose graph.
+struct RegistrationResult {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
+  bool converged = false;
+  double final_cost = 0.0;
+  int correspondences = 0;
+  int source_size = 0;
+  int target_size = 0;
+  int iterations = 0;
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+class RSLAM_API Registration : public Plugin {
+ public:
+  virtual RegistrationResult align(const AlignmentInput& source, const AlignmentInput& target,
+                                   const Eigen::Isometry3d& initial_guess_target_source) const = 0;
+};
+
+// Named alignment-quality measures (e.g. "H_j", "C_f") and whether they are meaningful.
+struct QualityMeasures {
+  std::map<std::string, double> values;
+  bool valid = true;  // false for degenerate input (no overlap, too few points); values still finite
+};
+
+class RSLAM_API Quality : public Plugin {
+ public:
+  virtual std::vector<std::string> measureNames() const = 0;
+  virtual QualityMeasures evaluate(const AlignmentInput& source, const AlignmentInput& target,
+                                   const Eigen::Isometry3d& T_target_source) const = 0;
+};
+
+class RSLAM_API Classifier : public Plugin {
+ public:
+  virtual std::vector<std::string> featureNames() const = 0;
+  // Linear score z and probability sigmoid(z) for one feature vector in featureNames() order.
+  virtual double score(const std::vector<double>& features) const = 0;
+  virtual double probability(const std::vector<double>& features) const = 0;
+  virtual void train(const std::vector<std::vector<double>>& features, const std::vector<int>& labels) = 0;
+  virtual void save(const std::string& path, const std::string& provenance) const = 0;
+};
+
+}  // namespace rslam
