@@ -1,0 +1,69 @@
+// The rslam command line. Exit codes: 0 success, 1 the run failed, 2 bad input (config, usage).
+#include <CLI/CLI.hpp>
+
+#include <boost/filesystem.hpp>
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "rslam/framework/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rslam — plugin-based radar SLAM with introspective loop closure"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rslam ") + rslam::kSdkVersion + " (plugin API " +
+                                        std::to_string(rslam::kApiVersion) + ")");
+
+  rslam::RunArgs run_args;
+  auto* run = app.add_subcommand("run", "Run a pipeline and write a run folder");
+  run->add_option("config", run_args.config, "Pipeline YAML file")->required();
+  run->add_option("--out", run_args.out_dir, "Run folder (default: runs/<pipeline>-<date>-<time>)");
+  run->add_option("--set", run_args.overrides, "Override a config value: path=value (repeatable)");
+  run->add_flag("--quiet", run_args.quiet, "No progress bar or info lines");
+
+  rslam::RunArgs validate_args;
+  auto* validate = app.add_subcommand("validate", "Check a pipeline without running it");
+  validate->add_option("config", validate_args.config, "Pipeline YAML file")->required();
+  validate->add_option("--set", validate_args.overrides, "Override a config value: path=value (repeatable)");
+  bool print_resolved = false;
+  validate->add_flag("--print", print_resolved, "Print the resolved configuration");
+
+  auto* plugins = app.add_subcommand("plugins", "List and describe plugins");
+  plugins->require_subcommand(1);
+  std::vector<std::string> plugin_paths;
+  plugins->add_option("--plugin-path", plugin_paths, "Extra folder to search (repeatable)");
+  auto* list = plugins->add_subcommand("list", "Name, role, version and library of every plugin found");
+  std::string describe_name;
+  auto* describe = plugins->add_subcommand("describe", "A plugin's ports and full parameter schema");
+  describe->add_option("name", describe_name, "Plugin name")->required();
+  std::string reference_out;
+  auto* reference = plugins->add_subcommand("reference", "Write the Markdown config reference of all plugins");
+  reference->add_option("--out", reference_out, "Output file (default: standard output)");
+
+  rslam::EvalArgs eval_args;
+  auto* eval = app.add_subcommand("eval", "Compare an estimated trajectory with ground truth (ATE, KITTI drift)");
+  eval->add_option("--gt", eval_args.gt_path, "Ground truth (TUM, KITTI or dataset CSV)")->required();
+  eval->add_option("--est", eval_args.est_path, "Estimate (TUM, KITTI or dataset CSV)")->required();
+  eval->add_option("--gt-format", eval_args.gt_format, "auto|tum|kitti|csv");
+  eval->add_option("--est-format", eval_args.est_format, "auto|tum|kitti|csv");
+  eval->add_option("--align", eval_args.alignment, "ATE alignment: se3|se2|sim3|none (default se3)");
+  eval->add_option("--max-dt", eval_args.max_dt_s, "Association tolerance in seconds (default 0.01)");
+  eval->add_flag("--se2-drift", eval_args.se2_drift, "KITTI drift in SE(2) (spinning radar benchmarks)");
+  eval->add_flag("--json", eval_args.json, "Print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  if (*run) return rslam::commandRun(run_args, std::cout, std::cerr);
+  if (*validate) return rslam::commandValidate(validate_args, print_resolved, std::cout, std::cerr);
+  if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
+  if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
+  if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
+  if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
+  return 2;
+}

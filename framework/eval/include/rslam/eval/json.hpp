@@ -1,0 +1,90 @@
+// A small streaming JSON writer for result files (metrics.json, `rslam eval --json`). It writes
+// valid JSON or throws: strings are escaped, doubles are printed with the shortest text that
+// reads back to the same value (full precision), NaN and ±inf become null (JSON has no such
+// numbers), and commas, nesting and key/value order are checked as you go.
+//
+//   JsonWriter w;
+//   w.beginObject().field("rmse_m", 0.25).key("lengths_m").beginArray().value(100).endArray()
+//    .endObject();
+//   std::string text = w.str();
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace rslam::eval {
+
+// The body of a JSON string literal for s (without the quotes). Bytes ≥ 0x80 are passed
+// through, so UTF-8 text stays UTF-8.
+std::string jsonEscape(std::string_view s);
+// A JSON number for a finite value (shortest round-trip text), "null" otherwise.
+std::string jsonNumber(double value);
+
+class JsonWriter {
+ public:
+  // indent_spaces = 0 writes everything on one line; > 0 pretty-prints with that indent.
+  explicit JsonWriter(int indent_spaces = 0) : indent_spaces_(indent_spaces) {}
+
+  JsonWriter& beginObject();
+  JsonWriter& endObject();
+  JsonWriter& beginArray();
+  JsonWriter& endArray();
+  // Inside an object: the key of the next value (duplicates are the caller's business).
+  JsonWriter& key(std::string_view name);
+
+  JsonWriter& value(std::string_view s);
+  JsonWriter& value(const char* s) { return value(std::string_view(s)); }
+  JsonWriter& value(const std::string& s) { return value(std::string_view(s)); }
+  JsonWriter& value(bool b);
+  JsonWriter& value(double number);
+  JsonWriter& value(std::nullptr_t);
+  template <typename T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<T, bool>, int> = 0>
+  JsonWriter& value(T integer) {
+    return raw(std::to_string(integer));
+  }
+  template <typename T>
+  JsonWriter& value(const std::optional<T>& maybe) {
+    return maybe ? value(*maybe) : value(nullptr);
+  }
+  template <typename T>
+  JsonWriter& value(const std::vector<T>& values) {
+    beginArray();
+    for (const auto& v : values) value(v);
+    return endArray();
+  }
+
+  // key(name) then value(v).
+  template <typename T>
+  JsonWriter& field(std::string_view name, const T& v) {
+    key(name);
+    return value(v);
+  }
+
+  // True once exactly one top-level value has been completed.
+  bool complete() const { return done_ && stack_.empty(); }
+  // The text so far; throws std::logic_error unless complete().
+  const std::string& str() const;
+
+ private:
+  enum class Scope { Object, Array };
+  struct Level {
+    Scope scope;
+    bool empty = true;
+    bool has_key = false;  // objects only: a key was written, its value is due
+  };
+
+  JsonWriter& raw(const std::string& text);  // a scalar value
+  void beforeValue();                        // commas, indentation, key/value checks
+  void newline(std::size_t depth);
+  JsonWriter& close(Scope scope, char bracket);
+
+  int indent_spaces_ = 0;
+  std::string out_;
+  std::vector<Level> stack_;
+  bool done_ = false;
+};
+
+}  // namespace rslam::eval

@@ -1,0 +1,240 @@
+// Evaluation metrics, defined as evo, the KITTI devkit and the loop-closure papers define them
+// (see shared/reference/evaluation.md): timestamp association, Umeyama alignment, absolute
+// trajectory error, KITTI relative drift (SE(3) and SE(2)), ROC/AUROC, precision–recall with
+// average precision, and the four loop outcome classes. Plain Eigen/std types in and out.
+#pragma once
+#include <rslam/types.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rslam::eval {
+
+// ---------------------------------------------------------------------------------------------
+// Timestamp association
+
+enum class AssociationMethod {
+  // Each estimate pose takes the ground-truth pose nearest in time, if |Δt| ≤ max_dt_ns. The
+  // matching is one-to-one: when several estimate poses pick the same ground-truth pose, the
+  // closest in time keeps it (the earlier on a tie) and the others are dropped.
+  Nearest,
+  // Ground truth is interpolated at each estimate stamp: linear in position, slerp in rotation,
+  // between the two ground-truth poses around it, if they are at most max_gap_ns apart. Stamps
+  // outside the ground-truth time span are dropped (no extrapolation).
+  Interpolate,
+};
+
+struct AssociationOptions {
+  AssociationMethod method = AssociationMethod::Nearest;
+  StampNs max_dt_ns = 10'000'000;      // Nearest: tolerance, 10 ms
+  StampNs max_gap_ns = 1'000'000'000;  // Interpolate: largest ground-truth gap bridged, 1 s
+};
+
+// One estimate pose and its ground-truth counterpart at the same time.
+struct PosePair {
+  StampNs stamp_ns = 0;  // the estimate's stamp
+  Eigen::Isometry3d T_world_base_gt = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_base_est = Eigen::Isometry3d::Identity();
+};
+
+struct AssociationResult {
+  std::vector<PosePair> pairs;  // in increasing stamp order
+  std::size_t dropped = 0;      // estimate poses that found no ground-truth partner
+};
+
+// Inputs need not be sorted (they are sorted by stamp, stably, on a copy).
+AssociationResult associate(const std::vector<StampedPose>& ground_truth,
+                            const std::vector<StampedPose>& estimate,
+                            const AssociationOptions& options = {});
+// Pairs pose i with pose i (KITTI poses carry no stamps). Throws std::invalid_argument if the
+// counts differ.
+AssociationResult associateByIndex(const std::vector<StampedPose>& ground_truth,
+                                   const std::vector<StampedPose>& estimate);
+
+// ---------------------------------------------------------------------------------------------
+// Alignment (Umeyama 1991, least squares) of estimate positions onto ground-truth positions
+
+enum class Alignment {
+  None,  // the raw estimate
+  SE3,   // rotation + translation (evo -a)
+  // Planar evaluation: both trajectories are projected onto the xy-plane and aligned by a rotation
+  // about z and an xy translation (no z translation, no roll/pitch). ATE with SE2 is then the
+  // error in the plane: z differences are not counted (spinning radar, Boreas --radar).
+  SE2,
+  Sim3,  // rotation + translation + scale (evo -as), for monocular-like scale-free estimates
+};
+std::string toString(Alignment alignment);  // "none", "se3", "se2", "sim3"
+// Case-insensitive inverse of toString; throws std::invalid_argument naming the choices.
+Alignment parseAlignment(const std::string& name);
+
+struct AlignmentResult {
+  Alignment method = Alignment::None;
+  // Rotation and translation of the fit: p_gt ≈ scale · R · p_est + t.
+  Eigen::Isometry3d T_gt_est = Eigen::Isometry3d::Identity();
+  double scale = 1.0;  // 1 unless Sim3
+
+  Eigen::Vector3d apply(const Eigen::Vector3d& p_est) const {
+    return scale * (T_gt_est.linear() * p_est) + T_gt_est.translation();
+  }
+};
+
+// Finds the transform that minimises Σ ‖p_gt − (s R p_est + t)‖². For SE2 only the x, y
+// coordinates take part. Throws std::invalid_argument when the sizes differ, there are no points,
+// or (Sim3) all estimate positions coincide so that no scale is defined.
+AlignmentResult alignPositions(const std::vector<Eigen::Vector3d>& est_positions,
+                               const std::vector<Eigen::Vector3d>& gt_positions,
+                               Alignment alignment);
+
+// ---------------------------------------------------------------------------------------------
+// Absolute trajectory error: statistics of ‖p_gt − align(p_est)‖ over the associated pairs.
+
+struct AteResult {
+  AlignmentResult alignment;  // which alignment was used, and its transform
+  std::size_t count = 0;
+  double rmse_m = 0.0;
+  double mean_m = 0.0;
+  double median_m = 0.0;  // mean of the two middle values for an even count
+  double max_m = 0.0;
+  std::vector<double> errors_m;  // per pair, in pair order
+};
+
+// Throws std::invalid_argument when pairs is empty (or as alignPositions).
+AteResult computeAte(const std::vector<PosePair>& pairs, Alignment alignment);
+
+// ---------------------------------------------------------------------------------------------
+// KITTI odometry drift (t_rel, r_rel) as the devkit computes it.
+//
+// Distances accumulate along the ground-truth poses of the pairs. A segment starts at every
+// step_frames-th pair f and, for each length, ends at the first pair l with
+// dist[l] > dist[f] + length (segments running past the end are skipped). Its error is
+// E = (T_est,f⁻¹ T_est,l)⁻¹ (T_gt,f⁻¹ T_gt,l); rotation error acos(clamp((tr R_E − 1)/2)) and
+// translation error ‖t_E‖, each divided by the nominal length, averaged over all segments of all
+// lengths pooled together. With planar = true both trajectories are first projected to SE(2)
+// (x, y, yaw; z = 0, no roll/pitch) and distances are measured in the plane.
+
+struct DriftOptions {
+  std::vector<double> segment_lengths_m = {100, 200, 300, 400, 500, 600, 700, 800};
+  std::size_t step_frames = 10;
+  bool planar = false;
+};
+
+struct DriftLengthStats {
+  double length_m = 0.0;
+  std::size_t segments = 0;
+  std::optional<double> t_rel_percent;       // empty when segments == 0
+  std::optional<double> r_rel_deg_per_100m;  // empty when segments == 0
+};
+
+struct DriftResult {
+  bool planar = false;
+  double path_length_m = 0.0;        // ground-truth path length over the pairs
+  double shortest_length_m = 100.0;  // the shortest segment length asked for
+  std::size_t segment_count = 0;     // all lengths pooled
+  // Both empty when no segment fits (path too short): there is no KITTI drift then, not 0.
+  std::optional<double> t_rel_percent;       // mean(‖t_E‖ / length) × 100
+  std::optional<double> r_rel_deg_per_100m;  // mean(angle(R_E) / length) × 180/π × 100
+  std::vector<DriftLengthStats> per_length;
+
+  bool available() const { return segment_count > 0; }
+  // "t_rel 1.2300 %, r_rel 0.4560 deg/100 m over 440 segments" or
+  // "too short (<100 m; ground-truth path 57.3 m): no KITTI drift".
+  std::string summary() const;
+};
+
+// Throws std::invalid_argument on an empty length list, a non-positive length or step 0.
+DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOptions& options = {});
+
+// ---------------------------------------------------------------------------------------------
+// Classifier quality. Scores are "higher = more likely positive"; a candidate is accepted at
+// threshold y when score ≥ y. Equal scores form one threshold step (ties are never split).
+
+struct RocPoint {
+  double threshold = 0.0;  // +inf for the first point (nothing accepted)
+  double false_positive_rate = 0.0;
+  double true_positive_rate = 0.0;
+};
+
+struct RocCurve {
+  // From (0, 0) at threshold +inf to (1, 1) at the lowest score, one point per distinct score.
+  std::vector<RocPoint> points;
+  double auroc = 0.0;  // trapezoid rule over points; NaN (and no points) without both classes
+  std::size_t positives = 0;
+  std::size_t negatives = 0;
+};
+
+// Throws std::invalid_argument when the sizes differ or a score is NaN.
+RocCurve computeRoc(const std::vector<double>& scores, const std::vector<bool>& is_positive);
+// The Mann–Whitney U statistic / (P·N) with mid-ranks for ties: equal to the trapezoid AUROC.
+// NaN without both classes.
+double aurocMannWhitney(const std::vector<double>& scores, const std::vector<bool>& is_positive);
+
+struct PrPoint {
+  double threshold = 0.0;
+  double precision = 0.0;  // TP / (TP + FP)
+  double recall = 0.0;     // TP / P
+};
+
+struct PrCurve {
+  std::vector<PrPoint> points;  // one per distinct score, decreasing threshold
+  // AP = Σ_k (R_k − R_{k−1}) · P_k over the points, R_0 = 0 (the step-wise sum, no
+  // interpolation, as scikit-learn's average_precision_score). NaN without positives.
+  double average_precision = 0.0;
+  std::size_t positives = 0;
+};
+
+PrCurve computePrecisionRecall(const std::vector<double>& scores,
+                               const std::vector<bool>& is_positive);
+
+struct PrecisionRecallAt {
+  double threshold = 0.0;
+  std::size_t true_positives = 0;   // accepted, positive
+  std::size_t false_positives = 0;  // accepted, negative
+  std::size_t false_negatives = 0;  // positives (or loop opportunities) not accepted
+  std::size_t true_negatives = 0;   // rejected, negative
+  double precision = 0.0;           // NaN when nothing is accepted
+  double recall = 0.0;              // NaN when there is nothing to find
+};
+
+// Precision and recall at the operating threshold y_th.
+// Without loop_opportunities, every positive candidate is one opportunity: FN = positives
+// rejected. For loop closure pass the number of ground-truth loop opportunities instead: the
+// query keyframes that have at least one earlier keyframe satisfying the ground-truth loop rule
+// (outside the caller's exclusion window). With one candidate per query keyframe, an accepted
+// true candidate covers exactly one opportunity, so FN = opportunities − TP (never below 0).
+PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores,
+                                    const std::vector<bool>& is_positive, double threshold,
+                                    std::optional<std::size_t> loop_opportunities = std::nullopt);
+
+// ---------------------------------------------------------------------------------------------
+// Loop outcome classes (the paper's safety view of loop closure)
+
+enum class LoopOutcome {
+  DangerousFailure,          // a false loop accepted: corrupts the map
+  SafeFailureFalseRejected,  // a false loop rejected
+  SafeFailureTrueRejected,   // a true loop rejected: a missed chance, but safe
+  Success,                   // a true loop accepted
+};
+LoopOutcome classifyLoop(bool is_true_loop, bool accepted);
+// "dangerous_failure", "safe_failure_false_rejected", "safe_failure_true_rejected", "success"
+std::string toString(LoopOutcome outcome);
+
+struct LoopOutcomeCounts {
+  std::size_t dangerous_failure = 0;
+  std::size_t safe_failure_false_rejected = 0;
+  std::size_t safe_failure_true_rejected = 0;
+  std::size_t success = 0;
+
+  void add(LoopOutcome outcome);
+  std::size_t count(LoopOutcome outcome) const;
+  std::size_t total() const {
+    return dangerous_failure + safe_failure_false_rejected + safe_failure_true_rejected + success;
+  }
+};
+
+// Throws std::invalid_argument when the sizes differ.
+LoopOutcomeCounts countLoopOutcomes(const std::vector<bool>& is_true_loop,
+                                    const std::vector<bool>& accepted);
+
+}  // namespace rslam::eval

@@ -1,0 +1,206 @@
+#include "rslam/eval/eval_command.hpp"
+
+#include "rslam/eval/trajectory_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+
+namespace rslam::eval {
+namespace {
+
+// Bad input (as opposed to a bug): reported on err, exit code 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+struct LoadedTrajectory {
+  std::string path;
+  std::string format;
+  std::vector<StampedPose> poses;
+};
+
+LoadedTrajectory load(const std::string& role, const std::string& path, const std::string& format) {
+  if (path.empty()) throw InputError("expected a " + role + " trajectory file, found an empty path");
+  LoadedTrajectory t;
+  t.path = path;
+  std::string lower = format;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  t.format = lower == "auto" ? detectTrajectoryFormat(path) : lower;
+  t.poses = readTrajectory(path, t.format);
+  if (t.poses.empty())
+    throw InputError(path + ": expected at least one pose in the " + role + " trajectory, found none");
+  return t;
+}
+
+std::string spanSeconds(const std::vector<StampedPose>& poses) {
+  const auto [lo, hi] = std::minmax_element(
+      poses.begin(), poses.end(),
+      [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
+  return "[" + formatStampSeconds(lo->stamp_ns) + ", " + formatStampSeconds(hi->stamp_ns) + "] s";
+}
+
+void writeTrajectoryInfo(JsonWriter& json, const LoadedTrajectory& t) {
+  json.beginObject().field("path", t.path).field("format", t.format).field("poses", t.poses.size()).endObject();
+}
+
+std::string ateLine(const AteResult& ate) {
+  std::string line = "ATE (alignment " + toString(ate.alignment.method) + "): rmse " +
+                     fixed(ate.rmse_m, 4) + " m, mean " + fixed(ate.mean_m, 4) + " m, median " +
+                     fixed(ate.median_m, 4) + " m, max " + fixed(ate.max_m, 4) + " m over " +
+                     std::to_string(ate.count) + " pairs";
+  if (ate.alignment.method == Alignment::Sim3) line += ", scale " + fixed(ate.alignment.scale, 6);
+  if (ate.alignment.method == Alignment::SE2) line += " (planar: xy errors only)";
+  return line;
+}
+
+}  // namespace
+
+void writeAteJson(JsonWriter& json, const AteResult& ate) {
+  json.beginObject()
+      .field("alignment", toString(ate.alignment.method))
+      .field("count", ate.count)
+      .field("rmse_m", ate.rmse_m)
+      .field("mean_m", ate.mean_m)
+      .field("median_m", ate.median_m)
+      .field("max_m", ate.max_m)
+      .field("scale", ate.alignment.scale)
+      .endObject();
+}
+
+void writeDriftJson(JsonWriter& json, const DriftResult& drift) {
+  json.beginObject()
+      .field("mode", drift.planar ? "se2" : "se3")
+      .field("available", drift.available())
+      .field("segments", drift.segment_count)
+      .field("path_length_m", drift.path_length_m)
+      .field("t_rel_percent", drift.t_rel_percent)
+      .field("r_rel_deg_per_100m", drift.r_rel_deg_per_100m)
+      .field("note", drift.summary());
+  json.key("per_length").beginArray();
+  for (const auto& s : drift.per_length)
+    json.beginObject()
+        .field("length_m", s.length_m)
+        .field("segments", s.segments)
+        .field("t_rel_percent", s.t_rel_percent)
+        .field("r_rel_deg_per_100m", s.r_rel_deg_per_100m)
+        .endObject();
+  json.endArray().endObject();
+}
+
+int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    Alignment alignment = Alignment::SE3;
+    try {
+      alignment = parseAlignment(options.alignment);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("alignment: ") + e.what());
+    }
+    if (!(options.max_dt_s >= 0.0) || !std::isfinite(options.max_dt_s))
+      throw InputError("max_dt_s: expected a finite number of seconds >= 0, found " + std::to_string(options.max_dt_s));
+    if (!(options.max_gap_s >= 0.0) || !std::isfinite(options.max_gap_s))
+      throw InputError("max_gap_s: expected a finite number of seconds >= 0, found " + std::to_string(options.max_gap_s));
+    AssociationOptions association;
+    if (options.association == "nearest") association.method = AssociationMethod::Nearest;
+    else if (options.association == "interpolate") association.method = AssociationMethod::Interpolate;
+    else throw InputError("association: expected nearest or interpolate, found \"" + options.association + "\"");
+    association.max_dt_ns = secondsToNs(options.max_dt_s);
+    association.max_gap_ns = secondsToNs(options.max_gap_s);
+
+    const LoadedTrajectory gt = load("ground-truth", options.gt_path, options.gt_format);
+    const LoadedTrajectory est = load("estimate", options.est_path, options.est_format);
+
+    // KITTI poses have no stamps: the devkit pairs line i with line i, and so do we.
+    const bool by_index = gt.format == "kitti" || est.format == "kitti";
+    AssociationResult matched;
+    std::string association_name;
+    if (by_index) {
+      association_name = "index";
+      if (gt.poses.size() != est.poses.size())
+        throw InputError("KITTI poses carry no stamps, so poses are paired by index: expected as many estimate poses (" +
+                         est.path + ") as ground-truth poses (" + gt.path + ", " + std::to_string(gt.poses.size()) +
+                         "), found " + std::to_string(est.poses.size()) +
+                         "; give both files with stamps (TUM or csv) to associate by time");
+      matched = associateByIndex(gt.poses, est.poses);
+    } else {
+      association_name = options.association;
+      matched = associate(gt.poses, est.poses, association);
+      if (matched.pairs.empty())
+        throw InputError("no estimate pose could be associated with the ground truth (" + options.association +
+                         (association.method == AssociationMethod::Nearest
+                              ? ", max |dt| " + fixed(options.max_dt_s, 6) + " s"
+                              : ", max gap " + fixed(options.max_gap_s, 6) + " s") +
+                         "): ground truth " + gt.path + " spans " + spanSeconds(gt.poses) + ", estimate " + est.path +
+                         " spans " + spanSeconds(est.poses) +
+                         "; check that both files use the same clock and unit, or widen the tolerance");
+    }
+
+    AteResult ate;
+    try {
+      ate = computeAte(matched.pairs, alignment);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    DriftOptions drift_options;
+    const DriftResult drift_se3 = computeKittiDrift(matched.pairs, drift_options);
+    std::optional<DriftResult> drift_se2;
+    if (options.se2_drift) {
+      drift_options.planar = true;
+      drift_se2 = computeKittiDrift(matched.pairs, drift_options);
+    }
+
+    if (options.json) {
+      JsonWriter json(2);
+      json.beginObject();
+      json.key("ground_truth");
+      writeTrajectoryInfo(json, gt);
+      json.key("estimate");
+      writeTrajectoryInfo(json, est);
+      json.key("association").beginObject().field("method", association_name);
+      if (!by_index && association.method == AssociationMethod::Nearest) json.field("max_dt_s", options.max_dt_s);
+      if (!by_index && association.method == AssociationMethod::Interpolate) json.field("max_gap_s", options.max_gap_s);
+      json.field("matched", matched.pairs.size()).field("dropped", matched.dropped).endObject();
+      json.key("ate");
+      writeAteJson(json, ate);
+      json.key("kitti_drift");
+      writeDriftJson(json, drift_se3);
+      if (drift_se2) {
+        json.key("kitti_drift_se2");
+        writeDriftJson(json, *drift_se2);
+      }
+      json.endObject();
+      out << json.str() << '\n';
+      return 0;
+    }
+
+    out << "ground truth: " << gt.path << " (" << gt.format << ", " << gt.poses.size() << " poses)\n";
+    out << "estimate:     " << est.path << " (" << est.format << ", " << est.poses.size() << " poses)\n";
+    out << "matched:      " << matched.pairs.size() << " pairs, " << matched.dropped << " estimate poses dropped (";
+    if (by_index) out << "paired by index: KITTI poses carry no stamps";
+    else if (association.method == AssociationMethod::Nearest) out << "nearest stamp within " << fixed(options.max_dt_s, 6) << " s";
+    else out << "ground truth interpolated, gaps up to " << fixed(options.max_gap_s, 6) << " s";
+    out << ")\n";
+    out << ateLine(ate) << '\n';
+    out << "KITTI drift SE(3): " << drift_se3.summary() << '\n';
+    if (drift_se2) out << "KITTI drift SE(2): " << drift_se2->summary() << '\n';
+    return 0;
+  } catch (const std::runtime_error& e) {  // InputError and the readers' file errors
+    err << "rslam eval: " << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    err << "rslam eval: " << e.what() << '\n';
+    return 2;
+  }
+}
+
+}  // namespace rslam::eval

@@ -1,0 +1,37 @@
+// The subcommands of the rslam CLI as functions, so tests can call them in-process and check
+// their output and exit codes (0 ok, 1 run failed, 2 bad input).
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "rslam/version.hpp"
+
+namespace rslam {
+
+struct RunArgs {
+  std::string config;
+  std::string out_dir;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+struct EvalArgs {
+  std::string gt_path, est_path;
+  std::string gt_format = "auto", est_format = "auto";
+  std::string alignment = "se3";
+  double max_dt_s = 0.01;
+  bool se2_drift = false;
+  bool json = false;
+};
+
+int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err);
+int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out, std::ostream& err);
+int commandPluginsList(const std::vector<std::string>& extra_paths, std::ostream& out, std::ostream& err);
+int commandPluginsDescribe(const std::string& name, const std::vector<std::string>& extra_paths, std::ostream& out,
+                           std::ostream& err);
+int commandPluginsReference(const std::string& out_path, const std::vector<std::string>& extra_paths,
+                            std::ostream& out, std::ostream& err);
+int commandEval(const EvalArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace rslam

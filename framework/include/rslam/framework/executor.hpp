@@ -1,0 +1,73 @@
+// The executor streams measurements through a validated pipeline: sources are merged by stamp,
+// each message is delivered depth-first to its consumers in topological order (deterministic for
+// a given config and seed), per-node time is measured exclusively of downstream work, and a run
+// folder is written as the run goes (see docs/architecture.md, "A run").
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rslam/framework/pipeline.hpp"
+#include "rslam/types.hpp"
+
+namespace rslam {
+
+struct RunOptions {
+  std::string out_dir;        // run folder; empty = do not record
+  bool quiet = false;         // no progress bar and no info lines on the terminal
+  bool progress_bar = true;   // shown only when stderr is a terminal and not quiet
+};
+
+struct NodeTiming {
+  double total_ms = 0.0;
+  std::uint64_t calls = 0;
+};
+
+// Accuracy of one trajectory against the run's ground truth (empty optionals: not computable,
+// `note` says why).
+struct TrajectoryMetrics {
+  std::size_t poses = 0;
+  std::size_t matched = 0;  // poses associated with ground truth
+  std::string alignment = "se3";
+  std::optional<double> ate_m;
+  std::optional<double> t_rel_pct;
+  std::optional<double> r_rel_deg_per_100m;
+  std::string note;
+};
+
+struct RunMetrics {
+  TrajectoryMetrics odometry, slam;
+  std::size_t loop_candidates = 0;
+  std::size_t loops_accepted = 0;
+  std::optional<std::size_t> loops_true_positive, loops_false_positive;
+  std::optional<double> loop_precision, loop_recall;
+  std::optional<double> distance_m;
+  std::optional<double> realtime_factor;
+};
+
+// What a run leaves in memory; the same numbers are written to the run folder.
+struct RunResult {
+  bool ok = false;
+  std::string error;       // the failure, naming node and plugin, when !ok
+  std::string failed_node;
+  std::string run_dir;
+  double total_s = 0.0;
+  double data_duration_s = 0.0;
+  std::uint64_t scans = 0;
+  std::uint64_t messages = 0;
+  std::map<std::string, NodeTiming> timing;                  // by node name
+  std::map<std::string, std::map<std::string, double>> counters;  // by node name
+  std::vector<StampedPose> odometry;      // poses from the (first) odometry node
+  std::vector<StampedPose> slam;          // poses from the optimizer node (last emission per stamp)
+  std::vector<StampedPose> ground_truth;  // from sources
+  std::vector<Keyframe> keyframes;        // metadata only (no clouds), from the odometry node
+  std::vector<LoopConstraint> loops;
+  RunMetrics metrics;
+  std::string metrics_json;               // the text of metrics.json
+};
+
+RunResult runPipeline(PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options);
+
+}  // namespace rslam

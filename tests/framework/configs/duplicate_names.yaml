@@ -1,0 +1,7 @@
+rslam: 1
+plugin_paths: ["${RSLAM_TEST_PLUGIN_DIR}"]
+nodes:
+  - name: data
+    plugin: test.circle_source
+  - name: data
+    plugin: test.circle_source

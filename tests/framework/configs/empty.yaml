@@ -1,0 +1,3 @@
+rslam: 1
+pipeline: nothing
+nodes: []

@@ -1,0 +1,4 @@
+rslam: 1
+nodes:
+  - name: data
+    plugin: [test.circle_source

@@ -1,0 +1,6 @@
+rslam: 1
+plugin_paths: ["${RSLAM_TEST_PLUGIN_DIR}"]
+nodes:
+  - name: data
+    plugin: test.circle_source
+    parms: { scans: 3 }

@@ -1,0 +1,5 @@
+rslam: 1
+plugin_paths: ["${RSLAM_TEST_PLUGIN_DIR}"]
+nodes:
+  - name: data
+    plugin: test.circle_sorce

@@ -1,0 +1,31 @@
+// Test plugin `test.thrower`: a features node that throws on the N-th message, or in configure.
+#include <rslam/sdk.hpp>
+
+#include <stdexcept>
+
+namespace {
+class Thrower : public rslam::Features {
+ public:
+  static rslam::ParamSchema schema() {
+    rslam::ParamSchema s;
+    s.add("throw_at", 3, "", "Throw while processing this message (0-based).").min(0);
+    s.add("throw_in_configure", false, "", "Throw from configure() instead.");
+    return s;
+  }
+  void configure(const rslam::Params& p, rslam::Context&) override {
+    if (p.getBool("throw_in_configure")) throw std::invalid_argument("configure refused the parameters");
+    throw_at_ = p.getInt("throw_at");
+  }
+  std::vector<rslam::PortSpec> inputs() const override { return {{"cloud", rslam::DataKind::RadarCloud, ""}}; }
+  std::vector<rslam::PortSpec> outputs() const override { return {{"cloud", rslam::DataKind::RadarCloud, ""}}; }
+  void process(std::size_t, const rslam::Message& msg, rslam::Emitter& out) override {
+    if (seen_++ == throw_at_) throw std::runtime_error("deliberate failure on message " + std::to_string(throw_at_));
+    out.emit(0, msg);
+  }
+
+ private:
+  int throw_at_ = 3, seen_ = 0;
+};
+}  // namespace
+
+RSLAM_PLUGIN(Thrower, "test.thrower", "1.0.0", "Test node that throws")

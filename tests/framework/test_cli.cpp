@@ -1,0 +1,101 @@
+// The CLI as users call it: the real binary, its output and exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "test_util.hpp"
+
+namespace {
+struct Output {
+  int code = -1;
+  std::string text;  // stdout and stderr together
+};
+Output rslamCli(const std::string& args) {
+  rslam::test::setTestEnvironment();
+  const std::string cmd = std::string(RSLAM_CLI) + " " + args + " 2>&1";
+  Output o;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) o.text += buf.data();
+  const int status = p ? pclose(p) : -1;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+std::string cfg(const std::string& name) { return rslam::test::configPath(name); }
+}  // namespace
+
+TEST(Cli, ValidateAcceptsAGoodConfig) {
+  const Output o = rslamCli("validate " + cfg("good.yaml"));
+  EXPECT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("ok — pipeline 'circle_test', 2 nodes, 2 edges"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("odom (test.drift_odometry) <- data.radar, data.ground_truth"), std::string::npos) << o.text;
+}
+
+TEST(Cli, ValidateListsProblemsAndExitsWithTwo) {
+  const Output o = rslamCli("validate " + cfg("wrong_type.yaml"));
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("2 problems:"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("expected int, found a scalar 'many'"), std::string::npos) << o.text;
+}
+
+TEST(Cli, MissingConfigFileIsAOneLineErrorNotACrash) {
+  const Output o = rslamCli("validate /nonexistent.yaml");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("cannot open config file '/nonexistent.yaml'"), std::string::npos) << o.text;
+}
+
+TEST(Cli, SyntaxErrorReportsLineAndColumn) {
+  const Output o = rslamCli("validate " + cfg("syntax_error.yaml"));
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("syntax_error.yaml:"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("YAML syntax error"), std::string::npos) << o.text;
+}
+
+TEST(Cli, RunPrintsASummaryAndTheRunFolder) {
+  const std::string out = rslam::test::tempDir("cli") + "/run";
+  const Output o = rslamCli("run " + cfg("good.yaml") + " --quiet --out " + out + " --set nodes.data.params.scans=20");
+  EXPECT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("20 scans"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("run folder "), std::string::npos) << o.text;
+  EXPECT_NE(rslam::test::readFile(out + "/config.resolved.yaml").find("scans: 20"), std::string::npos);
+}
+
+TEST(Cli, FailedRunExitsWithOneAndNamesTheNode) {
+  const std::string out = rslam::test::tempDir("cli") + "/run";
+  const Output o = rslamCli("run " + cfg("throws.yaml") + " --quiet --out " + out);
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_NE(o.text.find("run failed: node 'odom'"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("metrics.json says status \"failed\""), std::string::npos) << o.text;
+}
+
+TEST(Cli, PluginsListShowsRolesAndTheSearchPath) {
+  const Output o = rslamCli(std::string("plugins --plugin-path ") + RSLAM_TEST_PLUGIN_DIR + " list");
+  EXPECT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("test.circle_source"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("source"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("Search path:"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("Not loaded:"), std::string::npos) << o.text;  // the bad test libraries
+}
+
+TEST(Cli, PluginsDescribePrintsTheSchema) {
+  const Output o = rslamCli(std::string("plugins --plugin-path ") + RSLAM_TEST_PLUGIN_DIR + " describe test.circle_source");
+  EXPECT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("rate_hz (double, default 10 Hz, [0.1, 1000])"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("radar (radar_cloud)"), std::string::npos) << o.text;
+}
+
+TEST(Cli, PluginsDescribeOfUnknownPluginFails) {
+  const Output o = rslamCli("plugins describe no.such_plugin");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("unknown plugin 'no.such_plugin'"), std::string::npos) << o.text;
+}
+
+TEST(Cli, HelpWorksOnEverySubcommand) {
+  for (const char* sub : {"run", "validate", "plugins", "eval"}) {
+    const Output o = rslamCli(std::string(sub) + " --help");
+    EXPECT_EQ(o.code, 0) << sub << ": " << o.text;
+    EXPECT_NE(o.text.find("Usage"), std::string::npos) << sub;
+  }
+}
