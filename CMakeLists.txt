@@ -33,6 +33,19 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(Threads REQUIRED)
 
+# Ceres: Debian's Ceres::ceres target points at the static libceres.a (10 MB), which every
+# plugin linking it would embed. rslam links the shared libceres.so instead, through one
+# interface target used by every Ceres-based plugin.
+find_package(Ceres 2.1 QUIET)
+find_library(RSLAM_CERES_SHARED NAMES libceres.so.3 libceres.so PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(NOT RSLAM_CERES_SHARED)
+  find_library(RSLAM_CERES_SHARED NAMES libceres.so.3 libceres.so)
+endif()
+if(Ceres_FOUND AND RSLAM_CERES_SHARED)
+  add_library(rslam_ceres INTERFACE)
+  target_link_libraries(rslam_ceres INTERFACE ${RSLAM_CERES_SHARED} glog::glog Eigen3::Eigen Threads::Threads)
+endif()
+
 # Warnings are errors on our own code only (never on third-party headers, included as SYSTEM).
 function(rslam_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)

@@ -4,6 +4,7 @@
 #include "rslam/message.hpp"
 #include "rslam/params.hpp"
 #include "rslam/plugin.hpp"
+#include "rslam/pose_graph.hpp"
 #include "rslam/roles.hpp"
 #include "rslam/types.hpp"
 #include "rslam/version.hpp"
