@@ -7,6 +7,7 @@ add_library(rslam_eval STATIC
   src/alignment.cpp
   src/drift.cpp
   src/classifier.cpp
+  src/loop_truth.cpp
   src/json.cpp
   src/eval_command.cpp)
 add_library(rslam::eval ALIAS rslam_eval)

@@ -150,6 +150,8 @@ std::string rangeText(const ParamSpec& s) {
   if (!s.choices.empty()) {
     for (const auto& c : s.choices) r += (r.empty() ? "" : " | ") + c;
   }
+  if (s.type == ParamType::Component || s.type == ParamType::ComponentList)
+    r += std::string(r.empty() ? "" : ", ") + "a " + toString(s.component_role) + " plugin";
   return r;
 }
 

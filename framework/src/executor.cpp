@@ -141,7 +141,7 @@ class Runner {
   std::map<StampNs, StampedPose> slam_by_stamp_;
   StampNs first_stamp_ = 0, last_stamp_ = 0;
   bool have_stamp_ = false;
-  std::ofstream log_file_, odom_file_, gt_file_, loops_file_;
+  std::ofstream log_file_, odom_file_, gt_file_;
   bool show_progress_ = false, progress_shown_ = false;
   Clock::time_point start_, last_progress_;
 };
@@ -164,7 +164,7 @@ std::shared_ptr<Plugin> Runner::createComponent(const std::string& owner, const 
   ConfigNode params;
   if (!params_yaml.empty()) params = parseYaml(params_yaml, ctx + " parameters");
   std::vector<std::string> problems;
-  Params validated = validateParams(&params, d.schema, ctx, problems);
+  Params validated = validateParams(&params, d.schema, ctx, problems, registry_);
   if (!problems.empty()) throw ConfigError(problems);
   auto instance = registry_.create(plugin_name);
   const std::string name = owner + "/" + plugin_name + "#" + std::to_string(component_contexts_.size());
@@ -249,17 +249,12 @@ void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
         result_.keyframes.push_back(std::move(kf));
       }
       break;
-    case DataKind::Loop: {
-      const auto* l = msg.get<LoopConstraint>();
-      result_.loops.push_back(*l);
-      if (loops_file_.is_open()) {
-        const Eigen::Vector3d t = l->T_from_to.translation();
-        loops_file_ << pn.name << "," << l->from_id << "," << l->to_id << "," << std::fixed << std::setprecision(9) << nsToSeconds(l->stamp_ns) << "," << t.x() << "," << t.y() << "," << t.z()
-                    << "," << l->probability << "\n"
-                    << std::flush;
-      }
+    case DataKind::Loop:
+      result_.loops.push_back(*msg.get<LoopConstraint>());
       break;
-    }
+    case DataKind::LoopCandidate:
+      result_.loop_candidates.emplace_back(pn.name, *msg.get<LoopCandidate>());
+      break;
     default:
       break;
   }
@@ -282,9 +277,7 @@ void Runner::openOutputs() {
   odom_file_ << "# timestamp tx ty tz qx qy qz qw  (odometry, world <- base)\n";
   gt_file_.open((dir / "ground_truth.tum").string());
   gt_file_ << "# timestamp tx ty tz qx qy qz qw  (ground truth, world <- base)\n";
-  loops_file_.open((dir / "loops.csv").string());
-  loops_file_ << "node,from_id,to_id,stamp_s,tx_m,ty_m,tz_m,probability\n";
-  for (auto* f : {&log_file_, &odom_file_, &gt_file_, &loops_file_})
+  for (auto* f : {&log_file_, &odom_file_, &gt_file_})
     if (!f->is_open()) throw std::runtime_error("cannot write into the run folder '" + result_.run_dir + "'");
 }
 
@@ -308,7 +301,12 @@ void Runner::closeOutputs(const std::string& status) {
     for (const auto& p : result_.slam) slam << eval::formatTumLine(p) << "\n";
   }
   std::ofstream((dir / "metrics.json").string()) << result_.metrics_json;
-  for (auto* f : {&odom_file_, &gt_file_, &loops_file_}) f->close();
+  try {
+    std::ofstream((dir / "loops.csv").string()) << loopsCsv(result_);
+  } catch (const std::exception& e) {
+    log("runtime", LogLevel::Error, std::string("writing loops.csv failed: ") + e.what());
+  }
+  for (auto* f : {&odom_file_, &gt_file_}) f->close();
   if (log_file_.is_open()) log_file_ << "[info] runtime: run " << status << "\n";
   log_file_.close();
 }

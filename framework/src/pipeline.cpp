@@ -71,8 +71,12 @@ bool checkRange(double v, const ParamSpec& spec) {
   return (!spec.min || v >= *spec.min) && (!spec.max || v <= *spec.max);
 }
 
+std::string convertComponent(const ConfigNode& n, const ParamSpec& spec, const std::string& where_prefix,
+                             std::vector<std::string>& problems, PluginRegistry& registry, ComponentRef& out);
+
 // Converts one value; returns an error text or "".
-std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue& out) {
+std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue& out, const std::string& where_prefix,
+                         std::vector<std::string>& problems, PluginRegistry& registry) {
   const std::string expected = std::string("expected ") + toString(spec.type);
   auto scalarOnly = [&](const char* what) -> std::string {
     return expected + ", found " + n.typeName() + (n.isScalar() ? " '" + n.scalar + "'" : "") + what;
@@ -131,8 +135,59 @@ std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue&
       out = v;
       return "";
     }
+    case ParamType::Component: {
+      ComponentRef ref;
+      const std::string err = convertComponent(n, spec, where_prefix, problems, registry, ref);
+      if (err.empty()) out = ref;
+      return err;
+    }
+    case ParamType::ComponentList: {
+      if (!n.isSequence()) return expected + ", found " + n.typeName() + " (write a list such as [quality.cfear])";
+      std::vector<ComponentRef> refs;
+      for (const auto& item : n.items) {
+        ComponentRef ref;
+        const std::string err = convertComponent(item, spec, where_prefix, problems, registry, ref);
+        if (!err.empty()) return "entry " + std::to_string(refs.size()) + ": " + err;
+        refs.push_back(ref);
+      }
+      out = refs;
+      return "";
+    }
   }
   return "unsupported parameter type";
+}
+
+// A component is written as its plugin name or as {plugin: name, params: {...}}.
+std::string convertComponent(const ConfigNode& n, const ParamSpec& spec, const std::string& where_prefix,
+                             std::vector<std::string>& problems, PluginRegistry& registry, ComponentRef& out) {
+  const ConfigNode* params = nullptr;
+  if (n.isScalar()) {
+    out.plugin = n.scalar == "none" ? "" : n.scalar;
+  } else if (n.isMap()) {
+    for (const auto& [k, v] : n.entries)
+      if (k != "plugin" && k != "params")
+        return "unknown key '" + k + "' in a component (valid: 'plugin', 'params')";
+    const ConfigNode* plugin = n.find("plugin");
+    if (!plugin || !plugin->isScalar()) return "a component map needs 'plugin: <name>'";
+    out.plugin = plugin->scalar;
+    params = n.find("params");
+  } else {
+    return std::string("expected a plugin name or {plugin: name, params: {...}}, found ") + n.typeName();
+  }
+  if (out.plugin.empty()) return "";
+  const PluginDescriptor* d = nullptr;
+  try {
+    d = &registry.find(out.plugin);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  if (d->role != spec.component_role)
+    return "plugin '" + out.plugin + "' is a " + toString(d->role) + " plugin, expected one of role '" +
+           toString(spec.component_role) + "'";
+  validateParams(params, d->schema, where_prefix + ": parameter '" + spec.key + "' (" + out.plugin + ")", problems,
+                 registry);
+  out.params_yaml = params ? toYaml(*params) : "";
+  return "";
 }
 
 std::pair<std::string, std::string> splitRef(const std::string& ref) {
@@ -152,9 +207,26 @@ std::string portList(const std::vector<PortSpec>& ports) {
 }  // namespace
 
 Params validateParams(const ConfigNode* params, const ParamSchema& schema, const std::string& where_prefix,
-                      std::vector<std::string>& problems) {
+                      std::vector<std::string>& problems, PluginRegistry& registry) {
   std::map<std::string, ParamValue> values;
   for (const auto& spec : schema.specs()) values[spec.key] = spec.default_value;
+  // Default components must exist in this build: a default that names a missing plugin is
+  // reported here, not when the run reaches it.
+  for (const auto& spec : schema.specs()) {
+    if (params && params->find(spec.key)) continue;
+    std::vector<ComponentRef> defaults;
+    if (auto* c = std::get_if<ComponentRef>(&spec.default_value)) defaults.push_back(*c);
+    if (auto* cl = std::get_if<std::vector<ComponentRef>>(&spec.default_value)) defaults = *cl;
+    for (const auto& c : defaults) {
+      if (c.plugin.empty()) continue;
+      try {
+        registry.find(c.plugin);
+      } catch (const std::exception& e) {
+        problems.push_back((params ? where(*params) + ": " : "") + where_prefix + ": parameter '" + spec.key +
+                           "' defaults to '" + c.plugin + "', which is not available: " + e.what());
+      }
+    }
+  }
   if (!params || params->isNull()) return Params(values);
   if (!params->isMap()) {
     problems.push_back(where(*params) + ": " + where_prefix + ": 'params' must be a map, found " + params->typeName());
@@ -170,7 +242,7 @@ Params validateParams(const ConfigNode* params, const ParamSchema& schema, const
       continue;
     }
     ParamValue v;
-    const std::string err = convertValue(value, *spec, v);
+    const std::string err = convertValue(value, *spec, v, where_prefix, problems, registry);
     if (!err.empty()) {
       problems.push_back(where(value) + ": " + where_prefix + ": parameter '" + key + "': " + err +
                          (spec->unit.empty() ? "" : " (unit: " + spec->unit + ")"));
@@ -288,7 +360,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
                          "uses it");
       continue;
     }
-    pn.params = validateParams(n.find("params"), pn.descriptor->schema, pctx, problems);
+    pn.params = validateParams(n.find("params"), pn.descriptor->schema, pctx, problems, registry);
     try {
       pn.instance = registry.create(pn.plugin);
     } catch (const PluginError& e) {

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
 
 #include "rslam/eval/json.hpp"
+#include "rslam/eval/trajectory_io.hpp"
 #include "rslam/eval/metrics.hpp"
 
 namespace rslam {
@@ -54,6 +58,19 @@ std::optional<Eigen::Vector3d> gtPositionAt(const std::vector<StampedPose>& gt, 
   return best->T_world_base.translation();
 }
 
+std::vector<StampedPose> sortedGroundTruth(const RunResult& r) {
+  std::vector<StampedPose> gt = r.ground_truth;
+  std::sort(gt.begin(), gt.end(), [](const auto& a, const auto& b) { return a.stamp_ns < b.stamp_ns; });
+  return gt;
+}
+
+// Ground-truth distance between the two keyframes of a candidate, if both are covered.
+std::optional<double> gtDistance(const std::vector<StampedPose>& gt, StampNs a, StampNs b) {
+  const auto pa = gtPositionAt(gt, a), pb = gtPositionAt(gt, b);
+  if (!pa || !pb) return std::nullopt;
+  return (*pa - *pb).norm();
+}
+
 void writeTrajectory(eval::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
   j.key(key).beginObject();
   j.key("poses").value(static_cast<double>(m.poses));
@@ -70,8 +87,7 @@ void writeTrajectory(eval::JsonWriter& j, const char* key, const TrajectoryMetri
 
 RunMetrics computeRunMetrics(const RunResult& r) {
   RunMetrics m;
-  std::vector<StampedPose> gt = r.ground_truth;
-  std::sort(gt.begin(), gt.end(), [](const auto& a, const auto& b) { return a.stamp_ns < b.stamp_ns; });
+  const std::vector<StampedPose> gt = sortedGroundTruth(r);
   m.odometry = trajectoryMetrics(r.odometry, gt);
   m.slam = trajectoryMetrics(r.slam, gt);
   if (!gt.empty()) m.distance_m = pathLength(gt);
@@ -79,10 +95,46 @@ RunMetrics computeRunMetrics(const RunResult& r) {
   if (r.total_s > 0 && r.data_duration_s > 0) m.realtime_factor = r.data_duration_s / r.total_s;
 
   m.loops_accepted = r.loops.size();
-  m.loop_candidates = r.loops.size();
-  for (const auto& [node, counters] : r.counters) {
-    auto it = counters.find("loop_candidates");
-    if (it != counters.end()) m.loop_candidates = static_cast<std::size_t>(it->second);
+  m.loop_candidates = r.loop_candidates.empty() ? r.loops.size() : r.loop_candidates.size();
+
+  // Outcome classes of every judged candidate, and recall over loop opportunities.
+  if (!gt.empty() && !r.loop_candidates.empty()) {
+    eval::LoopOutcomeCounts counts;
+    bool all_known = true;
+    std::set<std::int64_t> found_queries;
+    for (const auto& [node, c] : r.loop_candidates) {
+      const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
+      if (!d) {
+        all_known = false;
+        continue;
+      }
+      const bool truth = *d < kLoopTruthDistanceM;
+      counts.add(eval::classifyLoop(truth, c.accepted));
+      if (truth && c.accepted) found_queries.insert(c.query_id);
+    }
+    if (all_known) {
+      m.dangerous_failures = counts.dangerous_failure;
+      m.safe_failures_false_rejected = counts.safe_failure_false_rejected;
+      m.safe_failures_true_rejected = counts.safe_failure_true_rejected;
+      m.successes = counts.success;
+    }
+    // A loop opportunity: a keyframe with an earlier keyframe, at least 10 m back along the
+    // odometry path, within 6 m in ground truth.
+    std::vector<std::pair<const Keyframe*, Eigen::Vector3d>> kfs;
+    for (const auto& kf : r.keyframes)
+      if (auto p = gtPositionAt(gt, kf.stamp_ns)) kfs.emplace_back(&kf, *p);
+    std::size_t opportunities = 0;
+    for (std::size_t q = 0; q < kfs.size(); ++q) {
+      for (std::size_t c = 0; c < q; ++c) {
+        if (kfs[q].first->distance_travelled_m - kfs[c].first->distance_travelled_m < kLoopOpportunityMinTravelM) break;
+        if ((kfs[q].second - kfs[c].second).norm() < kLoopTruthDistanceM) {
+          ++opportunities;
+          break;
+        }
+      }
+    }
+    m.loop_opportunities = opportunities;
+    if (opportunities > 0) m.loop_recall = static_cast<double>(found_queries.size()) / static_cast<double>(opportunities);
   }
   if (!gt.empty() && !r.loops.empty()) {
     std::map<std::int64_t, StampNs> kf_stamp;
@@ -134,7 +186,15 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   optCount("false_positive", m.loops_false_positive);
   j.key("precision").value(m.loop_precision);
   j.key("recall").value(m.loop_recall);
+  optCount("opportunities", m.loop_opportunities);
+  optCount("dangerous_failures", m.dangerous_failures);
+  optCount("safe_failures_false_rejected", m.safe_failures_false_rejected);
+  optCount("safe_failures_true_rejected", m.safe_failures_true_rejected);
+  optCount("successes", m.successes);
   j.key("truth_rule").value("ground-truth distance < 6 m");
+  j.key("recall_rule")
+      .value("accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
+             "along the path within 6 m in ground truth");
   j.endObject();
   j.key("timing").beginObject();
   j.key("total_s").value(r.total_s);
@@ -167,6 +227,41 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   j.endObject();
   j.endObject();
   return j.str() + "\n";
+}
+
+std::string loopsCsv(const RunResult& r) {
+  const std::vector<StampedPose> gt = sortedGroundTruth(r);
+  std::vector<std::string> feature_names;
+  for (const auto& [node, c] : r.loop_candidates)
+    for (const auto& [name, value] : c.features)
+      if (std::find(feature_names.begin(), feature_names.end(), name) == feature_names.end()) feature_names.push_back(name);
+  std::ostringstream os;
+  os << "node,query_id,candidate_id,query_stamp_s,candidate_stamp_s,rank";
+  for (const auto& f : feature_names) os << "," << f;
+  os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,label_distance,outcome\n";
+  os << std::setprecision(10);
+  for (const auto& [node, c] : r.loop_candidates) {
+    os << node << "," << c.query_id << "," << c.candidate_id << "," << eval::formatStampSeconds(c.query_stamp_ns) << ","
+       << eval::formatStampSeconds(c.candidate_stamp_ns) << "," << c.rank;
+    for (const auto& f : feature_names) {
+      auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
+      os << ",";
+      if (it != c.features.end()) os << it->second;
+    }
+    const Eigen::Vector3d t = c.T_query_candidate.translation();
+    const double yaw = std::atan2(c.T_query_candidate.linear()(1, 0), c.T_query_candidate.linear()(0, 0));
+    os << "," << c.probability << "," << (c.accepted ? 1 : 0) << "," << (c.registration_converged ? 1 : 0) << ","
+       << t.x() << "," << t.y() << "," << t.z() << "," << yaw * 180.0 / M_PI << ",";
+    const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
+    if (d) {
+      const bool truth = *d < kLoopTruthDistanceM;
+      os << *d << "," << (truth ? 1 : 0) << "," << eval::toString(eval::classifyLoop(truth, c.accepted));
+    } else {
+      os << ",,";
+    }
+    os << "\n";
+  }
+  return os.str();
 }
 
 }  // namespace rslam

@@ -7,6 +7,12 @@
 namespace rslam {
 // Ground-truth distance under which two keyframes count as the same place (TBV / the paper).
 constexpr double kLoopTruthDistanceM = 6.0;
+// A loop is "true" when the ground-truth positions of its two keyframes are this close, and a
+// query counts as a loop opportunity only when the earlier keyframe lies at least this far back
+// along the odometry path (TBV excludes the most recent 10 m from retrieval).
+constexpr double kLoopOpportunityMinTravelM = 10.0;
 RunMetrics computeRunMetrics(const RunResult& result);
+// loops.csv: every candidate with its features, decision, ground-truth distance, label, outcome.
+std::string loopsCsv(const RunResult& result);
 std::string metricsToJson(const RunResult& result, const PipelineSpec& spec, const std::string& status);
 }  // namespace rslam

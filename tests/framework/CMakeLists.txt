@@ -1,13 +1,13 @@
 # Real shared libraries built for the runtime's tests, loaded by the real loader.
 set(RSLAM_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins)
-foreach(p test_source test_odometry test_thrower test_factory_throws test_bad_api)
+foreach(p test_source test_odometry test_thrower test_factory_throws test_bad_api test_registration test_component_user)
   rslam_add_plugin(rslam_${p} SOURCES plugins/${p}.cpp OUTPUT_DIR ${RSLAM_TEST_PLUGIN_DIR} NO_INSTALL)
 endforeach()
 # Not a plugin at all: no metadata.
 add_library(rslam_test_no_metadata MODULE plugins/test_no_metadata.cpp)
 set_target_properties(rslam_test_no_metadata PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${RSLAM_TEST_PLUGIN_DIR})
 add_custom_target(rslam_test_plugins DEPENDS rslam_test_source rslam_test_odometry rslam_test_thrower
-  rslam_test_factory_throws rslam_test_bad_api rslam_test_no_metadata)
+  rslam_test_factory_throws rslam_test_bad_api rslam_test_no_metadata rslam_test_registration rslam_test_component_user)
 
 rslam_add_test(test_framework
   SOURCES test_config.cpp test_registry.cpp test_pipeline.cpp test_executor.cpp test_cli.cpp

@@ -100,3 +100,10 @@ TEST(Executor, PluginThatThrowsInConfigureIsReported) {
             std::string::npos)
       << r.error;
 }
+
+TEST(Executor, NodeCreatesItsComponentWithTheConfiguredParameters) {
+  const RunOutcome r = runFixture("component.yaml");
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  // 10 scans, each registration returns the 0.5 m offset configured for the component.
+  EXPECT_DOUBLE_EQ(r.result.counters.at("user").at("offset_x_m_sum"), 5.0);
+}

@@ -129,3 +129,15 @@ TEST(Pipeline, OverrideValueIsValidatedWithItsCommandLineOrigin) {
   EXPECT_NE(p.find("--set nodes.data.params.scans=-5"), std::string::npos) << p;
   EXPECT_NE(p.find("value -5 is out of range [0, 1000000]"), std::string::npos) << p;
 }
+
+TEST(Pipeline, ComponentParametersAreCheckedAgainstTheComponentsSchema) {
+  const std::string p = problemsOf("component_bad.yaml");
+  EXPECT_NE(p.find("component_bad.yaml:9:"), std::string::npos) << p;
+  EXPECT_NE(p.find("parameter 'registration' (test.offset_registration): unknown parameter 'offset_m'; did you mean "
+                   "'offset_x_m'?"),
+            std::string::npos)
+      << p;
+  EXPECT_NE(p.find("plugin 'test.circle_source' is a source plugin, expected one of role 'registration'"),
+            std::string::npos)
+      << p;
+}

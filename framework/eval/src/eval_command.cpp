@@ -106,10 +106,12 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("alignment: ") + e.what());
     }
-    if (!(options.max_dt_s >= 0.0) || !std::isfinite(options.max_dt_s))
-      throw InputError("max_dt_s: expected a finite number of seconds >= 0, found " + std::to_string(options.max_dt_s));
-    if (!(options.max_gap_s >= 0.0) || !std::isfinite(options.max_gap_s))
-      throw InputError("max_gap_s: expected a finite number of seconds >= 0, found " + std::to_string(options.max_gap_s));
+    // Bounded so that the conversion to int64 nanoseconds cannot overflow (1e6 s is 11 days).
+    constexpr double kMaxToleranceS = 1e6;
+    if (!(options.max_dt_s >= 0.0 && options.max_dt_s <= kMaxToleranceS))
+      throw InputError("max_dt_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_dt_s));
+    if (!(options.max_gap_s >= 0.0 && options.max_gap_s <= kMaxToleranceS))
+      throw InputError("max_gap_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_gap_s));
     AssociationOptions association;
     if (options.association == "nearest") association.method = AssociationMethod::Nearest;
     else if (options.association == "interpolate") association.method = AssociationMethod::Interpolate;

@@ -98,6 +98,12 @@ bool parseInteger(std::string_view token, std::int64_t& value) {
   return ec == std::errc() && end == body.data() + body.size() && !body.empty();
 }
 
+bool looksNumeric(std::string_view token) {
+  std::string_view body = token;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
+  return !body.empty() && (std::isdigit(static_cast<unsigned char>(body.front())) || body.front() == '.');
+}
+
 Eigen::Quaterniond normalisedQuaternion(double qx, double qy, double qz, double qw,
                                         const std::string& at) {
   Eigen::Quaterniond q(qw, qx, qy, qz);
@@ -328,7 +334,9 @@ std::vector<StampedPose> readDatasetCsv(std::istream& in, const std::string& sou
     const bool starts_with_integer = parseInteger(fields[0], seconds);
     if (first_row) {
       first_row = false;
-      if (!starts_with_integer) continue;  // the optional header line
+      // The optional header: a first row that does not start with a number at all. A row that
+      // starts with a non-integer number (e.g. "1600000000.5") is data, and reported below.
+      if (!starts_with_integer && !looksNumeric(fields[0])) continue;
     }
     if (fields.size() != 9)
       throw std::runtime_error(at + "expected 9 comma-separated columns (seconds, nanoseconds, x, y, z, qx, qy, qz, qw), found " +

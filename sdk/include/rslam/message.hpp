@@ -12,7 +12,7 @@
 
 namespace rslam {
 
-enum class DataKind { RadarCloud, PolarScan, Imu, GroundTruth, Pose, Keyframe, Descriptor, Loop };
+enum class DataKind { RadarCloud, PolarScan, Imu, GroundTruth, Pose, Keyframe, Descriptor, Loop, LoopCandidate };
 
 inline const char* toString(DataKind k) {
   switch (k) {
@@ -24,6 +24,7 @@ inline const char* toString(DataKind k) {
     case DataKind::Keyframe: return "keyframe";
     case DataKind::Descriptor: return "descriptor";
     case DataKind::Loop: return "loop";
+    case DataKind::LoopCandidate: return "loop_candidate";
   }
   return "?";
 }
@@ -31,7 +32,8 @@ inline const char* toString(DataKind k) {
 using Payload = std::variant<std::shared_ptr<const RadarCloud>, std::shared_ptr<const PolarScan>,
                              std::shared_ptr<const ImuSample>, std::shared_ptr<const GroundTruthPose>,
                              std::shared_ptr<const PoseEstimate>, std::shared_ptr<const Keyframe>,
-                             std::shared_ptr<const PlaceDescriptor>, std::shared_ptr<const LoopConstraint>>;
+                             std::shared_ptr<const PlaceDescriptor>, std::shared_ptr<const LoopConstraint>,
+                             std::shared_ptr<const LoopCandidate>>;
 
 // The variant's alternative order follows DataKind, so index() maps 1:1.
 inline DataKind kindOf(const Payload& p) { return static_cast<DataKind>(p.index()); }

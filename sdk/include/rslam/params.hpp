@@ -12,9 +12,14 @@
 #include <variant>
 #include <vector>
 
+#include "rslam/role.hpp"
+
 namespace rslam {
 
-enum class ParamType { Bool, Int, Double, String, DoubleList, StringList };
+// Component / ComponentList: another plugin (e.g. the registration a loop-closure node uses),
+// written in the config as its name or as {plugin: name, params: {...}}; the runtime checks the
+// named plugin's role and its parameters against that plugin's schema, like a node's.
+enum class ParamType { Bool, Int, Double, String, DoubleList, StringList, Component, ComponentList };
 
 inline const char* toString(ParamType t) {
   switch (t) {
@@ -24,12 +29,22 @@ inline const char* toString(ParamType t) {
     case ParamType::String: return "string";
     case ParamType::DoubleList: return "list<double>";
     case ParamType::StringList: return "list<string>";
+    case ParamType::Component: return "component";
+    case ParamType::ComponentList: return "list<component>";
   }
   return "?";
 }
 
-using ParamValue =
-    std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::string>>;
+// A configured component: the plugin's name and its parameters as YAML text (already validated
+// against the plugin's schema; pass both to Context::createPlugin).
+struct ComponentRef {
+  std::string plugin;
+  std::string params_yaml;
+  bool operator==(const ComponentRef& o) const { return plugin == o.plugin && params_yaml == o.params_yaml; }
+};
+
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
+                                std::vector<std::string>, ComponentRef, std::vector<ComponentRef>>;
 
 inline std::string formatParamValue(const ParamValue& v) {
   std::ostringstream os;
@@ -46,6 +61,12 @@ inline std::string formatParamValue(const ParamValue& v) {
     os << '[';
     for (std::size_t k = 0; k < sl->size(); ++k) os << (k ? ", " : "") << '"' << (*sl)[k] << '"';
     os << ']';
+  } else if (auto c = std::get_if<ComponentRef>(&v)) {
+    os << c->plugin;
+  } else if (auto cl = std::get_if<std::vector<ComponentRef>>(&v)) {
+    os << '[';
+    for (std::size_t k = 0; k < cl->size(); ++k) os << (k ? ", " : "") << (*cl)[k].plugin;
+    os << ']';
   }
   return os.str();
 }
@@ -59,6 +80,7 @@ struct ParamSpec {
   std::optional<double> min;  // inclusive bounds for Int/Double (and every DoubleList entry)
   std::optional<double> max;
   std::vector<std::string> choices;  // allowed values of a String parameter (empty: any)
+  Role component_role = Role::Source;  // Component / ComponentList: the role the plugin must have
 };
 
 // Built fluently in a plugin's static schema() function:
@@ -102,6 +124,20 @@ class ParamSchema {
     return addSpec(std::move(key), ParamType::StringList, std::move(def), std::move(unit), std::move(desc));
   }
 
+  // A component parameter: default plugin name ("" = none configured), the role it must have.
+  Entry addComponent(std::string key, Role role, std::string default_plugin, std::string desc) {
+    Entry e = addSpec(std::move(key), ParamType::Component, ComponentRef{std::move(default_plugin), ""}, "", std::move(desc));
+    specs_.back().component_role = role;
+    return e;
+  }
+  Entry addComponentList(std::string key, Role role, std::vector<std::string> default_plugins, std::string desc) {
+    std::vector<ComponentRef> refs;
+    for (auto& name : default_plugins) refs.push_back({std::move(name), ""});
+    Entry e = addSpec(std::move(key), ParamType::ComponentList, std::move(refs), "", std::move(desc));
+    specs_.back().component_role = role;
+    return e;
+  }
+
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& key) const {
     for (const auto& s : specs_)
@@ -113,7 +149,7 @@ class ParamSchema {
   Entry addSpec(std::string key, ParamType type, ParamValue def, std::string unit, std::string desc) {
     for (const auto& s : specs_)
       if (s.key == key) throw std::logic_error("ParamSchema: parameter '" + key + "' declared twice");
-    specs_.push_back(ParamSpec{std::move(key), type, std::move(def), std::move(unit), std::move(desc), {}, {}, {}});
+    specs_.push_back(ParamSpec{std::move(key), type, std::move(def), std::move(unit), std::move(desc), {}, {}, {}, Role::Source});
     return Entry(specs_.back());
   }
   // std::vector would invalidate the Entry reference on growth; Entry is used immediately only.
@@ -145,6 +181,8 @@ class Params {
   int getInt(const std::string& key) const { return get<int>(key); }
   bool getBool(const std::string& key) const { return get<bool>(key); }
   std::string getString(const std::string& key) const { return get<std::string>(key); }
+  ComponentRef getComponent(const std::string& key) const { return get<ComponentRef>(key); }
+  std::vector<ComponentRef> getComponents(const std::string& key) const { return get<std::vector<ComponentRef>>(key); }
   // Convenience for parameters declared with unit "deg": configs use degrees, code radians.
   double getAngleRad(const std::string& key) const { return get<double>(key) * 3.14159265358979323846 / 180.0; }
 

@@ -13,31 +13,11 @@
 
 #include "rslam/message.hpp"
 #include "rslam/params.hpp"
+#include "rslam/role.hpp"
 #include "rslam/types.hpp"
 #include "rslam/version.hpp"
 
 namespace rslam {
-
-enum class Role { Source, Odometry, Features, Descriptor, Registration, Quality, Classifier, LoopDetector, Optimizer };
-
-inline const char* toString(Role r) {
-  switch (r) {
-    case Role::Source: return "source";
-    case Role::Odometry: return "odometry";
-    case Role::Features: return "features";
-    case Role::Descriptor: return "descriptor";
-    case Role::Registration: return "registration";
-    case Role::Quality: return "quality";
-    case Role::Classifier: return "classifier";
-    case Role::LoopDetector: return "loop";
-    case Role::Optimizer: return "optimizer";
-  }
-  return "?";
-}
-inline bool isStreamingRole(Role r) {
-  return r == Role::Source || r == Role::Odometry || r == Role::Features || r == Role::LoopDetector ||
-         r == Role::Optimizer;
-}
 
 class Plugin;
 

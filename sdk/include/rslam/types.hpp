@@ -157,6 +157,21 @@ struct LoopConstraint {
   double probability = 0.0;
 };
 
+// One loop candidate as a loop-closure node judged it, accepted or not (what loops.csv records).
+struct LoopCandidate {
+  std::int64_t query_id = 0;
+  std::int64_t candidate_id = 0;
+  StampNs query_stamp_ns = 0;
+  StampNs candidate_stamp_ns = 0;
+  int rank = 0;  // 0 = best by retrieval cost
+  // Named features in a fixed order per node, e.g. d_sc, d_odom, d_align, C_f, C_o, C_a.
+  std::vector<std::pair<std::string, double>> features;
+  double probability = 0.0;  // verifier output
+  bool accepted = false;     // became a loop constraint
+  bool registration_converged = false;
+  Eigen::Isometry3d T_query_candidate = Eigen::Isometry3d::Identity();
+};
+
 // A place descriptor of one keyframe (or submap of several): a dense matrix plus a retrieval key.
 struct PlaceDescriptor {
   std::int64_t keyframe_id = 0;

@@ -43,6 +43,9 @@ struct RunMetrics {
   std::size_t loops_accepted = 0;
   std::optional<std::size_t> loops_true_positive, loops_false_positive;
   std::optional<double> loop_precision, loop_recall;
+  std::optional<std::size_t> loop_opportunities;  // query keyframes with a true loop available
+  // Outcome classes of all candidates (needs ground truth): dangerous = false & accepted, ...
+  std::optional<std::size_t> dangerous_failures, safe_failures_false_rejected, safe_failures_true_rejected, successes;
   std::optional<double> distance_m;
   std::optional<double> realtime_factor;
 };
@@ -63,7 +66,8 @@ struct RunResult {
   std::vector<StampedPose> slam;          // poses from the optimizer node (last emission per stamp)
   std::vector<StampedPose> ground_truth;  // from sources
   std::vector<Keyframe> keyframes;        // metadata only (no clouds), from the odometry node
-  std::vector<LoopConstraint> loops;
+  std::vector<LoopConstraint> loops;                              // accepted constraints
+  std::vector<std::pair<std::string, LoopCandidate>> loop_candidates;  // (node, candidate), all judged
   RunMetrics metrics;
   std::string metrics_json;               // the text of metrics.json
 };

@@ -59,7 +59,9 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
 
 // Converts a `params:` map against a schema; unknown keys, wrong types and out-of-range values
 // are appended to `problems` (prefixed with `where`). Missing keys take their defaults.
+// Component parameters are checked against the named plugin (role and its own schema) through
+// `registry`.
 Params validateParams(const ConfigNode* params, const ParamSchema& schema, const std::string& where,
-                      std::vector<std::string>& problems);
+                      std::vector<std::string>& problems, PluginRegistry& registry);
 
 }  // namespace rslam

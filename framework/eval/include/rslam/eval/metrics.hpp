@@ -208,6 +208,20 @@ PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores,
                                     std::optional<std::size_t> loop_opportunities = std::nullopt);
 
 // ---------------------------------------------------------------------------------------------
+// Loop ground truth: is a candidate (query, match) a true loop? Both rules take ground-truth data.
+
+// Distance rule (TBV): the two ground-truth positions are within max_distance_m (inclusive).
+bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt,
+                          const Eigen::Isometry3d& T_world_match_gt, double max_distance_m = 6.0);
+
+// Overlap rule (Gupta et al. 2024): the fraction of the query scan's points that have a point of
+// the match scan within radius_m, both clouds already in one frame (transformed by ground truth).
+// 0 for an empty query; throws std::invalid_argument for radius_m <= 0. A true loop is then
+// overlapFraction(...) > the caller's threshold.
+double overlapFraction(const std::vector<Eigen::Vector3d>& query_points,
+                       const std::vector<Eigen::Vector3d>& match_points, double radius_m);
+
+// ---------------------------------------------------------------------------------------------
 // Loop outcome classes (the paper's safety view of loop closure)
 
 enum class LoopOutcome {

@@ -1,0 +1,1 @@
+rslam_add_benchmark(ego_velocity SOURCES bench_ego_velocity.cpp LINK rslam_doppler)

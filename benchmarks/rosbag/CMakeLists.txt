@@ -1,0 +1,5 @@
+if(TARGET rslam_rosbag_io)
+  rslam_add_benchmark(rosbag SOURCES bench_rosbag_read.cpp LINK rslam_rosbag_io)
+  get_filename_component(_rslam_shared ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+  target_compile_definitions(bench_rosbag PRIVATE RSLAM_SHARED_DIR="${_rslam_shared}")
+endif()

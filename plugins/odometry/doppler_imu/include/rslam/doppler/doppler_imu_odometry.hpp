@@ -1,0 +1,80 @@
+// Doppler+IMU odometry (Kubelka et al. 2024, the odometry of the paper): the radar's linear
+// ego-velocity from 3-point RANSAC on the Doppler velocities, rotated into the world with the IMU
+// orientation, integrated to a position. No scan matching.
+//
+// Timing: a scan is processed once the IMU stream has passed its stamp (so the orientation is
+// interpolated, not extrapolated), or once any message more than max_imu_gap_s later has arrived
+// (then no bracketing IMU sample can come any more), or in finish(). Outputs therefore lag the
+// radar input by at most one IMU period in normal operation.
+#pragma once
+#include <Eigen/Geometry>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "rslam/doppler/ego_velocity.hpp"
+#include "rslam/doppler/orientation_tracker.hpp"
+#include "rslam/keyframes.hpp"
+#include "rslam/roles.hpp"
+#include "rslam/surface_points/surface_points.hpp"
+
+namespace rslam::doppler {
+
+class DopplerImuOdometry : public Odometry {
+ public:
+  enum InputPort : std::size_t { kRadarIn = 0, kImuIn = 1 };
+  enum OutputPort : std::size_t { kPoseOut = 0, kKeyframeOut = 1, kInliersOut = 2 };
+
+  static ParamSchema schema();
+  void configure(const Params& params, Context& context) override;
+  std::vector<PortSpec> inputs() const override;
+  std::vector<PortSpec> outputs() const override;
+  void process(std::size_t input_port, const Message& msg, Emitter& out) override;
+  void finish(Emitter& out) override;
+
+ private:
+  struct PendingScan {
+    StampNs stamp_ns = 0;
+    std::shared_ptr<const RadarCloud> cloud;
+  };
+  void processReadyScans(StampNs now_ns, bool flush, Emitter& out);
+  void processScan(const PendingScan& scan, Emitter& out);
+  std::shared_ptr<RadarCloud> inlierCloudInBase(const RadarCloud& cloud, const EgoVelocityResult& ego) const;
+
+  Context* context_ = nullptr;
+  // Configuration (from the schema).
+  EgoVelocityOptions ego_options_;
+  EgoVelocityEstimator estimator_;
+  OrientationTrackerOptions orientation_options_;
+  Eigen::Isometry3d T_base_radar_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_base_imu_ = Eigen::Isometry3d::Identity();
+  KeyframePolicy keyframe_policy_;
+  bool compensate_lever_arm_ = true;
+  double rotation_sigma_rad_per_sqrt_s_ = 0.0;
+  double degraded_velocity_sigma_mps_ = 1.0;
+  std::string base_frame_id_;
+  bool surface_points_enabled_ = true;
+  surface::SurfacePointOptions surface_options_;
+  StampNs max_imu_gap_ns_ = 0;
+
+  // State.
+  OrientationTracker orientation_;
+  std::deque<PendingScan> pending_;
+  std::uint64_t scan_index_ = 0;
+  bool have_pose_ = false;
+  StampNs last_stamp_ns_ = 0;
+  Eigen::Quaterniond q_world_base_ = Eigen::Quaterniond::Identity();  // held through IMU gaps
+  Eigen::Vector3d position_world_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_base_mps_ = Eigen::Vector3d::Zero();  // held through degraded scans
+  Eigen::Vector3d velocity_world_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d position_covariance_world_ = Eigen::Matrix3d::Zero();
+  double rotation_variance_rad2_ = 0.0;
+  double distance_travelled_m_ = 0.0;
+  // Keyframes.
+  bool have_keyframe_ = false;
+  std::int64_t next_keyframe_id_ = 0;
+  Eigen::Isometry3d T_world_keyframe_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix<double, 6, 6> covariance_since_keyframe_ = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+}  // namespace rslam::doppler

@@ -1,0 +1,371 @@
+#include "rslam/doppler/doppler_imu_odometry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rslam::doppler {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+// [x, y, z, qx, qy, qz, qw] → isometry; the quaternion must be (close to) unit so that a typo in
+// a config is an error rather than a silently rescaled rotation.
+Eigen::Isometry3d parseTransform(const std::vector<double>& v, const std::string& key) {
+  if (v.size() != 7)
+    throw std::invalid_argument(key + ": expected 7 values [x, y, z, qx, qy, qz, qw], got " +
+                                std::to_string(v.size()));
+  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+  if (std::abs(q.norm() - 1.0) > 1e-3)
+    throw std::invalid_argument(key + ": the quaternion [qx, qy, qz, qw] is not unit (norm " +
+                                std::to_string(q.norm()) + ")");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return T;
+}
+
+// Decorrelates the per-scan RANSAC seeds of consecutive scans (splitmix64 finaliser).
+std::uint64_t mixSeed(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Roll/pitch part of R = Rz(yaw)·Ry(pitch)·Rx(roll): Rz(yaw)ᵀ·R.
+Eigen::Quaterniond levellingOf(const Eigen::Matrix3d& R_world_base) {
+  const double yaw = std::atan2(R_world_base(1, 0), R_world_base(0, 0));
+  return Eigen::Quaterniond(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_world_base)
+      .normalized();
+}
+
+}  // namespace
+
+ParamSchema DopplerImuOdometry::schema() {
+  ParamSchema s;
+  const std::vector<double> identity{0, 0, 0, 0, 0, 0, 1};
+  s.add("T_base_radar", identity, "m, quaternion",
+        "Radar pose in the base frame [x, y, z, qx, qy, qz, qw]; rotates the ego-velocity (and the "
+        "inlier cloud) into the base frame. Identity when the clouds are already in the base frame.");
+  s.add("T_base_imu", identity, "m, quaternion",
+        "IMU pose in the base frame [x, y, z, qx, qy, qz, qw] (Mine-and-Forest: rotated 90 deg "
+        "clockwise about z); converts the IMU orientation and rates to the base frame.");
+  s.add("doppler_sign", 1, "",
+        "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
+        "-1 for a sensor with the opposite convention.")
+      .range(-1, 1);
+  s.add("min_power_db", 10.0, "dB", "Points with a weaker return are ignored by the ego-velocity estimator.");
+  s.add("max_azimuth_deg", 56.5, "deg", "Points farther off boresight in azimuth are ignored.").range(0.0, 180.0);
+  s.add("max_elevation_deg", 22.5, "deg", "Points farther off the horizontal plane are ignored.").range(0.0, 90.0);
+  s.add("boresight_azimuth_deg", 0.0, "deg",
+        "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
+        "raw Sensrad Hugin).")
+      .range(-180.0, 180.0);
+  s.add("min_range_m", 1.0, "m", "Closer points are ignored (near-field clutter).").range(0.0, 1e4);
+  s.add("max_range_m", 400.0, "m", "Farther points are ignored.").range(0.01, 1e5);
+  s.add("ransac_inlier_threshold_mps", 0.5, "m/s",
+        "A point is static (inlier) when its Doppler differs from the model by less than this.")
+      .range(1e-3, 100.0);
+  s.add("ransac_outlier_probability", 0.05, "",
+        "Prior outlier fraction; sets the minimum RANSAC iteration count.")
+      .range(0.0, 0.99);
+  s.add("ransac_success_probability", 0.995, "",
+        "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
+      .range(0.5, 0.999999);
+  s.add("ransac_max_iterations", 100, "", "Cap on RANSAC hypotheses per scan (bounds run time).")
+      .range(1, 1e6);
+  s.add("ransac_min_inliers", 5, "", "Fewer inliers than this mark the scan degraded (no consensus).")
+      .range(3, 1e9);
+  s.add("ransac_min_inlier_fraction", 0.2, "",
+        "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
+      .range(0.0, 1.0);
+  s.add("zero_velocity_threshold_mps", 0.05, "m/s",
+        "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
+      .range(0.0, 100.0);
+  s.add("min_velocity_sigma_mps", 0.01, "m/s",
+        "Floor of the Doppler residual standard deviation used for the velocity covariance.")
+      .range(1e-6, 100.0);
+  s.add("orientation_source", "auto", "",
+        "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
+        "ahrs or gyro force one.")
+      .choices({"auto", "ahrs", "gyro"});
+  s.add("max_imu_gap_s", 0.1, "s",
+        "IMU samples further apart than this around a scan count as missing: the orientation is held.")
+      .range(1e-4, 100.0);
+  s.add("levelling_samples", 20, "",
+        "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
+      .range(1, 1e9);
+  s.add("zero_initial_yaw", true, "",
+        "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
+  s.add("compensate_lever_arm", true, "",
+        "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
+        "ego-velocity.");
+  s.add("keyframe_distance_m", 1.5, "m", "A new keyframe when the motion since the last exceeds this distance.")
+      .range(0.0, 1e6);
+  s.add("keyframe_rotation_deg", 5.0, "deg", "... or this rotation.").range(0.0, 180.0);
+  s.add("rotation_sigma_deg_per_sqrt_s", 0.1, "deg/sqrt(s)",
+        "Orientation random walk used for the rotation part of the pose and keyframe covariances.")
+      .range(0.0, 100.0);
+  s.add("degraded_velocity_sigma_mps", 1.0, "m/s",
+        "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
+      .range(1e-3, 1e3);
+  s.add("base_frame_id", "base_link", "", "frame_id of the emitted inlier clouds (base frame).");
+  s.add("surface_points", true, "",
+        "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
+  s.add("surface_radius_m", 3.0, "m", "Surface point neighbourhood radius r.").range(0.01, 1000.0);
+  s.add("surface_voxel_factor", 1.0, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
+  s.add("surface_min_points", 6, "", "Neighbourhoods with fewer inliers give no surface point.").range(3, 1e6);
+  s.add("surface_intensity_weighting", true, "",
+        "Weight points by max(power - surface_intensity_min, 0); false for uniform weights.");
+  s.add("surface_intensity_min", 0.0, "dB", "Power that gets zero weight in the surface points.");
+  return s;
+}
+
+void DopplerImuOdometry::configure(const Params& p, Context& context) {
+  context_ = &context;
+  T_base_radar_ = parseTransform(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
+  T_base_imu_ = parseTransform(p.get<std::vector<double>>("T_base_imu"), "T_base_imu");
+
+  ego_options_ = EgoVelocityOptions{};
+  ego_options_.doppler_sign = p.getInt("doppler_sign");
+  ego_options_.min_power_db = p.getDouble("min_power_db");
+  ego_options_.max_azimuth_rad = p.getAngleRad("max_azimuth_deg");
+  ego_options_.max_elevation_rad = p.getAngleRad("max_elevation_deg");
+  ego_options_.boresight_azimuth_rad = p.getAngleRad("boresight_azimuth_deg");
+  ego_options_.min_range_m = p.getDouble("min_range_m");
+  ego_options_.max_range_m = p.getDouble("max_range_m");
+  ego_options_.inlier_threshold_mps = p.getDouble("ransac_inlier_threshold_mps");
+  ego_options_.outlier_probability = p.getDouble("ransac_outlier_probability");
+  ego_options_.success_probability = p.getDouble("ransac_success_probability");
+  ego_options_.max_iterations = p.getInt("ransac_max_iterations");
+  ego_options_.min_inliers = p.getInt("ransac_min_inliers");
+  ego_options_.min_inlier_fraction = p.getDouble("ransac_min_inlier_fraction");
+  ego_options_.zero_velocity_threshold_mps = p.getDouble("zero_velocity_threshold_mps");
+  ego_options_.min_sigma_mps = p.getDouble("min_velocity_sigma_mps");
+  estimator_ = EgoVelocityEstimator(ego_options_);  // validates: e.g. doppler_sign 0, min >= max range
+
+  const std::string source = p.getString("orientation_source");
+  orientation_options_ = OrientationTrackerOptions{};
+  orientation_options_.source = source == "ahrs"   ? OrientationSource::Ahrs
+                                : source == "gyro" ? OrientationSource::Gyro
+                                                   : OrientationSource::Auto;
+  orientation_options_.max_gap_s = p.getDouble("max_imu_gap_s");
+  orientation_options_.levelling_samples = p.getInt("levelling_samples");
+  orientation_options_.zero_initial_yaw = p.getBool("zero_initial_yaw");
+  orientation_options_.q_base_imu = Eigen::Quaterniond(T_base_imu_.linear());
+  max_imu_gap_ns_ = secondsToNs(orientation_options_.max_gap_s);
+
+  compensate_lever_arm_ = p.getBool("compensate_lever_arm");
+  keyframe_policy_.min_distance_m = p.getDouble("keyframe_distance_m");
+  keyframe_policy_.min_rotation_rad = p.getAngleRad("keyframe_rotation_deg");
+  rotation_sigma_rad_per_sqrt_s_ = p.getAngleRad("rotation_sigma_deg_per_sqrt_s");
+  degraded_velocity_sigma_mps_ = p.getDouble("degraded_velocity_sigma_mps");
+  base_frame_id_ = p.getString("base_frame_id");
+  surface_points_enabled_ = p.getBool("surface_points");
+  surface_options_ = surface::SurfacePointOptions{};
+  surface_options_.radius_m = p.getDouble("surface_radius_m");
+  surface_options_.voxel_factor = p.getDouble("surface_voxel_factor");
+  surface_options_.min_points = p.getInt("surface_min_points");
+  surface_options_.intensity_weighting = p.getBool("surface_intensity_weighting");
+  surface_options_.intensity_min = p.getDouble("surface_intensity_min");
+  surface::validate(surface_options_);
+
+  // A configure() call starts a fresh run.
+  orientation_ = OrientationTracker(orientation_options_);
+  pending_.clear();
+  scan_index_ = 0;
+  have_pose_ = false;
+  last_stamp_ns_ = 0;
+  q_world_base_ = Eigen::Quaterniond::Identity();
+  position_world_m_.setZero();
+  velocity_base_mps_.setZero();
+  velocity_world_mps_.setZero();
+  position_covariance_world_.setZero();
+  rotation_variance_rad2_ = 0.0;
+  distance_travelled_m_ = 0.0;
+  have_keyframe_ = false;
+  next_keyframe_id_ = 0;
+  T_world_keyframe_.setIdentity();
+  covariance_since_keyframe_.setZero();
+}
+
+std::vector<PortSpec> DopplerImuOdometry::inputs() const {
+  return {
+      {"radar", DataKind::RadarCloud, "4D radar scans (sensor frame, see T_base_radar) with Doppler", false},
+      {"imu", DataKind::Imu,
+       "IMU samples (IMU frame, see T_base_imu), with or without AHRS orientation; without it the "
+       "orientation stays at identity",
+       true},
+  };
+}
+
+std::vector<PortSpec> DopplerImuOdometry::outputs() const {
+  return {
+      {"pose", DataKind::Pose, "one pose per scan (world ← base) with body velocity and a degraded flag", false},
+      {"keyframe", DataKind::Keyframe,
+       "keyframes every keyframe_distance_m / keyframe_rotation_deg with the inlier cloud (base frame)", false},
+      {"inliers", DataKind::RadarCloud, "RANSAC inliers (the static world) of each non-degraded scan, base frame",
+       false},
+  };
+}
+
+void DopplerImuOdometry::process(std::size_t input_port, const Message& msg, Emitter& out) {
+  if (input_port == kImuIn) {
+    if (const auto* sample = msg.get<ImuSample>()) orientation_.add(*sample);
+    processReadyScans(msg.stamp_ns, false, out);
+  } else if (input_port == kRadarIn) {
+    auto cloud = msg.share<RadarCloud>();
+    processReadyScans(msg.stamp_ns, false, out);
+    if (!cloud) return;
+    pending_.push_back({msg.stamp_ns, std::move(cloud)});
+    processReadyScans(msg.stamp_ns, false, out);
+  }
+}
+
+void DopplerImuOdometry::finish(Emitter& out) { processReadyScans(0, true, out); }
+
+void DopplerImuOdometry::processReadyScans(StampNs now_ns, bool flush, Emitter& out) {
+  while (!pending_.empty()) {
+    const PendingScan& scan = pending_.front();
+    // Inputs arrive in stamp order, so once anything later than stamp + gap has arrived no IMU
+    // sample that could bracket the scan is still to come.
+    const bool imu_passed = !orientation_.empty() && orientation_.latestStamp() >= scan.stamp_ns;
+    const bool window_closed = now_ns > scan.stamp_ns + max_imu_gap_ns_;
+    if (!(flush || imu_passed || window_closed)) break;
+    processScan(scan, out);
+    pending_.pop_front();
+  }
+  if (!flush) orientation_.pruneBefore(pending_.empty() ? now_ns : std::min(now_ns, pending_.front().stamp_ns));
+}
+
+void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
+  const StampNs t_ns = scan.stamp_ns;
+  Context& ctx = *context_;
+  ctx.count("scans");
+
+  // Orientation at the scan: interpolated from the IMU, or held from the previous scan.
+  const OrientationQuery q = orientation_.query(t_ns);
+  bool rate_known = false;
+  Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();
+  if (q.status == OrientationStatus::Ok && q.q_world_base.coeffs().allFinite()) {
+    q_world_base_ = q.q_world_base;
+    gyro_base_radps = q.gyro_base_radps;
+    rate_known = true;
+  } else if (q.status == OrientationStatus::Gap) {
+    ctx.count("imu_gap_scans");
+  } else {
+    ctx.count("scans_without_imu");
+  }
+
+  const std::uint64_t seed = mixSeed(ctx.seed() + scan_index_);
+  ++scan_index_;
+  EgoVelocityResult ego;
+  try {
+    ego = estimator_.estimate(*scan.cloud, seed);
+  } catch (const std::invalid_argument& e) {
+    ctx.count("invalid_scans");
+    ctx.log(LogLevel::Warn, std::string("scan skipped: ") + e.what());
+    ego = EgoVelocityResult{};
+  }
+
+  const Eigen::Matrix3d R_base_radar = T_base_radar_.linear();
+  bool degraded = !ego.ok();
+  Eigen::Vector3d velocity_base_mps = velocity_base_mps_;
+  Eigen::Matrix3d velocity_cov_base =
+      Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
+  if (!degraded) {
+    // v_radar = v_base + ω × t_base_radar (all in base), so the base velocity subtracts the
+    // rotation-induced part seen by an off-centre radar.
+    velocity_base_mps = R_base_radar * ego.velocity_mps;
+    if (compensate_lever_arm_ && rate_known) velocity_base_mps -= gyro_base_radps.cross(T_base_radar_.translation());
+    velocity_cov_base = R_base_radar * ego.covariance * R_base_radar.transpose();
+    if (ego.status == EgoVelocityStatus::ZeroVelocity) ctx.count("zero_velocity_scans");
+  }
+  if (!velocity_base_mps.allFinite() || !velocity_cov_base.allFinite()) {
+    degraded = true;
+    velocity_base_mps = velocity_base_mps_.allFinite() ? velocity_base_mps_ : Eigen::Vector3d::Zero();
+    velocity_cov_base = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
+  }
+  if (degraded) ctx.count("degraded_scans");
+
+  const Eigen::Matrix3d R_world_base = q_world_base_.toRotationMatrix();
+  const Eigen::Vector3d velocity_world_mps = R_world_base * velocity_base_mps;
+  if (have_pose_) {
+    // Out-of-order or duplicate stamps integrate nothing rather than moving backwards.
+    const double dt_s = std::max(0.0, nsToSeconds(t_ns - last_stamp_ns_));
+    const Eigen::Vector3d step_m = 0.5 * (velocity_world_mps_ + velocity_world_mps) * dt_s;
+    position_world_m_ += step_m;
+    distance_travelled_m_ += step_m.norm();
+    const Eigen::Matrix3d cov_world = R_world_base * velocity_cov_base * R_world_base.transpose();
+    position_covariance_world_ += dt_s * dt_s * cov_world;
+    const double rotation_var = rotation_sigma_rad_per_sqrt_s_ * rotation_sigma_rad_per_sqrt_s_ * dt_s;
+    rotation_variance_rad2_ += rotation_var;
+    const Eigen::Matrix3d R_kf_world = T_world_keyframe_.linear().transpose();
+    covariance_since_keyframe_.topLeftCorner<3, 3>() += dt_s * dt_s * R_kf_world * cov_world * R_kf_world.transpose();
+    covariance_since_keyframe_.bottomRightCorner<3, 3>() += rotation_var * Eigen::Matrix3d::Identity();
+  }
+  have_pose_ = true;
+  last_stamp_ns_ = t_ns;
+  velocity_base_mps_ = velocity_base_mps;
+  velocity_world_mps_ = velocity_world_mps;
+
+  PoseEstimate pose;
+  pose.stamp_ns = t_ns;
+  pose.T_world_base.linear() = R_world_base;
+  pose.T_world_base.translation() = position_world_m_;
+  pose.covariance.setZero();
+  pose.covariance.topLeftCorner<3, 3>() = R_world_base.transpose() * position_covariance_world_ * R_world_base;
+  pose.covariance.bottomRightCorner<3, 3>() = rotation_variance_rad2_ * Eigen::Matrix3d::Identity();
+  pose.velocity_base_mps = velocity_base_mps;
+  pose.degraded = degraded;
+  out.emit(kPoseOut, makeMessage(t_ns, pose));
+
+  if (degraded) return;  // no trustworthy inlier set: no inlier cloud, no keyframe from this scan
+  auto inliers = inlierCloudInBase(*scan.cloud, ego);
+  out.emit(kInliersOut, makeMessage<RadarCloud>(t_ns, std::shared_ptr<const RadarCloud>(inliers)));
+  // A keyframe due on a degraded scan is taken on the next good one.
+  if (!have_keyframe_ || keyframe_policy_.isNewKeyframe(T_world_keyframe_, pose.T_world_base)) {
+    Keyframe kf;
+    kf.id = next_keyframe_id_++;
+    kf.stamp_ns = t_ns;
+    kf.T_world_base = pose.T_world_base;
+    if (have_keyframe_) {
+      kf.T_prev_this = T_world_keyframe_.inverse() * pose.T_world_base;
+      // A small floor keeps the covariance invertible when the segment is very short.
+      kf.covariance_prev_this = covariance_since_keyframe_ + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
+    }
+    kf.distance_travelled_m = distance_travelled_m_;
+    kf.levelling = levellingOf(R_world_base);
+    kf.cloud = inliers;
+    if (surface_points_enabled_)
+      kf.surface_points = surface::computeSurfacePoints3d(*inliers, T_base_radar_.translation(), surface_options_);
+    out.emit(kKeyframeOut, makeMessage(t_ns, std::move(kf)));
+    ctx.count("keyframes");
+    have_keyframe_ = true;
+    T_world_keyframe_ = pose.T_world_base;
+    covariance_since_keyframe_.setZero();
+  }
+}
+
+std::shared_ptr<RadarCloud> DopplerImuOdometry::inlierCloudInBase(const RadarCloud& cloud,
+                                                                  const EgoVelocityResult& ego) const {
+  auto out = std::make_shared<RadarCloud>();
+  out->stamp_ns = cloud.stamp_ns;
+  out->frame_id = base_frame_id_;
+  out->reserve(ego.inliers.size());
+  const Eigen::Isometry3f T = T_base_radar_.cast<float>();
+  // Emitted clouds follow the SDK Doppler convention whatever the sensor's was.
+  const float sign = static_cast<float>(ego_options_.doppler_sign);
+  for (auto i : ego.inliers) out->push_back(T * cloud.xyz_m[i], sign * cloud.doppler_mps[i], cloud.power_db[i]);
+  for (const auto& [name, values] : cloud.extra) {
+    if (values.size() != cloud.size()) continue;  // inconsistent field: dropped, not guessed
+    auto& dst = out->extra[name];
+    dst.reserve(ego.inliers.size());
+    for (auto i : ego.inliers) dst.push_back(values[i]);
+  }
+  return out;
+}
+
+}  // namespace rslam::doppler

@@ -1,0 +1,48 @@
+# source.rosbag and rslam_rosbag_io: ROS1 bags through Debian's rosbag_storage (no ROS install).
+# rslam_rosbag_io (reader, writer, PointCloud2 codec) is a STATIC library for the plugin, its
+# tests and the simulator's bag writer; its public headers include no ROS header.
+
+# The Debian packages' headers include ROS 2 pluginlib/class_loader from these folders.
+set(RSLAM_ROS1_INCLUDE_DIRS /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils
+    /usr/include/rcutils /usr/include/ament_index_cpp)
+set(RSLAM_ROS1_LIBRARIES)
+set(_rslam_ros1_missing)
+foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge class_loader rcpputils rcutils
+        ament_index_cpp)
+  find_library(RSLAM_ROS1_${lib}_LIBRARY ${lib})
+  if(RSLAM_ROS1_${lib}_LIBRARY)
+    list(APPEND RSLAM_ROS1_LIBRARIES ${RSLAM_ROS1_${lib}_LIBRARY})
+  else()
+    list(APPEND _rslam_ros1_missing ${lib})
+  endif()
+endforeach()
+find_path(RSLAM_ROS1_ROSBAG_INCLUDE rosbag/bag.h)
+find_path(RSLAM_ROS1_SENSOR_MSGS_INCLUDE sensor_msgs/PointCloud2.h)
+if(_rslam_ros1_missing OR NOT RSLAM_ROS1_ROSBAG_INCLUDE OR NOT RSLAM_ROS1_SENSOR_MSGS_INCLUDE)
+  message(STATUS "source.rosbag skipped: missing ${_rslam_ros1_missing} (install librosbag-storage-dev "
+                 "libsensor-msgs-dev libroscpp-core-dev librcpputils-dev librcutils-dev libament-index-cpp-dev)")
+  return()
+endif()
+
+add_library(rslam_rosbag_io STATIC src/cloud_codec.cpp src/bag_reader.cpp src/bag_writer.cpp)
+target_include_directories(rslam_rosbag_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rslam_rosbag_io SYSTEM PRIVATE ${RSLAM_ROS1_INCLUDE_DIRS})
+target_link_libraries(rslam_rosbag_io PUBLIC rslam_sdk PRIVATE ${RSLAM_ROS1_LIBRARIES})
+# Linked into a MODULE plugin: keep its symbols out of the plugin's exported interface.
+set_target_properties(rslam_rosbag_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+rslam_warnings(rslam_rosbag_io)
+
+# The plugin class, separate from its registration so that tests can construct it directly.
+add_library(rslam_rosbag_source STATIC src/rosbag_source.cpp)
+target_link_libraries(rslam_rosbag_source PUBLIC rslam_rosbag_io rslam_sdk)
+if(TARGET rslam_eval)
+  target_link_libraries(rslam_rosbag_source PRIVATE rslam_eval)
+  target_compile_definitions(rslam_rosbag_source PRIVATE RSLAM_ROSBAG_HAVE_EVAL=1)
+endif()
+set_target_properties(rslam_rosbag_source PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+rslam_warnings(rslam_rosbag_source)
+
+rslam_add_plugin(source_rosbag SOURCES src/plugin.cpp LINK rslam_rosbag_source)
+# rslam_eval and rslam_rosbag_io are static: without this their functions would be exported by
+# the plugin, and two plugins carrying different copies could interpose each other's symbols.
+target_link_options(source_rosbag PRIVATE -Wl,--exclude-libs,ALL)

@@ -1,0 +1,58 @@
+// Writes rslam clouds and IMU samples to a ROS1 bag (through rosbag_storage) in a dataset's
+// layout, by default exactly the Mine-and-Forest one: sensor_msgs/PointCloud2 on
+// /hugin_raf_1/radar_data, frame hugin_raf_1, float32 fields x y z doppler power range, and
+// sensor_msgs/Imu on /imu/data. The simulator uses it so that generated data goes through the
+// same reader as the real recordings.
+//
+// The writer is the reader's inverse: with the same doppler_sign and extrinsics,
+// BagReader(BagWriter(cloud)) gives the cloud back (clouds in the base frame are written in the
+// sensor frame, T_base_radar⁻¹ · p; IMU vectors likewise).
+#pragma once
+#include <rslam/types.hpp>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "rslam/rosbag/cloud_codec.hpp"
+
+namespace rslam::bagio {
+
+struct BagWriterOptions {
+  std::string radar_topic = "/hugin_raf_1/radar_data";
+  std::string radar_frame = "hugin_raf_1";
+  CloudLayout layout = CloudLayout::huginMineAndForest();
+  std::string imu_topic = "/imu/data";
+  std::string imu_frame = "imu";
+  double doppler_sign = 1.0;  // SDK convention → sensor convention (the reader's parameter)
+  Eigen::Isometry3d T_base_radar = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_base_imu = Eigen::Isometry3d::Identity();
+  // Receive time = header stamp + this delay when no receive time is given; the Mine-and-Forest
+  // radar messages arrive ~0.1 s after their stamp, which exercises the reader's reorder buffer.
+  double radar_receive_delay_s = 0.0;
+  double imu_receive_delay_s = 0.0;
+  enum class Compression { None, Lz4, Bz2 } compression = Compression::None;
+};
+
+class BagWriter {
+ public:
+  // Creates (overwrites) the bag; throws std::runtime_error naming the path on failure.
+  BagWriter(const std::string& path, BagWriterOptions options = {});
+  ~BagWriter();  // closes the bag (writes its index)
+  BagWriter(const BagWriter&) = delete;
+  BagWriter& operator=(const BagWriter&) = delete;
+
+  // Header stamp = cloud.stamp_ns; receive time given or stamp + delay. Clouds are taken to be
+  // in the base frame (see above). The bag's index is sorted by receive time, not write order.
+  void write(const RadarCloud& cloud, std::optional<StampNs> receive_ns = std::nullopt);
+  // Orientation nullopt → all-zero quaternion with orientation_covariance[0] = -1 (ROS: unknown).
+  void write(const ImuSample& imu, std::optional<StampNs> receive_ns = std::nullopt);
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rslam::bagio

@@ -1,0 +1,124 @@
+// sensor_msgs/PointCloud2 payloads ↔ rslam::RadarCloud, without any ROS header: the decoder sees
+// the message as its layout (fields, steps, endianness) plus a byte buffer, so the bag reader,
+// the bag writer and tests share one implementation, and ROS headers stay inside two .cpp files.
+//
+// Fields are always found by name, never by offset: the Mine-and-Forest Hugin driver writes
+// `x y z doppler power range`, the TI mmWave driver `x y z intensity velocity` with padding, and
+// other driver versions add `elevation azimuth` — only the mapping (configuration) differs.
+#pragma once
+#include <rslam/types.hpp>
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rslam::bagio {
+
+// sensor_msgs/PointField datatype codes (values fixed by the message definition).
+enum class PointType : std::uint8_t {
+  Int8 = 1,
+  UInt8 = 2,
+  Int16 = 3,
+  UInt16 = 4,
+  Int32 = 5,
+  UInt32 = 6,
+  Float32 = 7,
+  Float64 = 8,
+};
+const char* toString(PointType t);
+// Size in bytes of one element; 0 for a code outside the message definition.
+std::size_t sizeOf(std::uint8_t datatype);
+
+struct FieldDesc {
+  std::string name;
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = static_cast<std::uint8_t>(PointType::Float32);
+  std::uint32_t count = 1;
+};
+
+// "x@0 float32, y@4 float32, …" — used in error messages so the user sees what the cloud has.
+std::string describeFields(const std::vector<FieldDesc>& fields);
+
+// A PointCloud2 as the decoder needs it; `data` is borrowed, not owned.
+struct CloudView {
+  StampNs stamp_ns = 0;
+  std::string frame_id;
+  std::uint32_t height = 1;
+  std::uint32_t width = 0;
+  std::uint32_t point_step = 0;
+  std::uint32_t row_step = 0;
+  bool is_bigendian = false;
+  std::vector<FieldDesc> fields;
+  const std::uint8_t* data = nullptr;
+  std::size_t data_size = 0;
+};
+
+// Which PointCloud2 field feeds which RadarCloud member. Defaults: Mine-and-Forest Hugin layout.
+// For the TI mmWave bag: doppler = "velocity", power = "intensity".
+struct FieldMapping {
+  std::string x = "x";
+  std::string y = "y";
+  std::string z = "z";
+  std::string doppler = "doppler";
+  std::string power = "power";
+};
+
+struct DecodeOptions {
+  FieldMapping fields;
+  // The sensor's Doppler convention relative to the SDK's (positive = moving away): +1 keeps the
+  // value, -1 flips it.
+  double doppler_sign = 1.0;
+  // Applied to every point (sensor frame → base frame). The Doppler value is a radial velocity
+  // along the sensor→point ray and is left unchanged: a rigid transform does not change it, but
+  // the ray now starts at T_base_sensor.translation(), not at the base origin.
+  Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
+  // frame_id of the decoded cloud; empty keeps the message's frame_id.
+  std::string output_frame;
+};
+
+struct DecodeStats {
+  std::size_t nonfinite_dropped = 0;  // points with a NaN/Inf in x, y, z, doppler or power
+};
+
+// Decodes one cloud. Throws std::runtime_error (without file context: callers add it) when a
+// mapped field is missing ("… has fields x@0 float32, …"), has an unknown datatype or count 0,
+// or when the steps and the buffer size disagree. Every other scalar FLOAT32/FLOAT64 field goes
+// to RadarCloud::extra under its own name; integer fields besides the mapped ones are skipped
+// (packed flags or colours are not meaningful as floats).
+RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, DecodeStats* stats = nullptr);
+
+// What the writer puts into each PointCloud2 field. `source` is "x", "y", "z", "doppler",
+// "power", or the name of a RadarCloud::extra entry; for a missing extra named "range" the
+// writer computes |xyz| (the Hugin driver's range field), any other missing extra is an error.
+struct LayoutField {
+  std::string name;
+  PointType datatype = PointType::Float32;
+  std::string source;
+};
+
+struct CloudLayout {
+  std::vector<LayoutField> fields;
+
+  // Mine-and-Forest Hugin A3: `x, y, z, doppler, power, range`, float32, packed (point_step 24).
+  static CloudLayout huginMineAndForest();
+  // TI mmWave driver as in the shared TI bag: `x, y, z, intensity, velocity` float32 (packed;
+  // the real driver pads to 32 bytes, which a reader by name does not care about).
+  static CloudLayout tiMmwave();
+};
+
+// An encoded cloud: PointCloud2 layout and bytes, little-endian, height 1, packed.
+struct EncodedCloud {
+  std::vector<FieldDesc> fields;
+  std::uint32_t point_step = 0;
+  std::uint32_t width = 0;
+  std::vector<std::uint8_t> data;
+};
+
+// Encodes a cloud (points as given, no transform). Values are converted to each field's
+// datatype (integers round to nearest and saturate). Throws std::runtime_error for a source the
+// cloud does not have.
+EncodedCloud encodeCloud(const RadarCloud& cloud, const CloudLayout& layout);
+
+}  // namespace rslam::bagio

@@ -1,0 +1,435 @@
+#include "rslam/rosbag/bag_reader.hpp"
+
+#include <rosbag/bag.h>
+#include <rosbag/exceptions.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Header.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <new>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+
+namespace rslam::bagio {
+
+namespace fs = std::filesystem;
+
+StampSource parseStampSource(const std::string& text) {
+  if (text == "header") return StampSource::Header;
+  if (text == "trigger") return StampSource::Trigger;
+  if (text == "receive") return StampSource::Receive;
+  throw std::invalid_argument("stamp_source '" + text + "' is not one of: header, trigger, receive");
+}
+
+CorruptPolicy parseCorruptPolicy(const std::string& text) {
+  if (text == "error") return CorruptPolicy::Error;
+  if (text == "stop") return CorruptPolicy::Stop;
+  throw std::invalid_argument("on_corrupt '" + text + "' is not one of: error, stop");
+}
+
+Eigen::Isometry3d isometryFromList(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != 7)
+    throw std::invalid_argument(what + ": expected 7 numbers [x, y, z, qx, qy, qz, qw], found " +
+                                std::to_string(v.size()));
+  for (double d : v)
+    if (!std::isfinite(d)) throw std::invalid_argument(what + ": contains a NaN or infinite number");
+  Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+  if (q.norm() < 1e-9) throw std::invalid_argument(what + ": the quaternion [qx, qy, qz, qw] is zero");
+  q.normalize();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return T;
+}
+
+std::vector<double> isometryToList(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.rotation());
+  return {T.translation().x(), T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+Eigen::Isometry3d huginToBaseRotation() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+std::string describeTopics(const std::vector<TopicInfo>& topics) {
+  if (topics.empty()) return "  (the bag has no topics)";
+  std::ostringstream os;
+  for (std::size_t k = 0; k < topics.size(); ++k)
+    os << (k ? "\n" : "") << "  " << topics[k].topic << " (" << topics[k].datatype << ", " << topics[k].messages
+       << " messages)";
+  return os.str();
+}
+
+namespace {
+
+constexpr const char* kCloudType = "sensor_msgs/PointCloud2";
+constexpr const char* kImuType = "sensor_msgs/Imu";
+constexpr const char* kHeaderType = "std_msgs/Header";
+
+StampNs toNs(const ros::Time& t) {
+  return static_cast<StampNs>(t.sec) * 1000000000LL + static_cast<StampNs>(t.nsec);
+}
+ros::Time fromNs(StampNs ns) {
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(std::max<StampNs>(ns, 0)));
+  return t;
+}
+
+// What the user can pick instead of a missing bag: the bags beside where they pointed.
+std::string describeFolder(const fs::path& path) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "its folder '" + dir.string() + "' does not exist either";
+  std::vector<std::string> bags;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bag") bags.push_back(e.path().filename().string());
+  std::sort(bags.begin(), bags.end());
+  if (bags.empty()) return "'" + dir.string() + "' has no .bag file";
+  std::string s = "'" + dir.string() + "' has: ";
+  for (std::size_t k = 0; k < bags.size() && k < 10; ++k) s += (k ? ", " : "") + bags[k];
+  if (bags.size() > 10) s += ", … (" + std::to_string(bags.size()) + " in all)";
+  return s;
+}
+
+enum TopicSlot : int { kRadar = 0, kImu = 1, kTrigger = 2 };
+
+struct Buffered {
+  StampNs stamp_ns;
+  std::uint64_t order;  // arrival index: equal stamps leave in arrival order (deterministic)
+  int slot;
+  Message msg;
+};
+struct Later {
+  bool operator()(const Buffered& a, const Buffered& b) const {
+    return a.stamp_ns != b.stamp_ns ? a.stamp_ns > b.stamp_ns : a.order > b.order;
+  }
+};
+
+}  // namespace
+
+struct BagReader::Impl {
+  std::string path;
+  BagReaderOptions opt;
+  rosbag::Bag bag;
+  std::unique_ptr<rosbag::View> view;
+  rosbag::View::iterator it;
+  std::vector<TopicInfo> topics;
+  StampNs bag_begin_ns = 0, bag_end_ns = 0;
+  StampNs window_begin_ns = 0, window_end_ns = 0;
+  StampNs last_receive_ns = 0;
+  std::size_t read_index = 0;  // messages taken from the view, for error messages
+
+  std::priority_queue<Buffered, std::vector<Buffered>, Later> buffer;
+  std::uint64_t arrivals = 0;
+  StampNs max_stamp_ns = std::numeric_limits<StampNs>::min();
+  std::optional<StampNs> last_released_ns;
+  std::optional<StampNs> last_released_by_slot[2];
+  std::optional<StampNs> pending_trigger_ns;
+  bool input_done = false;
+  bool error_thrown = false;
+  BagReaderStats stats;
+
+  std::string where(const rosbag::MessageInstance& m) const {
+    std::ostringstream os;
+    os << "rosbag source: '" << path << "', topic '" << m.getTopic() << "', message " << read_index
+       << " of the window (receive time " << m.getTime() << ")";
+    return os.str();
+  }
+
+  [[noreturn]] void missingTopic(const std::string& topic, const std::string& type, const std::string& param,
+                                 const std::string& found_type) const {
+    std::string msg = "rosbag source: '" + path + "' ";
+    msg += found_type.empty() ? "has no topic '" + topic + "'"
+                              : "has topic '" + topic + "' of type " + found_type + ", not " + type;
+    msg += " (parameter " + param + "). Its topics are:\n" + describeTopics(topics) + "\nSet " + param +
+           " to a " + type + " topic of this list.";
+    throw std::runtime_error(msg);
+  }
+
+  void requireTopic(const std::string& topic, const std::string& type, const std::string& param) const {
+    for (const auto& t : topics)
+      if (t.topic == topic) {
+        if (t.datatype != type) missingTopic(topic, type, param, t.datatype);
+        return;
+      }
+    missingTopic(topic, type, param, "");
+  }
+
+  void open() {
+    std::error_code ec;
+    const fs::path p(path);
+    if (!fs::exists(p, ec))
+      throw std::runtime_error("rosbag source: bag file '" + path + "' does not exist; " + describeFolder(p) + ".");
+    if (!fs::is_regular_file(p, ec))
+      throw std::runtime_error("rosbag source: '" + path + "' is not a regular file.");
+    const auto size = fs::file_size(p, ec);
+    try {
+      bag.open(path, rosbag::bagmode::Read);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(
+          "rosbag source: '" + path + "' (" + std::to_string(size) +
+          " bytes) cannot be opened as a ROS1 bag: " + e.what() +
+          ". rosbag_storage reads a bag through the index at its end; a truncated copy or an interrupted "
+          "recording has none, and nothing of it can be read here. If the file is a cut bag, `rosbag reindex` "
+          "(Debian package python3-rosbag) rebuilds the index from its intact chunks; otherwise copy it again.");
+    }
+
+    // Inventory of the whole bag, for error messages and for the window's origin.
+    rosbag::View all(bag);
+    std::map<std::string, TopicInfo> by_topic;
+    for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+      auto& t = by_topic[c->topic];
+      t.topic = c->topic;
+      if (t.datatype.empty()) t.datatype = c->datatype;
+      else if (t.datatype != c->datatype) t.datatype += " | " + c->datatype;
+    }
+    for (auto& [name, t] : by_topic) {
+      rosbag::View one(bag, rosbag::TopicQuery(name));
+      t.messages = one.size();
+      topics.push_back(t);
+    }
+    if (all.size() > 0) {
+      bag_begin_ns = toNs(all.getBeginTime());
+      bag_end_ns = toNs(all.getEndTime());
+    }
+
+    requireTopic(opt.radar_topic, kCloudType, "radar_topic");
+    if (!opt.imu_topic.empty()) requireTopic(opt.imu_topic, kImuType, "imu_topic");
+    std::vector<std::string> wanted{opt.radar_topic};
+    if (!opt.imu_topic.empty()) wanted.push_back(opt.imu_topic);
+    if (opt.stamp_source == StampSource::Trigger) {
+      if (opt.trigger_topic.empty())
+        throw std::runtime_error("rosbag source: stamp_source 'trigger' needs trigger_topic (a " +
+                                 std::string(kHeaderType) + " topic); '" + path + "' has:\n" + describeTopics(topics));
+      requireTopic(opt.trigger_topic, kHeaderType, "trigger_topic");
+      wanted.push_back(opt.trigger_topic);
+    }
+
+    const double length_s = static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9;
+    if (opt.start_s < 0.0 || opt.start_s > length_s)
+      throw std::runtime_error("rosbag source: start_s = " + std::to_string(opt.start_s) + " s is outside '" + path +
+                               "', which spans " + std::to_string(length_s) + " s of receive time.");
+    window_begin_ns = bag_begin_ns + secondsToNs(opt.start_s);
+    window_end_ns = opt.duration_s > 0.0 ? std::min(bag_end_ns, window_begin_ns + secondsToNs(opt.duration_s))
+                                         : bag_end_ns;
+    view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(wanted), fromNs(window_begin_ns),
+                                          fromNs(window_end_ns));
+    last_receive_ns = window_begin_ns;
+    try {
+      it = view->begin();
+    } catch (const std::exception& e) {
+      markCorrupt(std::string("at the first message: ") + e.what());
+    }
+  }
+
+  void markCorrupt(const std::string& what) {
+    input_done = true;
+    stats.corrupt = true;
+    std::ostringstream os;
+    os << "rosbag source: '" << path << "' is damaged: reading failed at message " << read_index
+       << " of the window (receive time " << std::fixed << static_cast<double>(last_receive_ns) * 1e-9
+       << " s, " << static_cast<double>(last_receive_ns - bag_begin_ns) * 1e-9 << " s into the bag): " << what
+       << ". Every message before it was delivered.";
+    stats.corrupt_message = os.str();
+  }
+
+  void push(StampNs stamp_ns, int slot, Message msg) {
+    // Equal to the previous stamp of its topic: a driver republished the scan or sample.
+    const auto& last_same = last_released_by_slot[slot];
+    if (last_same && stamp_ns == *last_same) {
+      ++stats.dropped_duplicate_stamp;
+      return;
+    }
+    if (last_released_ns && stamp_ns < *last_released_ns) {
+      ++stats.dropped_out_of_order;
+      return;
+    }
+    max_stamp_ns = std::max(max_stamp_ns, stamp_ns);
+    buffer.push(Buffered{stamp_ns, arrivals++, slot, std::move(msg)});
+  }
+
+  StampNs stampOf(const rosbag::MessageInstance& m, const ros::Time& header_stamp, bool is_cloud) {
+    if (opt.stamp_source == StampSource::Receive) return toNs(m.getTime());
+    if (opt.stamp_source == StampSource::Trigger && is_cloud) {
+      // Called only when a trigger is pending (see readOne).
+      const StampNs s = *pending_trigger_ns;
+      pending_trigger_ns.reset();
+      return s;
+    }
+    if (header_stamp.isZero())
+      throw std::runtime_error(where(m) + ": the header stamp is zero — the driver did not stamp its messages. "
+                               "Set stamp_source to 'trigger' (with trigger_topic, for a hardware-triggered sensor) "
+                               "or to 'receive' (bag receive time for every topic). Topics of the bag:\n" +
+                               describeTopics(topics));
+    return toNs(header_stamp);
+  }
+
+  void readCloud(const rosbag::MessageInstance& m) {
+    const auto pc = m.instantiate<sensor_msgs::PointCloud2>();
+    if (!pc) throw std::runtime_error(where(m) + ": not a " + std::string(kCloudType) + " (" + m.getDataType() + ")");
+    if (opt.stamp_source == StampSource::Trigger && !pending_trigger_ns) {
+      ++stats.dropped_no_trigger;
+      return;
+    }
+    CloudView v;
+    v.stamp_ns = stampOf(m, pc->header.stamp, true);
+    v.frame_id = pc->header.frame_id;
+    v.height = pc->height;
+    v.width = pc->width;
+    v.point_step = pc->point_step;
+    v.row_step = pc->row_step;
+    v.is_bigendian = pc->is_bigendian != 0;
+    v.fields.reserve(pc->fields.size());
+    for (const auto& f : pc->fields) v.fields.push_back(FieldDesc{f.name, f.offset, f.datatype, f.count});
+    v.data = pc->data.data();
+    v.data_size = pc->data.size();
+    DecodeOptions d;
+    d.fields = opt.fields;
+    d.doppler_sign = opt.doppler_sign;
+    d.T_base_sensor = opt.T_base_radar;
+    d.output_frame = opt.base_frame;
+    DecodeStats ds;
+    RadarCloud cloud;
+    try {
+      cloud = decodeCloud(v, d, &ds);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where(m) + ": " + e.what());
+    }
+    stats.nonfinite_points_dropped += ds.nonfinite_dropped;
+    const StampNs stamp = cloud.stamp_ns;
+    push(stamp, kRadar, makeMessage(stamp, std::move(cloud)));
+  }
+
+  void readImu(const rosbag::MessageInstance& m) {
+    const auto im = m.instantiate<sensor_msgs::Imu>();
+    if (!im) throw std::runtime_error(where(m) + ": not a " + std::string(kImuType) + " (" + m.getDataType() + ")");
+    ImuSample s;
+    s.stamp_ns = stampOf(m, im->header.stamp, false);
+    const Eigen::Matrix3d R = opt.T_base_imu.rotation();
+    s.gyro_radps = R * Eigen::Vector3d(im->angular_velocity.x, im->angular_velocity.y, im->angular_velocity.z);
+    s.accel_mps2 =
+        R * Eigen::Vector3d(im->linear_acceleration.x, im->linear_acceleration.y, im->linear_acceleration.z);
+    const auto& q = im->orientation;
+    // sensor_msgs/Imu says "unknown orientation" with covariance[0] = -1; gyro-only drivers (the
+    // TI bag's ADIS16448) leave an all-zero quaternion instead.
+    const bool unknown = (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) || im->orientation_covariance[0] == -1.0;
+    if (!unknown) {
+      const Eigen::Quaterniond q_world_imu = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+      s.orientation = (q_world_imu * Eigen::Quaterniond(R).conjugate()).normalized();
+    }
+    const StampNs stamp = s.stamp_ns;
+    push(stamp, kImu, makeMessage(stamp, std::move(s)));
+  }
+
+  void readTrigger(const rosbag::MessageInstance& m) {
+    const auto h = m.instantiate<std_msgs::Header>();
+    if (!h) throw std::runtime_error(where(m) + ": not a " + std::string(kHeaderType) + " (" + m.getDataType() + ")");
+    if (pending_trigger_ns) ++stats.unused_triggers;
+    pending_trigger_ns = toNs(h->stamp);
+  }
+
+  // Takes one message from the view into the buffer. Damage shows up as a rosbag exception
+  // when a message is read or the iterator advances; our own errors (missing field, zero stamp)
+  // are configuration problems and propagate unchanged.
+  void readOne() {
+    if (it == view->end()) {
+      input_done = true;
+      if (pending_trigger_ns) ++stats.unused_triggers;
+      pending_trigger_ns.reset();
+      return;
+    }
+    try {
+      const rosbag::MessageInstance& m = *it;
+      ++read_index;
+      last_receive_ns = toNs(m.getTime());
+      const std::string& topic = m.getTopic();
+      if (topic == opt.radar_topic) readCloud(m);
+      else if (topic == opt.imu_topic) readImu(m);
+      else if (topic == opt.trigger_topic) readTrigger(m);
+      ++it;
+    } catch (const rosbag::BagException& e) {
+      markCorrupt(e.what());
+    } catch (const ros::Exception& e) {  // deserialisation past the end of a damaged record
+      markCorrupt(e.what());
+    } catch (const std::bad_alloc&) {  // a damaged array length asked for gigabytes
+      markCorrupt("a message declares an impossible size (out of memory while deserialising)");
+    } catch (const std::length_error&) {
+      markCorrupt("a message declares an impossible size (length error while deserialising)");
+    }
+  }
+
+  std::optional<Message> next() {
+    const StampNs window_ns = secondsToNs(opt.reorder_window_s);
+    while (true) {
+      if (!buffer.empty() && (input_done || buffer.top().stamp_ns <= max_stamp_ns - window_ns)) {
+        Buffered b = buffer.top();
+        buffer.pop();
+        auto& last_same = last_released_by_slot[b.slot];
+        if (last_same && b.stamp_ns == *last_same) {
+          ++stats.dropped_duplicate_stamp;
+          continue;
+        }
+        last_same = b.stamp_ns;
+        last_released_ns = b.stamp_ns;
+        if (b.slot == kRadar) {
+          const RadarCloud* c = b.msg.get<RadarCloud>();
+          ++stats.radar_scans;
+          stats.points += c->size();
+          if (c->empty()) ++stats.empty_scans;
+        } else {
+          ++stats.imu_samples;
+        }
+        return std::move(b.msg);
+      }
+      if (input_done) {
+        if (stats.corrupt && opt.on_corrupt == CorruptPolicy::Error && !error_thrown) {
+          error_thrown = true;
+          throw std::runtime_error(stats.corrupt_message +
+                                   " Set on_corrupt: stop to use the intact part as a shorter sequence.");
+        }
+        return std::nullopt;
+      }
+      readOne();
+    }
+  }
+};
+
+BagReader::BagReader(const std::string& path, BagReaderOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->opt = std::move(options);
+  if (!(impl_->opt.doppler_sign == 1.0 || impl_->opt.doppler_sign == -1.0))
+    throw std::invalid_argument("rosbag source: doppler_sign must be +1 or -1, found " +
+                                std::to_string(impl_->opt.doppler_sign));
+  if (!(impl_->opt.reorder_window_s >= 0.0))
+    throw std::invalid_argument("rosbag source: reorder_window_s must be >= 0");
+  impl_->open();
+}
+
+BagReader::~BagReader() = default;
+
+std::optional<Message> BagReader::next() { return impl_->next(); }
+
+double BagReader::progress() const {
+  if (impl_->input_done && impl_->buffer.empty()) return 1.0;
+  const StampNs span = impl_->window_end_ns - impl_->window_begin_ns;
+  if (span <= 0) return impl_->input_done ? 1.0 : 0.0;
+  const double f = static_cast<double>(impl_->last_receive_ns - impl_->window_begin_ns) / static_cast<double>(span);
+  return std::clamp(f, 0.0, 1.0);
+}
+
+const BagReaderStats& BagReader::stats() const { return impl_->stats; }
+const std::vector<TopicInfo>& BagReader::topics() const { return impl_->topics; }
+StampNs BagReader::bagBeginNs() const { return impl_->bag_begin_ns; }
+StampNs BagReader::bagEndNs() const { return impl_->bag_end_ns; }
+const std::string& BagReader::path() const { return impl_->path; }
+
+}  // namespace rslam::bagio

@@ -1,0 +1,118 @@
+#include "rslam/rosbag/bag_writer.hpp"
+
+#include <rosbag/bag.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <stdexcept>
+
+namespace rslam::bagio {
+
+namespace {
+ros::Time rosTime(StampNs ns) {
+  if (ns <= 0) throw std::invalid_argument("BagWriter: stamps must be positive (ROS time), found " + std::to_string(ns) + " ns");
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(ns));
+  return t;
+}
+}  // namespace
+
+struct BagWriter::Impl {
+  std::string path;
+  BagWriterOptions opt;
+  rosbag::Bag bag;
+  std::uint32_t radar_seq = 0, imu_seq = 0;
+};
+
+BagWriter::BagWriter(const std::string& path, BagWriterOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->opt = std::move(options);
+  try {
+    impl_->bag.open(path, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("BagWriter: cannot create '" + path + "': " + e.what());
+  }
+  switch (impl_->opt.compression) {
+    case BagWriterOptions::Compression::None: impl_->bag.setCompression(rosbag::compression::Uncompressed); break;
+    case BagWriterOptions::Compression::Lz4: impl_->bag.setCompression(rosbag::compression::LZ4); break;
+    case BagWriterOptions::Compression::Bz2: impl_->bag.setCompression(rosbag::compression::BZ2); break;
+  }
+}
+
+BagWriter::~BagWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; call close() to see the error.
+  }
+}
+
+void BagWriter::close() {
+  if (impl_->bag.isOpen()) impl_->bag.close();
+}
+
+void BagWriter::write(const RadarCloud& cloud, std::optional<StampNs> receive_ns) {
+  const auto& o = impl_->opt;
+  RadarCloud sensor_cloud = cloud;
+  if (!o.T_base_radar.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+    const Eigen::Isometry3f T_radar_base = o.T_base_radar.inverse().cast<float>();
+    for (auto& p : sensor_cloud.xyz_m) p = T_radar_base * p;
+  }
+  if (o.doppler_sign != 1.0)
+    for (auto& d : sensor_cloud.doppler_mps) d = static_cast<float>(d * o.doppler_sign);
+  const EncodedCloud enc = encodeCloud(sensor_cloud, o.layout);
+
+  sensor_msgs::PointCloud2 msg;
+  msg.header.seq = impl_->radar_seq++;
+  msg.header.stamp = rosTime(cloud.stamp_ns);
+  msg.header.frame_id = o.radar_frame;
+  msg.height = 1;
+  msg.width = enc.width;
+  msg.is_bigendian = false;
+  msg.point_step = enc.point_step;
+  msg.row_step = enc.point_step * enc.width;
+  msg.is_dense = true;
+  for (const auto& f : enc.fields) {
+    sensor_msgs::PointField pf;
+    pf.name = f.name;
+    pf.offset = f.offset;
+    pf.datatype = f.datatype;
+    pf.count = f.count;
+    msg.fields.push_back(pf);
+  }
+  msg.data = enc.data;
+  const StampNs recv = receive_ns ? *receive_ns : cloud.stamp_ns + secondsToNs(o.radar_receive_delay_s);
+  impl_->bag.write(o.radar_topic, rosTime(recv), msg);
+}
+
+void BagWriter::write(const ImuSample& imu, std::optional<StampNs> receive_ns) {
+  const auto& o = impl_->opt;
+  const Eigen::Matrix3d R_imu_base = o.T_base_imu.rotation().transpose();
+  const Eigen::Vector3d w = R_imu_base * imu.gyro_radps;
+  const Eigen::Vector3d a = R_imu_base * imu.accel_mps2;
+  sensor_msgs::Imu msg;
+  msg.header.seq = impl_->imu_seq++;
+  msg.header.stamp = rosTime(imu.stamp_ns);
+  msg.header.frame_id = o.imu_frame;
+  msg.angular_velocity.x = w.x();
+  msg.angular_velocity.y = w.y();
+  msg.angular_velocity.z = w.z();
+  msg.linear_acceleration.x = a.x();
+  msg.linear_acceleration.y = a.y();
+  msg.linear_acceleration.z = a.z();
+  if (imu.orientation) {
+    // The reader computes q_world_base = q_world_imu · q_base_imu⁻¹; invert that here.
+    const Eigen::Quaterniond q = (*imu.orientation * Eigen::Quaterniond(o.T_base_imu.rotation())).normalized();
+    msg.orientation.x = q.x();
+    msg.orientation.y = q.y();
+    msg.orientation.z = q.z();
+    msg.orientation.w = q.w();
+  } else {
+    msg.orientation.x = msg.orientation.y = msg.orientation.z = msg.orientation.w = 0.0;
+    msg.orientation_covariance[0] = -1.0;
+  }
+  const StampNs recv = receive_ns ? *receive_ns : imu.stamp_ns + secondsToNs(o.imu_receive_delay_s);
+  impl_->bag.write(o.imu_topic, rosTime(recv), msg);
+}
+
+}  // namespace rslam::bagio

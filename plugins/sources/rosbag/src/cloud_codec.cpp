@@ -1,0 +1,283 @@
+#include "rslam/rosbag/cloud_codec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rslam::bagio {
+
+const char* toString(PointType t) {
+  switch (t) {
+    case PointType::Int8: return "int8";
+    case PointType::UInt8: return "uint8";
+    case PointType::Int16: return "int16";
+    case PointType::UInt16: return "uint16";
+    case PointType::Int32: return "int32";
+    case PointType::UInt32: return "uint32";
+    case PointType::Float32: return "float32";
+    case PointType::Float64: return "float64";
+  }
+  return "?";
+}
+
+std::size_t sizeOf(std::uint8_t datatype) {
+  switch (static_cast<PointType>(datatype)) {
+    case PointType::Int8:
+    case PointType::UInt8: return 1;
+    case PointType::Int16:
+    case PointType::UInt16: return 2;
+    case PointType::Int32:
+    case PointType::UInt32:
+    case PointType::Float32: return 4;
+    case PointType::Float64: return 8;
+  }
+  return 0;
+}
+
+namespace {
+
+std::string typeName(std::uint8_t datatype) {
+  if (sizeOf(datatype) == 0) return "datatype " + std::to_string(datatype);
+  return toString(static_cast<PointType>(datatype));
+}
+
+bool hostIsBigEndian() {
+  const std::uint16_t probe = 1;
+  std::uint8_t first = 0;
+  std::memcpy(&first, &probe, 1);
+  return first == 0;
+}
+
+// One field resolved against a cloud's layout.
+struct Accessor {
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;
+  std::size_t size = 0;
+  bool swap = false;
+
+  double read(const std::uint8_t* point) const {
+    std::uint8_t bytes[8];
+    std::memcpy(bytes, point + offset, size);
+    if (swap) std::reverse(bytes, bytes + size);
+    switch (static_cast<PointType>(datatype)) {
+      case PointType::Int8: { std::int8_t v; std::memcpy(&v, bytes, 1); return v; }
+      case PointType::UInt8: { std::uint8_t v; std::memcpy(&v, bytes, 1); return v; }
+      case PointType::Int16: { std::int16_t v; std::memcpy(&v, bytes, 2); return v; }
+      case PointType::UInt16: { std::uint16_t v; std::memcpy(&v, bytes, 2); return v; }
+      case PointType::Int32: { std::int32_t v; std::memcpy(&v, bytes, 4); return v; }
+      case PointType::UInt32: { std::uint32_t v; std::memcpy(&v, bytes, 4); return v; }
+      case PointType::Float32: { float v; std::memcpy(&v, bytes, 4); return v; }
+      case PointType::Float64: { double v; std::memcpy(&v, bytes, 8); return v; }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+Accessor resolve(const CloudView& view, const FieldDesc& f, bool swap) {
+  const std::size_t size = sizeOf(f.datatype);
+  if (size == 0)
+    throw std::runtime_error("field '" + f.name + "' has unknown " + typeName(f.datatype) +
+                             " (the cloud has fields " + describeFields(view.fields) + ")");
+  if (f.count == 0)
+    throw std::runtime_error("field '" + f.name + "' has count 0 (the cloud has fields " +
+                             describeFields(view.fields) + ")");
+  if (static_cast<std::size_t>(f.offset) + size > view.point_step)
+    throw std::runtime_error("field '" + f.name + "' at offset " + std::to_string(f.offset) + " (" +
+                             std::to_string(size) + " bytes) does not fit in point_step " +
+                             std::to_string(view.point_step));
+  return Accessor{f.offset, f.datatype, size, swap};
+}
+
+const FieldDesc* findField(const CloudView& view, const std::string& name) {
+  for (const auto& f : view.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+Accessor requireField(const CloudView& view, const std::string& name, const char* role, bool swap) {
+  const FieldDesc* f = findField(view, name);
+  if (!f)
+    throw std::runtime_error("the cloud has no field '" + name + "' (configured as the " + role +
+                             " field); it has fields " + describeFields(view.fields) +
+                             ". Set the field mapping to one of these names.");
+  return resolve(view, *f, swap);
+}
+
+}  // namespace
+
+std::string describeFields(const std::vector<FieldDesc>& fields) {
+  if (fields.empty()) return "(none)";
+  std::ostringstream os;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const auto& f = fields[k];
+    os << (k ? ", " : "") << f.name << '@' << f.offset << ' ' << typeName(f.datatype);
+    if (f.count != 1) os << '[' << f.count << ']';
+  }
+  return os.str();
+}
+
+RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, DecodeStats* stats) {
+  const bool swap = view.is_bigendian != hostIsBigEndian();
+  const auto& m = options.fields;
+  const Accessor ax = requireField(view, m.x, "x", swap);
+  const Accessor ay = requireField(view, m.y, "y", swap);
+  const Accessor az = requireField(view, m.z, "z", swap);
+  const Accessor ad = requireField(view, m.doppler, "doppler", swap);
+  const Accessor ap = requireField(view, m.power, "power", swap);
+
+  std::vector<std::pair<std::string, Accessor>> extras;
+  for (const auto& f : view.fields) {
+    if (f.name == m.x || f.name == m.y || f.name == m.z || f.name == m.doppler || f.name == m.power) continue;
+    const auto type = static_cast<PointType>(f.datatype);
+    if ((type != PointType::Float32 && type != PointType::Float64) || f.count != 1) continue;
+    extras.emplace_back(f.name, resolve(view, f, swap));
+  }
+
+  const std::size_t width = view.width;
+  const std::size_t height = view.height;
+  const std::size_t points = width * height;
+  if (points > 0) {
+    if (view.row_step < width * view.point_step)
+      throw std::runtime_error("row_step " + std::to_string(view.row_step) + " is less than width " +
+                               std::to_string(width) + " × point_step " + std::to_string(view.point_step));
+    // The last row may legally stop after its last point rather than at a full row_step.
+    const std::size_t needed = (height - 1) * static_cast<std::size_t>(view.row_step) + width * view.point_step;
+    if (view.data_size < needed)
+      throw std::runtime_error("the cloud's data has " + std::to_string(view.data_size) + " bytes, but " +
+                               std::to_string(height) + " rows × " + std::to_string(width) +
+                               " points need " + std::to_string(needed));
+  }
+
+  RadarCloud cloud;
+  cloud.stamp_ns = view.stamp_ns;
+  cloud.frame_id = options.output_frame.empty() ? view.frame_id : options.output_frame;
+  cloud.reserve(points);
+  for (const auto& e : extras) cloud.extra[e.first].reserve(points);
+
+  const Eigen::Isometry3f T = options.T_base_sensor.cast<float>();
+  const bool identity = options.T_base_sensor.isApprox(Eigen::Isometry3d::Identity(), 0.0);
+  const float sign = static_cast<float>(options.doppler_sign);
+  std::size_t dropped = 0;
+  for (std::size_t r = 0; r < height; ++r) {
+    const std::uint8_t* row = view.data + r * static_cast<std::size_t>(view.row_step);
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::uint8_t* p = row + c * view.point_step;
+      const Eigen::Vector3f xyz(static_cast<float>(ax.read(p)), static_cast<float>(ay.read(p)),
+                                static_cast<float>(az.read(p)));
+      const float doppler = static_cast<float>(ad.read(p)) * sign;
+      const float power = static_cast<float>(ap.read(p));
+      // Drivers mark invalid returns with NaN; a non-finite value would poison every estimator.
+      if (!xyz.allFinite() || !std::isfinite(doppler) || !std::isfinite(power)) {
+        ++dropped;
+        continue;
+      }
+      cloud.push_back(identity ? xyz : Eigen::Vector3f(T * xyz), doppler, power);
+      for (const auto& e : extras) cloud.extra[e.first].push_back(static_cast<float>(e.second.read(p)));
+    }
+  }
+  if (stats) stats->nonfinite_dropped += dropped;
+  return cloud;
+}
+
+CloudLayout CloudLayout::huginMineAndForest() {
+  return CloudLayout{{{"x", PointType::Float32, "x"},
+                      {"y", PointType::Float32, "y"},
+                      {"z", PointType::Float32, "z"},
+                      {"doppler", PointType::Float32, "doppler"},
+                      {"power", PointType::Float32, "power"},
+                      {"range", PointType::Float32, "range"}}};
+}
+
+CloudLayout CloudLayout::tiMmwave() {
+  return CloudLayout{{{"x", PointType::Float32, "x"},
+                      {"y", PointType::Float32, "y"},
+                      {"z", PointType::Float32, "z"},
+                      {"intensity", PointType::Float32, "power"},
+                      {"velocity", PointType::Float32, "doppler"}}};
+}
+
+namespace {
+
+template <typename T>
+void store(std::uint8_t* dst, double v) {
+  T out;
+  if constexpr (std::is_floating_point_v<T>) {
+    out = static_cast<T>(v);
+  } else {
+    // Saturate instead of the undefined behaviour of an out-of-range float→int conversion.
+    const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+    const double hi = static_cast<double>(std::numeric_limits<T>::max());
+    out = std::isnan(v) ? T(0) : static_cast<T>(std::llround(std::clamp(v, lo, hi)));
+  }
+  std::memcpy(dst, &out, sizeof(T));
+}
+
+void storeAs(PointType type, std::uint8_t* dst, double v) {
+  switch (type) {
+    case PointType::Int8: store<std::int8_t>(dst, v); break;
+    case PointType::UInt8: store<std::uint8_t>(dst, v); break;
+    case PointType::Int16: store<std::int16_t>(dst, v); break;
+    case PointType::UInt16: store<std::uint16_t>(dst, v); break;
+    case PointType::Int32: store<std::int32_t>(dst, v); break;
+    case PointType::UInt32: store<std::uint32_t>(dst, v); break;
+    case PointType::Float32: store<float>(dst, v); break;
+    case PointType::Float64: store<double>(dst, v); break;
+  }
+}
+
+}  // namespace
+
+EncodedCloud encodeCloud(const RadarCloud& cloud, const CloudLayout& layout) {
+  cloud.checkConsistent();
+  if (hostIsBigEndian())
+    throw std::runtime_error("encodeCloud: writing on a big-endian host is not supported");
+  EncodedCloud out;
+  const std::size_t n = cloud.size();
+  std::vector<const std::vector<float>*> sources;
+  std::vector<bool> computed_range;
+  for (const auto& lf : layout.fields) {
+    const std::size_t size = sizeOf(static_cast<std::uint8_t>(lf.datatype));
+    if (size == 0) throw std::runtime_error("encodeCloud: field '" + lf.name + "' has an unknown datatype");
+    out.fields.push_back(FieldDesc{lf.name, out.point_step, static_cast<std::uint8_t>(lf.datatype), 1});
+    out.point_step += static_cast<std::uint32_t>(size);
+    const std::vector<float>* src = nullptr;
+    bool range = false;
+    if (lf.source == "doppler") src = &cloud.doppler_mps;
+    else if (lf.source == "power") src = &cloud.power_db;
+    else if (lf.source != "x" && lf.source != "y" && lf.source != "z") {
+      auto it = cloud.extra.find(lf.source);
+      if (it != cloud.extra.end()) src = &it->second;
+      else if (lf.source == "range") range = true;
+      else {
+        std::string have;
+        for (const auto& [name, values] : cloud.extra) have += (have.empty() ? "" : ", ") + name;
+        throw std::runtime_error("encodeCloud: field '" + lf.name + "' takes extra '" + lf.source +
+                                 "', which the cloud does not have (extras: " + (have.empty() ? "none" : have) +
+                                 ")");
+      }
+    }
+    sources.push_back(src);
+    computed_range.push_back(range);
+  }
+  out.width = static_cast<std::uint32_t>(n);
+  out.data.assign(n * out.point_step, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint8_t* p = out.data.data() + i * out.point_step;
+    for (std::size_t k = 0; k < layout.fields.size(); ++k) {
+      const auto& lf = layout.fields[k];
+      double v = 0.0;
+      if (lf.source == "x") v = cloud.xyz_m[i].x();
+      else if (lf.source == "y") v = cloud.xyz_m[i].y();
+      else if (lf.source == "z") v = cloud.xyz_m[i].z();
+      else if (computed_range[k]) v = cloud.xyz_m[i].norm();
+      else v = (*sources[k])[i];
+      storeAs(lf.datatype, p + out.fields[k].offset, v);
+    }
+  }
+  return out;
+}
+
+}  // namespace rslam::bagio

@@ -1,0 +1,214 @@
+// Doppler ego-velocity: recovery with outliers under both sign conventions, the documented
+// statuses for bad input, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "rslam/doppler/ego_velocity.hpp"
+
+using rslam::RadarCloud;
+using namespace rslam::doppler;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct SyntheticScan {
+  RadarCloud cloud;
+  std::vector<bool> is_static;
+};
+
+// Points spread over the default field of view; static ones carry the exact Doppler of sensor
+// velocity v_s plus noise, outliers a random Doppler (movers, ghosts). `sign` flips the reported
+// convention as a sensor with approaching-positive Doppler would.
+SyntheticScan makeScan(const Eigen::Vector3d& v_s, int n, double outlier_fraction, std::uint64_t seed,
+                       double noise_mps = 0.02, int sign = 1) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> az(-50 * kDeg, 50 * kDeg), el(-20 * kDeg, 20 * kDeg), range(2.0, 80.0),
+      u01(0.0, 1.0), wild(-15.0, 15.0);
+  std::normal_distribution<double> noise(0.0, noise_mps);
+  SyntheticScan s;
+  for (int i = 0; i < n; ++i) {
+    const double a = az(rng), e = el(rng), r = range(rng);
+    const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    const bool stat = u01(rng) >= outlier_fraction;
+    const double vr = stat ? -d.dot(v_s) + noise(rng) : wild(rng);
+    s.cloud.push_back((r * d).cast<float>(), static_cast<float>(sign * vr), 20.0f);
+    s.is_static.push_back(stat);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(EgoVelocity, RecoversVelocityWithFortyPercentOutliers) {
+  const Eigen::Vector3d v_true(3.0, -0.8, 0.3);
+  const auto scan = makeScan(v_true, 600, 0.4, 11);
+  const auto r = estimateEgoVelocity(scan.cloud, EgoVelocityOptions{});
+  ASSERT_EQ(r.status, EgoVelocityStatus::Ok);
+  // z is the weakly observed axis (±20° elevation); the covariance must say so and cover the error.
+  EXPECT_LT((r.velocity_mps - v_true).head<2>().norm(), 0.02);
+  EXPECT_LT((r.velocity_mps - v_true).norm(), 0.05);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(r.velocity_mps(i) - v_true(i)), 4.0 * std::sqrt(r.covariance(i, i)));
+  EXPECT_GT(r.covariance(2, 2), r.covariance(0, 0));
+  EXPECT_TRUE(r.covariance.allFinite());
+  EXPECT_GT(r.covariance.determinant(), 0.0);
+  // The noise (0.02) plus the few outliers that fall inside the ±0.5 m/s band by chance.
+  EXPECT_GT(r.sigma_mps, 0.015);
+  EXPECT_LT(r.sigma_mps, 0.1);
+  // Nearly every static point is an inlier; outliers only by chance (Doppler within ±0.5 m/s).
+  std::size_t static_inliers = 0, outlier_inliers = 0, statics = 0;
+  for (bool s : scan.is_static) statics += s;
+  for (auto i : r.inliers) (scan.is_static[i] ? static_inliers : outlier_inliers)++;
+  EXPECT_GE(static_inliers, statics - 2);
+  EXPECT_LT(outlier_inliers, 0.1 * (600 - statics));
+}
+
+TEST(EgoVelocity, OppositeSignConvention) {
+  const Eigen::Vector3d v_true(-1.5, 2.0, 0.0);
+  const auto scan = makeScan(v_true, 500, 0.4, 12, 0.02, -1);
+  EgoVelocityOptions o;
+  o.doppler_sign = -1;
+  const auto r = estimateEgoVelocity(scan.cloud, o);
+  ASSERT_EQ(r.status, EgoVelocityStatus::Ok);
+  EXPECT_LT((r.velocity_mps - v_true).norm(), 0.02);
+  // Read with the wrong convention the same scan gives the opposite velocity.
+  const auto wrong = estimateEgoVelocity(scan.cloud, EgoVelocityOptions{});
+  ASSERT_EQ(wrong.status, EgoVelocityStatus::Ok);
+  EXPECT_LT((wrong.velocity_mps + v_true).norm(), 0.02);
+}
+
+TEST(EgoVelocity, ForwardMotionMeansApproachingPoints) {
+  // The SDK convention: a point straight ahead of a sensor moving forward approaches (v_r < 0).
+  RadarCloud c;
+  for (int i = 0; i < 50; ++i) {
+    const double a = (-40 + 80.0 * i / 49) * kDeg, e = ((i % 5) - 2) * 8 * kDeg;
+    const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    c.push_back((10.0 * d).cast<float>(), static_cast<float>(-2.0 * d.x()), 30.f);
+  }
+  const auto r = estimateEgoVelocity(c, EgoVelocityOptions{});
+  ASSERT_EQ(r.status, EgoVelocityStatus::Ok);
+  EXPECT_NEAR(r.velocity_mps.x(), 2.0, 1e-4);
+  EXPECT_NEAR(r.velocity_mps.y(), 0.0, 1e-4);
+  EXPECT_EQ(r.inliers.size(), 50u);
+}
+
+TEST(EgoVelocity, TooFewPoints) {
+  auto scan = makeScan(Eigen::Vector3d(1, 0, 0), 2, 0.0, 1);
+  auto r = estimateEgoVelocity(scan.cloud, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::TooFewPoints);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.velocity_mps.allFinite());
+  EXPECT_TRUE(r.inliers.empty());
+
+  r = estimateEgoVelocity(RadarCloud{}, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::TooFewPoints);
+
+  // Many points, but all removed by the pre-filters (weak, behind, too close, NaN).
+  RadarCloud c;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < 20; ++i) {
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), -1.f, 5.f);           // weak
+    c.push_back(Eigen::Vector3f(-10.f, 1.f, 0.f), -1.f, 20.f);         // behind
+    c.push_back(Eigen::Vector3f(0.5f, 0.f, 0.f), -1.f, 20.f);          // closer than 1 m
+    c.push_back(Eigen::Vector3f(nan, 0.f, 0.f), -1.f, 20.f);           // NaN point
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), nan, 20.f);           // NaN Doppler
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 10.f), -1.f, 20.f);         // 45° elevation
+    c.push_back(Eigen::Vector3f(10.f, 20.f, 0.f), -1.f, nan);          // NaN power, 63° azimuth
+  }
+  r = estimateEgoVelocity(c, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::TooFewPoints);
+  EXPECT_EQ(r.valid_points, 0u);
+  EXPECT_TRUE(r.velocity_mps.allFinite());
+  EXPECT_TRUE(r.covariance.allFinite());
+}
+
+TEST(EgoVelocity, AllOutliersGiveNoConsensus) {
+  const auto scan = makeScan(Eigen::Vector3d(2, 0, 0), 300, 1.0, 5);
+  const auto r = estimateEgoVelocity(scan.cloud, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::NoConsensus);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.velocity_mps.allFinite());
+  EXPECT_TRUE(r.covariance.allFinite());
+  EXPECT_TRUE(r.inliers.empty());
+  EXPECT_EQ(r.iterations, EgoVelocityOptions{}.max_iterations);
+}
+
+TEST(EgoVelocity, DegenerateGeometryGivesNoConsensus) {
+  // All points on one ray: the velocity across it is unobservable.
+  RadarCloud c;
+  for (int i = 0; i < 30; ++i) c.push_back(Eigen::Vector3f(2.f + i, 0.f, 0.f), -1.f, 20.f);
+  const auto r = estimateEgoVelocity(c, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::NoConsensus);
+  EXPECT_TRUE(r.velocity_mps.allFinite());
+}
+
+TEST(EgoVelocity, StandingStill) {
+  // Static world at rest plus a few movers: the median |v_r| is ~0.
+  auto scan = makeScan(Eigen::Vector3d::Zero(), 200, 0.3, 9, 0.01);
+  const auto r = estimateEgoVelocity(scan.cloud, EgoVelocityOptions{});
+  EXPECT_EQ(r.status, EgoVelocityStatus::ZeroVelocity);
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.velocity_mps, Eigen::Vector3d::Zero());
+  EXPECT_EQ(r.inliers.size(), r.valid_points);
+  EXPECT_TRUE(r.covariance.allFinite());
+}
+
+TEST(EgoVelocity, DeterministicForASeed) {
+  const auto scan = makeScan(Eigen::Vector3d(4, 1, 0), 400, 0.45, 21, 0.1);
+  EgoVelocityOptions o;
+  o.seed = 1234;
+  const auto a = estimateEgoVelocity(scan.cloud, o);
+  const auto b = estimateEgoVelocity(scan.cloud, o);
+  ASSERT_EQ(a.status, EgoVelocityStatus::Ok);
+  EXPECT_EQ(a.velocity_mps, b.velocity_mps);  // bit-identical
+  EXPECT_EQ(a.inliers, b.inliers);
+  EXPECT_EQ(a.iterations, b.iterations);
+  o.seed = 99;
+  const auto c = estimateEgoVelocity(scan.cloud, o);
+  ASSERT_EQ(c.status, EgoVelocityStatus::Ok);
+  EXPECT_LT((c.velocity_mps - a.velocity_mps).norm(), 0.05);  // another stream, same answer
+}
+
+TEST(EgoVelocity, AdaptiveIterationCount) {
+  // Prior of 5 % outliers: 2.7 → 3 hypotheses; 40 % outliers: 22.
+  EXPECT_EQ(ransacIterations(0.95, 0.995, 3, 100), 3);
+  EXPECT_EQ(ransacIterations(0.6, 0.995, 3, 100), 22);
+  EXPECT_EQ(ransacIterations(0.01, 0.995, 3, 100), 100);
+  EXPECT_EQ(ransacIterations(1.0, 0.995, 3, 100), 1);
+  const auto clean = makeScan(Eigen::Vector3d(1, 0, 0), 300, 0.0, 3);
+  EXPECT_LE(estimateEgoVelocity(clean.cloud, EgoVelocityOptions{}).iterations, 3);
+  const auto dirty = makeScan(Eigen::Vector3d(1, 0, 0), 300, 0.4, 3);
+  const auto r = estimateEgoVelocity(dirty.cloud, EgoVelocityOptions{});
+  EXPECT_GE(r.iterations, 15);
+  EXPECT_LE(r.iterations, 40);
+}
+
+TEST(EgoVelocity, BoresightOffsetForYForwardSensors) {
+  // A y-forward sensor (raw Hugin): every point has x ≈ 0, y > 0; with the default boresight the
+  // azimuth filter removes them all, with boresight 90° they pass.
+  RadarCloud c;
+  for (int i = 0; i < 40; ++i) {
+    const double a = (-30 + 1.5 * i) * kDeg + 90 * kDeg, e = ((i % 5) - 2) * 8 * kDeg;
+    const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    c.push_back((10.0 * d).cast<float>(), static_cast<float>(-1.0 * d.y()), 30.f);
+  }
+  EXPECT_EQ(estimateEgoVelocity(c, EgoVelocityOptions{}).status, EgoVelocityStatus::TooFewPoints);
+  EgoVelocityOptions o;
+  o.boresight_azimuth_rad = 90 * kDeg;
+  const auto r = estimateEgoVelocity(c, o);
+  ASSERT_EQ(r.status, EgoVelocityStatus::Ok);
+  EXPECT_NEAR(r.velocity_mps.y(), 1.0, 1e-4);
+}
+
+TEST(EgoVelocity, InvalidInputThrows) {
+  EgoVelocityOptions o;
+  o.doppler_sign = 0;
+  EXPECT_THROW(estimateEgoVelocity(RadarCloud{}, o), std::invalid_argument);
+  RadarCloud c;
+  c.push_back(Eigen::Vector3f(1, 0, 0), 0.f, 20.f);
+  c.power_db.clear();
+  EXPECT_THROW(estimateEgoVelocity(c, EgoVelocityOptions{}), std::invalid_argument);
+}

@@ -1,0 +1,114 @@
+// Helpers of the bag tests: where the real TI bag is, scratch folders, reading a whole bag, and
+// a minimal Context (a harness for logging, counters and paths only; data always come from bags).
+#pragma once
+#include <gtest/gtest.h>
+#include <rslam/sdk.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rslam/rosbag/bag_reader.hpp"
+
+namespace rslam::bagio::test {
+
+inline std::string tiBagPath() { return std::string(RSLAM_SHARED_DIR) + "/data/real/ti_mmwave_rospkg_demo.bag"; }
+
+#define RSLAM_REQUIRE_TI_BAG()                                                                  \
+  do {                                                                                          \
+    if (!std::filesystem::exists(::rslam::bagio::test::tiBagPath()))                            \
+      GTEST_SKIP() << "real bag " << ::rslam::bagio::test::tiBagPath()                           \
+                   << " is absent (shared/ lives beside the repository); skipping";             \
+  } while (0)
+
+// The options that read the TI bag: its topics and field names, and trigger stamps because its
+// radar header stamps are all zero.
+inline BagReaderOptions tiOptions() {
+  BagReaderOptions o;
+  o.radar_topic = "/ti_mmwave/radar_scan_pcl";
+  o.imu_topic = "/sensor_platform/imu";
+  o.fields.doppler = "velocity";
+  o.fields.power = "intensity";
+  o.stamp_source = StampSource::Trigger;
+  o.trigger_topic = "/sensor_platform/radar_right/trigger";
+  return o;
+}
+
+// A fresh folder per test under the gtest temporary folder.
+inline std::filesystem::path scratchDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::path(::testing::TempDir()) /
+                   ("rslam_rosbag_" + std::string(info->test_suite_name()) + "_" + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+struct ReadResult {
+  std::vector<Message> messages;
+  std::vector<std::shared_ptr<const RadarCloud>> clouds;
+  std::vector<std::shared_ptr<const ImuSample>> imu;
+};
+
+inline ReadResult readAll(BagReader& reader) {
+  ReadResult r;
+  while (auto m = reader.next()) {
+    if (auto c = m->share<RadarCloud>()) r.clouds.push_back(c);
+    if (auto i = m->share<ImuSample>()) r.imu.push_back(i);
+    r.messages.push_back(std::move(*m));
+  }
+  return r;
+}
+
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class TestContext : public Context {
+ public:
+  explicit TestContext(std::string base_dir = ".") : base_dir_(std::move(base_dir)) {}
+  std::uint64_t seed() const override { return 1; }
+  const std::string& nodeName() const override { return name_; }
+  void log(LogLevel level, const std::string& message) override { logs.emplace_back(level, message); }
+  std::string resolvePath(const std::string& path) const override {
+    const std::filesystem::path p(path);
+    return p.is_absolute() ? path : (std::filesystem::path(base_dir_) / p).string();
+  }
+  std::string runDirectory() const override { return ""; }
+  std::shared_ptr<Plugin> createPlugin(const std::string& name, Role, const std::string&) override {
+    throw std::runtime_error("TestContext cannot create plugin " + name);
+  }
+  void count(const std::string& counter, double increment) override { counters[counter] += increment; }
+
+  std::vector<std::pair<LogLevel, std::string>> logs;
+  std::map<std::string, double> counters;
+
+ private:
+  std::string base_dir_;
+  std::string name_ = "data";
+};
+
+// Parameters as the runtime would hand them over: every schema default, then overrides.
+inline Params paramsFrom(const ParamSchema& schema, const std::map<std::string, ParamValue>& overrides) {
+  Params p;
+  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
+  for (const auto& [k, v] : overrides) {
+    if (!schema.find(k)) throw std::logic_error("test sets unknown parameter " + k);
+    p.set(k, v);
+  }
+  return p;
+}
+
+struct RecordingEmitter : Emitter {
+  std::vector<std::pair<std::size_t, Message>> emitted;
+  void emit(std::size_t port, Message msg) override { emitted.emplace_back(port, std::move(msg)); }
+};
+
+}  // namespace rslam::bagio::test
