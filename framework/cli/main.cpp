@@ -53,6 +53,13 @@ int main(int argc, char** argv) {
   eval->add_flag("--se2-drift", eval_args.se2_drift, "KITTI drift in SE(2) (spinning radar benchmarks)");
   eval->add_flag("--json", eval_args.json, "Print JSON");
 
+  rslam::BenchArgs bench_args;
+  auto* bench = app.add_subcommand("bench", "Run a suite of pipelines × sequences and tabulate the results");
+  bench->add_option("suite", bench_args.suite, "Suite YAML file")->required();
+  bench->add_option("--out", bench_args.out_dir, "Output folder (default: runs/bench-<suite name>)");
+  bench->add_option("-j,--jobs", bench_args.jobs, "Jobs run at once (independent processes)");
+  bench->add_flag("--quiet", bench_args.quiet, "Only errors");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +71,7 @@ int main(int argc, char** argv) {
   if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
   if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
   if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
+  if (*bench) return rslam::commandBench(bench_args, std::cout, std::cerr);
   if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
   return 2;
 }

@@ -80,7 +80,7 @@ PluginDescriptor readInfo(const dll::shared_library& lib, const std::string& lib
     throw PluginError("'" + library_path + "' has a PluginInfo of " + std::to_string(info.info_size) +
                       " bytes, this runtime expects " + std::to_string(sizeof(PluginInfo)) +
                       "; rebuild the plugin against this SDK");
-  if (info.role > static_cast<std::uint32_t>(Role::Optimizer))
+  if (info.role > static_cast<std::uint32_t>(Role::Sink))
     throw PluginError("'" + library_path + "' declares an unknown role " + std::to_string(info.role));
   if (!info.name || !*info.name || !info.create || !info.schema)
     throw PluginError("'" + library_path + "' has incomplete metadata (name, factory or schema missing)");

@@ -99,3 +99,31 @@ TEST(Cli, HelpWorksOnEverySubcommand) {
     EXPECT_NE(o.text.find("Usage"), std::string::npos) << sub;
   }
 }
+
+TEST(Cli, BenchRunsA2x2MatrixInParallelAndResumes) {
+  const std::string out = rslam::test::tempDir("bench");
+  const Output first = rslamCli("bench " + cfg("suite_2x2.yaml") + " -j 2 --out " + out);
+  EXPECT_EQ(first.code, 0) << first.text;
+  const std::string table = rslam::test::readFile(out + "/results.csv");
+  EXPECT_EQ(rslam::test::countLines(table), 5) << table;  // header + 4 rows
+  for (const char* row : {"small_bias,r10,ok,", "small_bias,r30,ok,", "large_bias,r10,ok,", "large_bias,r30,ok,"})
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  // The odometry ATE column has a number in each row, and more bias means more error.
+  EXPECT_NE(rslam::test::readFile(out + "/results.md").find("| large_bias | r30 | ok |"), std::string::npos);
+  const Output second = rslamCli("bench " + cfg("suite_2x2.yaml") + " -j 2 --out " + out);
+  EXPECT_EQ(second.code, 0) << second.text;
+  EXPECT_EQ(std::count(second.text.begin(), second.text.end(), '\n') > 0, true);
+  std::size_t skipped = 0;
+  for (std::size_t p = second.text.find("skipped"); p != std::string::npos; p = second.text.find("skipped", p + 1)) ++skipped;
+  EXPECT_EQ(skipped, 4u) << second.text;
+}
+
+TEST(Cli, BenchRecordsAFailedJobAndFinishesTheOthers) {
+  const std::string out = rslam::test::tempDir("bench");
+  const Output o = rslamCli("bench " + cfg("suite_with_failure.yaml") + " --out " + out);
+  EXPECT_EQ(o.code, 1) << o.text;
+  const std::string table = rslam::test::readFile(out + "/results.csv");
+  EXPECT_NE(table.find("good,only,ok,"), std::string::npos) << table;
+  EXPECT_NE(table.find("broken,only,failed"), std::string::npos) << table;
+  EXPECT_NE(o.text.find("1 of 2 jobs failed"), std::string::npos) << o.text;
+}

@@ -35,6 +35,7 @@ constexpr Role roleOf() {
   else if constexpr (std::is_base_of_v<Features, T>) return Role::Features;
   else if constexpr (std::is_base_of_v<LoopDetector, T>) return Role::LoopDetector;
   else if constexpr (std::is_base_of_v<Optimizer, T>) return Role::Optimizer;
+  else if constexpr (std::is_base_of_v<Sink, T>) return Role::Sink;
   else if constexpr (std::is_base_of_v<Descriptor, T>) return Role::Descriptor;
   else if constexpr (std::is_base_of_v<Registration, T>) return Role::Registration;
   else if constexpr (std::is_base_of_v<Quality, T>) return Role::Quality;

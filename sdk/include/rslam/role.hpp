@@ -3,7 +3,8 @@
 
 namespace rslam {
 
-enum class Role { Source, Odometry, Features, Descriptor, Registration, Quality, Classifier, LoopDetector, Optimizer };
+// Sink: consumes messages and writes or learns from them (bag writers, classifier trainers).
+enum class Role { Source, Odometry, Features, Descriptor, Registration, Quality, Classifier, LoopDetector, Optimizer, Sink };
 
 inline const char* toString(Role r) {
   switch (r) {
@@ -16,12 +17,13 @@ inline const char* toString(Role r) {
     case Role::Classifier: return "classifier";
     case Role::LoopDetector: return "loop";
     case Role::Optimizer: return "optimizer";
+    case Role::Sink: return "sink";
   }
   return "?";
 }
 inline bool isStreamingRole(Role r) {
   return r == Role::Source || r == Role::Odometry || r == Role::Features || r == Role::LoopDetector ||
-         r == Role::Optimizer;
+         r == Role::Optimizer || r == Role::Sink;
 }
 
 }  // namespace rslam

@@ -92,6 +92,12 @@ class RSLAM_API LoopDetector : public Node {};
 // incrementally.
 class RSLAM_API Optimizer : public Node {};
 
+// Sink: consumes messages and produces files or models instead of messages (no outputs).
+class RSLAM_API Sink : public Node {
+ public:
+  std::vector<PortSpec> outputs() const override { return {}; }
+};
+
 // ---- component roles -------------------------------------------------------------------------
 
 // A place-recognition descriptor: builds a descriptor from keyframes (a submap, newest last, in

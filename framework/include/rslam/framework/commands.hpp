@@ -25,6 +25,14 @@ struct EvalArgs {
   bool json = false;
 };
 
+struct BenchArgs {
+  std::string suite;
+  std::string out_dir;
+  int jobs = 1;
+  bool quiet = false;
+};
+
+int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err);
 int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err);
 int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out, std::ostream& err);
 int commandPluginsList(const std::vector<std::string>& extra_paths, std::ostream& out, std::ostream& err);

@@ -1,0 +1,315 @@
+// rslam bench: a suite = pipelines × sequences, each job an independent `rslam run` process (so a
+// cluster scheduler could run the same jobs), N at a time, resumable (a job whose run folder has
+// metrics.json with status "ok" is not run again), a failed job recorded without stopping the
+// others; then one comparison table in Markdown and CSV.
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+#include <yaml-cpp/yaml.h>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/filesystem.hpp>
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <functional>
+#include <iostream>
+#include <optional>
+#include <map>
+#include <sstream>
+
+#include "rslam/framework/commands.hpp"
+#include "rslam/framework/config.hpp"
+#include "rslam/framework/error.hpp"
+#include "rslam/framework/text.hpp"
+
+namespace fs = boost::filesystem;
+
+namespace rslam {
+namespace {
+
+struct SuitePipeline {
+  std::string name, config;
+  std::vector<std::string> overrides;
+};
+struct SuiteSequence {
+  std::string name;
+  std::vector<std::string> overrides;
+};
+struct Job {
+  std::string pipeline, sequence, dir;
+  std::vector<std::string> argv;
+  std::string status = "pending";  // pending, cached, ok, failed
+  double wall_s = 0.0;
+};
+
+std::vector<std::string> stringList(const ConfigNode* n, const std::string& what, std::vector<std::string>& problems) {
+  std::vector<std::string> out;
+  if (!n) return out;
+  if (!n->isSequence()) {
+    problems.push_back(n->loc.str() + ": " + what + " must be a list of 'path=value' strings");
+    return out;
+  }
+  for (const auto& i : n->items) {
+    if (!i.isScalar() || i.scalar.find('=') == std::string::npos)
+      problems.push_back(i.loc.str() + ": " + what + " entries must be 'path=value'");
+    else out.push_back(i.scalar);
+  }
+  return out;
+}
+
+std::string safeName(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
+  return o;
+}
+
+bool finishedOk(const std::string& dir) {
+  const fs::path m = fs::path(dir) / "metrics.json";
+  if (!fs::exists(m)) return false;
+  try {
+    return YAML::LoadFile(m.string())["status"].as<std::string>() == "ok";
+  } catch (...) {
+    return false;
+  }
+}
+
+pid_t spawn(const Job& job) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // Child: output into the job folder, so a job is readable on its own.
+  fs::create_directories(job.dir);
+  const int fd = open((job.dir + "/job.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  std::vector<char*> argv;
+  for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
+std::optional<double> number(const YAML::Node& n) {
+  if (!n || n.IsNull()) return std::nullopt;
+  try {
+    return n.as<double>();
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> problems;
+  ConfigNode root;
+  try {
+    root = loadConfigFile(args.suite);
+  } catch (const ConfigError& e) {
+    err << "rslam: " << e.what() << "\n";
+    return 2;
+  }
+  static const std::vector<std::string> keys = {"rslam_suite", "name", "description", "pipelines", "sequences"};
+  for (const auto& [k, v] : root.entries)
+    if (std::find(keys.begin(), keys.end(), k) == keys.end())
+      problems.push_back(v.loc.str() + ": unknown suite key '" + k + "';" + didYouMean(k, keys) + " valid keys: " +
+                         joinQuoted(keys));
+  const ConfigNode* version = root.find("rslam_suite");
+  if (!version || !version->isScalar() || version->scalar != "1")
+    problems.push_back(args.suite + ": a suite file starts with 'rslam_suite: 1'");
+  const std::string suite_name = root.find("name") && root.find("name")->isScalar() ? root.find("name")->scalar
+                                                                                    : fs::path(args.suite).stem().string();
+  const fs::path suite_dir = fs::path(args.suite).parent_path();
+  std::vector<SuitePipeline> pipelines;
+  std::vector<SuiteSequence> sequences;
+  auto entries = [&](const char* key, auto&& add) {
+    const ConfigNode* list = root.find(key);
+    if (!list || !list->isSequence() || list->items.empty()) {
+      problems.push_back(args.suite + ": '" + key + "' must be a non-empty list");
+      return;
+    }
+    for (const auto& item : list->items) {
+      if (!item.isMap() || !item.find("name") || !item.find("name")->isScalar()) {
+        problems.push_back(item.loc.str() + ": each entry of '" + key + "' needs a 'name'");
+        continue;
+      }
+      add(item);
+    }
+  };
+  entries("pipelines", [&](const ConfigNode& item) {
+    SuitePipeline p;
+    p.name = item.find("name")->scalar;
+    const ConfigNode* cfg = item.find("config");
+    if (!cfg || !cfg->isScalar()) {
+      problems.push_back(item.loc.str() + ": pipeline '" + p.name + "' needs 'config: <file>'");
+      return;
+    }
+    fs::path c(cfg->scalar);
+    p.config = (c.is_relative() ? suite_dir / c : c).lexically_normal().string();
+    if (!fs::exists(p.config)) problems.push_back(cfg->loc.str() + ": config '" + p.config + "' not found");
+    p.overrides = stringList(item.find("set"), "set", problems);
+    for (const auto& [k, v] : item.entries)
+      if (k != "name" && k != "config" && k != "set")
+        problems.push_back(v.loc.str() + ": unknown key '" + k + "' in a pipeline (valid: name, config, set)");
+    pipelines.push_back(p);
+  });
+  entries("sequences", [&](const ConfigNode& item) {
+    SuiteSequence s;
+    s.name = item.find("name")->scalar;
+    s.overrides = stringList(item.find("set"), "set", problems);
+    for (const auto& [k, v] : item.entries)
+      if (k != "name" && k != "set")
+        problems.push_back(v.loc.str() + ": unknown key '" + k + "' in a sequence (valid: name, set)");
+    sequences.push_back(s);
+  });
+  if (!problems.empty()) {
+    err << "rslam: " << args.suite << ": " << problems.size() << " problem(s):\n";
+    for (const auto& p : problems) err << "  - " << p << "\n";
+    return 2;
+  }
+
+  boost::system::error_code ec;
+  const std::string self = boost::dll::program_location(ec).string();
+  const std::string out_dir = args.out_dir.empty() ? "runs/bench-" + safeName(suite_name) : args.out_dir;
+  fs::create_directories(out_dir + "/jobs");
+  std::vector<Job> jobs;
+  for (const auto& p : pipelines)
+    for (const auto& s : sequences) {
+      Job j;
+      j.pipeline = p.name;
+      j.sequence = s.name;
+      j.dir = (fs::path(out_dir) / "jobs" / (safeName(p.name) + "__" + safeName(s.name))).string();
+      j.argv = {self, "run", p.config, "--out", j.dir, "--quiet"};
+      for (const auto& o : p.overrides) j.argv.insert(j.argv.end(), {"--set", o});
+      for (const auto& o : s.overrides) j.argv.insert(j.argv.end(), {"--set", o});
+      if (finishedOk(j.dir)) j.status = "cached";
+      jobs.push_back(j);
+    }
+
+  // The job list as shell commands: what a cluster scheduler would run.
+  {
+    std::ofstream cmds(out_dir + "/jobs.txt");
+    for (const auto& j : jobs) {
+      for (std::size_t k = 0; k < j.argv.size(); ++k) cmds << (k ? " " : "") << "'" << j.argv[k] << "'";
+      cmds << "\n";
+    }
+  }
+
+  const int parallel = std::max(1, args.jobs);
+  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0, done = 0;
+  const std::size_t total = jobs.size();
+  auto report = [&](const Job& j) {
+    if (!args.quiet)
+      out << "[" << ++done << "/" << total << "] " << j.pipeline << " × " << j.sequence << ": " << j.status
+          << (j.status == "cached" ? " (finished earlier, skipped)" : "")
+          << (j.wall_s > 0 ? " in " + std::to_string(static_cast<int>(j.wall_s)) + " s" : "") << "\n"
+          << std::flush;
+  };
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      Job& j = jobs[next];
+      if (j.status == "cached") {
+        report(j);
+        ++next;
+        continue;
+      }
+      fs::remove_all(j.dir);
+      const pid_t pid = spawn(j);
+      if (pid < 0) {
+        j.status = "failed";
+        report(j);
+      } else {
+        running[pid] = {next, std::chrono::steady_clock::now()};
+      }
+      ++next;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    Job& j = jobs[it->second.first];
+    j.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
+    j.status = WIFEXITED(status) && WEXITSTATUS(status) == 0 && finishedOk(j.dir) ? "ok" : "failed";
+    running.erase(it);
+    report(j);
+  }
+
+  // The comparison table.
+  struct Column {
+    const char* header;
+    std::function<std::optional<double>(const YAML::Node&)> get;
+    int precision;
+  };
+  const std::vector<Column> columns = {
+      {"odom t_rel %", [](const YAML::Node& m) { return number(m["odometry"]["t_rel_pct"]); }, 3},
+      {"odom r_rel deg/100m", [](const YAML::Node& m) { return number(m["odometry"]["r_rel_deg_per_100m"]); }, 3},
+      {"odom ATE m", [](const YAML::Node& m) { return number(m["odometry"]["ate_m"]); }, 3},
+      {"SLAM t_rel %", [](const YAML::Node& m) { return number(m["slam"]["t_rel_pct"]); }, 3},
+      {"SLAM r_rel deg/100m", [](const YAML::Node& m) { return number(m["slam"]["r_rel_deg_per_100m"]); }, 3},
+      {"SLAM ATE m", [](const YAML::Node& m) { return number(m["slam"]["ate_m"]); }, 3},
+      {"loop precision", [](const YAML::Node& m) { return number(m["loops"]["precision"]); }, 3},
+      {"loop recall", [](const YAML::Node& m) { return number(m["loops"]["recall"]); }, 3},
+      {"loops accepted", [](const YAML::Node& m) { return number(m["loops"]["accepted"]); }, 0},
+      {"dangerous failures", [](const YAML::Node& m) { return number(m["loops"]["dangerous_failures"]); }, 0},
+      {"ms per scan",
+       [](const YAML::Node& m) -> std::optional<double> {
+         auto t = number(m["timing"]["total_s"]);
+         auto s = number(m["data"]["scans"]);
+         if (!t || !s || *s <= 0) return std::nullopt;
+         return *t * 1e3 / *s;
+       },
+       2},
+      {"x real time", [](const YAML::Node& m) { return number(m["timing"]["realtime_factor"]); }, 1},
+  };
+  std::ostringstream md, csv;
+  md << "# " << suite_name << "\n\nGenerated by `rslam bench " << args.suite << "`. One row per pipeline × sequence; "
+     << "ATE after SE(3) alignment; KITTI drift over 100–800 m segments (empty: path too short or no ground truth).\n\n"
+     << "| pipeline | sequence | status";
+  csv << "pipeline,sequence,status";
+  for (const auto& c : columns) {
+    md << " | " << c.header;
+    csv << "," << c.header;
+  }
+  md << " |\n| --- | --- | ---";
+  for (std::size_t k = 0; k < columns.size(); ++k) md << " | ---";
+  md << " |\n";
+  csv << "\n";
+  int failed = 0;
+  for (const auto& j : jobs) {
+    const bool ok = j.status == "ok" || j.status == "cached";
+    failed += ok ? 0 : 1;
+    YAML::Node m;
+    if (ok) {
+      try {
+        m = YAML::LoadFile(j.dir + "/metrics.json");
+      } catch (...) {
+      }
+    }
+    md << "| " << j.pipeline << " | " << j.sequence << " | " << (ok ? "ok" : "FAILED (see " + j.dir + "/job.log)");
+    csv << j.pipeline << "," << j.sequence << "," << (ok ? "ok" : "failed");
+    for (const auto& c : columns) {
+      std::optional<double> v = ok ? c.get(m) : std::nullopt;
+      std::ostringstream cell;
+      if (v) cell << std::fixed << std::setprecision(c.precision) << *v;
+      md << " | " << cell.str();
+      csv << "," << (v ? cell.str() : "");
+    }
+    md << " |\n";
+    csv << "\n";
+  }
+  std::ofstream(out_dir + "/results.md") << md.str();
+  std::ofstream(out_dir + "/results.csv") << csv.str();
+  if (!args.quiet) out << "\n" << md.str() << "\ntable: " << out_dir << "/results.md, " << out_dir << "/results.csv\n";
+  if (failed) {
+    err << "rslam: " << failed << " of " << jobs.size() << " jobs failed; each job's log is in its folder\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace rslam

@@ -1,0 +1,20 @@
+// The simulator's parameter schema (what `source.sim` declares) and its conversion to SimConfig.
+// Defaults come from a default-constructed SimConfig, so code and documentation agree.
+#pragma once
+#include <cstdint>
+
+#include "rslam/params.hpp"
+#include "rslam/sim/config.hpp"
+
+namespace rslam::sim {
+
+// `seed` left at this value means: derive the seed from the run's seed (Context::seed()).
+constexpr std::int64_t kSeedFromRun = -1;
+
+ParamSchema simParamSchema();
+// run_seed is used only when the `seed` parameter is kSeedFromRun.
+SimConfig simConfigFromParams(const Params& params, std::uint64_t run_seed);
+// Params holding every schema default (what the runtime builds for an empty config).
+Params simDefaultParams();
+
+}  // namespace rslam::sim

@@ -1,0 +1,11 @@
+# Simulator tests (determinism, route geometry, point density, Doppler, IMU, revisits, rotation
+# invariance) and a probe tool that prints the simulator's statistics.
+rslam_add_test(test_sim SOURCES test_sim.cpp LINK rslam_sim)
+
+add_executable(sim_probe sim_probe.cpp)
+target_link_libraries(sim_probe PRIVATE rslam_sim)
+rslam_warnings(sim_probe)
+set_target_properties(sim_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
+rslam_add_test(test_sim_plugin SOURCES test_sim_plugin.cpp LINK rslam_sim ${CMAKE_DL_LIBS})
+add_dependencies(test_sim_plugin source_sim)

@@ -1,0 +1,86 @@
+// Loads the built source.sim plugin like the runtime does (dlopen + the exported PluginInfo) and
+// runs it through the Source interface with a minimal Context.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "rslam/plugin.hpp"
+#include "rslam/sim/params.hpp"
+
+namespace {
+
+class FakeContext : public rslam::Context {
+ public:
+  std::uint64_t seed() const override { return 77; }
+  const std::string& nodeName() const override { return name_; }
+  void log(rslam::LogLevel, const std::string& m) override { logs.push_back(m); }
+  std::string resolvePath(const std::string& p) const override { return p; }
+  std::string runDirectory() const override { return ""; }
+  std::shared_ptr<rslam::Plugin> createPlugin(const std::string&, rslam::Role, const std::string&) override { return nullptr; }
+  void count(const std::string&, double) override {}
+  std::vector<std::string> logs;
+
+ private:
+  std::string name_ = "sim";
+};
+
+class CountingEmitter : public rslam::Emitter {
+ public:
+  void emit(std::size_t port, rslam::Message msg) override {
+    EXPECT_GE(msg.stamp_ns, last);
+    last = msg.stamp_ns;
+    ++per_port[port];
+  }
+  std::map<std::size_t, int> per_port;
+  rslam::StampNs last = 0;
+};
+
+}  // namespace
+
+TEST(SimPlugin, LoadsAndStreams) {
+  const std::string path = std::string(RSLAM_PLUGIN_DIR) + "/source_sim.so";
+  void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(lib, nullptr) << dlerror();
+  auto* alias = static_cast<const rslam::PluginInfo**>(dlsym(lib, "rslam_plugin_info"));
+  ASSERT_NE(alias, nullptr);
+  const rslam::PluginInfo* info = *alias;
+  EXPECT_EQ(info->api_version, rslam::kApiVersion);
+  EXPECT_EQ(std::string(info->name), "source.sim");
+  EXPECT_EQ(info->role, static_cast<std::uint32_t>(rslam::Role::Source));
+  rslam::ParamSchema schema;
+  info->schema(schema);
+  ASSERT_NE(schema.find("world"), nullptr);
+  EXPECT_EQ(schema.find("world")->choices.size(), 3u);
+  {
+    std::unique_ptr<rslam::Plugin> plugin(info->create());
+    auto* source = dynamic_cast<rslam::Source*>(plugin.get());
+    ASSERT_NE(source, nullptr);
+    rslam::Params p;
+    for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
+    p.set("world", std::string("small"));
+    p.set("duration_s", 2.0);
+    FakeContext ctx;
+    source->configure(p, ctx);
+    const auto outs = source->outputs();
+    ASSERT_EQ(outs.size(), 4u);
+    EXPECT_EQ(outs[0].name, "radar");
+    EXPECT_EQ(outs[0].kind, rslam::DataKind::RadarCloud);
+    EXPECT_EQ(outs[1].kind, rslam::DataKind::Imu);
+    EXPECT_EQ(outs[2].kind, rslam::DataKind::GroundTruth);
+    EXPECT_EQ(outs[3].kind, rslam::DataKind::PolarScan);
+    CountingEmitter em;
+    int calls = 0;
+    while (source->next(em)) ++calls;
+    EXPECT_DOUBLE_EQ(source->progress(), 1.0);
+    EXPECT_EQ(em.per_port[0], 21);
+    EXPECT_EQ(em.per_port[1], 401);
+    EXPECT_EQ(em.per_port[2], 401);
+    EXPECT_EQ(em.per_port.count(3), 0u);
+    EXPECT_EQ(calls, 21 + 401 + 401);
+    ASSERT_FALSE(ctx.logs.empty());
+    EXPECT_NE(ctx.logs[0].find("seed 77"), std::string::npos) << ctx.logs[0];  // derived from the run seed
+  }
+  dlclose(lib);
+}
