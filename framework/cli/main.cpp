@@ -60,6 +60,21 @@ int main(int argc, char** argv) {
   bench->add_option("-j,--jobs", bench_args.jobs, "Jobs run at once (independent processes)");
   bench->add_flag("--quiet", bench_args.quiet, "Only errors");
 
+  rslam::TrainArgs train_args;
+  auto* train = app.add_subcommand("train", "Train the alignment classifier or the loop verifier from a run");
+  train->add_option("kind", train_args.kind, "alignment | loops")->required()->check(CLI::IsMember({"alignment", "loops"}));
+  train->add_option("config", train_args.config, "Pipeline YAML (alignment: with odometry; loops: with a loop node)")->required();
+  train->add_option("--out", train_args.out, "Model file to write (with --evaluate: the JSON report)")->required();
+  train->add_option("--set", train_args.overrides, "Override a config value: path=value (repeatable)");
+  train->add_option("--features", train_args.features,
+                    "Feature names (alignment default: C_f C_o C_a; loops default: d_odom d_sc d_align)")->delimiter(',');
+  train->add_option("--quality", train_args.quality, "alignment: quality plugins to compute")->delimiter(',');
+  train->add_option("--classifier", train_args.classifier, "Classifier plugin");
+  train->add_option("--evaluate", train_args.evaluate_model, "alignment: score this trained model instead of training");
+  train->add_option("--samples", train_args.samples_csv, "alignment: also write the samples as CSV");
+  train->add_option("--run-dir", train_args.run_dir, "Run folder of the data run (default beside --out)");
+  train->add_flag("--quiet", train_args.quiet, "No progress bar");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,6 +86,12 @@ int main(int argc, char** argv) {
   if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
   if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
   if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
+  if (*train) {
+    if (train_args.features.empty())
+      train_args.features = train_args.kind == "loops" ? std::vector<std::string>{"d_odom", "d_sc", "d_align"}
+                                                       : std::vector<std::string>{"C_f", "C_o", "C_a"};
+    return rslam::commandTrain(train_args, std::cout, std::cerr);
+  }
   if (*bench) return rslam::commandBench(bench_args, std::cout, std::cerr);
   if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
   return 2;

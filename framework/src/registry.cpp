@@ -160,8 +160,9 @@ const PluginDescriptor& PluginRegistry::find(const std::string& name) {
   for (std::size_t i = 0; i < search_path_.size(); ++i) msg << (i ? ", " : "") << "'" << search_path_[i] << "'";
   if (search_path_.empty()) msg << "(no folders)";
   msg << " (set RSLAM_PLUGIN_PATH or the config's plugin_paths to add folders)";
-  for (const auto& r : rejected_)
-    if (r.find(name) != std::string::npos) msg << ". Note: " << r;
+  if (!rejected_.empty())
+    msg << ". " << rejected_.size() << " libraries in the search path were not loaded (for example: " << rejected_.front()
+        << "); `rslam plugins list` shows all of them";
   throw PluginError(msg.str());
 }
 

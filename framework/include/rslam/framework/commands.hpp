@@ -32,6 +32,21 @@ struct BenchArgs {
   bool quiet = false;
 };
 
+struct TrainArgs {
+  std::string kind;  // alignment | loops
+  std::string config;
+  std::string out;
+  std::vector<std::string> overrides;
+  std::vector<std::string> features;
+  std::vector<std::string> quality = {"quality.cfear", "quality.coral"};
+  std::string classifier = "classifier.logistic_regression";
+  std::string evaluate_model;  // alignment: score this model instead of training
+  std::string samples_csv;
+  std::string run_dir;
+  bool quiet = false;
+};
+
+int commandTrain(const TrainArgs& args, std::ostream& out, std::ostream& err);
 int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err);
 int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err);
 int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out, std::ostream& err);

@@ -1,0 +1,7 @@
+# Loop candidates without a verifier: every candidate is registered, measured and recorded in
+# loops.csv (and rejected). `rslam train loops` runs this to learn the verifier.
+include: tbv.yaml
+pipeline: radar4d_collect_loops
+nodes:
+  - name: loops
+    params: { verifier: none }

@@ -1,0 +1,227 @@
+// rslam train: learning the two classifiers of the paper's introspection from a pipeline run.
+//   alignment — the run's odometry keyframes feed the train.alignment sink (self-supervised:
+//               odometry-aligned pairs vs the same pairs disturbed), which fits and saves the model,
+//               or with --evaluate scores a trained model on this run's data (a held-out seed).
+//   loops     — the run's loop node records every candidate without a verifier; candidates are
+//               labelled from ground truth by the TBV rule (true within 6 m; a true candidate is
+//               kept only when its registration lands within 4 m and 2.5° of the true relative
+//               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved.
+#include <boost/filesystem.hpp>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "rslam/eval/metrics.hpp"
+#include "rslam/framework/commands.hpp"
+#include "rslam/framework/config.hpp"
+#include "rslam/framework/error.hpp"
+#include "rslam/framework/executor.hpp"
+#include "rslam/framework/pipeline.hpp"
+#include "rslam/framework/registry.hpp"
+
+namespace fs = boost::filesystem;
+
+namespace rslam {
+namespace {
+
+// A context for a component created outside a run (the classifier trained from loops.csv data).
+class CommandContext : public Context {
+ public:
+  explicit CommandContext(std::string dir) : dir_(std::move(dir)) {}
+  std::uint64_t seed() const override { return 0; }
+  const std::string& nodeName() const override { return name_; }
+  void log(LogLevel, const std::string& message) override { std::cerr << "rslam train: " << message << "\n"; }
+  std::string resolvePath(const std::string& p) const override { return p; }
+  std::string runDirectory() const override { return dir_; }
+  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override {
+    throw std::runtime_error("nested components are not available here");
+  }
+  void count(const std::string&, double) override {}
+
+ private:
+  std::string dir_;
+  std::string name_ = "train";
+};
+
+std::string yamlList(const std::vector<std::string>& items) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+  return s + "]";
+}
+
+std::string firstNodeOfRole(const PipelineSpec& spec, Role role) {
+  for (const auto& n : spec.nodes)
+    if (n.descriptor->role == role) return n.name;
+  return "";
+}
+
+// Keeps only `keep` and the nodes it depends on (a training run needs no back end).
+void pruneTo(ConfigNode& root, const PipelineSpec& spec, const std::string& keep) {
+  std::set<std::string> needed{keep};
+  for (auto it = spec.nodes.rbegin(); it != spec.nodes.rend(); ++it) {
+    if (!needed.count(it->name)) continue;
+    for (const auto& e : spec.edges)
+      if (spec.nodes[e.consumer].name == it->name) needed.insert(spec.nodes[e.producer].name);
+  }
+  ConfigNode* nodes = root.find("nodes");
+  std::vector<ConfigNode> kept;
+  for (const auto& n : nodes->items)
+    if (n.find("name") && needed.count(n.find("name")->scalar)) kept.push_back(n);
+  nodes->items = kept;
+}
+
+std::string provenanceOf(const TrainArgs& a) {
+  std::ostringstream os;
+  os << "rslam train " << a.kind << " " << a.config;
+  for (const auto& o : a.overrides) os << " --set " << o;
+  return os.str();
+}
+
+std::optional<Eigen::Isometry3d> gtPoseAt(const std::vector<StampedPose>& gt, StampNs t) {
+  eval::AssociationOptions o;
+  o.method = eval::AssociationMethod::Interpolate;
+  const auto r = eval::associate(gt, {StampedPose{t, Eigen::Isometry3d::Identity()}}, o);
+  if (r.pairs.empty()) return std::nullopt;
+  return r.pairs.front().T_world_base_gt;
+}
+
+int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
+  PipelineSpec probe = buildPipeline(root, a.config, registry);
+  const std::string odom = firstNodeOfRole(probe, Role::Odometry);
+  if (odom.empty()) throw ConfigError(a.config + ": train alignment needs a pipeline with an odometry node");
+  pruneTo(root, probe, odom);
+  std::ostringstream node;
+  const bool evaluate = !a.evaluate_model.empty();
+  node << "{name: train_alignment, plugin: train.alignment, inputs: [" << odom << ".keyframe], params: {"
+       << "mode: " << (evaluate ? "evaluate" : "train") << ", out: \"" << fs::absolute(a.out).string() << "\", "
+       << "provenance: \"" << provenanceOf(a) << "\", quality: " << yamlList(a.quality) << ", "
+       << (a.samples_csv.empty() ? "" : "samples_csv: \"" + fs::absolute(a.samples_csv).string() + "\", ")
+       << "classifier: {plugin: " << a.classifier << ", params: {features: " << yamlList(a.features)
+       << (evaluate ? ", model: \"" + fs::absolute(a.evaluate_model).string() + "\"" : "") << "}}}}";
+  root.find("nodes")->items.push_back(parseYaml(node.str(), "rslam train alignment"));
+  PipelineSpec spec = buildPipeline(root, a.config, registry);
+  RunOptions options;
+  options.out_dir = a.run_dir.empty() ? fs::path(a.out).parent_path().string() + "/" + fs::path(a.out).stem().string() + ".run"
+                                      : a.run_dir;
+  options.quiet = a.quiet;
+  const RunResult r = runPipeline(spec, registry, options);
+  if (!r.ok) {
+    err << "rslam: training run failed: " << r.error << "\n";
+    return 1;
+  }
+  const auto& c = r.counters.at("train_alignment");
+  out << (evaluate ? "evaluated " : "trained ") << a.classifier << " " << yamlList(a.features) << " on "
+      << c.at("samples") << " samples (" << c.at("positives") << " aligned); "
+      << (evaluate ? "held-out AUROC " + std::to_string(c.at("auroc")) : "training AUROC " + std::to_string(c.at("training_auroc")))
+      << "\n" << (evaluate ? "report " : "model ") << a.out << "\nrun folder " << r.run_dir << "\n";
+  return 0;
+}
+
+int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
+  PipelineSpec probe = buildPipeline(root, a.config, registry);
+  const std::string loop = firstNodeOfRole(probe, Role::LoopDetector);
+  if (loop.empty()) throw ConfigError(a.config + ": train loops needs a pipeline with a loop node");
+  applyOverride(root, "nodes." + loop + ".params.verifier=none");
+  PipelineSpec spec = buildPipeline(root, a.config, registry);
+  RunOptions options;
+  options.out_dir = a.run_dir.empty() ? fs::path(a.out).parent_path().string() + "/" + fs::path(a.out).stem().string() + ".run"
+                                      : a.run_dir;
+  options.quiet = a.quiet;
+  const RunResult r = runPipeline(spec, registry, options);
+  if (!r.ok) {
+    err << "rslam: collection run failed: " << r.error << "\n";
+    return 1;
+  }
+  if (r.ground_truth.empty()) {
+    err << "rslam: train loops needs ground truth, and the run had none\n";
+    return 2;
+  }
+  std::vector<StampedPose> gt = r.ground_truth;
+  std::sort(gt.begin(), gt.end(), [](const auto& x, const auto& y) { return x.stamp_ns < y.stamp_ns; });
+  std::vector<std::vector<double>> x;
+  std::vector<int> y;
+  std::size_t dropped_bad_registration = 0, no_truth = 0;
+  for (const auto& [node, c] : r.loop_candidates) {
+    const auto Tq = gtPoseAt(gt, c.query_stamp_ns), Tc = gtPoseAt(gt, c.candidate_stamp_ns);
+    if (!Tq || !Tc) {
+      ++no_truth;
+      continue;
+    }
+    const Eigen::Isometry3d T_true = Tq->inverse() * *Tc;
+    const bool near = T_true.translation().norm() < 6.0;
+    if (near) {
+      const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;
+      const double rot_deg = Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI;
+      if (E.translation().norm() > 4.0 || rot_deg > 2.5) {
+        ++dropped_bad_registration;
+        continue;
+      }
+    }
+    std::vector<double> row;
+    for (const auto& f : a.features) {
+      auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
+      if (it == c.features.end()) throw std::runtime_error("candidate feature '" + f + "' was not recorded by node '" + node + "'");
+      row.push_back(it->second);
+    }
+    x.push_back(row);
+    y.push_back(near ? 1 : 0);
+  }
+  const auto positives = static_cast<std::size_t>(std::count(y.begin(), y.end(), 1));
+  if (positives == 0 || positives == y.size()) {
+    err << "rslam: train loops: " << y.size() << " labelled candidates with " << positives
+        << " true loops: both classes are needed (use a longer run or another sequence)\n";
+    return 1;
+  }
+  const PluginDescriptor& d = registry.find(a.classifier);
+  std::vector<std::string> problems;
+  const ConfigNode params = parseYaml("{features: " + yamlList(a.features) + "}", "rslam train loops");
+  Params validated = validateParams(&params, d.schema, "classifier " + a.classifier, problems, registry);
+  if (!problems.empty()) throw ConfigError(problems);
+  auto plugin = registry.create(a.classifier);
+  auto classifier = std::dynamic_pointer_cast<Classifier>(plugin);
+  if (!classifier) throw PluginError("'" + a.classifier + "' is not a classifier");
+  CommandContext ctx(r.run_dir);
+  classifier->configure(validated, ctx);
+  classifier->train(x, y);
+  std::vector<double> scores;
+  std::vector<bool> pos;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    scores.push_back(classifier->score(x[i]));
+    pos.push_back(y[i] == 1);
+  }
+  const double auroc = eval::computeRoc(scores, pos).auroc;
+  classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " + std::to_string(positives) +
+                              " true; training AUROC " + std::to_string(auroc) + ")");
+  out << "trained " << a.classifier << " " << yamlList(a.features) << " on " << x.size() << " candidates (" << positives
+      << " true loops; " << dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
+      << no_truth << " without ground truth); training AUROC " << auroc << "\nmodel " << a.out << "\nrun folder "
+      << r.run_dir << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int commandTrain(const TrainArgs& args, std::ostream& out, std::ostream& err) {
+  try {
+    ConfigNode root = loadConfigFile(args.config);
+    for (const auto& o : args.overrides) applyOverride(root, o);
+    if (!args.out.empty() && !fs::path(args.out).parent_path().empty()) fs::create_directories(fs::path(args.out).parent_path());
+    if (args.kind == "alignment") return trainAlignment(args, root, out, err);
+    if (args.kind == "loops") return trainLoops(args, root, out, err);
+    err << "rslam: train: unknown kind '" << args.kind << "' (alignment or loops)\n";
+    return 2;
+  } catch (const ConfigError& e) {
+    err << "rslam: " << args.config << ":\n";
+    for (const auto& p : e.problems()) err << "  - " << p << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "rslam: train " << args.kind << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rslam

@@ -1,0 +1,142 @@
+// train.alignment — collects odometry keyframes and, at the end of the run, builds the paper's
+// self-supervised alignment samples (consecutive keyframes aligned by odometry = positive; the
+// same pair with small / medium / large disturbances = negative), evaluates the configured
+// quality measures on them, and either trains the classifier and saves the model (mode train) or
+// scores a trained model on them and writes ROC/AUROC (mode evaluate: use another seed or
+// sequence than the one trained on).
+#include <rslam/sdk.hpp>
+
+#include <fstream>
+
+#include "rslam/eval/json.hpp"
+#include "rslam/eval/metrics.hpp"
+#include "rslam/quality/training_samples.hpp"
+
+namespace {
+
+using namespace rslam;
+
+class TrainAlignment : public Sink {
+ public:
+  static ParamSchema schema() {
+    ParamSchema s;
+    s.add("mode", "train", "", "train: fit and save the classifier; evaluate: score a trained model.")
+        .choices({"train", "evaluate"});
+    s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"}, "Measures computed for each sample.");
+    s.addComponent("classifier", Role::Classifier, "classifier.logistic_regression",
+                   "The classifier: its `features` choose among the measures; in evaluate mode its `model` is scored.");
+    s.add("out", "", "", "train: the model file to write; evaluate: the JSON report (AUROC, ROC points).");
+    s.add("samples_csv", "", "", "Also write every sample (features, label, pair, perturbation) here; empty: no.");
+    s.add("min_pair_distance_m", 0.5, "m", "Consecutive keyframes closer than this are not paired.").min(0.0);
+    s.add("provenance", "", "", "Free text stored in the model: how it was made (the command adds it).");
+    return s;
+  }
+
+  void configure(const Params& p, Context& ctx) override {
+    ctx_ = &ctx;
+    evaluate_ = p.getString("mode") == "evaluate";
+    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, Role::Quality, q.params_yaml));
+    const auto c = p.getComponent("classifier");
+    if (c.plugin.empty()) throw std::invalid_argument("'classifier' must name a classifier plugin");
+    classifier_ = ctx.create<Classifier>(c.plugin, Role::Classifier, c.params_yaml);
+    out_ = p.getString("out");
+    if (out_.empty()) throw std::invalid_argument("'out' is required (the model or report file to write)");
+    out_ = ctx.resolvePath(out_);
+    samples_csv_ = p.getString("samples_csv");
+    if (!samples_csv_.empty()) samples_csv_ = ctx.resolvePath(samples_csv_);
+    options_.min_pair_distance_m = p.getDouble("min_pair_distance_m");
+    provenance_ = p.getString("provenance");
+  }
+
+  std::vector<PortSpec> inputs() const override { return {{"keyframe", DataKind::Keyframe, "odometry keyframes"}}; }
+
+  void process(std::size_t, const Message& msg, Emitter&) override {
+    const auto kf = msg.share<Keyframe>();
+    quality::TrainingKeyframe t;
+    t.id = kf->id;
+    t.T_world_base = kf->T_world_base;
+    t.data.surface_points = kf->surface_points;
+    t.data.cloud = kf->cloud;
+    keyframes_.push_back(std::move(t));
+  }
+
+  void finish(Emitter&) override {
+    std::vector<std::shared_ptr<const Quality>> qualities(qualities_.begin(), qualities_.end());
+    const quality::SampleSet set = quality::generateAlignmentSamples(keyframes_, qualities, options_);
+    if (!samples_csv_.empty()) quality::writeSamplesCsv(samples_csv_, set);
+    // The classifier's features, picked by name from the generated measures.
+    std::vector<std::size_t> columns;
+    for (const auto& name : classifier_->featureNames()) {
+      auto it = std::find(set.feature_names.begin(), set.feature_names.end(), name);
+      if (it == set.feature_names.end()) {
+        std::string have;
+        for (const auto& f : set.feature_names) have += (have.empty() ? "" : ", ") + f;
+        throw std::runtime_error("classifier feature '" + name + "' is not among the measures (" + have +
+                                 "): add the quality plugin that computes it");
+      }
+      columns.push_back(static_cast<std::size_t>(it - set.feature_names.begin()));
+    }
+    std::vector<std::vector<double>> x;
+    std::vector<int> y;
+    for (const auto& s : set.samples) {
+      std::vector<double> row;
+      for (std::size_t c : columns) row.push_back(s.features[c]);
+      x.push_back(std::move(row));
+      y.push_back(s.label);
+    }
+    if (x.empty()) throw std::runtime_error("no training samples: the run produced fewer than two usable keyframes");
+    ctx_->count("samples", static_cast<double>(x.size()));
+    ctx_->count("positives", static_cast<double>(std::count(y.begin(), y.end(), 1)));
+    if (!evaluate_) classifier_->train(x, y);
+    std::vector<double> scores;
+    std::vector<bool> positive;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      scores.push_back(classifier_->score(x[i]));
+      positive.push_back(y[i] == 1);
+    }
+    const auto roc = eval::computeRoc(scores, positive);
+    ctx_->count(evaluate_ ? "auroc" : "training_auroc", roc.auroc);
+    if (!evaluate_) {
+      classifier_->save(out_, provenance_ + " (" + std::to_string(x.size()) + " samples, training AUROC " +
+                                  std::to_string(roc.auroc) + ")");
+      ctx_->log(LogLevel::Info, "trained on " + std::to_string(x.size()) + " samples, training AUROC " +
+                                    std::to_string(roc.auroc) + "; model written to " + out_);
+      return;
+    }
+    eval::JsonWriter j(2);
+    j.beginObject();
+    j.field("auroc", roc.auroc);
+    j.field("samples", x.size());
+    j.field("positives", roc.positives);
+    j.field("negatives", roc.negatives);
+    j.field("features", classifier_->featureNames());
+    j.key("roc").beginArray();
+    for (const auto& pt : roc.points) {
+      j.beginObject();
+      j.field("fpr", pt.false_positive_rate);
+      j.field("tpr", pt.true_positive_rate);
+      j.endObject();
+    }
+    j.endArray();
+    j.endObject();
+    std::ofstream f(out_);
+    if (!f) throw std::runtime_error("cannot write '" + out_ + "'");
+    f << j.str() << "\n";
+    ctx_->log(LogLevel::Info, "held-out AUROC " + std::to_string(roc.auroc) + " over " + std::to_string(x.size()) +
+                                  " samples; report written to " + out_);
+  }
+
+ private:
+  Context* ctx_ = nullptr;
+  bool evaluate_ = false;
+  std::vector<std::shared_ptr<Quality>> qualities_;
+  std::shared_ptr<Classifier> classifier_;
+  std::string out_, samples_csv_, provenance_;
+  quality::SampleGeneratorOptions options_;
+  std::vector<quality::TrainingKeyframe> keyframes_;
+};
+
+}  // namespace
+
+RSLAM_PLUGIN(TrainAlignment, "train.alignment", "1.0.0",
+             "Self-supervised alignment classifier: train from odometry keyframes, or evaluate ROC/AUROC")

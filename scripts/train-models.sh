@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Trains the classifiers the shipped 4D-radar pipelines use, one set per environment, on seed 101
+# only (results are reported on other seeds). Usage: scripts/train-models.sh [build-dir]
+set -euo pipefail
+BUILD=${1:-build}
+RSLAM="$BUILD/bin/rslam"
+for world in forest mine; do
+  out=models/radar4d/$world
+  mkdir -p "$out"
+  # Alignment classifier, CFEAR measures only (the paper's choice after its Fig. 3 comparison).
+  "$RSLAM" train alignment configs/radar4d/odometry.yaml --quiet --quality quality.cfear \
+    --set nodes.data.params.world=$world --set nodes.data.params.seed=101 \
+    --out "$out/alignment_cfear.yaml" --run-dir "runs/train/$world-alignment"
+  # Loop verifier over [d_odom, d_sc, d_align], from every candidate of a run without verifier.
+  "$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
+    --set nodes.data.params.world=$world --set nodes.data.params.seed=101 \
+    --set nodes.loops.params.alignment_classifier.params.model="$PWD/$out/alignment_cfear.yaml" \
+    --out "$out/loop_verifier.yaml" --run-dir "runs/train/$world-loops"
+done
