@@ -9,6 +9,7 @@
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -79,12 +80,17 @@ std::string provenanceOf(const TrainArgs& a) {
   return os.str();
 }
 
-std::optional<Eigen::Isometry3d> gtPoseAt(const std::vector<StampedPose>& gt, StampNs t) {
+// Ground truth interpolated at every stamp asked for, in one association pass.
+std::map<StampNs, Eigen::Isometry3d> gtPosesAt(const std::vector<StampedPose>& gt, std::vector<StampNs> stamps) {
+  std::sort(stamps.begin(), stamps.end());
+  stamps.erase(std::unique(stamps.begin(), stamps.end()), stamps.end());
+  std::vector<StampedPose> query;
+  for (StampNs t : stamps) query.push_back({t, Eigen::Isometry3d::Identity()});
   eval::AssociationOptions o;
   o.method = eval::AssociationMethod::Interpolate;
-  const auto r = eval::associate(gt, {StampedPose{t, Eigen::Isometry3d::Identity()}}, o);
-  if (r.pairs.empty()) return std::nullopt;
-  return r.pairs.front().T_world_base_gt;
+  std::map<StampNs, Eigen::Isometry3d> out;
+  for (const auto& p : eval::associate(gt, query, o).pairs) out[p.stamp_ns] = p.T_world_base_gt;
+  return out;
 }
 
 int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
@@ -145,13 +151,16 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   std::vector<std::vector<double>> x;
   std::vector<int> y;
   std::size_t dropped_bad_registration = 0, no_truth = 0;
+  std::vector<StampNs> stamps;
+  for (const auto& [node, c] : r.loop_candidates) stamps.insert(stamps.end(), {c.query_stamp_ns, c.candidate_stamp_ns});
+  const auto truth = gtPosesAt(gt, stamps);
   for (const auto& [node, c] : r.loop_candidates) {
-    const auto Tq = gtPoseAt(gt, c.query_stamp_ns), Tc = gtPoseAt(gt, c.candidate_stamp_ns);
-    if (!Tq || !Tc) {
+    const auto q = truth.find(c.query_stamp_ns), k = truth.find(c.candidate_stamp_ns);
+    if (q == truth.end() || k == truth.end()) {
       ++no_truth;
       continue;
     }
-    const Eigen::Isometry3d T_true = Tq->inverse() * *Tc;
+    const Eigen::Isometry3d T_true = q->second.inverse() * k->second;
     const bool near = T_true.translation().norm() < 6.0;
     if (near) {
       const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;

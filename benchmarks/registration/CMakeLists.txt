@@ -1,0 +1,6 @@
+if(TARGET rslam_cfear_registration)
+  rslam_add_benchmark(registration SOURCES bench_registration.cpp LINK rslam_cfear_registration)
+endif()
+if(TARGET rslam_cfear_odometry)
+  rslam_add_benchmark(cfear_odometry SOURCES bench_cfear_odometry.cpp LINK rslam_cfear_odometry)
+endif()

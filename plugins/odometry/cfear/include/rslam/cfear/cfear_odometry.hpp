@@ -1,0 +1,106 @@
+// CFEAR spinning-radar odometry (Adolfsson et al., CFEAR-3 defaults): per polar scan
+//   k-strongest filter → motion compensation of every azimuth by its capture time (with the
+//   current velocity estimate) → 2D oriented surface points (rslam_surface_points) →
+//   scan-to-keyframes CFEAR registration against a sliding window of keyframes in the world frame,
+//   starting from a constant-velocity guess → keyframe when the motion since the last exceeds
+//   1.5 m or 5° (rslam::KeyframePolicy).
+// The pose of a scan is the base pose at the scan's stamp (its first azimuth, the PolarScan
+// convention); every point is compensated to that instant.
+#pragma once
+#include <Eigen/Geometry>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "rslam/features/kstrongest.hpp"
+#include "rslam/keyframes.hpp"
+#include "rslam/registration/cfear_registration.hpp"
+#include "rslam/roles.hpp"
+#include "rslam/surface_points/surface_points.hpp"
+
+namespace rslam::cfear {
+
+// A planar body twist (base frame): forward/lateral velocity and yaw rate.
+struct PlanarTwist {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+// The SE(2) exponential of twist × dt (exact, also for large rotations) and its inverse.
+Eigen::Isometry3d integrateTwist(const PlanarTwist& twist, double dt_s);
+PlanarTwist twistBetween(const Eigen::Isometry3d& T_a_b, double dt_s);
+
+// Moves the points of a cloud (base frame, captured at stamp + time_offset_s) to the base frame
+// at the stamp, assuming the constant twist: p ← Exp(ξ τ) p.
+void compensateMotion(RadarCloud& cloud_base, const std::vector<float>& time_offset_s, const PlanarTwist& twist);
+
+class CfearOdometry : public Odometry {
+ public:
+  enum InputPort : std::size_t { kScanIn = 0 };
+  enum OutputPort : std::size_t { kPoseOut = 0, kKeyframeOut = 1, kInliersOut = 2 };
+
+  static ParamSchema schema();
+  void configure(const Params& params, Context& context) override;
+  std::vector<PortSpec> inputs() const override;
+  std::vector<PortSpec> outputs() const override;
+  void process(std::size_t input_port, const Message& msg, Emitter& out) override;
+  // Emits keyframes still waiting for a velocity estimate (see below), uncompensated.
+  void finish(Emitter& out) override;
+
+  // The velocity estimate used for the next scan's prediction and compensation.
+  const PlanarTwist& twist() const { return twist_; }
+
+ private:
+  // A scan's compensated cloud and its surface points (base frame).
+  struct Frame {
+    std::shared_ptr<const RadarCloud> cloud;
+    std::vector<SurfacePoint> surface_points;
+  };
+  // Keyframes taken before the first velocity estimate (the first scan, typically) could not be
+  // motion compensated; at ~10 m/s their far side is smeared by ~2 m, which biases every scan
+  // registered against them and, through the velocity estimate, the compensation of the next
+  // ones (measured: the estimate oscillates and diverges). They are kept raw, rebuilt once the
+  // first velocity is known, and only then emitted.
+  struct WindowKeyframe {
+    std::int64_t id = 0;
+    Eigen::Isometry3d T_world_base;
+    std::shared_ptr<const TargetSet> target;
+    std::shared_ptr<const RadarCloud> raw_base;  // set while the keyframe waits for compensation
+    std::shared_ptr<Keyframe> pending;            // not emitted yet
+  };
+
+  void processScan(const PolarScan& scan, Emitter& out);
+  Frame buildFrame(const RadarCloud& raw_base, const PlanarTwist* twist) const;
+  void compensatePendingKeyframes(Emitter& out);
+  Eigen::Matrix<double, 6, 6> covarianceFrom(const RegistrationResult& r, bool degraded) const;
+
+  Context* context_ = nullptr;
+  // Configuration.
+  features::KStrongestOptions kstrongest_;
+  surface::SurfacePointOptions surface_;
+  std::unique_ptr<CfearRegistration> registration_;
+  KeyframePolicy keyframe_policy_;
+  std::size_t window_keyframes_ = 4;
+  bool motion_compensation_ = true;
+  int compensation_passes_ = 2;
+  double scan_period_s_ = 0.25;
+  Eigen::Isometry3d T_base_radar_ = Eigen::Isometry3d::Identity();
+  std::string base_frame_id_;
+  double registration_sigma_m_ = 0.1;
+  double degraded_position_sigma_m_ = 1.0;
+  double degraded_yaw_sigma_rad_ = 0.1;
+
+  // State.
+  bool have_pose_ = false;
+  StampNs last_stamp_ns_ = 0;
+  Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
+  PlanarTwist twist_;
+  bool have_twist_ = false;
+  double distance_travelled_m_ = 0.0;
+  std::deque<WindowKeyframe> window_;
+  std::int64_t next_keyframe_id_ = 0;
+  Eigen::Isometry3d T_world_last_keyframe_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace rslam::cfear

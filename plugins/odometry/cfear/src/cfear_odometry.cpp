@@ -1,0 +1,357 @@
+#include "rslam/cfear/cfear_odometry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "rslam/message.hpp"
+
+namespace rslam::cfear {
+
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+Eigen::Isometry3d parseTransform(const std::vector<double>& v, const std::string& key) {
+  if (v.size() != 7)
+    throw std::invalid_argument(key + " needs 7 values [x, y, z, qx, qy, qz, qw], got " + std::to_string(v.size()));
+  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+  if (!(q.norm() > 1e-9)) throw std::invalid_argument(key + ": the quaternion is zero");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return T;
+}
+
+}  // namespace
+
+Eigen::Isometry3d integrateTwist(const PlanarTwist& twist, double dt_s) {
+  const double theta = twist.yaw_rate_radps * dt_s;
+  const double ux = twist.vx_mps * dt_s, uy = twist.vy_mps * dt_s;
+  double x = ux, y = uy;
+  if (std::abs(theta) > 1e-9) {
+    const double s = std::sin(theta), c = std::cos(theta);
+    x = (s * ux - (1.0 - c) * uy) / theta;
+    y = ((1.0 - c) * ux + s * uy) / theta;
+  }
+  return Pose2{x, y, theta}.toIsometry3();
+}
+
+PlanarTwist twistBetween(const Eigen::Isometry3d& T_a_b, double dt_s) {
+  if (!(dt_s > 0.0)) return {};
+  const Pose2 d = Pose2::fromIsometry3(T_a_b);
+  double ux = d.x_m, uy = d.y_m;
+  const double theta = d.yaw_rad;
+  if (std::abs(theta) > 1e-9) {
+    // Inverse of the SE(2) left Jacobian V = (1/θ)[[s, -(1-c)], [1-c, s]].
+    const double s = std::sin(theta), c = std::cos(theta);
+    const double k = theta / (2.0 * (1.0 - c));
+    ux = k * (s * d.x_m + (1.0 - c) * d.y_m);
+    uy = k * (-(1.0 - c) * d.x_m + s * d.y_m);
+  }
+  return {ux / dt_s, uy / dt_s, theta / dt_s};
+}
+
+void compensateMotion(RadarCloud& cloud, const std::vector<float>& time_offset_s, const PlanarTwist& twist) {
+  if (time_offset_s.size() != cloud.size())
+    throw std::invalid_argument("compensateMotion: " + std::to_string(time_offset_s.size()) + " time offsets for " +
+                                std::to_string(cloud.size()) + " points");
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Isometry3d T = integrateTwist(twist, time_offset_s[i]);
+    cloud.xyz_m[i] = (T * cloud.xyz_m[i].cast<double>()).cast<float>();
+  }
+}
+
+ParamSchema CfearOdometry::schema() {
+  ParamSchema s;
+  // k-strongest
+  s.add("k", 12, "", "Strongest bins kept per azimuth (CFEAR-3: 40).").range(1, 100000);
+  s.add("z_min", 60.0, "", "Least bin power kept, in the image's unit.");
+  s.add("min_distance_m", 2.5, "m", "Bins closer than this are dropped.").min(0.0);
+  s.add("max_distance_m", 0.0, "m", "Bins farther than this are dropped (0: no limit).").min(0.0);
+  // surface points
+  s.add("surface_radius_m", 3.0, "m", "Surface point neighbourhood radius r (CFEAR-3: 3 m).").range(0.01, 1000.0);
+  s.add("surface_voxel_factor", 1.0, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
+  s.add("surface_min_points", 6, "", "Neighbourhoods with fewer points give no surface point.").range(3, 1000000);
+  s.add("surface_intensity_weighting", true, "", "Weight points by max(power - z_min, 0); false: uniform.");
+  // registration
+  s.add("cost", "p2l", "", "Registration residual: p2p, p2l or p2d.").choices({"p2p", "p2l", "p2d"});
+  s.add("loss", "huber", "", "Robust loss (Cauchy for long windows).").choices({"huber", "cauchy", "none"});
+  s.add("loss_scale", 0.1, "m", "Scale of the robust loss.").min(1e-9);
+  s.add("p2d_regularisation_m2", 0.1, "m^2", "lambda_reg of the p2d covariance Sigma' = lambda_reg I + R Sigma R^T.")
+      .min(0.0);
+  s.add("weighting", "similarity", "", "Residual weights: similarity (count, normal, planarity) or uniform.")
+      .choices({"similarity", "uniform"});
+  s.add("association_radius_m", 2.0, "m", "Largest scan-to-keyframe correspondence distance.").min(1e-3);
+  s.add("first_association_radius_m", 4.0, "m", "Association radius of the first outer iteration.").min(1e-3);
+  s.add("max_normal_angle_deg", 30.0, "deg", "Largest angle between paired normals.").range(0.0, 180.0);
+  s.add("outer_iterations", 8, "", "Re-association iterations per scan.").range(1, 100);
+  s.add("max_inner_iterations", 20, "", "Ceres iterations per outer iteration.").range(1, 1000);
+  s.add("normalise_outer_cost", true, "",
+        "Outer-loop stopping rule on the cost per correspondence (true) or CFEAR's summed cost (false).");
+  // odometry
+  s.add("window_keyframes", 4, "", "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).").range(1, 1000);
+  s.add("keyframe_distance_m", 1.5, "m", "A new keyframe when the motion since the last exceeds this distance.")
+      .min(0.0);
+  s.add("keyframe_rotation_deg", 5.0, "deg", "... or this rotation.").range(0.0, 180.0);
+  s.add("motion_compensation", true, "",
+        "Move every azimuth to the scan stamp with the velocity estimate (a scan takes ~0.25 s).");
+  s.add("compensation_passes", 2, "",
+        "Registrations per scan: 1 = CFEAR (compensate with the previous velocity); 2 = re-compensate with the "
+        "velocity the first registration implies and register again (stable through turns).")
+      .range(1, 5);
+  s.add("scan_period_s", 0.25, "s",
+        "Revolution time, used for the azimuth capture times when rows carry no stamps and for the first prediction.")
+      .min(1e-4);
+  s.add("T_base_radar", std::vector<double>{0, 0, 0, 0, 0, 0, 1}, "m, quaternion",
+        "Radar pose in the base frame [x, y, z, qx, qy, qz, qw] (planar use: yaw and x, y only matter).");
+  s.add("base_frame_id", "base_link", "", "frame_id of the emitted clouds (base frame).");
+  s.add("registration_sigma_m", 0.1, "m",
+        "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
+      .min(1e-9);
+  s.add("degraded_position_sigma_m", 1.0, "m", "Position standard deviation reported for a degraded scan.").min(0.0);
+  s.add("degraded_yaw_sigma_deg", 5.0, "deg", "Yaw standard deviation reported for a degraded scan.").min(0.0);
+  return s;
+}
+
+void CfearOdometry::configure(const Params& p, Context& context) {
+  context_ = &context;
+  kstrongest_.k = p.getInt("k");
+  kstrongest_.z_min = p.getDouble("z_min");
+  kstrongest_.min_distance_m = p.getDouble("min_distance_m");
+  kstrongest_.max_distance_m = p.getDouble("max_distance_m");
+  features::validate(kstrongest_);
+
+  surface_.radius_m = p.getDouble("surface_radius_m");
+  surface_.voxel_factor = p.getDouble("surface_voxel_factor");
+  surface_.min_points = p.getInt("surface_min_points");
+  surface_.intensity_weighting = p.getBool("surface_intensity_weighting");
+  surface_.intensity_min = kstrongest_.z_min;  // CFEAR: weights max(I − z_min, 0)
+  surface::validate(surface_);
+
+  RegistrationOptions o;
+  o.dof = 2;
+  o.cost = parseCost(p.getString("cost"));
+  o.loss = parseLoss(p.getString("loss"));
+  o.loss_scale = p.getDouble("loss_scale");
+  o.p2d_regularisation_m2 = p.getDouble("p2d_regularisation_m2");
+  o.similarity_weights = p.getString("weighting") == "similarity";
+  o.association_radius_m = p.getDouble("association_radius_m");
+  o.first_association_radius_m = p.getDouble("first_association_radius_m");
+  o.max_normal_angle_rad = p.getAngleRad("max_normal_angle_deg");
+  o.outer_iterations = p.getInt("outer_iterations");
+  o.max_inner_iterations = p.getInt("max_inner_iterations");
+  o.normalise_outer_cost = p.getBool("normalise_outer_cost");
+  registration_ = std::make_unique<CfearRegistration>(o);
+
+  window_keyframes_ = static_cast<std::size_t>(p.getInt("window_keyframes"));
+  keyframe_policy_.min_distance_m = p.getDouble("keyframe_distance_m");
+  keyframe_policy_.min_rotation_rad = p.getAngleRad("keyframe_rotation_deg");
+  motion_compensation_ = p.getBool("motion_compensation");
+  compensation_passes_ = p.getInt("compensation_passes");
+  scan_period_s_ = p.getDouble("scan_period_s");
+  T_base_radar_ = parseTransform(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
+  base_frame_id_ = p.getString("base_frame_id");
+  registration_sigma_m_ = p.getDouble("registration_sigma_m");
+  degraded_position_sigma_m_ = p.getDouble("degraded_position_sigma_m");
+  degraded_yaw_sigma_rad_ = p.getAngleRad("degraded_yaw_sigma_deg");
+}
+
+std::vector<PortSpec> CfearOdometry::inputs() const {
+  return {{"scan", DataKind::PolarScan, "spinning-radar polar image (per-row azimuths and stamps)"}};
+}
+
+std::vector<PortSpec> CfearOdometry::outputs() const {
+  return {{"pose", DataKind::Pose, "base pose per scan at the scan stamp (world <- base)"},
+          {"keyframe", DataKind::Keyframe, "keyframes with the compensated k-strongest cloud and surface points (base)"},
+          {"inliers", DataKind::RadarCloud, "the compensated k-strongest cloud of every scan (base frame)"}};
+}
+
+void CfearOdometry::process(std::size_t, const Message& msg, Emitter& out) {
+  const auto* scan = msg.get<PolarScan>();
+  if (!scan) throw std::invalid_argument("odometry.cfear: expected a polar_scan message");
+  if (!registration_) throw std::logic_error("odometry.cfear: process() before configure()");
+  processScan(*scan, out);
+}
+
+Mat6 CfearOdometry::covarianceFrom(const RegistrationResult& r, bool degraded) const {
+  if (!degraded) {
+    Eigen::LDLT<Mat6> ldlt(r.information);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+      const Mat6 cov = registration_sigma_m_ * registration_sigma_m_ * ldlt.solve(Mat6::Identity());
+      if (cov.allFinite() && (cov.diagonal().array() > 0.0).all()) return 0.5 * (cov + cov.transpose());
+    }
+  }
+  Mat6 cov = Mat6::Zero();
+  const double p2 = degraded_position_sigma_m_ * degraded_position_sigma_m_;
+  const double y2 = degraded_yaw_sigma_rad_ * degraded_yaw_sigma_rad_;
+  cov.diagonal() << p2, p2, 1e-6, 1e-6, 1e-6, y2;  // planar: z, roll, pitch held at 0
+  return cov;
+}
+
+CfearOdometry::Frame CfearOdometry::buildFrame(const RadarCloud& raw_base, const PlanarTwist* twist) const {
+  auto cloud = std::make_shared<RadarCloud>(raw_base);
+  if (twist) compensateMotion(*cloud, raw_base.extra.at("time_offset_s"), *twist);
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> intensity;
+  pts.reserve(cloud->size());
+  intensity.reserve(cloud->size());
+  for (std::size_t i = 0; i < cloud->size(); ++i) {
+    pts.emplace_back(cloud->xyz_m[i].x(), cloud->xyz_m[i].y());
+    intensity.push_back(cloud->power_db[i]);
+  }
+  Frame f;
+  const Eigen::Vector2d radar_origin = T_base_radar_.translation().head<2>();
+  for (const auto& sp : surface::computeSurfacePoints2d(pts, intensity, radar_origin, surface_))
+    f.surface_points.push_back(surface::toSurfacePoint3(sp));
+  f.cloud = std::move(cloud);
+  return f;
+}
+
+void CfearOdometry::compensatePendingKeyframes(Emitter& out) {
+  for (auto& kf : window_) {
+    if (!kf.raw_base) continue;
+    Frame f = buildFrame(*kf.raw_base, &twist_);
+    kf.target = registration_->prepareTarget(f.surface_points, kf.T_world_base);
+    kf.raw_base.reset();
+    if (kf.pending) {
+      kf.pending->cloud = f.cloud;
+      kf.pending->surface_points = std::move(f.surface_points);
+      out.emit(kKeyframeOut, makeMessage(kf.pending->stamp_ns, std::shared_ptr<const Keyframe>(kf.pending)));
+      kf.pending.reset();
+    }
+  }
+}
+
+void CfearOdometry::finish(Emitter& out) {
+  for (auto& kf : window_)
+    if (kf.pending) {
+      out.emit(kKeyframeOut, makeMessage(kf.pending->stamp_ns, std::shared_ptr<const Keyframe>(kf.pending)));
+      kf.pending.reset();
+    }
+}
+
+void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
+  const double dt_s = have_pose_ ? nsToSeconds(scan.stamp_ns - last_stamp_ns_) : 0.0;
+  if (have_pose_ && dt_s < 0.0)
+    throw std::invalid_argument("odometry.cfear: scan stamps go backwards (" + std::to_string(dt_s) + " s)");
+
+  // 1. k-strongest (sensor frame) with capture-time offsets per point, then into the base frame.
+  RadarCloud raw = features::kStrongest(scan, kstrongest_, base_frame_id_);
+  if (scan.azimuth_stamp_ns.empty() && scan.rows() > 0) {
+    // No per-row stamps: each azimuth at its fraction of the revolution.
+    const double period = (have_pose_ && dt_s > 0.0) ? dt_s : scan_period_s_;
+    auto& offset = raw.extra["time_offset_s"];
+    const auto& row = raw.extra["azimuth_index"];
+    for (std::size_t i = 0; i < offset.size(); ++i) offset[i] = static_cast<float>(period * row[i] / scan.rows());
+  }
+  for (auto& p : raw.xyz_m) p = (T_base_radar_ * p.cast<double>()).cast<float>();
+
+  // 2. Every point to the base pose at the scan stamp (velocity estimate), 2D surface points.
+  const bool had_twist = have_twist_;
+  Frame frame = buildFrame(raw, (motion_compensation_ && have_twist_) ? &twist_ : nullptr);
+
+  // 3. Pose: the first scan defines the world; later ones register to the keyframe window.
+  // Compensating with the previous scan's velocity and re-estimating the velocity from the
+  // result is a feedback loop: a registration of a scan distorted by a velocity error δ lands
+  // about δ·T/2 off (the mean distortion), which makes the next velocity error −δ/2 − ... : the
+  // error recursion has a root at −1 (marginally stable; measured: the yaw rate oscillates and
+  // grows through a 12°/s turn). A second pass — re-compensate with the velocity this scan's own
+  // registration implies, register again from there — turns the recursion into e_k = e_{k−1}/3.
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  RegistrationResult reg;
+  bool degraded = false;
+  if (have_pose_) {
+    Eigen::Isometry3d guess = T_world_last_ * integrateTwist(twist_, dt_s);
+    std::vector<std::shared_ptr<const TargetSet>> targets;
+    bool window_pending = false;
+    for (const auto& kf : window_) {
+      targets.push_back(kf.target);
+      window_pending = window_pending || kf.raw_base;
+    }
+    for (int pass = 0; pass < compensation_passes_; ++pass) {
+      if (pass > 0) {
+        // Against a keyframe that is itself still uncompensated, the uncompensated first pass is
+        // the consistent one (both smeared alike); compensating only the scan would bias it.
+        if (!motion_compensation_ || !(dt_s > 0.0) || window_pending) break;
+        const PlanarTwist implied = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
+        frame = buildFrame(raw, &implied);
+        guess = T_world_base;
+      }
+      const RegistrationResult r = registration_->alignToTargets(frame.surface_points, targets, guess).result;
+      if (!r.converged) {
+        if (pass == 0) degraded = true;
+        break;  // a failed refinement keeps the previous pass
+      }
+      reg = r;
+      T_world_base = r.T_target_source;
+    }
+    if (degraded) {
+      T_world_base = guess;
+      context_->count("degraded_scans");
+    }
+    // Constant velocity: the twist of this scan's motion (held through degraded scans).
+    if (!degraded && dt_s > 0.0) {
+      twist_ = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
+      have_twist_ = true;
+    }
+    distance_travelled_m_ += (T_world_last_.inverse() * T_world_base).translation().norm();
+  }
+  context_->count("scans");
+  if (motion_compensation_ && have_twist_ && !had_twist) {
+    // The first velocity estimate: rebuild what had to be built without one.
+    compensatePendingKeyframes(out);
+  }
+
+  PoseEstimate pose;
+  pose.stamp_ns = scan.stamp_ns;
+  pose.T_world_base = T_world_base;
+  pose.covariance = have_pose_ ? covarianceFrom(reg, degraded) : Mat6(Mat6::Identity() * 1e-9);
+  pose.velocity_base_mps = Eigen::Vector3d(twist_.vx_mps, twist_.vy_mps, 0.0);
+  pose.degraded = degraded;
+  out.emit(kPoseOut, makeMessage(scan.stamp_ns, pose));
+
+  // 4. Keyframe: the first scan, then whenever the policy says so (never from a degraded scan:
+  // its pose is only a prediction and would poison the window).
+  const bool first = !have_pose_;
+  const bool new_keyframe =
+      first || (!degraded && keyframe_policy_.isNewKeyframe(T_world_last_keyframe_, T_world_base));
+  // A keyframe is compensated with the final velocity (it serves many later scans); other scans
+  // keep the cloud of their last registration pass, which saves one surface-point extraction.
+  if (new_keyframe && motion_compensation_ && have_twist_) frame = buildFrame(raw, &twist_);
+  if (new_keyframe) {
+    auto kf = std::make_shared<Keyframe>();
+    kf->id = next_keyframe_id_++;
+    kf->stamp_ns = scan.stamp_ns;
+    kf->T_world_base = T_world_base;
+    kf->T_prev_this = first ? Eigen::Isometry3d::Identity() : T_world_last_keyframe_.inverse() * T_world_base;
+    kf->covariance_prev_this = first ? Mat6(Mat6::Identity() * 1e-9) : covarianceFrom(reg, false);
+    kf->distance_travelled_m = distance_travelled_m_;
+    kf->cloud = frame.cloud;
+    kf->surface_points = frame.surface_points;
+    WindowKeyframe w{kf->id, T_world_base, registration_->prepareTarget(frame.surface_points, T_world_base), nullptr,
+                     nullptr};
+    const bool wait = motion_compensation_ && !have_twist_;
+    if (wait) {
+      w.raw_base = std::make_shared<const RadarCloud>(raw);
+      w.pending = kf;
+    }
+    window_.push_back(std::move(w));
+    while (window_.size() > window_keyframes_) {
+      if (window_.front().pending) {  // leaving the window uncompensated: emit as it is
+        out.emit(kKeyframeOut, makeMessage(window_.front().pending->stamp_ns,
+                                           std::shared_ptr<const Keyframe>(window_.front().pending)));
+      }
+      window_.pop_front();
+    }
+    T_world_last_keyframe_ = T_world_base;
+    context_->count("keyframes");
+    if (!wait) out.emit(kKeyframeOut, makeMessage(scan.stamp_ns, std::shared_ptr<const Keyframe>(kf)));
+  }
+  out.emit(kInliersOut, makeMessage(scan.stamp_ns, frame.cloud));
+
+  have_pose_ = true;
+  last_stamp_ns_ = scan.stamp_ns;
+  T_world_last_ = T_world_base;
+}
+
+}  // namespace rslam::cfear

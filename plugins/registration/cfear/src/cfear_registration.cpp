@@ -1,0 +1,501 @@
+#include "rslam/registration/cfear_registration.hpp"
+
+#include <ceres/ceres.h>
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rslam::cfear {
+
+Cost parseCost(const std::string& name) {
+  if (name == "p2p") return Cost::PointToPoint;
+  if (name == "p2l") return Cost::PointToLine;
+  if (name == "p2d") return Cost::PointToDistribution;
+  throw std::invalid_argument("CFEAR registration: cost must be p2p, p2l or p2d, not '" + name + "'");
+}
+
+Loss parseLoss(const std::string& name) {
+  if (name == "huber") return Loss::Huber;
+  if (name == "cauchy") return Loss::Cauchy;
+  if (name == "none") return Loss::None;
+  throw std::invalid_argument("CFEAR registration: loss must be huber, cauchy or none, not '" + name + "'");
+}
+
+double similarity(double x, double y) {
+  const double sum = x + y;
+  if (!(sum > 0.0)) return 0.0;
+  return 2.0 * std::min(x, y) / sum;
+}
+
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// nanoflann reads the target means through this adaptor; the points live in TargetSet::Impl.
+struct MeanCloud {
+  std::vector<std::array<double, 3>> xyz;
+  std::size_t kdtree_get_point_count() const { return xyz.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return xyz[i][d]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const { return false; }
+};
+
+template <int D>
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MeanCloud>, MeanCloud, D,
+                                                   std::uint32_t>;
+
+// Whitening S (SᵀS = Σ'⁻¹) of Σ' = λ I + Σ: S = Lᵀ with L the Cholesky factor of Σ'⁻¹. Eigenvalues
+// are floored first so that λ = 0 with a degenerate Σ still gives a finite matrix.
+template <int D>
+Eigen::Matrix<double, D, D> whitening(const Eigen::Matrix<double, D, D>& cov, double lambda) {
+  using M = Eigen::Matrix<double, D, D>;
+  const M reg = cov + lambda * M::Identity();
+  Eigen::SelfAdjointEigenSolver<M> es(0.5 * (reg + reg.transpose()));
+  const auto eval = es.eigenvalues().cwiseMax(1e-9);
+  const M inv = es.eigenvectors() * eval.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+  Eigen::LLT<M> llt(0.5 * (inv + inv.transpose()));
+  return llt.matrixL().transpose();
+}
+
+// A source point reduced to what registration needs (dof 2: z components are 0).
+struct SourcePoint {
+  Eigen::Vector3d mean;
+  Eigen::Vector3d normal;
+  double planarity;
+  int count;
+};
+
+// One residual: r = A (T μ_s − μ_t) with A = I (p2p), n_tᵀ (p2l) or S (p2d); rows of A beyond
+// `rows` are unused.
+struct Correspondence {
+  Eigen::Vector3d source_mean;
+  Eigen::Vector3d target_mean;
+  Eigen::Matrix3d A;
+  int rows = 1;
+  double weight = 1.0;
+};
+
+// ---- 2D cost functions with analytic Jacobians (the odometry hot path) ----------------------
+// Parameters [x, y, yaw]; p = R(yaw) μ_s + t.
+template <int Rows>
+class PlanarResidual : public ceres::SizedCostFunction<Rows, 3> {
+ public:
+  PlanarResidual(const Correspondence& c)
+      : mu_s_(c.source_mean.head<2>()), mu_t_(c.target_mean.head<2>()), A_(c.A.topLeftCorner<Rows, 2>()) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* x = parameters[0];
+    const double c = std::cos(x[2]), s = std::sin(x[2]);
+    const Eigen::Vector2d p(c * mu_s_.x() - s * mu_s_.y() + x[0], s * mu_s_.x() + c * mu_s_.y() + x[1]);
+    Eigen::Map<Eigen::Matrix<double, Rows, 1>> r(residuals);
+    r = A_ * (p - mu_t_);
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, Rows, 3, Eigen::RowMajor>> J(jacobians[0]);
+      const Eigen::Vector2d dp_dyaw(-s * mu_s_.x() - c * mu_s_.y(), c * mu_s_.x() - s * mu_s_.y());
+      J.template leftCols<2>() = A_;
+      J.col(2) = A_ * dp_dyaw;
+    }
+    return true;
+  }
+
+ private:
+  Eigen::Vector2d mu_s_, mu_t_;
+  Eigen::Matrix<double, Rows, 2> A_;
+};
+
+// ---- 3D cost functions (autodiff): translation t[3], unit quaternion q[4] (x, y, z, w) ------
+template <int Rows>
+struct SpatialResidual {
+  explicit SpatialResidual(const Correspondence& c)
+      : mu_s_(c.source_mean), mu_t_(c.target_mean), A_(c.A.topRows<Rows>()) {}
+
+  template <typename T>
+  bool operator()(const T* t, const T* q, T* out) const {
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> trans(t);
+    Eigen::Map<const Eigen::Quaternion<T>> rot(q);
+    const Eigen::Matrix<T, 3, 1> p = rot * mu_s_.cast<T>() + trans;
+    Eigen::Map<Eigen::Matrix<T, Rows, 1>> r(out);
+    r = A_.template cast<T>() * (p - mu_t_.template cast<T>());
+    return true;
+  }
+
+  Eigen::Vector3d mu_s_, mu_t_;
+  Eigen::Matrix<double, Rows, 3> A_;
+};
+
+// Derivative ρ'(s) of the robust loss at squared residual norm s (for the information matrix).
+double lossDerivative(Loss loss, double scale, double s) {
+  switch (loss) {
+    case Loss::Huber: {
+      const double b = scale * scale;
+      return s <= b ? 1.0 : scale / std::sqrt(s);
+    }
+    case Loss::Cauchy: return 1.0 / (1.0 + s / (scale * scale));
+    case Loss::None: return 1.0;
+  }
+  return 1.0;
+}
+
+Eigen::Isometry3d planarPose(double x, double y, double yaw) { return Pose2{x, y, yaw}.toIsometry3(); }
+
+// Projects a pose onto the plane (x, y, yaw); z, roll and pitch are dropped.
+Eigen::Isometry3d toPlanar(const Eigen::Isometry3d& T) { return Pose2::fromIsometry3(T).toIsometry3(); }
+
+bool isFinite(const Eigen::Isometry3d& T) { return T.matrix().allFinite(); }
+
+}  // namespace
+
+// ---- TargetSet --------------------------------------------------------------------------------
+
+struct TargetSet::Impl {
+  int dof = 2;
+  std::vector<Eigen::Vector3d> mean, normal;
+  std::vector<Eigen::Matrix3d> whitening;  // p2d only (top-left 2×2 used for dof 2)
+  std::vector<double> planarity;
+  std::vector<int> count;
+  MeanCloud cloud;
+  std::unique_ptr<KdTree<2>> tree2;
+  std::unique_ptr<KdTree<3>> tree3;
+
+  // Nearest target mean to p; false when the set is empty or it is farther than radius.
+  bool nearest(const Eigen::Vector3d& p, double radius_m, std::uint32_t& index) const {
+    if (mean.empty()) return false;
+    double d2 = 0.0;
+    std::size_t found = 0;
+    if (dof == 2) found = tree2->knnSearch(p.data(), 1, &index, &d2);
+    else found = tree3->knnSearch(p.data(), 1, &index, &d2);
+    return found == 1 && d2 <= radius_m * radius_m;
+  }
+};
+
+TargetSet::TargetSet(const std::vector<SurfacePoint>& points, const Eigen::Isometry3d& T_common_target,
+                     const RegistrationOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (options.dof != 2 && options.dof != 3)
+    throw std::invalid_argument("CFEAR registration: dof must be 2 or 3, got " + std::to_string(options.dof));
+  Impl& s = *impl_;
+  s.dof = options.dof;
+  const bool planar = options.dof == 2;
+  const Eigen::Isometry3d T = planar ? toPlanar(T_common_target) : T_common_target;
+  const Eigen::Matrix3d R = T.linear();
+  const bool p2d = options.cost == Cost::PointToDistribution;
+  for (const auto& sp : points) {
+    Eigen::Vector3d m = T * sp.mean_m;
+    Eigen::Vector3d n = R * sp.normal;
+    if (planar) {
+      m.z() = 0.0;
+      n.z() = 0.0;
+    }
+    // A point without a usable normal cannot pass the normal gate; skip it here once.
+    if (!m.allFinite() || !n.allFinite() || n.norm() < 1e-6) continue;
+    n.normalize();
+    s.mean.push_back(m);
+    s.normal.push_back(n);
+    s.planarity.push_back(sp.planarity);
+    s.count.push_back(sp.count);
+    if (p2d) {
+      const Eigen::Matrix3d cov = R * sp.covariance * R.transpose();
+      Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+      if (planar) W.topLeftCorner<2, 2>() = whitening<2>(cov.topLeftCorner<2, 2>(), options.p2d_regularisation_m2);
+      else W = whitening<3>(cov, options.p2d_regularisation_m2);
+      s.whitening.push_back(W);
+    }
+    s.cloud.xyz.push_back({m.x(), m.y(), m.z()});
+  }
+  const nanoflann::KDTreeSingleIndexAdaptorParams params(10);
+  if (planar) s.tree2 = std::make_unique<KdTree<2>>(2, s.cloud, params);
+  else s.tree3 = std::make_unique<KdTree<3>>(3, s.cloud, params);
+}
+
+TargetSet::~TargetSet() = default;
+std::size_t TargetSet::size() const { return impl_->mean.size(); }
+int TargetSet::dof() const { return impl_->dof; }
+
+// ---- registration -----------------------------------------------------------------------------
+
+CfearRegistration::CfearRegistration(RegistrationOptions options) : options_(std::move(options)) {
+  if (options_.dof != 2 && options_.dof != 3)
+    throw std::invalid_argument("CFEAR registration: dof must be 2 or 3, got " + std::to_string(options_.dof));
+  if (options_.outer_iterations < 1 || options_.max_inner_iterations < 1)
+    throw std::invalid_argument("CFEAR registration: outer_iterations and max_inner_iterations must be >= 1");
+  if (!(options_.association_radius_m > 0.0) || !(options_.first_association_radius_m > 0.0))
+    throw std::invalid_argument("CFEAR registration: association radii must be > 0");
+  if (!(options_.loss_scale > 0.0)) throw std::invalid_argument("CFEAR registration: loss_scale must be > 0");
+}
+
+std::shared_ptr<const TargetSet> CfearRegistration::prepareTarget(const std::vector<SurfacePoint>& points,
+                                                                  const Eigen::Isometry3d& T_common_target) const {
+  return std::make_shared<TargetSet>(points, T_common_target, options_);
+}
+
+CfearResult CfearRegistration::align(const std::vector<SurfacePoint>& source, const std::vector<SurfacePoint>& target,
+                                     const Eigen::Isometry3d& initial_guess_target_source) const {
+  return alignToTargets(source, {prepareTarget(target)}, initial_guess_target_source);
+}
+
+namespace {
+
+class Solver {
+ public:
+  Solver(const RegistrationOptions& o, const std::vector<SurfacePoint>& source,
+         const std::vector<std::shared_ptr<const TargetSet>>& targets)
+      : o_(o), targets_(targets), planar_(o.dof == 2), cos_max_angle_(std::cos(o.max_normal_angle_rad)) {
+    for (const auto& sp : source) {
+      SourcePoint p{sp.mean_m, sp.normal, sp.planarity, sp.count};
+      if (planar_) {
+        p.mean.z() = 0.0;
+        p.normal.z() = 0.0;
+      }
+      if (!p.mean.allFinite() || !p.normal.allFinite() || p.normal.norm() < 1e-6) continue;
+      p.normal.normalize();
+      source_.push_back(p);
+    }
+  }
+
+  std::vector<Correspondence> associate(const Eigen::Isometry3d& T, double radius_m) const {
+    std::vector<Correspondence> out;
+    const Eigen::Matrix3d R = T.linear();
+    for (const auto& sp : source_) {
+      const Eigen::Vector3d p = T * sp.mean;
+      const Eigen::Vector3d n = R * sp.normal;
+      for (const auto& target : targets_) {
+        const auto& t = target->impl();
+        std::uint32_t j = 0;
+        if (!t.nearest(p, radius_m, j)) continue;
+        const double cos_angle = n.dot(t.normal[j]);
+        if (cos_angle < cos_max_angle_) continue;
+        Correspondence c;
+        c.source_mean = sp.mean;
+        c.target_mean = t.mean[j];
+        c.A.setZero();
+        switch (o_.cost) {
+          case Cost::PointToPoint:
+            if (planar_) c.A.topLeftCorner<2, 2>().setIdentity();
+            else c.A.setIdentity();
+            c.rows = planar_ ? 2 : 3;
+            break;
+          case Cost::PointToLine:
+            c.A.row(0) = t.normal[j].transpose();
+            c.rows = 1;
+            break;
+          case Cost::PointToDistribution:
+            c.A = t.whitening[j];
+            c.rows = planar_ ? 2 : 3;
+            break;
+        }
+        c.weight = o_.similarity_weights
+                       ? similarity(sp.count, t.count[j]) + similarity(sp.planarity, t.planarity[j]) + cos_angle
+                       : 1.0;
+        if (c.weight <= 0.0) continue;  // e.g. both counts and planarities 0 and normals at 90°
+        out.push_back(c);
+      }
+    }
+    return out;
+  }
+
+  struct Step {
+    Eigen::Isometry3d T;
+    double cost = 0.0;
+    int iterations = 0;
+    bool usable = false;
+  };
+
+  Step solve(const Eigen::Isometry3d& T0, const std::vector<Correspondence>& corr) const {
+    ceres::Problem::Options problem_options;
+    problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    // One robust kernel shared by all residuals; each residual scales it by its weight.
+    std::unique_ptr<ceres::LossFunction> base_loss;
+    if (o_.loss == Loss::Huber) base_loss = std::make_unique<ceres::HuberLoss>(o_.loss_scale);
+    else if (o_.loss == Loss::Cauchy) base_loss = std::make_unique<ceres::CauchyLoss>(o_.loss_scale);
+
+    std::array<double, 3> xyyaw{};
+    std::array<double, 3> t{};
+    std::array<double, 4> q{};
+    if (planar_) {
+      const Pose2 p = Pose2::fromIsometry3(T0);
+      xyyaw = {p.x_m, p.y_m, p.yaw_rad};
+    } else {
+      const Eigen::Quaterniond q0 = Eigen::Quaterniond(T0.linear()).normalized();
+      t = {T0.translation().x(), T0.translation().y(), T0.translation().z()};
+      q = {q0.x(), q0.y(), q0.z(), q0.w()};
+    }
+    for (const auto& c : corr) {
+      auto* loss = new ceres::ScaledLoss(base_loss.get(), c.weight, ceres::DO_NOT_TAKE_OWNERSHIP);
+      ceres::CostFunction* f = nullptr;
+      if (planar_) {
+        if (c.rows == 1) f = new PlanarResidual<1>(c);
+        else f = new PlanarResidual<2>(c);
+        problem.AddResidualBlock(f, loss, xyyaw.data());
+      } else {
+        if (c.rows == 1) f = new ceres::AutoDiffCostFunction<SpatialResidual<1>, 1, 3, 4>(new SpatialResidual<1>(c));
+        else f = new ceres::AutoDiffCostFunction<SpatialResidual<3>, 3, 3, 4>(new SpatialResidual<3>(c));
+        problem.AddResidualBlock(f, loss, t.data(), q.data());
+      }
+    }
+    if (!planar_) problem.SetManifold(q.data(), new ceres::EigenQuaternionManifold);
+
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = o_.max_inner_iterations;
+    options.num_threads = 1;  // deterministic
+    options.logging_type = ceres::SILENT;
+    options.minimizer_progress_to_stdout = false;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+
+    Step step;
+    step.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
+    step.cost = summary.final_cost;
+    step.iterations = static_cast<int>(summary.iterations.size());
+    if (planar_) {
+      step.T = planarPose(xyyaw[0], xyyaw[1], xyyaw[2]);
+    } else {
+      step.T = Eigen::Isometry3d::Identity();
+      step.T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+      step.T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+    }
+    step.usable = step.usable && isFinite(step.T);
+    return step;
+  }
+
+  // Σ w ρ'(‖r‖²) JᵀJ with J the Jacobian of each residual with respect to a right perturbation
+  // T·Exp([δt, δθ]) (base frame), in the [x y z roll pitch yaw] layout.
+  Mat6 information(const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) const {
+    Mat6 H = Mat6::Zero();
+    const Eigen::Matrix3d R = T.linear();
+    for (const auto& c : corr) {
+      const Eigen::Matrix<double, 3, 6> Jp = [&] {
+        Eigen::Matrix<double, 3, 6> J;
+        J.leftCols<3>() = R;
+        Eigen::Matrix3d skew;
+        const Eigen::Vector3d& m = c.source_mean;
+        skew << 0, -m.z(), m.y(), m.z(), 0, -m.x(), -m.y(), m.x(), 0;
+        J.rightCols<3>() = -R * skew;
+        return J;
+      }();
+      const Eigen::Matrix<double, 3, 6> J = c.A * Jp;  // unused rows of A are 0
+      const Eigen::Vector3d r = c.A * (T * c.source_mean - c.target_mean);
+      const double w = c.weight * lossDerivative(o_.loss, o_.loss_scale, r.squaredNorm());
+      H.noalias() += w * J.transpose() * J;
+    }
+    if (planar_) {
+      // The planar problem has no z/roll/pitch; the skew terms above put z-dependence there only
+      // through μ_z = 0, so clear those rows/columns and mark the axes as held fixed.
+      for (int k : {2, 3, 4}) {
+        H.row(k).setZero();
+        H.col(k).setZero();
+        H(k, k) = o_.planar_fixed_axis_information;
+      }
+    }
+    return H;
+  }
+
+  int sourceSize() const { return static_cast<int>(source_.size()); }
+
+ private:
+  const RegistrationOptions& o_;
+  const std::vector<std::shared_ptr<const TargetSet>>& targets_;
+  bool planar_;
+  double cos_max_angle_;
+  std::vector<SourcePoint> source_;
+};
+
+}  // namespace
+
+CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& source,
+                                              const std::vector<std::shared_ptr<const TargetSet>>& targets,
+                                              const Eigen::Isometry3d& initial_guess_common_source) const {
+  for (const auto& t : targets)
+    if (!t || t->dof() != options_.dof)
+      throw std::invalid_argument("CFEAR registration: a target set is null or was prepared for another dof");
+
+  Solver solver(options_, source, targets);
+  const bool planar = options_.dof == 2;
+  const Eigen::Isometry3d guess = planar ? toPlanar(initial_guess_common_source) : initial_guess_common_source;
+  const int min_corr = options_.min_correspondences > 0 ? options_.min_correspondences : (planar ? 3 : 6);
+
+  CfearResult out;
+  out.result.T_target_source = guess;
+  out.result.source_size = static_cast<int>(source.size());
+  int target_size = 0;
+  for (const auto& t : targets) target_size += static_cast<int>(t->size());
+  out.result.target_size = target_size;
+  out.result.information = Mat6::Zero();
+
+  if (!isFinite(guess)) {
+    out.stop_reason = "solver_failed";
+    return out;
+  }
+
+  Eigen::Isometry3d T = guess;
+  std::vector<Correspondence> accepted;
+  double prev_cost = std::numeric_limits<double>::infinity();
+  double prev_compared = prev_cost;
+  bool have_estimate = false;
+  out.stop_reason = "max_outer_iterations";
+  for (int it = 0; it < options_.outer_iterations; ++it) {
+    OuterIteration rec;
+    rec.association_radius_m = it == 0 ? options_.first_association_radius_m : options_.association_radius_m;
+    std::vector<Correspondence> corr = solver.associate(T, rec.association_radius_m);
+    rec.correspondences = static_cast<int>(corr.size());
+    if (rec.correspondences < min_corr) {
+      // Before any estimate: nothing to register. Later: keep the last estimate.
+      out.trace.push_back(rec);
+      out.stop_reason = have_estimate ? "too_few_correspondences" : "no_correspondences";
+      break;
+    }
+    const auto step = solver.solve(T, corr);
+    rec.cost = step.cost;
+    rec.inner_iterations = step.iterations;
+    out.inner_iterations += step.iterations;
+    if (!step.usable) {
+      out.trace.push_back(rec);
+      out.stop_reason = "solver_failed";
+      break;
+    }
+    rec.compared_cost = options_.normalise_outer_cost ? step.cost / rec.correspondences : step.cost;
+    if (have_estimate && rec.compared_cost > prev_compared) {
+      // The re-association made things worse: keep the previous estimate (CFEAR's revert).
+      rec.reverted = true;
+      out.trace.push_back(rec);
+      out.reverted = true;
+      out.stop_reason = "cost_rose";
+      break;
+    }
+    const double relative = have_estimate ? (prev_compared - rec.compared_cost) /
+                                                std::max(prev_compared, std::numeric_limits<double>::min())
+                                          : 1.0;
+    T = step.T;
+    prev_cost = step.cost;
+    prev_compared = rec.compared_cost;
+    accepted = std::move(corr);
+    have_estimate = true;
+    out.trace.push_back(rec);
+    if (relative < options_.min_relative_improvement) {
+      out.stop_reason = "converged";
+      break;
+    }
+  }
+
+  out.result.iterations = static_cast<int>(out.trace.size());
+  if (!have_estimate) {
+    // Nothing usable: the guess is returned unchanged, flagged as not converged.
+    out.result.correspondences = 0;
+    return out;
+  }
+  out.result.T_target_source = T;
+  out.result.final_cost = prev_cost;
+  out.result.correspondences = static_cast<int>(accepted.size());
+  out.result.information = solver.information(T, accepted);
+  out.result.converged = out.result.information.allFinite();
+  if (!out.result.converged) out.result.information = Mat6::Zero();
+  return out;
+}
+
+}  // namespace rslam::cfear

@@ -1,0 +1,244 @@
+// odometry.cfear driven directly on the synthetic spinning-radar sequence of synthetic_polar.hpp
+// (walls and poles, 4 m/s, a 36° turn, real per-azimuth motion distortion). The harness (Context,
+// Emitter) is scaffolding; the node is the real plugin class.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "rslam/cfear/cfear_odometry.hpp"
+#include "synthetic_polar.hpp"
+
+using namespace rslam;
+using rslam::cfear::CfearOdometry;
+using namespace rslam::testing::polar;
+
+namespace {
+
+class TestContext : public Context {
+ public:
+  std::uint64_t seed() const override { return 7; }
+  const std::string& nodeName() const override { return name_; }
+  void log(LogLevel, const std::string& m) override { logs.push_back(m); }
+  std::string resolvePath(const std::string& p) const override { return p; }
+  std::string runDirectory() const override { return ""; }
+  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override {
+    throw std::runtime_error("TestContext: no component plugins");
+  }
+  void count(const std::string& c, double inc) override { counters[c] += inc; }
+  double counter(const std::string& c) const {
+    auto it = counters.find(c);
+    return it == counters.end() ? 0.0 : it->second;
+  }
+  std::map<std::string, double> counters;
+  std::vector<std::string> logs;
+
+ private:
+  std::string name_ = "odometry";
+};
+
+class RecordingEmitter : public Emitter {
+ public:
+  void emit(std::size_t port, Message msg) override { by_port[port].push_back(std::move(msg)); }
+  std::map<std::size_t, std::vector<Message>> by_port;
+};
+
+Params defaults(const std::map<std::string, ParamValue>& overrides = {}) {
+  Params p;
+  const ParamSchema schema = CfearOdometry::schema();
+  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
+  for (const auto& [k, v] : overrides) p.set(k, v);
+  return p;
+}
+
+struct Run {
+  std::vector<PoseEstimate> poses;
+  std::vector<Keyframe> keyframes;
+  std::size_t inlier_clouds = 0;
+  TestContext ctx;
+};
+
+std::unique_ptr<Run> runOdometry(const std::map<std::string, ParamValue>& overrides = {}) {
+  auto run = std::make_unique<Run>();
+  CfearOdometry odom;
+  odom.configure(defaults(overrides), run->ctx);
+  RecordingEmitter out;
+  for (const auto& scan : sequence()) odom.process(0, makeMessage(scan.stamp_ns, scan), out);
+  for (const auto& m : out.by_port[CfearOdometry::kPoseOut]) run->poses.push_back(*m.get<PoseEstimate>());
+  for (const auto& m : out.by_port[CfearOdometry::kKeyframeOut]) run->keyframes.push_back(*m.get<Keyframe>());
+  run->inlier_clouds = out.by_port[CfearOdometry::kInliersOut].size();
+  return run;
+}
+
+struct Errors {
+  double max_translation_m = 0.0, max_yaw_deg = 0.0, final_translation_m = 0.0, path_length_m = 0.0;
+};
+
+Errors errorsOf(const std::vector<PoseEstimate>& poses) {
+  const Truth& gt_path = truth();
+  Errors e;
+  for (const auto& p : poses) {
+    const Eigen::Isometry3d gt = gt_path.pose(nsToSeconds(p.stamp_ns));
+    const double dt = (gt.translation() - p.T_world_base.translation()).norm();
+    const double dyaw = std::abs(std::remainder(Pose2::fromIsometry3(gt).yaw_rad -
+                                                    Pose2::fromIsometry3(p.T_world_base).yaw_rad,
+                                                2.0 * kPi)) /
+                        kDeg;
+    e.max_translation_m = std::max(e.max_translation_m, dt);
+    e.max_yaw_deg = std::max(e.max_yaw_deg, dyaw);
+    e.final_translation_m = dt;
+  }
+  e.path_length_m = gt_path.v * nsToSeconds(poses.back().stamp_ns);
+  return e;
+}
+
+TEST(CfearOdometry, TracksSyntheticDrive) {
+  const auto run = runOdometry();
+  ASSERT_EQ(run->poses.size(), sequence().size());
+  EXPECT_EQ(run->inlier_clouds, sequence().size());
+  EXPECT_EQ(run->ctx.counter("degraded_scans"), 0.0);
+  const Errors e = errorsOf(run->poses);
+  std::printf("CFEAR odometry: path %.1f m, max error %.3f m / %.3f deg, final %.3f m\n", e.path_length_m,
+              e.max_translation_m, e.max_yaw_deg, e.final_translation_m);
+  // Measured 0.27 m / 0.96°: the yaw lags while the yaw rate ramps (12°/s²), which a
+  // constant-velocity compensation cannot follow; straight driving alone stays within 4 cm.
+  EXPECT_LT(e.max_translation_m, 0.4);  // 1.3 % of the 31 m drive
+  EXPECT_LT(e.max_yaw_deg, 1.3);
+  EXPECT_LT(e.final_translation_m, 0.35);
+  for (const auto& p : run->poses) {
+    EXPECT_FALSE(p.degraded);
+    EXPECT_TRUE(p.covariance.allFinite());
+    EXPECT_GT(p.covariance(0, 0), 0.0);
+  }
+  // The velocity estimate ends near the truth (4 m/s forward, straight).
+  EXPECT_NEAR(run->poses.back().velocity_base_mps.x(), 4.0, 0.2);
+  EXPECT_NEAR(run->poses.back().velocity_base_mps.y(), 0.0, 0.2);
+}
+
+TEST(CfearOdometry, KeyframesFollowThePolicyAndChain) {
+  const auto run = runOdometry();
+  const auto& kfs = run->keyframes;
+  ASSERT_GE(kfs.size(), 10u);  // 31 m at > 1.5 m per keyframe: at least ~15 expected
+  EXPECT_EQ(run->ctx.counter("keyframes"), static_cast<double>(kfs.size()));
+  for (std::size_t i = 0; i < kfs.size(); ++i) {
+    EXPECT_EQ(kfs[i].id, static_cast<std::int64_t>(i));
+    ASSERT_TRUE(kfs[i].cloud);
+    EXPECT_GT(kfs[i].cloud->size(), 100u);
+    EXPECT_EQ(kfs[i].cloud->frame_id, "base_link");
+    EXPECT_GT(kfs[i].surface_points.size(), 30u);
+    if (i == 0) continue;
+    const Eigen::Isometry3d chained = kfs[i - 1].T_world_base * kfs[i].T_prev_this;
+    EXPECT_TRUE(chained.isApprox(kfs[i].T_world_base, 1e-9));
+    const Eigen::Isometry3d d = kfs[i].T_prev_this;
+    const bool moved = d.translation().norm() > 1.5 || Eigen::AngleAxisd(d.linear()).angle() > 5.0 * kDeg;
+    EXPECT_TRUE(moved) << "keyframe " << i;
+    EXPECT_GT(kfs[i].distance_travelled_m, kfs[i - 1].distance_travelled_m);
+  }
+}
+
+TEST(CfearOdometry, MotionCompensationReducesError) {
+  const auto with = runOdometry();
+  const auto without = runOdometry({{"motion_compensation", false}});
+  const Errors a = errorsOf(with->poses), b = errorsOf(without->poses);
+  std::printf("max error with compensation %.3f m, without %.3f m\n", a.max_translation_m, b.max_translation_m);
+  EXPECT_LT(a.max_translation_m, b.max_translation_m);
+}
+
+TEST(CfearOdometry, OtherCostsAndWindowsTrackToo) {
+  struct Case {
+    std::string cost;
+    std::int64_t window, passes;
+    double max_m, max_deg;
+  };
+  // CFEAR-1 (one keyframe) and CFEAR's single compensation pass are expected to be worse; they
+  // must still track (measured 0.97 m / 3.0° and ~0.3 m / ~1°).
+  for (const auto& c : {Case{"p2d", 4, 2, 0.4, 1.3}, Case{"p2p", 4, 2, 0.45, 1.3}, Case{"p2l", 1, 2, 1.5, 4.0},
+                        Case{"p2l", 4, 1, 0.6, 2.0}}) {
+    const auto run =
+        runOdometry({{"cost", c.cost}, {"window_keyframes", c.window}, {"compensation_passes", c.passes}});
+    const Errors e = errorsOf(run->poses);
+    std::printf("%s window %lld passes %lld: max error %.3f m / %.3f deg\n", c.cost.c_str(),
+                static_cast<long long>(c.window), static_cast<long long>(c.passes), e.max_translation_m, e.max_yaw_deg);
+    EXPECT_LT(e.max_translation_m, c.max_m) << c.cost << " window " << c.window;
+    EXPECT_LT(e.max_yaw_deg, c.max_deg) << c.cost << " window " << c.window;
+  }
+}
+
+TEST(CfearOdometry, Deterministic) {
+  const auto a = runOdometry(), b = runOdometry();
+  ASSERT_EQ(a->poses.size(), b->poses.size());
+  for (std::size_t i = 0; i < a->poses.size(); ++i) {
+    EXPECT_EQ(a->poses[i].T_world_base.matrix(), b->poses[i].T_world_base.matrix());
+    EXPECT_EQ(a->poses[i].covariance, b->poses[i].covariance);
+  }
+}
+
+TEST(CfearOdometry, EmptyScansAreDegradedNotFatal) {
+  TestContext ctx;
+  CfearOdometry odom;
+  odom.configure(defaults(), ctx);
+  RecordingEmitter out;
+  for (int i = 0; i < 3; ++i) {
+    PolarScan s;
+    s.stamp_ns = secondsToNs(0.25 * i);
+    s.range_resolution_m = 0.175;
+    s.bins = 50;
+    for (int r = 0; r < 40; ++r) s.azimuth_rad.push_back(2.0 * kPi * r / 40);
+    s.power.assign(40 * 50, 10.0f);  // nothing above z_min
+    odom.process(0, makeMessage(s.stamp_ns, s), out);
+  }
+  ASSERT_EQ(out.by_port[CfearOdometry::kPoseOut].size(), 3u);
+  EXPECT_EQ(ctx.counter("degraded_scans"), 2.0);
+  for (const auto& m : out.by_port[CfearOdometry::kPoseOut]) {
+    EXPECT_TRUE(m.get<PoseEstimate>()->T_world_base.matrix().allFinite());
+    EXPECT_TRUE(m.get<PoseEstimate>()->covariance.allFinite());
+  }
+  EXPECT_THROW(odom.process(0, makeMessage<RadarCloud>(0, RadarCloud{}), out), std::invalid_argument);
+}
+
+TEST(CfearOdometry, TwistIntegrationRoundTrips) {
+  const cfear::PlanarTwist w{3.0, -0.5, 0.4};
+  const Eigen::Isometry3d T = cfear::integrateTwist(w, 0.5);
+  const cfear::PlanarTwist back = cfear::twistBetween(T, 0.5);
+  EXPECT_NEAR(back.vx_mps, 3.0, 1e-12);
+  EXPECT_NEAR(back.vy_mps, -0.5, 1e-12);
+  EXPECT_NEAR(back.yaw_rate_radps, 0.4, 1e-12);
+  // Composition: Exp(ξ a) Exp(ξ b) = Exp(ξ (a + b)).
+  EXPECT_TRUE((cfear::integrateTwist(w, 0.2) * cfear::integrateTwist(w, 0.3)).isApprox(T, 1e-12));
+
+  // A static point seen at time τ from the moving base lands where the base at τ = 0 sees it.
+  RadarCloud c;
+  const Eigen::Vector3d world_point(10.0, 2.0, 0.0);
+  const Eigen::Isometry3d T_0_tau = cfear::integrateTwist(w, 0.2);
+  c.push_back((T_0_tau.inverse() * world_point).cast<float>(), 0, 0);
+  cfear::compensateMotion(c, {0.2f}, w);
+  EXPECT_LT((c.xyz_m[0].cast<double>() - world_point).norm(), 1e-5);
+}
+
+}  // namespace
+
+#include "rslam/framework/registry.hpp"
+
+namespace {
+
+TEST(CfearOdometryPlugin, LoadsWithPortsAndSchema) {
+  PluginRegistry reg({RSLAM_PLUGIN_DIR});
+  const auto& d = reg.find("odometry.cfear");
+  EXPECT_EQ(d.role, Role::Odometry);
+  for (const char* key : {"k", "z_min", "min_distance_m", "window_keyframes", "cost", "keyframe_distance_m",
+                          "keyframe_rotation_deg", "motion_compensation", "compensation_passes"})
+    EXPECT_NE(d.schema.find(key), nullptr) << key;
+  auto node = std::dynamic_pointer_cast<Odometry>(reg.create("odometry.cfear"));
+  ASSERT_TRUE(node);
+  ASSERT_EQ(node->inputs().size(), 1u);
+  EXPECT_EQ(node->inputs()[0].kind, DataKind::PolarScan);
+  const auto outs = node->outputs();
+  ASSERT_EQ(outs.size(), 3u);
+  EXPECT_EQ(outs[0].kind, DataKind::Pose);
+  EXPECT_EQ(outs[1].kind, DataKind::Keyframe);
+  EXPECT_EQ(outs[2].kind, DataKind::RadarCloud);
+}
+
+}  // namespace

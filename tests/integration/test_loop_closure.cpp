@@ -1,0 +1,57 @@
+// The paper's system end to end on the simulated small world (a ~100 m forest loop driven
+// twice), with the shipped forest models (trained on seed 101; this test uses seed 303).
+#include <gtest/gtest.h>
+
+#include <boost/filesystem.hpp>
+#include <map>
+
+#include "rslam/framework/config.hpp"
+#include "rslam/framework/executor.hpp"
+#include "rslam/framework/pipeline.hpp"
+
+using namespace rslam;
+
+namespace {
+const std::string kConfig = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv.yaml";
+
+RunResult runSmall(const std::vector<std::string>& extra) {
+  ConfigNode root = loadConfigFile(kConfig);
+  for (const auto& o : std::vector<std::string>{"nodes.data.params.world=small", "nodes.data.params.seed=303"})
+    applyOverride(root, o);
+  for (const auto& o : extra) applyOverride(root, o);
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, kConfig)));
+  PipelineSpec spec = buildPipeline(root, kConfig, registry);
+  RunOptions options;
+  options.out_dir = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%")).string();
+  options.quiet = true;
+  return runPipeline(spec, registry, options);
+}
+}  // namespace
+
+TEST(LoopClosure, SlamBeatsOdometryOnTheSmallWorldWithoutDangerousFailures) {
+  const RunResult r = runSmall({});
+  ASSERT_TRUE(r.ok) << r.error;
+  const RunMetrics& m = r.metrics;
+  ASSERT_TRUE(m.odometry.ate_m && m.slam.ate_m);
+  EXPECT_GE(m.loops_accepted, 1u);
+  EXPECT_LT(*m.slam.ate_m, *m.odometry.ate_m) << "odometry ATE " << *m.odometry.ate_m << " m, SLAM " << *m.slam.ate_m;
+  ASSERT_TRUE(m.dangerous_failures.has_value());
+  EXPECT_EQ(*m.dangerous_failures, 0u);
+  EXPECT_GT(m.loop_candidates, m.loops_accepted);  // candidates were judged, not all believed
+}
+
+TEST(LoopClosure, VerifierThatRejectsEverythingLeavesTheOdometry) {
+  const RunResult r = runSmall({"nodes.loops.params.threshold=1.0"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.metrics.loops_accepted, 0u);
+  EXPECT_GT(r.metrics.loop_candidates, 0u);
+  // With no loop edge the optimised keyframes are the odometry keyframes.
+  std::map<StampNs, Eigen::Isometry3d> odom;
+  for (const auto& p : r.odometry) odom[p.stamp_ns] = p.T_world_base;
+  ASSERT_FALSE(r.slam.empty());
+  for (const auto& p : r.slam) {
+    auto it = odom.find(p.stamp_ns);
+    ASSERT_NE(it, odom.end());
+    EXPECT_LT((it->second.translation() - p.T_world_base.translation()).norm(), 1e-6);
+  }
+}
