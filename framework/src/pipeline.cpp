@@ -315,6 +315,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
   static const std::vector<std::string> node_keys = {"name", "plugin", "params", "inputs"};
   static const std::regex name_re("[A-Za-z_][A-Za-z0-9_]*");
   std::map<std::string, std::size_t> by_name;
+  std::set<std::string> invalid_names;  // nodes already reported: edges to them are not reported again
   std::vector<const ConfigNode*> input_nodes;
   for (const auto& n : nodes->items) {
     if (!n.isMap()) {
@@ -329,6 +330,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
       continue;
     }
     pn.name = name->scalar;
+    invalid_names.insert(pn.name);  // until it passes every check below
     const std::string ctx = "node '" + pn.name + "'";
     if (!std::regex_match(pn.name, name_re))
       problems.push_back(where(*name) + ": " + ctx + ": names may use letters, digits and '_' only");
@@ -380,6 +382,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
       problems.push_back(where(*plugin) + ": " + pctx + ": failed to declare its ports: " + e.what());
       continue;
     }
+    invalid_names.erase(pn.name);
     by_name[pn.name] = spec.nodes.size();
     spec.nodes.push_back(std::move(pn));
     input_nodes.push_back(n.find("inputs"));
@@ -392,6 +395,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
     PipelineNode& consumer = spec.nodes[c];
     const std::string ctx = "node '" + consumer.name + "' (" + consumer.plugin + ")";
     std::vector<bool> bound(consumer.inputs.size(), false);
+    bool depends_on_invalid = false;
     // (reference text, target port name or "" to bind by kind, location)
     std::vector<std::tuple<std::string, std::string, const ConfigNode*>> refs;
     if (const ConfigNode* in = input_nodes[c]) {
@@ -412,6 +416,10 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
     for (const auto& [ref, target, loc] : refs) {
       const auto [pname, port] = splitRef(ref);
       auto pit = by_name.find(pname);
+      if (pit == by_name.end() && invalid_names.count(pname)) {
+        depends_on_invalid = true;  // its own problem is already reported
+        continue;
+      }
       if (pit == by_name.end()) {
         problems.push_back(where(*loc) + ": " + ctx + ": input '" + ref + "': no node named '" + pname + "';" +
                            didYouMean(pname, all_names) + " nodes are: " + joinQuoted(all_names));
@@ -478,7 +486,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
       bound[in_index] = true;
       spec.edges.push_back({pit->second, out_index, c, in_index});
     }
-    for (std::size_t i = 0; i < consumer.inputs.size(); ++i) {
+    for (std::size_t i = 0; i < consumer.inputs.size() && !depends_on_invalid; ++i) {
       if (bound[i] || consumer.inputs[i].optional) continue;
       std::vector<std::string> producers;
       for (const auto& p : spec.nodes)
