@@ -8,6 +8,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/text.hpp"
@@ -73,6 +74,44 @@ bool checkRange(double v, const ParamSpec& spec) {
 
 std::string convertComponent(const ConfigNode& n, const ParamSpec& spec, const std::string& where_prefix,
                              std::vector<std::string>& problems, PluginRegistry& registry, ComponentRef& out);
+
+ConfigNode scalarNode(std::string text, bool quoted = false) {
+  ConfigNode n;
+  n.type = ConfigNode::Type::Scalar;
+  n.scalar = std::move(text);
+  n.quoted = quoted;
+  return n;
+}
+
+// A validated value back as configuration (what a component receives: paths already resolved).
+ConfigNode toConfigNode(const ParamValue& v) {
+  std::ostringstream os;
+  os.precision(17);
+  if (auto b = std::get_if<bool>(&v)) return scalarNode(*b ? "true" : "false");
+  if (auto i = std::get_if<std::int64_t>(&v)) return scalarNode(std::to_string(*i));
+  if (auto d = std::get_if<double>(&v)) {
+    os << *d;
+    return scalarNode(os.str());
+  }
+  if (auto s = std::get_if<std::string>(&v)) return scalarNode(*s, true);
+  ConfigNode seq;
+  seq.type = ConfigNode::Type::Sequence;
+  if (auto dl = std::get_if<std::vector<double>>(&v))
+    for (double d : *dl) seq.items.push_back(toConfigNode(ParamValue(d)));
+  if (auto sl = std::get_if<std::vector<std::string>>(&v))
+    for (const auto& x : *sl) seq.items.push_back(scalarNode(x, true));
+  auto component = [](const ComponentRef& c) {
+    ConfigNode m;
+    m.type = ConfigNode::Type::Map;
+    m.set("plugin", scalarNode(c.plugin, true));
+    if (!c.params_yaml.empty()) m.set("params", parseYaml(c.params_yaml, "component"));
+    return m;
+  };
+  if (auto c = std::get_if<ComponentRef>(&v)) return component(*c);
+  if (auto cl = std::get_if<std::vector<ComponentRef>>(&v))
+    for (const auto& c : *cl) seq.items.push_back(component(c));
+  return seq;
+}
 
 // Converts one value; returns an error text or "".
 std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue& out, const std::string& where_prefix,
@@ -184,9 +223,18 @@ std::string convertComponent(const ConfigNode& n, const ParamSpec& spec, const s
   if (d->role != spec.component_role)
     return "plugin '" + out.plugin + "' is a " + toString(d->role) + " plugin, expected one of role '" +
            toString(spec.component_role) + "'";
-  validateParams(params, d->schema, where_prefix + ": parameter '" + spec.key + "' (" + out.plugin + ")", problems,
-                 registry);
-  out.params_yaml = params ? toYaml(*params) : "";
+  const Params validated = validateParams(params, d->schema, where_prefix + ": parameter '" + spec.key + "' (" +
+                                                                out.plugin + ")",
+                                          problems, registry);
+  out.params_yaml.clear();
+  if (params) {
+    // Only the keys the config set (the component fills in its own defaults), as validated.
+    ConfigNode resolved;
+    resolved.type = ConfigNode::Type::Map;
+    for (const auto& [k, v] : params->entries)
+      if (validated.has(k)) resolved.set(k, toConfigNode(validated.values().at(k)));
+    out.params_yaml = toYaml(resolved);
+  }
   return "";
 }
 
@@ -247,6 +295,16 @@ Params validateParams(const ConfigNode* params, const ParamSchema& schema, const
       problems.push_back(where(value) + ": " + where_prefix + ": parameter '" + key + "': " + err +
                          (spec->unit.empty() ? "" : " (unit: " + spec->unit + ")"));
       continue;
+    }
+    // Paths are relative to the file that wrote them (a fragment's model path stays right when
+    // another file includes it); a path given with --set is relative to the working folder.
+    if (spec->unit == "path") {
+      auto* text = std::get_if<std::string>(&v);
+      if (text && !text->empty() && fs::path(*text).is_relative()) {
+        const bool from_file = value.loc.file.rfind("--set ", 0) != 0 && fs::exists(value.loc.file);
+        const fs::path base = from_file ? fs::absolute(fs::path(value.loc.file).parent_path()) : fs::current_path();
+        *text = (base / *text).lexically_normal().string();
+      }
     }
     values[key] = v;
   }

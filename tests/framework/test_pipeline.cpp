@@ -141,3 +141,15 @@ TEST(Pipeline, ComponentParametersAreCheckedAgainstTheComponentsSchema) {
             std::string::npos)
       << p;
 }
+
+TEST(Pipeline, PathParametersResolveAgainstTheFileThatWroteThem) {
+  test::setTestEnvironment();
+  const std::string dir = test::tempDir("paths");
+  boost::filesystem::create_directories(dir + "/fragments/data");
+  std::ofstream(dir + "/fragments/bag.yaml") << "nodes:\n  - {name: data, plugin: source.rosbag, params: {path: data/x.bag}}\n";
+  std::ofstream(dir + "/main.yaml") << "rslam: 1\ninclude: fragments/bag.yaml\n";
+  ConfigNode root = loadConfigFile(dir + "/main.yaml");
+  PluginRegistry registry(PluginRegistry::defaultSearchPath());
+  PipelineSpec spec = buildPipeline(root, dir + "/main.yaml", registry);
+  EXPECT_EQ(spec.nodes[0].params.getString("path"), dir + "/fragments/data/x.bag");
+}

@@ -7,7 +7,7 @@ namespace rslam::logreg {
 ParamSchema LogisticRegressionClassifier::schema() {
   const TrainingOptions d;
   ParamSchema s;
-  s.add("model", "", "",
+  s.add("model", "", "path",
         "Trained model file (YAML, relative to the config file). Empty: untrained until train() is called.");
   s.add("features", std::vector<std::string>{"C_f", "C_o", "C_a"}, "",
         "Expected feature names in order, e.g. [C_f, C_o, C_a], [H_j, H_s, H_o, C_f, C_o, C_a] or "

@@ -16,7 +16,7 @@ const std::vector<double> kIdentity{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
 
 ParamSchema RosbagSource::schema() {
   ParamSchema s;
-  s.add("path", "", "", "ROS1 bag file to read; a relative path is relative to the config file's folder.");
+  s.add("path", "", "path", "ROS1 bag file to read; a relative path is relative to the file that sets it.");
   s.add("radar_topic", "/hugin_raf_1/radar_data", "",
         "sensor_msgs/PointCloud2 topic of the radar (TI bag: /ti_mmwave/radar_scan_pcl).");
   s.add("imu_topic", "/imu/data", "",
@@ -54,7 +54,7 @@ ParamSchema RosbagSource::schema() {
         "A damaged bag: 'error' delivers the intact part then fails; 'stop' ends the data there with a warning "
         "and the counter corrupt_bag.")
       .choices({"error", "stop"});
-  s.add("ground_truth", "", "",
+  s.add("ground_truth", "", "path",
         "Ground-truth trajectory (TUM, or the dataset CSV sec, nsec, x, y, z, qx, qy, qz, qw) emitted on the "
         "ground_truth port, interleaved by stamp; empty: none.");
   return s;

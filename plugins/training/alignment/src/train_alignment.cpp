@@ -25,8 +25,8 @@ class TrainAlignment : public Sink {
     s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"}, "Measures computed for each sample.");
     s.addComponent("classifier", Role::Classifier, "classifier.logistic_regression",
                    "The classifier: its `features` choose among the measures; in evaluate mode its `model` is scored.");
-    s.add("out", "", "", "train: the model file to write; evaluate: the JSON report (AUROC, ROC points).");
-    s.add("samples_csv", "", "", "Also write every sample (features, label, pair, perturbation) here; empty: no.");
+    s.add("out", "", "path", "train: the model file to write; evaluate: the JSON report (AUROC, ROC points).");
+    s.add("samples_csv", "", "path", "Also write every sample (features, label, pair, perturbation) here; empty: no.");
     s.add("min_pair_distance_m", 0.5, "m", "Consecutive keyframes closer than this are not paired.").min(0.0);
     s.add("provenance", "", "", "Free text stored in the model: how it was made (the command adds it).");
     return s;
