@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
   train->add_option("--set", train_args.overrides, "Override a config value: path=value (repeatable)");
   train->add_option("--features", train_args.features,
                     "Feature names (alignment default: C_f C_o C_a; loops default: d_odom d_sc d_align)")->delimiter(',');
+  std::vector<std::string> feature_sets;
+  train->add_option("--feature-set", feature_sets,
+                    "alignment: NAME=f1,f2,... (repeatable): one classifier per set; --out/--evaluate are folders");
   train->add_option("--quality", train_args.quality, "alignment: quality plugins to compute")->delimiter(',');
   train->add_option("--classifier", train_args.classifier, "Classifier plugin");
   train->add_option("--evaluate", train_args.evaluate_model, "alignment: score this trained model instead of training");
@@ -90,6 +93,18 @@ int main(int argc, char** argv) {
     if (train_args.features.empty())
       train_args.features = train_args.kind == "loops" ? std::vector<std::string>{"d_odom", "d_sc", "d_align"}
                                                        : std::vector<std::string>{"C_f", "C_o", "C_a"};
+    for (const auto& fsdef : feature_sets) {
+      const auto eq = fsdef.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::cerr << "rslam: --feature-set expects NAME=f1,f2,..., got '" << fsdef << "'\n";
+        return 2;
+      }
+      std::vector<std::string> names;
+      std::stringstream ss(fsdef.substr(eq + 1));
+      for (std::string f; std::getline(ss, f, ',');)
+        if (!f.empty()) names.push_back(f);
+      train_args.feature_sets.emplace_back(fsdef.substr(0, eq), names);
+    }
     return rslam::commandTrain(train_args, std::cout, std::cerr);
   }
   if (*bench) return rslam::commandBench(bench_args, std::cout, std::cerr);

@@ -99,14 +99,30 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   const std::string odom = firstNodeOfRole(probe, Role::Odometry);
   if (odom.empty()) throw ConfigError(a.config + ": train alignment needs a pipeline with an odometry node");
   pruneTo(root, probe, odom);
-  std::ostringstream node;
+  // One classifier per feature set; with several sets --out (and --evaluate) name folders.
   const bool evaluate = !a.evaluate_model.empty();
+  std::vector<std::pair<std::string, std::vector<std::string>>> sets = a.feature_sets;
+  const bool many = !sets.empty();
+  if (!many) sets.push_back({"", a.features});
+  std::ostringstream classifiers, outs;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const auto& [name, features] = sets[k];
+    const std::string model = many ? (fs::absolute(a.evaluate_model) / ("alignment_" + name + ".yaml")).string()
+                                   : fs::absolute(a.evaluate_model).string();
+    const std::string file = many ? (fs::absolute(a.out) / ((evaluate ? "roc_" : "alignment_") + name +
+                                                            (evaluate ? ".json" : ".yaml"))).string()
+                                  : fs::absolute(a.out).string();
+    classifiers << (k ? ", " : "") << "{plugin: " << a.classifier << ", params: {features: " << yamlList(features)
+                << (evaluate ? ", model: \"" + model + "\"" : "") << "}}";
+    outs << (k ? ", " : "") << "\"" << file << "\"";
+  }
+  if (many) fs::create_directories(a.out);
+  std::ostringstream node;
   node << "{name: train_alignment, plugin: train.alignment, inputs: [" << odom << ".keyframe], params: {"
-       << "mode: " << (evaluate ? "evaluate" : "train") << ", out: \"" << fs::absolute(a.out).string() << "\", "
+       << "mode: " << (evaluate ? "evaluate" : "train") << ", out: [" << outs.str() << "], "
        << "provenance: \"" << provenanceOf(a) << "\", quality: " << yamlList(a.quality) << ", "
        << (a.samples_csv.empty() ? "" : "samples_csv: \"" + fs::absolute(a.samples_csv).string() + "\", ")
-       << "classifier: {plugin: " << a.classifier << ", params: {features: " << yamlList(a.features)
-       << (evaluate ? ", model: \"" + fs::absolute(a.evaluate_model).string() + "\"" : "") << "}}}}";
+       << "classifiers: [" << classifiers.str() << "]}}";
   root.find("nodes")->items.push_back(parseYaml(node.str(), "rslam train alignment"));
   PipelineSpec spec = buildPipeline(root, a.config, registry);
   RunOptions options;
@@ -118,11 +134,9 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
     err << "rslam: training run failed: " << r.error << "\n";
     return 1;
   }
-  const auto& c = r.counters.at("train_alignment");
-  out << (evaluate ? "evaluated " : "trained ") << a.classifier << " " << yamlList(a.features) << " on "
-      << c.at("samples") << " samples (" << c.at("positives") << " aligned); "
-      << (evaluate ? "held-out AUROC " + std::to_string(c.at("auroc")) : "training AUROC " + std::to_string(c.at("training_auroc")))
-      << "\n" << (evaluate ? "report " : "model ") << a.out << "\nrun folder " << r.run_dir << "\n";
+  out << (evaluate ? "evaluated " : "trained ") << sets.size() << " classifier(s) on "
+      << r.counters.at("train_alignment").at("samples") << " samples; " << (evaluate ? "reports in " : "models in ")
+      << a.out << " (AUROC per classifier in " << r.run_dir << "/log.txt)\nrun folder " << r.run_dir << "\n";
   return 0;
 }
 

@@ -38,6 +38,8 @@ struct TrainArgs {
   std::string out;
   std::vector<std::string> overrides;
   std::vector<std::string> features;
+  // alignment: several classifiers at once, (name, features); --out and --evaluate are folders.
+  std::vector<std::pair<std::string, std::vector<std::string>>> feature_sets;
   std::vector<std::string> quality = {"quality.cfear", "quality.coral"};
   std::string classifier = "classifier.logistic_regression";
   std::string evaluate_model;  // alignment: score this model instead of training

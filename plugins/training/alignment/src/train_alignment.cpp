@@ -23,9 +23,11 @@ class TrainAlignment : public Sink {
     s.add("mode", "train", "", "train: fit and save the classifier; evaluate: score a trained model.")
         .choices({"train", "evaluate"});
     s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"}, "Measures computed for each sample.");
-    s.addComponent("classifier", Role::Classifier, "classifier.logistic_regression",
-                   "The classifier: its `features` choose among the measures; in evaluate mode its `model` is scored.");
-    s.add("out", "", "path", "train: the model file to write; evaluate: the JSON report (AUROC, ROC points).");
+    s.addComponentList("classifiers", Role::Classifier, {"classifier.logistic_regression"},
+                       "The classifiers (e.g. CorAl-only, CFEAR-only, combined): each one's `features` choose among "
+                       "the measures; in evaluate mode each one's `model` is scored. All see the same samples.");
+    s.add("out", std::vector<std::string>{}, "path",
+          "One file per classifier — train: the model to write; evaluate: the JSON report (AUROC, ROC points).");
     s.add("samples_csv", "", "path", "Also write every sample (features, label, pair, perturbation) here; empty: no.");
     s.add("min_pair_distance_m", 0.5, "m", "Consecutive keyframes closer than this are not paired.").min(0.0);
     s.add("provenance", "", "", "Free text stored in the model: how it was made (the command adds it).");
@@ -36,12 +38,13 @@ class TrainAlignment : public Sink {
     ctx_ = &ctx;
     evaluate_ = p.getString("mode") == "evaluate";
     for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, Role::Quality, q.params_yaml));
-    const auto c = p.getComponent("classifier");
-    if (c.plugin.empty()) throw std::invalid_argument("'classifier' must name a classifier plugin");
-    classifier_ = ctx.create<Classifier>(c.plugin, Role::Classifier, c.params_yaml);
-    out_ = p.getString("out");
-    if (out_.empty()) throw std::invalid_argument("'out' is required (the model or report file to write)");
-    out_ = ctx.resolvePath(out_);
+    for (const auto& c : p.getComponents("classifiers"))
+      classifiers_.push_back(ctx.create<Classifier>(c.plugin, Role::Classifier, c.params_yaml));
+    outs_ = p.get<std::vector<std::string>>("out");
+    if (classifiers_.empty() || outs_.size() != classifiers_.size())
+      throw std::invalid_argument("'out' needs one file per classifier: " + std::to_string(classifiers_.size()) +
+                                  " classifiers, " + std::to_string(outs_.size()) + " files");
+    for (auto& o : outs_) o = ctx.resolvePath(o);
     samples_csv_ = p.getString("samples_csv");
     if (!samples_csv_.empty()) samples_csv_ = ctx.resolvePath(samples_csv_);
     options_.min_pair_distance_m = p.getDouble("min_pair_distance_m");
@@ -64,9 +67,16 @@ class TrainAlignment : public Sink {
     std::vector<std::shared_ptr<const Quality>> qualities(qualities_.begin(), qualities_.end());
     const quality::SampleSet set = quality::generateAlignmentSamples(keyframes_, qualities, options_);
     if (!samples_csv_.empty()) quality::writeSamplesCsv(samples_csv_, set);
-    // The classifier's features, picked by name from the generated measures.
+    if (set.samples.empty()) throw std::runtime_error("no training samples: the run produced fewer than two usable keyframes");
+    ctx_->count("samples", static_cast<double>(set.samples.size()));
+    for (std::size_t k = 0; k < classifiers_.size(); ++k) fitOrScore(*classifiers_[k], outs_[k], set);
+  }
+
+  // The classifier's features, picked by name from the generated measures; then train and save,
+  // or score and report.
+  void fitOrScore(Classifier& classifier, const std::string& out, const quality::SampleSet& set) {
     std::vector<std::size_t> columns;
-    for (const auto& name : classifier_->featureNames()) {
+    for (const auto& name : classifier.featureNames()) {
       auto it = std::find(set.feature_names.begin(), set.feature_names.end(), name);
       if (it == set.feature_names.end()) {
         std::string have;
@@ -84,23 +94,22 @@ class TrainAlignment : public Sink {
       x.push_back(std::move(row));
       y.push_back(s.label);
     }
-    if (x.empty()) throw std::runtime_error("no training samples: the run produced fewer than two usable keyframes");
-    ctx_->count("samples", static_cast<double>(x.size()));
-    ctx_->count("positives", static_cast<double>(std::count(y.begin(), y.end(), 1)));
-    if (!evaluate_) classifier_->train(x, y);
+    if (!evaluate_) classifier.train(x, y);
     std::vector<double> scores;
     std::vector<bool> positive;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      scores.push_back(classifier_->score(x[i]));
+      scores.push_back(classifier.score(x[i]));
       positive.push_back(y[i] == 1);
     }
     const auto roc = eval::computeRoc(scores, positive);
-    ctx_->count(evaluate_ ? "auroc" : "training_auroc", roc.auroc);
+    std::string names;
+    for (const auto& f : classifier.featureNames()) names += (names.empty() ? "" : ",") + f;
     if (!evaluate_) {
-      classifier_->save(out_, provenance_ + " (" + std::to_string(x.size()) + " samples, training AUROC " +
-                                  std::to_string(roc.auroc) + ")");
-      ctx_->log(LogLevel::Info, "trained on " + std::to_string(x.size()) + " samples, training AUROC " +
-                                    std::to_string(roc.auroc) + "; model written to " + out_);
+      classifier.save(out, provenance_ + " (" + std::to_string(x.size()) + " samples, training AUROC " +
+                               std::to_string(roc.auroc) + ")");
+      ctx_->log(LogLevel::Info, "[" + names + "] trained on " + std::to_string(x.size()) + " samples (" +
+                                    std::to_string(roc.positives) + " aligned), training AUROC " +
+                                    std::to_string(roc.auroc) + "; model " + out);
       return;
     }
     eval::JsonWriter j(2);
@@ -109,7 +118,7 @@ class TrainAlignment : public Sink {
     j.field("samples", x.size());
     j.field("positives", roc.positives);
     j.field("negatives", roc.negatives);
-    j.field("features", classifier_->featureNames());
+    j.field("features", classifier.featureNames());
     j.key("roc").beginArray();
     for (const auto& pt : roc.points) {
       j.beginObject();
@@ -119,19 +128,20 @@ class TrainAlignment : public Sink {
     }
     j.endArray();
     j.endObject();
-    std::ofstream f(out_);
-    if (!f) throw std::runtime_error("cannot write '" + out_ + "'");
+    std::ofstream f(out);
+    if (!f) throw std::runtime_error("cannot write '" + out + "'");
     f << j.str() << "\n";
-    ctx_->log(LogLevel::Info, "held-out AUROC " + std::to_string(roc.auroc) + " over " + std::to_string(x.size()) +
-                                  " samples; report written to " + out_);
+    ctx_->log(LogLevel::Info, "[" + names + "] held-out AUROC " + std::to_string(roc.auroc) + " over " +
+                                  std::to_string(x.size()) + " samples; report " + out);
   }
 
  private:
   Context* ctx_ = nullptr;
   bool evaluate_ = false;
   std::vector<std::shared_ptr<Quality>> qualities_;
-  std::shared_ptr<Classifier> classifier_;
-  std::string out_, samples_csv_, provenance_;
+  std::vector<std::shared_ptr<Classifier>> classifiers_;
+  std::vector<std::string> outs_;
+  std::string samples_csv_, provenance_;
   quality::SampleGeneratorOptions options_;
   std::vector<quality::TrainingKeyframe> keyframes_;
 };
