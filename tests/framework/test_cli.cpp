@@ -93,7 +93,7 @@ TEST(Cli, PluginsDescribeOfUnknownPluginFails) {
 }
 
 TEST(Cli, HelpWorksOnEverySubcommand) {
-  for (const char* sub : {"run", "validate", "plugins", "eval"}) {
+  for (const char* sub : {"run", "validate", "plugins", "eval", "train", "bench"}) {
     const Output o = rslamCli(std::string(sub) + " --help");
     EXPECT_EQ(o.code, 0) << sub << ": " << o.text;
     EXPECT_NE(o.text.find("Usage"), std::string::npos) << sub;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <boost/filesystem.hpp>
+#include <algorithm>
 #include <map>
 
 #include "rslam/framework/config.hpp"
@@ -54,4 +55,29 @@ TEST(LoopClosure, VerifierThatRejectsEverythingLeavesTheOdometry) {
     ASSERT_NE(it, odom.end());
     EXPECT_LT((it->second.translation() - p.T_world_base.translation()).norm(), 1e-6);
   }
+}
+
+TEST(Odometry, DopplerImuDriftOnTheSmallWorldStaysWithinABound) {
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/odometry.yaml";
+  std::vector<double> drift_pct;
+  for (int seed : {303, 404, 505}) {
+    ConfigNode root = loadConfigFile(config);
+    applyOverride(root, "nodes.data.params.world=small");
+    applyOverride(root, "nodes.data.params.seed=" + std::to_string(seed));
+    PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
+    PipelineSpec spec = buildPipeline(root, config, registry);
+    RunOptions options;
+    options.quiet = true;
+    const RunResult r = runPipeline(spec, registry, options);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.metrics.odometry.t_rel_pct.has_value());
+    drift_pct.push_back(*r.metrics.odometry.t_rel_pct);
+  }
+  std::sort(drift_pct.begin(), drift_pct.end());
+  // ~200 m, two laps. The paper's real-data drift is ~1 %. Typical seeds stay near it; seed 303
+  // drifts 4.7 % (a planar scale error, yaw drift normal: see docs/results.md), so the bound is
+  // on the median with a looser cap on the worst seed.
+  EXPECT_LT(drift_pct[1], 2.0) << drift_pct[0] << " " << drift_pct[1] << " " << drift_pct[2];
+  EXPECT_LT(drift_pct[2], 6.0);
+  EXPECT_GT(drift_pct[0], 0.0);
 }

@@ -75,7 +75,8 @@ struct ParamSpec {
   std::string key;
   ParamType type = ParamType::Double;
   ParamValue default_value;
-  std::string unit;         // "m", "deg", "m/s", "" for unitless
+  std::string unit;         // "m", "deg", "m/s", "" for unitless; "path": a file, resolved by the
+                            // runtime against the folder of the config file that wrote the value
   std::string description;  // one sentence: what it does and why one would change it
   std::optional<double> min;  // inclusive bounds for Int/Double (and every DoubleList entry)
   std::optional<double> max;
