@@ -25,3 +25,8 @@ if(RSLAM_CLI_SOURCES)
   rslam_warnings(rslam)
   install(TARGETS rslam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# The run figure is drawn by a matplotlib script (Debian's python3-matplotlib), found beside the
+# binary as ../share/rslam/plot_run.py in the build tree and the install tree alike.
+configure_file(${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${CMAKE_BINARY_DIR}/share/rslam/plot_run.py COPYONLY)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rslam)

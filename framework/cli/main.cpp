@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_args.out_dir, "Run folder (default: runs/<pipeline>-<date>-<time>)");
   run->add_option("--set", run_args.overrides, "Override a config value: path=value (repeatable)");
   run->add_flag("--quiet", run_args.quiet, "No progress bar or info lines");
+  bool no_plot = false;
+  run->add_flag("--no-plot", no_plot, "Do not draw the trajectory figure");
 
   rslam::RunArgs validate_args;
   auto* validate = app.add_subcommand("validate", "Check a pipeline without running it");
@@ -84,7 +86,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  if (*run) return rslam::commandRun(run_args, std::cout, std::cerr);
+  if (*run) {
+    run_args.plot = !no_plot;
+    return rslam::commandRun(run_args, std::cout, std::cerr);
+  }
   if (*validate) return rslam::commandValidate(validate_args, print_resolved, std::cout, std::cerr);
   if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
   if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);

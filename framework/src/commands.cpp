@@ -1,6 +1,8 @@
 #include "rslam/framework/commands.hpp"
 
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/filesystem.hpp>
+#include <cstdlib>
 #include <chrono>
 #include <ctime>
 #include <iomanip>
@@ -92,6 +94,16 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   traj("slam       ", m.slam);
   if (m.loops_accepted || m.loop_candidates)
     out << "loops      " << m.loop_candidates << " candidates, " << m.loops_accepted << " accepted\n";
+  if (args.plot && !r.run_dir.empty()) {
+    boost::system::error_code ec;
+    const fs::path script = boost::dll::program_location(ec).parent_path() / ".." / "share" / "rslam" / "plot_run.py";
+    if (!ec && fs::exists(script) && fs::exists("/usr/bin/python3")) {
+      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + r.run_dir + "' >> '" + r.run_dir +
+                              "/log.txt' 2>&1";
+      if (std::system(cmd.c_str()) == 0) out << "figure     " << r.run_dir << "/trajectory.png\n";
+      else out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
+    }
+  }
   out << "run folder " << r.run_dir << "\n";
   if (!r.ok) {
     err << "rslam: run failed: " << r.error << "\n"

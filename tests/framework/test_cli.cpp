@@ -57,6 +57,9 @@ TEST(Cli, RunPrintsASummaryAndTheRunFolder) {
   const std::string out = rslam::test::tempDir("cli") + "/run";
   const Output o = rslamCli("run " + cfg("good.yaml") + " --quiet --out " + out + " --set nodes.data.params.scans=20");
   EXPECT_EQ(o.code, 0) << o.text;
+  // The run draws its trajectory figure (matplotlib), in raster and vector form.
+  EXPECT_TRUE(boost::filesystem::exists(out + "/trajectory.png")) << o.text;
+  EXPECT_TRUE(boost::filesystem::exists(out + "/trajectory.pdf")) << o.text;
   EXPECT_NE(o.text.find("20 scans"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("run folder "), std::string::npos) << o.text;
   EXPECT_NE(rslam::test::readFile(out + "/config.resolved.yaml").find("scans: 20"), std::string::npos);
@@ -64,7 +67,7 @@ TEST(Cli, RunPrintsASummaryAndTheRunFolder) {
 
 TEST(Cli, FailedRunExitsWithOneAndNamesTheNode) {
   const std::string out = rslam::test::tempDir("cli") + "/run";
-  const Output o = rslamCli("run " + cfg("throws.yaml") + " --quiet --out " + out);
+  const Output o = rslamCli("run " + cfg("throws.yaml") + " --quiet --no-plot --out " + out);
   EXPECT_EQ(o.code, 1) << o.text;
   EXPECT_NE(o.text.find("run failed: node 'odom'"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("metrics.json says status \"failed\""), std::string::npos) << o.text;

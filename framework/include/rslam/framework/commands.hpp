@@ -14,6 +14,7 @@ struct RunArgs {
   std::string out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool plot = true;  // draw trajectory.png/.pdf with share/rslam/plot_run.py (matplotlib)
 };
 
 struct EvalArgs {
