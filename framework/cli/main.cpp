@@ -62,6 +62,14 @@ int main(int argc, char** argv) {
   bench->add_option("-j,--jobs", bench_args.jobs, "Jobs run at once (independent processes)");
   bench->add_flag("--quiet", bench_args.quiet, "Only errors");
 
+  rslam::SimArgs sim_args;
+  auto* sim = app.add_subcommand("sim", "Write a simulated sequence as a ROS1 bag (Mine-and-Forest layout) + ground truth");
+  sim->add_option("world", sim_args.world, "forest | mine | small")->required()->check(CLI::IsMember({"forest", "mine", "small"}));
+  sim->add_option("--out", sim_args.out_dir, "Output folder")->required();
+  sim->add_option("--seed", sim_args.seed, "Simulator seed (default 1)");
+  sim->add_option("--set", sim_args.overrides, "Simulator parameter: key=value (see rslam plugins describe source.sim)");
+  sim->add_flag("--quiet", sim_args.quiet, "No progress bar");
+
   rslam::TrainArgs train_args;
   auto* train = app.add_subcommand("train", "Train the alignment classifier or the loop verifier from a run");
   train->add_option("kind", train_args.kind, "alignment | loops")->required()->check(CLI::IsMember({"alignment", "loops"}));
@@ -94,6 +102,7 @@ int main(int argc, char** argv) {
   if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
   if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
   if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
+  if (*sim) return rslam::commandSim(sim_args, std::cout, std::cerr);
   if (*train) {
     if (train_args.features.empty())
       train_args.features = train_args.kind == "loops" ? std::vector<std::string>{"d_odom", "d_sc", "d_align"}

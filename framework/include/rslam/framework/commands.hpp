@@ -1,6 +1,7 @@
 // The subcommands of the rslam CLI as functions, so tests can call them in-process and check
 // their output and exit codes (0 ok, 1 run failed, 2 bad input).
 #pragma once
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -32,6 +33,15 @@ struct BenchArgs {
   int jobs = 1;
   bool quiet = false;
 };
+
+struct SimArgs {
+  std::string world;
+  std::string out_dir;
+  std::int64_t seed = 1;
+  std::vector<std::string> overrides;  // simulator parameters: key=value
+  bool quiet = false;
+};
+int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err);
 
 struct TrainArgs {
   std::string kind;  // alignment | loops

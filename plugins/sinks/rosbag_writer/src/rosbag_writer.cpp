@@ -1,0 +1,85 @@
+// sink.rosbag_writer — the streams of a pipeline into a ROS1 bag in the Mine-and-Forest layout
+// (/hugin_raf_1/radar_data PointCloud2 with x y z doppler power range, /imu/data Imu, header
+// stamps; messages received `radar_receive_delay_s` late as on the real rig), and ground truth
+// into the dataset's CSV (seconds, nanoseconds, x, y, z, qx, qy, qz, qw).
+#include <rslam/sdk.hpp>
+
+#include <fstream>
+#include <iomanip>
+
+#include "rslam/rosbag/bag_writer.hpp"
+
+namespace {
+
+using namespace rslam;
+
+class RosbagWriter : public Sink {
+ public:
+  static ParamSchema schema() {
+    ParamSchema s;
+    s.add("path", "", "path", "The bag to write (replaced if it exists).");
+    s.add("ground_truth_csv", "", "path", "Ground truth in the dataset's CSV layout; empty: not written.");
+    s.add("radar_topic", "/hugin_raf_1/radar_data", "", "Topic of the radar clouds.");
+    s.add("radar_frame", "hugin_raf_1", "", "frame_id of the radar clouds.");
+    s.add("imu_topic", "/imu/data", "", "Topic of the IMU messages.");
+    s.add("radar_receive_delay_s", 0.1, "s", "Bag receive time = header stamp + this (the real rig's lateness).").min(0.0);
+    s.add("imu_receive_delay_s", 0.0, "s", "Bag receive time of IMU messages = header stamp + this.").min(0.0);
+    return s;
+  }
+
+  void configure(const Params& p, Context& ctx) override {
+    const std::string path = p.getString("path");
+    if (path.empty()) throw std::invalid_argument("'path' is required (the bag to write)");
+    bagio::BagWriterOptions o;
+    o.radar_topic = p.getString("radar_topic");
+    o.radar_frame = p.getString("radar_frame");
+    o.imu_topic = p.getString("imu_topic");
+    o.radar_receive_delay_s = p.getDouble("radar_receive_delay_s");
+    o.imu_receive_delay_s = p.getDouble("imu_receive_delay_s");
+    writer_ = std::make_unique<bagio::BagWriter>(path, o);
+    const std::string gt = p.getString("ground_truth_csv");
+    if (!gt.empty()) {
+      gt_.open(gt);
+      if (!gt_) throw std::runtime_error("cannot write '" + gt + "'");
+      gt_ << "seconds,nanoseconds,x,y,z,qx,qy,qz,qw\n" << std::setprecision(17);
+    }
+    ctx_ = &ctx;
+  }
+
+  std::vector<PortSpec> inputs() const override {
+    return {{"radar", DataKind::RadarCloud, "radar clouds (sensor frame)"},
+            {"imu", DataKind::Imu, "IMU samples", true},
+            {"ground_truth", DataKind::GroundTruth, "ground-truth poses", true}};
+  }
+
+  void process(std::size_t port, const Message& msg, Emitter&) override {
+    if (port == 0) {
+      writer_->write(*msg.get<RadarCloud>());
+      ctx_->count("radar_messages");
+    } else if (port == 1) {
+      writer_->write(*msg.get<ImuSample>());
+      ctx_->count("imu_messages");
+    } else if (gt_.is_open()) {
+      const auto& g = *msg.get<GroundTruthPose>();
+      const Eigen::Quaterniond q(g.T_world_base.linear());
+      const Eigen::Vector3d t = g.T_world_base.translation();
+      gt_ << g.stamp_ns / 1000000000 << "," << g.stamp_ns % 1000000000 << "," << t.x() << "," << t.y() << ","
+          << t.z() << "," << q.x() << "," << q.y() << "," << q.z() << "," << q.w() << "\n";
+    }
+  }
+
+  void finish(Emitter&) override {
+    writer_->close();
+    if (gt_.is_open()) gt_.close();
+  }
+
+ private:
+  std::unique_ptr<bagio::BagWriter> writer_;
+  std::ofstream gt_;
+  Context* ctx_ = nullptr;
+};
+
+}  // namespace
+
+RSLAM_PLUGIN(RosbagWriter, "sink.rosbag_writer", "1.0.0",
+             "Writes radar and IMU into a ROS1 bag (Mine-and-Forest layout) and ground truth into the dataset CSV")
