@@ -130,3 +130,16 @@ TEST(Cli, BenchRecordsAFailedJobAndFinishesTheOthers) {
   EXPECT_NE(table.find("broken,only,failed"), std::string::npos) << table;
   EXPECT_NE(o.text.find("1 of 2 jobs failed"), std::string::npos) << o.text;
 }
+
+TEST(Cli, ConfigReferenceInDocsIsUpToDateWithThePluginSchemas) {
+  // Only the plugins of this build (the test libraries are not in the default search path).
+  const std::string cmd = std::string(RSLAM_CLI) + " plugins reference 2>&1";
+  Output o;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) o.text += buf.data();
+  pclose(p);
+  const std::string committed = rslam::test::readFile(std::string(RSLAM_SOURCE_DIR) + "/docs/config-reference.md");
+  EXPECT_EQ(o.text, committed) << "docs/config-reference.md is stale: regenerate it with "
+                                  "`build/bin/rslam plugins reference --out docs/config-reference.md`";
+}
