@@ -47,16 +47,23 @@ double pathLength(const std::vector<StampedPose>& poses) {
   return d;
 }
 
-// Ground-truth position at a stamp (nearest sample within 0.1 s), if known.
-std::optional<Eigen::Vector3d> gtPositionAt(const std::vector<StampedPose>& gt, StampNs t) {
-  if (gt.empty()) return std::nullopt;
+// Ground-truth pose at a stamp (nearest sample within 0.1 s), if known.
+const StampedPose* gtNearest(const std::vector<StampedPose>& gt, StampNs t) {
+  if (gt.empty()) return nullptr;
   auto it = std::lower_bound(gt.begin(), gt.end(), t, [](const StampedPose& p, StampNs s) { return p.stamp_ns < s; });
   const StampedPose* best = nullptr;
   if (it != gt.end()) best = &*it;
   if (it != gt.begin() && (!best || t - std::prev(it)->stamp_ns < best->stamp_ns - t)) best = &*std::prev(it);
-  if (!best || std::llabs(best->stamp_ns - t) > 100'000'000) return std::nullopt;
-  return best->T_world_base.translation();
+  if (!best || std::llabs(best->stamp_ns - t) > 100'000'000) return nullptr;
+  return best;
 }
+
+// Ground-truth position at a stamp (nearest sample within 0.1 s), if known.
+std::optional<Eigen::Vector3d> gtPositionAt(const std::vector<StampedPose>& gt, StampNs t) {
+  if (const StampedPose* p = gtNearest(gt, t)) return p->T_world_base.translation();
+  return std::nullopt;
+}
+
 
 std::vector<StampedPose> sortedGroundTruth(const RunResult& r) {
   std::vector<StampedPose> gt = r.ground_truth;
@@ -238,7 +245,8 @@ std::string loopsCsv(const RunResult& r) {
   std::ostringstream os;
   os << "node,query_id,candidate_id,query_stamp_s,candidate_stamp_s,rank";
   for (const auto& f : feature_names) os << "," << f;
-  os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,label_distance,outcome\n";
+  os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,gt_yaw_deg,label_distance,"
+        "outcome\n";
   os << std::setprecision(10);
   for (const auto& [node, c] : r.loop_candidates) {
     os << node << "," << c.query_id << "," << c.candidate_id << "," << eval::formatStampSeconds(c.query_stamp_ns) << ","
@@ -252,12 +260,17 @@ std::string loopsCsv(const RunResult& r) {
     const double yaw = std::atan2(c.T_query_candidate.linear()(1, 0), c.T_query_candidate.linear()(0, 0));
     os << "," << c.probability << "," << (c.accepted ? 1 : 0) << "," << (c.registration_converged ? 1 : 0) << ","
        << t.x() << "," << t.y() << "," << t.z() << "," << yaw * 180.0 / M_PI << ",";
-    const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
-    if (d) {
-      const bool truth = *d < kLoopTruthDistanceM;
-      os << *d << "," << (truth ? 1 : 0) << "," << eval::toString(eval::classifyLoop(truth, c.accepted));
+    const StampedPose* gq = gtNearest(gt, c.query_stamp_ns);
+    const StampedPose* gc = gtNearest(gt, c.candidate_stamp_ns);
+    if (gq && gc) {
+      // The true relative pose: its yaw tells same-direction (≈0°) from opposite-direction (≈180°) revisits.
+      const Eigen::Isometry3d T = gq->T_world_base.inverse() * gc->T_world_base;
+      const double d = T.translation().norm();
+      const bool truth = d < kLoopTruthDistanceM;
+      os << d << "," << std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI << "," << (truth ? 1 : 0) << ","
+         << eval::toString(eval::classifyLoop(truth, c.accepted));
     } else {
-      os << ",,";
+      os << ",,,";
     }
     os << "\n";
   }

@@ -1,0 +1,16 @@
+# Place recognition (issue: ScanContext + odometry coupling): every candidate recorded without a
+# verifier, with and without odometry coupling, on forest and mine, seed 202. Then per job:
+#   scripts/retrieval_report.py runs/bench/retrieval/jobs/<job>
+rslam_suite: 1
+name: retrieval
+pipelines:
+  - { name: coupling_odometry, config: ../radar4d/collect_loops.yaml, set: [nodes.loops.params.coupling=odometry, nodes.loops.params.candidates=3] }
+  - { name: coupling_none, config: ../radar4d/collect_loops.yaml, set: [nodes.loops.params.coupling=none, nodes.loops.params.candidates=3] }
+sequences:
+  - name: forest_seed202
+    set: [nodes.data.params.world=forest, nodes.data.params.seed=202]
+  - name: mine_seed202
+    set:
+      - nodes.data.params.world=mine
+      - nodes.data.params.seed=202
+      - nodes.loops.params.alignment_classifier.params.model=models/radar4d/mine/alignment_cfear.yaml

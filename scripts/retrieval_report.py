@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Place-recognition report of a run folder with a loop node (its loops.csv and metrics.json):
+recall@1 and recall@k of the retrieval (before verification) over the run's loop opportunities,
+average precision of the best candidate ranked by the descriptor distance d_sc alone and by the
+joint cost d_sc + d_odom, and same- vs opposite-direction true candidates (ground-truth relative
+yaw below / above 90°). Ground truth: the 6 m rule. Prints a Markdown row; --json for JSON.
+
+Usage: retrieval_report.py RUN_DIR [--json]
+"""
+import csv
+import json
+import os
+import sys
+
+
+def average_precision(scores_labels, positives):
+    """Step-wise AP (sum of precision × recall increments), higher score = more confident."""
+    if positives == 0:
+        return float("nan")
+    ranked = sorted(scores_labels, key=lambda x: -x[0])
+    tp = fp = 0
+    ap = 0.0
+    for _, label in ranked:
+        if label:
+            tp += 1
+            ap += tp / (tp + fp) / positives
+        else:
+            fp += 1
+    return ap
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    run = sys.argv[1]
+    metrics = json.load(open(os.path.join(run, "metrics.json")))
+    opportunities = metrics["loops"].get("opportunities") or 0
+    by_query = {}
+    with open(os.path.join(run, "loops.csv")) as f:
+        for row in csv.DictReader(f):
+            if row["label_distance"] == "":
+                continue
+            by_query.setdefault(row["query_id"], []).append(row)
+    top1 = topk = 0
+    best = []
+    same_dir = opposite_dir = opposite_accepted = 0
+    for rows in by_query.values():
+        rows.sort(key=lambda r: int(r["rank"]))
+        labels = [r["label_distance"] == "1" for r in rows]
+        top1 += labels[0]
+        topk += any(labels)
+        r0 = rows[0]
+        best.append((float(r0["d_sc"]), float(r0["joint_cost"]), labels[0]))
+        for r, lab in zip(rows, labels):
+            if lab:
+                if abs(float(r["gt_yaw_deg"])) > 90:
+                    opposite_dir += 1
+                    opposite_accepted += r["accepted"] == "1"
+                else:
+                    same_dir += 1
+    positives = sum(1 for b in best if b[2])
+    report = {
+        "run": run,
+        "queries_with_candidates": len(by_query),
+        "loop_opportunities": opportunities,
+        "recall_at_1": top1 / opportunities if opportunities else None,
+        "recall_at_k": topk / opportunities if opportunities else None,
+        "ap_d_sc": average_precision([(-b[0], b[2]) for b in best], positives),
+        "ap_joint": average_precision([(-b[1], b[2]) for b in best], positives),
+        "true_candidates_same_direction": same_dir,
+        "true_candidates_opposite_direction": opposite_dir,
+        "opposite_direction_accepted": opposite_accepted,
+    }
+    if "--json" in sys.argv:
+        print(json.dumps(report, indent=2))
+        return
+    fmt = lambda v: "n/a" if v is None or v != v else f"{v:.3f}"  # noqa: E731
+    print(f"| {os.path.basename(os.path.normpath(run))} | {report['loop_opportunities']} | {fmt(report['recall_at_1'])} | "
+          f"{fmt(report['recall_at_k'])} | {fmt(report['ap_d_sc'])} | {fmt(report['ap_joint'])} | "
+          f"{same_dir} | {opposite_dir} | {opposite_accepted} |")
+
+
+if __name__ == "__main__":
+    main()
