@@ -93,6 +93,15 @@ std::map<StampNs, Eigen::Isometry3d> gtPosesAt(const std::vector<StampedPose>& g
   return out;
 }
 
+// The data run's folder: --run-dir, or beside the output ("model.yaml" → "model.run").
+RunOptions runOptionsFor(const TrainArgs& a) {
+  RunOptions options;
+  const fs::path out(a.out);
+  options.out_dir = a.run_dir.empty() ? (out.parent_path() / (out.stem().string() + ".run")).string() : a.run_dir;
+  options.quiet = a.quiet;
+  return options;
+}
+
 int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
   PipelineSpec probe = buildPipeline(root, a.config, registry);
@@ -125,10 +134,7 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
        << "classifiers: [" << classifiers.str() << "]}}";
   root.find("nodes")->items.push_back(parseYaml(node.str(), "rslam train alignment"));
   PipelineSpec spec = buildPipeline(root, a.config, registry);
-  RunOptions options;
-  options.out_dir = a.run_dir.empty() ? fs::path(a.out).parent_path().string() + "/" + fs::path(a.out).stem().string() + ".run"
-                                      : a.run_dir;
-  options.quiet = a.quiet;
+  const RunOptions options = runOptionsFor(a);
   const RunResult r = runPipeline(spec, registry, options);
   if (!r.ok) {
     err << "rslam: training run failed: " << r.error << "\n";
@@ -147,10 +153,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   if (loop.empty()) throw ConfigError(a.config + ": train loops needs a pipeline with a loop node");
   applyOverride(root, "nodes." + loop + ".params.verifier=none");
   PipelineSpec spec = buildPipeline(root, a.config, registry);
-  RunOptions options;
-  options.out_dir = a.run_dir.empty() ? fs::path(a.out).parent_path().string() + "/" + fs::path(a.out).stem().string() + ".run"
-                                      : a.run_dir;
-  options.quiet = a.quiet;
+  const RunOptions options = runOptionsFor(a);
   const RunResult r = runPipeline(spec, registry, options);
   if (!r.ok) {
     err << "rslam: collection run failed: " << r.error << "\n";
