@@ -48,6 +48,7 @@ class TbvLoopNode : public LoopDetector {
     descriptor_ = std::make_unique<scancontext::ScanContextDescriptor>(dcfg);
     retriever_ = std::make_unique<scancontext::LoopRetriever>(*descriptor_, rcfg);
     submap_size_ = static_cast<std::size_t>(p.getInt("keyframes"));
+    augment_ = !dcfg.augmentation_offsets_m.empty();
     threshold_ = p.getDouble("threshold");
     require_converged_ = p.getBool("require_converged");
     const auto reg = p.getComponent("registration");
@@ -78,7 +79,11 @@ class TbvLoopNode : public LoopDetector {
     scancontext::ScanContext sc = descriptor_->compute(submap);
     const Eigen::Vector3d position = kf->T_world_base.translation();
 
-    const auto candidates = retriever_->query(sc, position, kf->distance_travelled_m);
+    // Origin augmentation (spinning radar, TBV): queries with the origin shifted laterally; the
+    // database keeps the unshifted descriptor.
+    const auto candidates = augment_ ? retriever_->query(descriptor_->computeAugmented(submap), position,
+                                                         kf->distance_travelled_m)
+                                     : retriever_->query(sc, position, kf->distance_travelled_m);
     ctx_->count("queries");
     std::optional<LoopConstraint> best;
     int rank = 0;
@@ -174,6 +179,7 @@ class TbvLoopNode : public LoopDetector {
   std::map<std::int64_t, std::shared_ptr<const Keyframe>> keyframes_;
   std::deque<std::shared_ptr<const Keyframe>> submap_;
   std::size_t submap_size_ = 1;
+  bool augment_ = false;
   double threshold_ = 0.9;
   bool require_converged_ = true;
 };
