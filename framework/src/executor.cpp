@@ -244,6 +244,12 @@ void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
     case DataKind::Keyframe:
       if (node == odometry_node_) {
         Keyframe kf = *msg.get<Keyframe>();
+        if (kf.cloud && !kf.cloud->empty()) {
+          // Every n-th point, at most ~400: enough to measure scan overlap, small to keep.
+          auto& pts = result_.keyframe_points[kf.id];
+          const std::size_t step = std::max<std::size_t>(1, kf.cloud->size() / 400);
+          for (std::size_t i = 0; i < kf.cloud->size(); i += step) pts.push_back(kf.cloud->xyz_m[i].cast<double>());
+        }
         kf.cloud.reset();  // metadata only: the run keeps no clouds alive
         kf.surface_points.clear();
         result_.keyframes.push_back(std::move(kf));

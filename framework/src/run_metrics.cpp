@@ -78,6 +78,19 @@ std::optional<double> gtDistance(const std::vector<StampedPose>& gt, StampNs a, 
   return (*pa - *pb).norm();
 }
 
+// Fraction of the query keyframe's points near the candidate's, under the true relative pose.
+std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, const LoopCandidate& c) {
+  auto q = r.keyframe_points.find(c.query_id), k = r.keyframe_points.find(c.candidate_id);
+  const StampedPose* gq = gtNearest(gt, c.query_stamp_ns);
+  const StampedPose* gc = gtNearest(gt, c.candidate_stamp_ns);
+  if (q == r.keyframe_points.end() || k == r.keyframe_points.end() || !gq || !gc) return std::nullopt;
+  const Eigen::Isometry3d T = gq->T_world_base.inverse() * gc->T_world_base;
+  std::vector<Eigen::Vector3d> moved;
+  moved.reserve(k->second.size());
+  for (const auto& p : k->second) moved.push_back(T * p);
+  return eval::overlapFraction(q->second, moved, kOverlapRadiusM);
+}
+
 void writeTrajectory(eval::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
   j.key(key).beginObject();
   j.key("poses").value(static_cast<double>(m.poses));
@@ -118,6 +131,25 @@ RunMetrics computeRunMetrics(const RunResult& r) {
       const bool truth = *d < kLoopTruthDistanceM;
       counts.add(eval::classifyLoop(truth, c.accepted));
       if (truth && c.accepted) found_queries.insert(c.query_id);
+    }
+    // The overlap rule on the same candidates.
+    std::size_t otp = 0, ofp = 0, odanger = 0;
+    bool overlap_known = true;
+    for (const auto& [node, c] : r.loop_candidates) {
+      const auto o = gtOverlap(r, gt, c);
+      if (!o) {
+        overlap_known = false;
+        continue;
+      }
+      const bool truth = *o >= kOverlapThreshold;
+      if (c.accepted) (truth ? otp : ofp)++;
+      if (c.accepted && !truth) ++odanger;
+    }
+    if (overlap_known) {
+      m.overlap_true_positive = otp;
+      m.overlap_false_positive = ofp;
+      m.overlap_dangerous_failures = odanger;
+      if (otp + ofp > 0) m.overlap_precision = static_cast<double>(otp) / static_cast<double>(otp + ofp);
     }
     if (all_known) {
       m.dangerous_failures = counts.dangerous_failure;
@@ -199,6 +231,14 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   optCount("safe_failures_true_rejected", m.safe_failures_true_rejected);
   optCount("successes", m.successes);
   j.key("truth_rule").value("ground-truth distance < 6 m");
+  j.key("overlap_rule").beginObject();
+  optCount("true_positive", m.overlap_true_positive);
+  optCount("false_positive", m.overlap_false_positive);
+  optCount("dangerous_failures", m.overlap_dangerous_failures);
+  j.key("precision").value(m.overlap_precision);
+  j.key("definition").value("true loop when >= 30 % of the query keyframe's points have a candidate point within 1 m "
+                            "under the ground-truth relative pose");
+  j.endObject();
   j.key("recall_rule")
       .value("accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
              "along the path within 6 m in ground truth");
@@ -246,7 +286,7 @@ std::string loopsCsv(const RunResult& r) {
   os << "node,query_id,candidate_id,query_stamp_s,candidate_stamp_s,rank";
   for (const auto& f : feature_names) os << "," << f;
   os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,gt_yaw_deg,label_distance,"
-        "outcome\n";
+        "outcome,gt_overlap,label_overlap,outcome_overlap\n";
   os << std::setprecision(10);
   for (const auto& [node, c] : r.loop_candidates) {
     os << node << "," << c.query_id << "," << c.candidate_id << "," << eval::formatStampSeconds(c.query_stamp_ns) << ","
@@ -269,6 +309,12 @@ std::string loopsCsv(const RunResult& r) {
       const bool truth = d < kLoopTruthDistanceM;
       os << d << "," << std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI << "," << (truth ? 1 : 0) << ","
          << eval::toString(eval::classifyLoop(truth, c.accepted));
+    } else {
+      os << ",,,";
+    }
+    if (const auto o = gtOverlap(r, gt, c)) {
+      const bool truth = *o >= kOverlapThreshold;
+      os << "," << *o << "," << (truth ? 1 : 0) << "," << eval::toString(eval::classifyLoop(truth, c.accepted));
     } else {
       os << ",,,";
     }

@@ -11,6 +11,10 @@ constexpr double kLoopTruthDistanceM = 6.0;
 // query counts as a loop opportunity only when the earlier keyframe lies at least this far back
 // along the odometry path (TBV excludes the most recent 10 m from retrieval).
 constexpr double kLoopOpportunityMinTravelM = 10.0;
+// Overlap rule: a candidate is a true loop when at least this fraction of the query keyframe's
+// points have a candidate point within kOverlapRadiusM after the ground-truth relative transform.
+constexpr double kOverlapRadiusM = 1.0;
+constexpr double kOverlapThreshold = 0.3;
 RunMetrics computeRunMetrics(const RunResult& result);
 // loops.csv: every candidate with its features, decision, ground-truth distance, label, outcome.
 std::string loopsCsv(const RunResult& result);

@@ -46,6 +46,9 @@ struct RunMetrics {
   std::optional<std::size_t> loop_opportunities;  // query keyframes with a true loop available
   // Outcome classes of all candidates (needs ground truth): dangerous = false & accepted, ...
   std::optional<std::size_t> dangerous_failures, safe_failures_false_rejected, safe_failures_true_rejected, successes;
+  // The same candidates judged by the overlap rule (Gupta et al. 2024) instead of distance.
+  std::optional<std::size_t> overlap_true_positive, overlap_false_positive, overlap_dangerous_failures;
+  std::optional<double> overlap_precision;
   std::optional<double> distance_m;
   std::optional<double> realtime_factor;
 };
@@ -66,6 +69,8 @@ struct RunResult {
   std::vector<StampedPose> slam;          // poses from the optimizer node (last emission per stamp)
   std::vector<StampedPose> ground_truth;  // from sources
   std::vector<Keyframe> keyframes;        // metadata only (no clouds), from the odometry node
+  // A subsample of each odometry keyframe's cloud (base frame), for the overlap loop-truth rule.
+  std::map<std::int64_t, std::vector<Eigen::Vector3d>> keyframe_points;
   std::vector<LoopConstraint> loops;                              // accepted constraints
   std::vector<std::pair<std::string, LoopCandidate>> loop_candidates;  // (node, candidate), all judged
   RunMetrics metrics;
