@@ -39,6 +39,10 @@ TEST(LoopClosure, SlamBeatsOdometryOnTheSmallWorldWithoutDangerousFailures) {
   ASSERT_TRUE(m.dangerous_failures.has_value());
   EXPECT_EQ(*m.dangerous_failures, 0u);
   EXPECT_GT(m.loop_candidates, m.loops_accepted);  // candidates were judged, not all believed
+  // Judged by scan overlap instead of distance, the accepted loops are also true.
+  ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
+  EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
+  EXPECT_GT(*m.overlap_true_positive, 0u);
 }
 
 TEST(LoopClosure, VerifierThatRejectsEverythingLeavesTheOdometry) {
