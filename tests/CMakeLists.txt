@@ -10,6 +10,7 @@ function(rslam_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE rslam_sdk GTest::gtest GTest::gtest_main ${ARG_LINK})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     RSLAM_SHARED_DIR="${RSLAM_SHARED_DIR}"
     RSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -3,6 +3,8 @@
 // Emitter) is scaffolding; the node is the real plugin class.
 #include <gtest/gtest.h>
 
+#include "rslam/testing/harness.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -17,40 +19,11 @@ using namespace rslam::testing::polar;
 
 namespace {
 
-class TestContext : public Context {
- public:
-  std::uint64_t seed() const override { return 7; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string& m) override { logs.push_back(m); }
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override {
-    throw std::runtime_error("TestContext: no component plugins");
-  }
-  void count(const std::string& c, double inc) override { counters[c] += inc; }
-  double counter(const std::string& c) const {
-    auto it = counters.find(c);
-    return it == counters.end() ? 0.0 : it->second;
-  }
-  std::map<std::string, double> counters;
-  std::vector<std::string> logs;
-
- private:
-  std::string name_ = "odometry";
-};
-
-class RecordingEmitter : public Emitter {
- public:
-  void emit(std::size_t port, Message msg) override { by_port[port].push_back(std::move(msg)); }
-  std::map<std::size_t, std::vector<Message>> by_port;
-};
+using TestContext = rslam::testing::TestContext;
+using RecordingEmitter = rslam::testing::RecordingEmitter;
 
 Params defaults(const std::map<std::string, ParamValue>& overrides = {}) {
-  Params p;
-  const ParamSchema schema = CfearOdometry::schema();
-  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
-  for (const auto& [k, v] : overrides) p.set(k, v);
-  return p;
+  return rslam::testing::defaultParams<CfearOdometry>(overrides);
 }
 
 struct Run {

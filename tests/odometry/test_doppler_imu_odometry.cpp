@@ -4,6 +4,8 @@
 // merge) is test scaffolding; the node is the real plugin class.
 #include <gtest/gtest.h>
 
+#include "rslam/testing/harness.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -18,41 +20,11 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-class TestContext : public Context {
- public:
-  std::uint64_t seed() const override { return 7; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string& message) override { logs.push_back(message); }
-  std::string resolvePath(const std::string& path) const override { return path; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override {
-    throw std::runtime_error("TestContext: no component plugins");
-  }
-  void count(const std::string& counter, double increment) override { counters[counter] += increment; }
-  double counter(const std::string& c) const {
-    auto it = counters.find(c);
-    return it == counters.end() ? 0.0 : it->second;
-  }
-
-  std::map<std::string, double> counters;
-  std::vector<std::string> logs;
-
- private:
-  std::string name_ = "odometry";
-};
-
-class RecordingEmitter : public Emitter {
- public:
-  void emit(std::size_t port, Message msg) override { by_port[port].push_back(std::move(msg)); }
-  std::map<std::size_t, std::vector<Message>> by_port;
-};
+using TestContext = rslam::testing::TestContext;
+using RecordingEmitter = rslam::testing::RecordingEmitter;
 
 Params defaults(const std::map<std::string, ParamValue>& overrides = {}) {
-  Params p;
-  const ParamSchema schema = DopplerImuOdometry::schema();
-  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
-  for (const auto& [k, v] : overrides) p.set(k, v);
-  return p;
+  return rslam::testing::defaultParams<DopplerImuOdometry>(overrides);
 }
 
 std::vector<double> toList(const Eigen::Isometry3d& T) {
