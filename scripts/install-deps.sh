@@ -9,7 +9,7 @@ PACKAGES=(
   libceres-dev libpcl-dev libopencv-dev libembree-dev libnanoflann-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev librcpputils-dev librcutils-dev
-  libament-index-cpp-dev
+  libament-index-cpp-dev python3-rosbag
   python3-matplotlib
 )
 

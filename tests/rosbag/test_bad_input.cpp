@@ -67,19 +67,112 @@ TEST(BadInput, MissingFieldListsTheCloudsFields) {
       << e;
 }
 
-// What rosbag_storage does with a bag cut in the middle: Bag::open seeks to the index position
-// written in the file header, which is now past the end, and throws. Nothing is readable through
-// the library, so the reader fails at construction with the remedy.
-TEST(BadInput, TruncatedBagFailsAtOpenWithTheRemedy) {
-  RSLAM_REQUIRE_TI_BAG();
+// A bag cut in the middle has lost the index at its end: rosbag_storage's Bag::open seeks to the
+// index position written in the file header, now past the end, and throws. The reader rebuilds
+// the index of the intact chunks in a copy (`rosbag reindex`, Debian's python3-rosbag), delivers
+// that part exactly as the whole bag would, and then fails naming the cut.
+namespace {
+std::string cutCopy(const fs::path& dir, std::size_t* original_size = nullptr) {
   const auto bytes = readBytes(tiBagPath());
-  const std::string cut = (scratchDir() / "cut.bag").string();
+  if (original_size) *original_size = bytes.size();
+  const std::string cut = (dir / "cut.bag").string();
   writeBytes(cut, bytes, bytes.size() / 2);
-  const std::string e = errorOf([&] { BagReader(cut, tiOptions()); });
+  return cut;
+}
+}  // namespace
+
+TEST(BadInput, TruncatedBagDeliversItsIntactChunksThenFails) {
+  RSLAM_REQUIRE_TI_BAG();
+  const fs::path dir = scratchDir();
+  std::size_t size = 0;
+  const std::string cut = cutCopy(dir, &size);
+  BagReaderOptions o = tiOptions();
+  o.recovery_dir = (dir / "run").string();
+  std::vector<Message> got;
+  std::string e;
+  {
+    BagReader reader(cut, o);
+    try {
+      while (auto m = reader.next()) got.push_back(std::move(*m));
+    } catch (const std::runtime_error& ex) {
+      e = ex.what();
+    }
+    EXPECT_TRUE(reader.stats().corrupt);
+    EXPECT_FALSE(reader.stats().recovered_copy.empty());
+    EXPECT_TRUE(fs::exists(reader.stats().recovered_copy));
+  }
   EXPECT_NE(e.find(cut), std::string::npos) << e;
-  EXPECT_NE(e.find(std::to_string(bytes.size() / 2) + " bytes"), std::string::npos) << e;
   EXPECT_NE(e.find("truncated"), std::string::npos) << e;
-  EXPECT_NE(e.find("rosbag reindex"), std::string::npos) << e;
+  EXPECT_NE(e.find("recovered"), std::string::npos) << e;
+  EXPECT_NE(e.find("on_corrupt: stop"), std::string::npos) << e;
+  // The first half of the bag holds two of its five chunks intact (rosbag info: 166 scans).
+  std::size_t scans = 0;
+  for (const auto& m : got) scans += m.kind() == DataKind::RadarCloud ? 1 : 0;
+  EXPECT_EQ(scans, 166u);
+  // What was recovered is the start of the whole bag, message for message — up to the last
+  // reorder window, where the whole bag sorts in messages of the lost chunks stamped earlier.
+  BagReader whole(tiBagPath(), tiOptions());
+  ASSERT_FALSE(got.empty());
+  const StampNs settled_ns = got.back().stamp_ns - secondsToNs(2.0 * tiOptions().reorder_window_s);
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < got.size() && got[i].stamp_ns < settled_ns; ++i, ++compared) {
+    auto m = whole.next();
+    ASSERT_TRUE(m.has_value());
+    ASSERT_EQ(m->stamp_ns, got[i].stamp_ns) << "message " << i;
+    ASSERT_EQ(m->kind(), got[i].kind()) << "message " << i;
+    if (m->kind() == DataKind::RadarCloud) {
+      ASSERT_EQ(m->get<RadarCloud>()->size(), got[i].get<RadarCloud>()->size());
+    }
+  }
+  EXPECT_GT(compared, got.size() - 400);  // ~215 messages per second
+  // The original is left as it was.
+  EXPECT_EQ(fs::file_size(cut), size / 2);
+}
+
+TEST(BadInput, TruncatedBagWithStopPolicyIsAShorterSequence) {
+  RSLAM_REQUIRE_TI_BAG();
+  const fs::path dir = scratchDir();
+  BagReaderOptions o = tiOptions();
+  o.on_corrupt = CorruptPolicy::Stop;
+  o.recovery_dir = (dir / "run").string();
+  BagReader reader(cutCopy(dir), o);
+  const ReadResult r = readAll(reader);
+  EXPECT_GT(r.messages.size(), 3000u);
+  EXPECT_TRUE(reader.stats().corrupt);
+  EXPECT_NE(reader.stats().corrupt_message.find("truncated"), std::string::npos);
+}
+
+TEST(BadInput, TruncatedBagWithoutAReindexToolFailsAtOpenWithTheRemedy) {
+  RSLAM_REQUIRE_TI_BAG();
+  const fs::path dir = scratchDir();
+  std::size_t size = 0;
+  const std::string cut = cutCopy(dir, &size);
+  BagReaderOptions o = tiOptions();
+  o.reindex_tool = "";
+  std::string e = errorOf([&] { BagReader(cut, o); });
+  EXPECT_NE(e.find(cut), std::string::npos) << e;
+  EXPECT_NE(e.find(std::to_string(size / 2) + " bytes"), std::string::npos) << e;
+  EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+  EXPECT_NE(e.find("python3-rosbag"), std::string::npos) << e;
+  o.reindex_tool = "/nonexistent/rosbag";
+  o.recovery_dir = (dir / "run").string();
+  e = errorOf([&] { BagReader(cut, o); });
+  EXPECT_NE(e.find(cut), std::string::npos) << e;
+  EXPECT_NE(e.find("failed"), std::string::npos) << e;
+  EXPECT_NE(e.find("/nonexistent/rosbag"), std::string::npos) << e;
+}
+
+TEST(BadInput, BagCutBeforeItsFirstChunkNamesWhatSurvived) {
+  RSLAM_REQUIRE_TI_BAG();
+  const fs::path dir = scratchDir();
+  const auto bytes = readBytes(tiBagPath());
+  const std::string cut = (dir / "stub.bag").string();
+  writeBytes(cut, bytes, 100);
+  BagReaderOptions o = tiOptions();
+  o.recovery_dir = (dir / "run").string();
+  const std::string e = errorOf([&] { BagReader(cut, o); });
+  EXPECT_NE(e.find(cut), std::string::npos) << e;
+  EXPECT_NE(e.find("Nothing of /ti_mmwave/radar_scan_pcl survived"), std::string::npos) << e;
 }
 
 TEST(BadInput, NotABagFailsAtOpen) {

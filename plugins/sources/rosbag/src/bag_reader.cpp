@@ -7,9 +7,15 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 
+#include <stdlib.h>  // mkdtemp
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <new>
@@ -20,6 +26,15 @@
 namespace rslam::bagio {
 
 namespace fs = std::filesystem;
+
+namespace {
+// 'text' with every ' escaped, for /bin/sh.
+std::string shellQuote(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
 
 StampSource parseStampSource(const std::string& text) {
   if (text == "header") return StampSource::Header;
@@ -136,6 +151,7 @@ struct BagReader::Impl {
   std::optional<StampNs> pending_trigger_ns;
   bool input_done = false;
   bool error_thrown = false;
+  bool recovered_from_truncated = false;
   BagReaderStats stats;
 
   std::string where(const rosbag::MessageInstance& m) const {
@@ -175,12 +191,18 @@ struct BagReader::Impl {
     try {
       bag.open(path, rosbag::bagmode::Read);
     } catch (const std::exception& e) {
-      throw std::runtime_error(
-          "rosbag source: '" + path + "' (" + std::to_string(size) +
-          " bytes) cannot be opened as a ROS1 bag: " + e.what() +
-          ". rosbag_storage reads a bag through the index at its end; a truncated copy or an interrupted "
-          "recording has none, and nothing of it can be read here. If the file is a cut bag, `rosbag reindex` "
-          "(Debian package python3-rosbag) rebuilds the index from its intact chunks; otherwise copy it again.");
+      const std::string cannot = "rosbag source: '" + path + "' (" + std::to_string(size) +
+                                 " bytes) cannot be opened as a ROS1 bag: " + e.what() + ".";
+      const std::string recovered = recoverTruncated(cannot);
+      try {
+        bag.close();  // the failed open leaves the file attached to the Bag
+        bag.open(recovered, rosbag::bagmode::Read);
+      } catch (const std::exception& e2) {
+        throw std::runtime_error(cannot + " Its reindexed copy '" + recovered + "' cannot be opened either (" +
+                                 e2.what() + "); copy the bag again.");
+      }
+      stats.recovered_copy = recovered;
+      recovered_from_truncated = true;
     }
 
     // Inventory of the whole bag, for error messages and for the window's origin.
@@ -200,6 +222,26 @@ struct BagReader::Impl {
     if (all.size() > 0) {
       bag_begin_ns = toNs(all.getBeginTime());
       bag_end_ns = toNs(all.getEndTime());
+    }
+
+    if (recovered_from_truncated) {
+      const std::size_t radar_messages = [&] {
+        for (const auto& t : topics)
+          if (t.topic == opt.radar_topic) return t.messages;
+        return std::size_t{0};
+      }();
+      // Delivered after the intact part (next()), as for a damaged chunk: the run keeps its data.
+      stats.corrupt = true;
+      std::ostringstream os;
+      os << "rosbag source: '" << path << "' is truncated: it has no index (a cut copy or an interrupted "
+         << "recording). `" << opt.reindex_tool << " reindex` recovered its intact chunks into '" << stats.recovered_copy
+         << "': " << radar_messages << " messages on " << opt.radar_topic << ", "
+         << std::fixed << std::setprecision(3) << static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9
+         << " s; everything after the cut is lost.";
+      stats.corrupt_message = os.str();
+      if (radar_messages == 0)
+        throw std::runtime_error(stats.corrupt_message + " Nothing of " + opt.radar_topic +
+                                 " survived: copy the bag again.");
     }
 
     requireTopic(opt.radar_topic, kCloudType, "radar_topic");
@@ -229,6 +271,42 @@ struct BagReader::Impl {
     } catch (const std::exception& e) {
       markCorrupt(std::string("at the first message: ") + e.what());
     }
+  }
+
+  // Rebuilds the index of a bag rosbag_storage cannot open, in a copy; returns the copy's path or
+  // throws `cannot` with what was tried. The original is never modified.
+  std::string recoverTruncated(const std::string& cannot) const {
+    if (opt.reindex_tool.empty())
+      throw std::runtime_error(cannot + " rosbag_storage reads a bag through the index at its end; a truncated copy "
+                                        "or an interrupted recording has none. Set reindex_tool (e.g. rosbag, Debian "
+                                        "package python3-rosbag) to recover its intact chunks, or copy the bag again.");
+    std::error_code ec;
+    fs::path dir = opt.recovery_dir;
+    if (dir.empty()) {
+      char tmpl[] = "/tmp/rslam-recovered-XXXXXX";
+      const char* made = ::mkdtemp(tmpl);
+      if (!made) throw std::runtime_error(cannot + " No temporary folder for its reindexed copy could be made.");
+      dir = made;
+    } else {
+      dir /= "recovered_bags";
+      fs::create_directories(dir, ec);
+    }
+    const fs::path copy = dir / fs::path(path).filename();
+    fs::remove(copy, ec);
+    const fs::path log = dir / (fs::path(path).filename().string() + ".reindex.log");
+    const std::string cmd = shellQuote(opt.reindex_tool) + " reindex -q --output-dir=" + shellQuote(dir.string()) +
+                            " " + shellQuote(fs::absolute(path).string()) + " > " + shellQuote(log.string()) + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0 || !fs::exists(copy, ec)) {
+      std::ifstream in(log);
+      std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
+      throw std::runtime_error(cannot + " It looks truncated (no index at its end); recovering its intact chunks with `" +
+                               opt.reindex_tool + " reindex` failed (exit status " + std::to_string(rc) + ")" +
+                               (tail.empty() ? std::string(".") : ": " + tail) +
+                               " Install Debian's python3-rosbag for the rosbag tool, or copy the bag again.");
+    }
+    return copy.string();
   }
 
   void markCorrupt(const std::string& what) {

@@ -54,6 +54,10 @@ ParamSchema RosbagSource::schema() {
         "A damaged bag: 'error' delivers the intact part then fails; 'stop' ends the data there with a warning "
         "and the counter corrupt_bag.")
       .choices({"error", "stop"});
+  s.add("reindex_tool", "rosbag", "",
+        "Command that rebuilds a truncated bag's index (`rosbag`, Debian package python3-rosbag): a bag without "
+        "an index is reindexed into a copy under the run folder's recovered_bags/, its intact part read, then "
+        "on_corrupt applies. Empty: a truncated bag fails at open.");
   s.add("ground_truth", "", "path",
         "Ground-truth trajectory (TUM, or the dataset CSV sec, nsec, x, y, z, qx, qy, qz, qw) emitted on the "
         "ground_truth port, interleaved by stamp; empty: none.");
@@ -93,6 +97,8 @@ void RosbagSource::configure(const Params& p, Context& context) {
   o.stamp_source = parseStampSource(p.getString("stamp_source"));
   o.trigger_topic = p.getString("trigger_topic");
   o.on_corrupt = parseCorruptPolicy(p.getString("on_corrupt"));
+  o.reindex_tool = p.getString("reindex_tool");
+  o.recovery_dir = context.runDirectory();
 
   reader_ = std::make_unique<BagReader>(context.resolvePath(path), o);
 

@@ -77,6 +77,12 @@ struct BagReaderOptions {
   StampSource stamp_source = StampSource::Header;
   std::string trigger_topic;  // std_msgs/Header topic for StampSource::Trigger
   CorruptPolicy on_corrupt = CorruptPolicy::Error;
+  // A bag that rosbag_storage cannot open (a cut copy or an interrupted recording has no index at
+  // its end) is rebuilt from its intact chunks by `reindex_tool reindex --output-dir` (Debian's
+  // python3-rosbag) into recovery_dir, read from there, and then treated as damaged (on_corrupt).
+  // Empty reindex_tool: fail at open. Empty recovery_dir: a fresh folder under the temp directory.
+  std::string reindex_tool = "rosbag";
+  std::string recovery_dir;
 };
 
 struct TopicInfo {
@@ -97,12 +103,13 @@ struct BagReaderStats {
   std::size_t unused_triggers = 0;     // StampSource::Trigger: a trigger followed by no scan
   bool corrupt = false;                // reading stopped at a damaged part of the bag
   std::string corrupt_message;
+  std::string recovered_copy;  // non-empty: the bag had no index; this reindexed copy was read
 };
 
 class BagReader {
  public:
   // Opens the bag and checks the topics; throws std::runtime_error naming the file for a missing
-  // or unreadable file, a truncated bag, or a topic that is absent or of the wrong type (the
+  // or unreadable file, a truncated bag that reindexing cannot recover, or a topic that is absent or of the wrong type (the
   // message lists every topic of the bag with its type and message count).
   BagReader(const std::string& path, BagReaderOptions options);
   ~BagReader();
