@@ -3,6 +3,7 @@
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <dlfcn.h>
 #include <boost/filesystem.hpp>
 #include <algorithm>
 #include <cstdlib>
@@ -61,7 +62,12 @@ dll::shared_library openLibrary(const std::string& library_path) {
                       "' exports no rslam plugin metadata (alias 'rslam_plugin_info'): it is not an rslam "
                       "plugin, or its source lacks RSLAM_PLUGIN(...)");
   try {
-    return dll::shared_library(fs::path(library_path), dll::load_mode::rtld_lazy | dll::load_mode::rtld_local);
+    dll::shared_library lib(fs::path(library_path), dll::load_mode::rtld_lazy | dll::load_mode::rtld_local);
+    // Plugins stay mapped until the process ends. A plugin may start threads that outlive its
+    // objects (source.sim: Embree's TBB workers run Embree code); unmapping it under them crashed
+    // at exit. RTLD_NOLOAD | RTLD_NODELETE marks the library just loaded, without loading it again.
+    ::dlopen(library_path.c_str(), RTLD_LAZY | RTLD_LOCAL | RTLD_NOLOAD | RTLD_NODELETE);
+    return lib;
   } catch (const std::exception& e) {
     throw PluginError("failed to load '" + library_path + "': " + e.what() +
                       " (a dependency of the plugin may be missing: check with ldd)");
