@@ -61,6 +61,20 @@ TEST(LoopClosure, VerifierThatRejectsEverythingLeavesTheOdometry) {
   }
 }
 
+// The odometry consistency gate: true loops agree with the odometry's yaw within the drift, so a
+// generous gate keeps every accepted loop; a gate of zero tolerance rejects them all.
+TEST(LoopClosure, OdometryYawGateKeepsConsistentLoopsAndRejectsTheRest) {
+  const RunResult open = runSmall({});
+  const RunResult gated = runSmall({"nodes.loops.params.max_yaw_disagreement_deg=20"});
+  const RunResult strict =
+      runSmall({"nodes.loops.params.max_yaw_disagreement_deg=1e-9", "nodes.loops.params.yaw_drift_deg_per_100m=0"});
+  ASSERT_TRUE(open.ok && gated.ok && strict.ok) << open.error << gated.error << strict.error;
+  ASSERT_GE(open.metrics.loops_accepted, 1u);
+  EXPECT_EQ(gated.metrics.loops_accepted, open.metrics.loops_accepted);
+  EXPECT_EQ(strict.metrics.loops_accepted, 0u);
+  EXPECT_EQ(strict.metrics.loop_candidates, open.metrics.loop_candidates);
+}
+
 TEST(Odometry, DopplerImuDriftOnTheSmallWorldStaysWithinABound) {
   const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/odometry.yaml";
   std::vector<double> drift_pct;

@@ -61,3 +61,25 @@ TEST(RealTiBag, DopplerImuOdometryGivesAPlausibleHandCarriedTrajectory) {
   const double degraded = m["counters"]["odom"]["degraded_scans"] ? m["counters"]["odom"]["degraded_scans"].as<double>() : 0.0;
   EXPECT_LT(degraded, 0.25 * 412);
 }
+
+// Loop closure on the same real walk, with the forest-trained models (no labelled real data):
+// the run works without ground truth, judges candidates where the walk returns to its start,
+// and the odometry consistency gate rejects what the transferred verifier would have believed.
+TEST(RealTiBag, LoopClosureRunsAndRejectsLoopsThatContradictTheOdometry) {
+  if (!boost::filesystem::exists(kBag)) GTEST_SKIP() << "real bag not found at " << kBag << " (no ../shared here)";
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/real/ti_mmwave_tbv.yaml";
+  const std::string out = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
+  const RunResult r = runConfig(config, out);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.scans, 412u);
+  EXPECT_FALSE(r.slam.empty());
+  EXPECT_GT(r.metrics.loop_candidates, 0u);
+  const YAML::Node m = YAML::LoadFile(out + "/metrics.json");
+  const double inconsistent = m["counters"]["loops"]["candidates_inconsistent_with_odometry"]
+                                  ? m["counters"]["loops"]["candidates_inconsistent_with_odometry"].as<double>()
+                                  : 0.0;
+  // Measured: 6 candidates pass the verifier with 19–138° of yaw disagreement; none is accepted.
+  EXPECT_GT(inconsistent, 0.0);
+  EXPECT_EQ(r.metrics.loops_accepted, 0u);
+  EXPECT_TRUE(boost::filesystem::exists(out + "/loops.csv"));
+}

@@ -38,6 +38,17 @@ class TbvLoopNode : public LoopDetector {
                    "(collect candidates for training).");
     s.add("threshold", 0.9, "", "A candidate is accepted when the verifier's probability exceeds this (y_th).").range(0.0, 1.0);
     s.add("require_converged", true, "", "Reject candidates whose registration did not converge.");
+    s.add("require_valid_measures", true, "",
+          "Reject candidates a quality plugin flags as degenerate (CFEAR: no correspondence; CorAl: overlap below "
+          "min_overlap): a zero cost over nothing must not read as a perfect alignment.");
+    s.add("max_yaw_disagreement_deg", 0.0, "deg",
+          "Odometry consistency gate (not in TBV; 0 = off): reject a candidate whose registered relative yaw differs "
+          "from the odometry's by more than this plus yaw_drift_deg_per_100m per 100 m travelled between the two "
+          "keyframes. The disagreement is recorded as the measure yaw_disagreement_deg either way.")
+        .min(0.0);
+    s.add("yaw_drift_deg_per_100m", 2.0, "deg/100m",
+          "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
+        .min(0.0);
     return s;
   }
 
@@ -51,6 +62,9 @@ class TbvLoopNode : public LoopDetector {
     augment_ = !dcfg.augmentation_offsets_m.empty();
     threshold_ = p.getDouble("threshold");
     require_converged_ = p.getBool("require_converged");
+    require_valid_measures_ = p.getBool("require_valid_measures");
+    max_yaw_disagreement_deg_ = p.getDouble("max_yaw_disagreement_deg");
+    yaw_drift_deg_per_100m_ = p.getDouble("yaw_drift_deg_per_100m");
     const auto reg = p.getComponent("registration");
     if (reg.plugin.empty()) throw std::invalid_argument("'registration' must name a registration plugin");
     registration_ = ctx.create<Registration>(reg.plugin, Role::Registration, reg.params_yaml);
@@ -149,7 +163,19 @@ class TbvLoopNode : public LoopDetector {
     }
     measures["d_align"] = alignment_ ? alignment_->score(select(*alignment_, measures)) : 0.0;
     if (verifier_) r.probability = verifier_->probability(select(*verifier_, measures));
-    r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_);
+    measures["measures_valid"] = measures_valid ? 1.0 : 0.0;
+    // Yaw of the registered relative pose against the odometry's, about the query's z axis.
+    const Eigen::Isometry3d T_odom_qc = query.T_world_base.inverse() * candidate.T_world_base;
+    const Eigen::Matrix3d dR = T_odom_qc.linear().transpose() * reg.T_target_source.linear();
+    const double yaw_disagreement_deg = std::abs(std::atan2(dR(1, 0), dR(0, 0))) * 180.0 / M_PI;
+    measures["yaw_disagreement_deg"] = yaw_disagreement_deg;
+    const double travelled_m = std::abs(query.distance_travelled_m - candidate.distance_travelled_m);
+    const bool odometry_consistent =
+        max_yaw_disagreement_deg_ <= 0.0 ||
+        yaw_disagreement_deg <= max_yaw_disagreement_deg_ + yaw_drift_deg_per_100m_ * travelled_m / 100.0;
+    if (!odometry_consistent) ctx_->count("candidates_inconsistent_with_odometry");
+    r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
+                 (measures_valid || !require_valid_measures_) && odometry_consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
     return r;
@@ -182,6 +208,9 @@ class TbvLoopNode : public LoopDetector {
   bool augment_ = false;
   double threshold_ = 0.9;
   bool require_converged_ = true;
+  bool require_valid_measures_ = true;
+  double max_yaw_disagreement_deg_ = 0.0;
+  double yaw_drift_deg_per_100m_ = 2.0;
 };
 
 }  // namespace
