@@ -1,4 +1,3 @@
 # Logistic regression: training, balancing, separable data, model files, the classifier plugin
 # class; AUROC through rslam_eval's computeRoc.
 rslam_add_test(test_classifier SOURCES test_logistic_regression.cpp LINK rslam_logreg rslam_eval)
-target_include_directories(test_classifier PRIVATE ${PROJECT_SOURCE_DIR}/tests/quality)

@@ -11,7 +11,7 @@
 
 #include "rslam/logreg/logistic_regression.hpp"
 #include "rslam/logreg/logistic_regression_classifier.hpp"
-#include "test_harness.hpp"
+#include "rslam/testing/harness.hpp"
 
 using namespace rslam;
 using namespace rslam::logreg;
@@ -244,7 +244,7 @@ TEST(LogisticRegression, HeldOutAurocIsHigh) {
 TEST(LogisticRegressionClassifier, PluginTrainsSavesAndLoads) {
   using rslam::testing::paramsFrom;
   const auto schema = LogisticRegressionClassifier::schema();
-  rslam::testing::HarnessContext ctx(std::filesystem::path(tempPath("x")).parent_path().string());
+  rslam::testing::TestContext ctx("node", std::filesystem::path(tempPath("x")).parent_path().string());
 
   LogisticRegressionClassifier untrained;
   untrained.configure(paramsFrom(schema), ctx);

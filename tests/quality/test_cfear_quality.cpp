@@ -4,7 +4,7 @@
 
 #include "quality_test_support.hpp"
 #include "rslam/quality/cfear_quality.hpp"
-#include "test_harness.hpp"
+#include "rslam/testing/harness.hpp"
 
 using namespace rslam;
 using namespace rslam::quality;
@@ -23,7 +23,7 @@ SurfacePoint sp(const Eigen::Vector3d& mean, const Eigen::Vector3d& normal) {
 
 CfearQuality configured(const std::map<std::string, ParamValue>& overrides = {}) {
   CfearQuality q;
-  rslam::testing::HarnessContext ctx;
+  rslam::testing::TestContext ctx;
   q.configure(rslam::testing::paramsFrom(CfearQuality::schema(), overrides), ctx);
   return q;
 }

@@ -5,7 +5,7 @@
 #include "quality_test_support.hpp"
 #include "rslam/quality/coral.hpp"
 #include "rslam/quality/entropy.hpp"
-#include "test_harness.hpp"
+#include "rslam/testing/harness.hpp"
 
 using namespace rslam;
 using namespace rslam::quality;
@@ -25,7 +25,7 @@ void expectFinite(const QualityMeasures& m) {
 
 CoralQuality configured(const std::map<std::string, ParamValue>& overrides = {}) {
   CoralQuality q;
-  rslam::testing::HarnessContext ctx;
+  rslam::testing::TestContext ctx;
   q.configure(rslam::testing::paramsFrom(CoralQuality::schema(), overrides), ctx);
   return q;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rslam/rosbag/bag_reader.hpp"
+#include "rslam/testing/harness.hpp"
 
 namespace rslam::bagio::test {
 
@@ -71,44 +72,8 @@ inline std::string errorOf(const std::function<void()>& f) {
   return "";
 }
 
-class TestContext : public Context {
- public:
-  explicit TestContext(std::string base_dir = ".") : base_dir_(std::move(base_dir)) {}
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel level, const std::string& message) override { logs.emplace_back(level, message); }
-  std::string resolvePath(const std::string& path) const override {
-    const std::filesystem::path p(path);
-    return p.is_absolute() ? path : (std::filesystem::path(base_dir_) / p).string();
-  }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string& name, Role, const std::string&) override {
-    throw std::runtime_error("TestContext cannot create plugin " + name);
-  }
-  void count(const std::string& counter, double increment) override { counters[counter] += increment; }
-
-  std::vector<std::pair<LogLevel, std::string>> logs;
-  std::map<std::string, double> counters;
-
- private:
-  std::string base_dir_;
-  std::string name_ = "data";
-};
-
-// Parameters as the runtime would hand them over: every schema default, then overrides.
-inline Params paramsFrom(const ParamSchema& schema, const std::map<std::string, ParamValue>& overrides) {
-  Params p;
-  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
-  for (const auto& [k, v] : overrides) {
-    if (!schema.find(k)) throw std::logic_error("test sets unknown parameter " + k);
-    p.set(k, v);
-  }
-  return p;
-}
-
-struct RecordingEmitter : Emitter {
-  std::vector<std::pair<std::size_t, Message>> emitted;
-  void emit(std::size_t port, Message msg) override { emitted.emplace_back(port, std::move(msg)); }
-};
+using rslam::testing::paramsFrom;
+using rslam::testing::RecordingEmitter;
+using rslam::testing::TestContext;
 
 }  // namespace rslam::bagio::test

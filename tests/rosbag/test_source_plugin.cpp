@@ -99,7 +99,7 @@ TEST(SourcePlugin, ReadsTheRealBagOntoItsPortsInStampOrderAndCounts) {
   EXPECT_EQ(ctx.counters["dropped_out_of_order"], 0.0);
   EXPECT_EQ(ctx.counters["unused_triggers"], 1.0);
   ASSERT_FALSE(ctx.logs.empty());
-  EXPECT_NE(ctx.logs.front().second.find("412 scans"), std::string::npos) << ctx.logs.front().second;
+  EXPECT_NE(ctx.logs.front().find("412 scans"), std::string::npos) << ctx.logs.front();
   EXPECT_FALSE(src.next(out));  // stays at the end
 }
 
@@ -125,7 +125,7 @@ TEST(SourcePlugin, GroundTruthIsInterleavedByStampWithinTheBagsSpan) {
     }
   }
   RosbagSource src;
-  TestContext ctx(dir.string());  // ground_truth given relative to the "config folder"
+  TestContext ctx("data", dir.string());  // ground_truth given relative to the "config folder"
   auto params = tiParams();
   params["ground_truth"] = std::string("gt.tum");
   src.configure(paramsFrom(RosbagSource::schema(), params), ctx);
@@ -163,7 +163,7 @@ TEST(SourcePlugin, ResolvesTheBagPathAgainstTheConfigFolderAndReadsHuginDefaults
     writer.write(s);
   }
   RosbagSource src;
-  TestContext ctx(dir.string());
+  TestContext ctx("data", dir.string());
   src.configure(paramsFrom(RosbagSource::schema(),
                            {{"path", std::string("forest.bag")},
                             {"T_base_radar", std::vector<double>{0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}}}),
@@ -207,7 +207,5 @@ TEST(SourcePlugin, DamagedBagCountsAndLogsBeforeTheError) {
   RecordingEmitter out;
   runAll(src, out);
   EXPECT_EQ(ctx.counters["corrupt_bag"], 1.0);
-  bool warned = false;
-  for (const auto& [level, text] : ctx.logs) warned |= level == LogLevel::Warn && text.find("damaged") != std::string::npos;
-  EXPECT_TRUE(warned);
+  EXPECT_TRUE(ctx.logged(LogLevel::Warn, "damaged"));
 }

@@ -4,6 +4,7 @@
 #pragma once
 #include <rslam/sdk.hpp>
 
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -11,14 +12,22 @@
 
 namespace rslam::testing {
 
+// base_dir stands for the config file's folder: relative paths resolve against it (empty: as given).
 class TestContext : public Context {
  public:
-  explicit TestContext(std::string name = "node") : name_(std::move(name)) {}
+  explicit TestContext(std::string name = "node", std::string base_dir = "")
+      : name_(std::move(name)), base_dir_(std::move(base_dir)) {}
   std::uint64_t seed() const override { return 7; }
   const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string& message) override { logs.push_back(message); }
-  std::string resolvePath(const std::string& path) const override { return path; }
-  std::string runDirectory() const override { return ""; }
+  void log(LogLevel level, const std::string& message) override {
+    logs.push_back(message);
+    levels.push_back(level);
+  }
+  std::string resolvePath(const std::string& path) const override {
+    if (base_dir_.empty() || std::filesystem::path(path).is_absolute()) return path;
+    return (std::filesystem::path(base_dir_) / path).string();
+  }
+  std::string runDirectory() const override { return run_directory; }
   std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override {
     throw std::runtime_error("TestContext: no component plugins");
   }
@@ -28,27 +37,49 @@ class TestContext : public Context {
     return it == counters.end() ? 0.0 : it->second;
   }
 
+  // A log line of this level containing text.
+  bool logged(LogLevel level, const std::string& text) const {
+    for (std::size_t i = 0; i < logs.size(); ++i)
+      if (levels[i] == level && logs[i].find(text) != std::string::npos) return true;
+    return false;
+  }
+
   std::map<std::string, double> counters;
   std::vector<std::string> logs;
+  std::vector<LogLevel> levels;  // of each log line
+  std::string run_directory;     // what runDirectory() reports (empty: not recording)
 
  private:
   std::string name_;
+  std::string base_dir_;
 };
 
+// Messages per port, and all of them in emission order (payloads are shared, not copied).
 class RecordingEmitter : public Emitter {
  public:
-  void emit(std::size_t port, Message msg) override { by_port[port].push_back(std::move(msg)); }
+  void emit(std::size_t port, Message msg) override {
+    emitted.emplace_back(port, msg);
+    by_port[port].push_back(std::move(msg));
+  }
   std::map<std::size_t, std::vector<Message>> by_port;
+  std::vector<std::pair<std::size_t, Message>> emitted;
 };
 
-// Every schema key at its default, then the overrides.
+// Every schema key at its default, then the overrides; an override the schema lacks is a test bug.
+inline Params paramsFrom(const ParamSchema& schema, const std::map<std::string, ParamValue>& overrides = {}) {
+  Params p;
+  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
+  for (const auto& [key, value] : overrides) {
+    if (!schema.find(key)) throw std::invalid_argument("test sets '" + key + "', which is not in the schema");
+    p.set(key, value);
+  }
+  return p;
+}
+
+// paramsFrom with the plugin class's own schema.
 template <typename PluginClass>
 Params defaultParams(const std::map<std::string, ParamValue>& overrides = {}) {
-  Params p;
-  const ParamSchema schema = PluginClass::schema();
-  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
-  for (const auto& [k, v] : overrides) p.set(k, v);
-  return p;
+  return paramsFrom(PluginClass::schema(), overrides);
 }
 
 }  // namespace rslam::testing
