@@ -1,25 +1,5 @@
-# TBV SLAM for spinning radar: CFEAR odometry, ScanContext (sum of intensities / 1000) coupled
-# with odometry, CFEAR P2L registration in 2D, CFEAR alignment introspection, verification, an
-# SE(2) pose graph.
-include: odometry.yaml
+# TBV SLAM for spinning radar on the simulator: CFEAR odometry (odometry.yaml), then the TBV back
+# end (tbv_backend.yaml): ScanContext (sum of intensities / 1000) coupled with odometry, CFEAR P2L
+# registration in 2D, CFEAR alignment introspection, verification, an SE(2) pose graph.
+include: [odometry.yaml, tbv_backend.yaml]
 pipeline: spinning_tbv
-nodes:
-  - name: loops
-    plugin: loop.tbv
-    inputs: [odom.keyframe]
-    params:
-      keyframes: 3
-      candidates: 3
-      registration: { plugin: registration.cfear, params: { dof: 2, cost: p2l } }
-      quality: [quality.cfear]
-      alignment_classifier:
-        plugin: classifier.logistic_regression
-        params: { model: ../../models/spinning/forest/alignment_cfear.yaml, features: [C_f, C_o, C_a] }
-      verifier:
-        plugin: classifier.logistic_regression
-        params: { model: ../../models/spinning/forest/loop_verifier.yaml, features: [d_odom, d_sc, d_align] }
-      threshold: 0.9
-  - name: graph
-    plugin: optimizer.ceres_pose_graph
-    inputs: [odom.keyframe, loops.loop]
-    params: { dof: se2, odometry_information: [100, 100, 1, 1, 1, 1000] }

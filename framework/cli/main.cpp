@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
   sim->add_option("--out", sim_args.out_dir, "Output folder")->required();
   sim->add_option("--seed", sim_args.seed, "Simulator seed (default 1)");
   sim->add_option("--set", sim_args.overrides, "Simulator parameter: key=value (see rslam plugins describe source.sim)");
+  sim->add_flag("--spinning", sim_args.spinning,
+                "Also simulate the spinning radar and write OUT/oxford (Oxford Radar RobotCar polar PNGs + ground truth)");
   sim->add_flag("--quiet", sim_args.quiet, "No progress bar");
 
   rslam::TrainArgs train_args;

@@ -39,6 +39,9 @@ struct SimArgs {
   std::string out_dir;
   std::int64_t seed = 1;
   std::vector<std::string> overrides;  // simulator parameters: key=value
+  // Also simulate the spinning radar and write it as an Oxford Radar RobotCar folder
+  // (out_dir/oxford: radar/*.png, radar.timestamps, gt/radar_odometry.csv).
+  bool spinning = false;
   bool quiet = false;
 };
 int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err);

@@ -1,0 +1,195 @@
+#include "rslam/oxford/oxford_polar_source.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#if RSLAM_OXFORD_HAVE_EVAL
+#include <rslam/eval/trajectory_io.hpp>
+#endif
+
+namespace rslam::oxford {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// An Oxford relative-pose CSV starts with its header; anything else is read as an absolute
+// trajectory (TUM, KITTI, Mine-and-Forest CSV) by rslam_eval.
+bool isRadarOdometryCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line.find("source_timestamp") != std::string::npos || line.find("source_radar_timestamp") != std::string::npos;
+}
+
+}  // namespace
+
+ParamSchema OxfordPolarSource::schema() {
+  ParamSchema s;
+  s.add("folder", "", "path",
+        "Oxford dataset folder holding radar/<timestamp_us>.png (and radar.timestamps, gt/); relative to the file "
+        "that sets it.");
+  s.add("range_resolution_m", 0.0438, "m",
+        "Metres per range bin: 0.0438 as in CFEAR's configuration, 0.0432 in the dataset SDK; MulRan 0.0595.")
+      .range(1e-4, 10.0);
+  s.add("encoder_size", 5600, "", "Encoder ticks per revolution: a row's angle is encoder / encoder_size of a full turn.")
+      .range(1, 65536);
+  s.add("counter_clockwise", false, "",
+        "The radar turns counter-clockwise seen from above (some datasets); Oxford's Navtech turns clockwise.");
+  s.add("start_s", 0.0, "s", "Skip the scans before this time after the first scan.").min(0.0);
+  s.add("end_s", 0.0, "s", "Stop at this time after the first scan; 0 reads to the last scan.").min(0.0);
+  s.add("max_scans", 0, "", "Read at most this many scans (after start_s); 0: no limit.").min(0);
+  s.add("ground_truth", "", "path",
+        "Ground truth: an Oxford radar_odometry.csv (relative poses, chained from identity) or an absolute "
+        "trajectory (TUM, KITTI, dataset CSV); empty: <folder>/gt/radar_odometry.csv when it exists.");
+  s.add("read_ground_truth", true, "", "false: emit no ground truth even when the file exists.");
+  s.add("ground_truth_axes", "x_forward_y_right_z_down", "",
+        "Axes of the radar_odometry.csv poses: Oxford's x forward, y right, z down, or x forward, y left, z up. "
+        "Converted to rslam's (x forward, y left, z up).")
+      .choices({"x_forward_y_right_z_down", "x_forward_y_left_z_up"});
+  return s;
+}
+
+std::vector<PortSpec> OxfordPolarSource::outputs() const {
+  return {{"polar", DataKind::PolarScan,
+           "One polar scan per PNG (valid rows only): power 0-255, per-row azimuth and capture stamp.", false},
+          {"ground_truth", DataKind::GroundTruth, "Ground-truth radar poses within the scans' span.", false}};
+}
+
+void OxfordPolarSource::configure(const Params& p, Context& context) {
+  ctx_ = &context;
+  format_.range_resolution_m = p.getDouble("range_resolution_m");
+  format_.encoder_size = p.getInt("encoder_size");
+  format_.counter_clockwise = p.getBool("counter_clockwise");
+  validate(format_);
+  const std::string folder_param = p.getString("folder");
+  if (folder_param.empty())
+    throw std::runtime_error("source.oxford_polar: parameter 'folder' is empty; set it to the dataset folder that "
+                             "holds radar/<timestamp_us>.png");
+  const std::string folder = context.resolvePath(folder_param);
+  FolderListing listing = listDataset(folder);
+
+  const std::size_t listed = listing.scans.size();
+  const std::int64_t first_us = listing.scans.front().stamp_us;
+  const auto start_us = first_us + static_cast<std::int64_t>(std::llround(p.getDouble("start_s") * 1e6));
+  const double end_s = p.getDouble("end_s");
+  const std::int64_t end_us = end_s > 0.0 ? first_us + static_cast<std::int64_t>(std::llround(end_s * 1e6))
+                                          : listing.scans.back().stamp_us;
+  const int max_scans = p.getInt("max_scans");
+  for (const auto& s : listing.scans) {
+    if (s.stamp_us < start_us || s.stamp_us > end_us) continue;
+    if (max_scans > 0 && scans_.size() >= static_cast<std::size_t>(max_scans)) break;
+    scans_.push_back(s);
+  }
+  if (scans_.empty())
+    throw std::runtime_error("source.oxford_polar: no scan of '" + folder + "' lies in the window start_s " +
+                             std::to_string(p.getDouble("start_s")) + " s, end_s " + std::to_string(end_s) +
+                             " s (the folder's " + std::to_string(listed) + " scans span " +
+                             std::to_string(1e-6 * static_cast<double>(listing.scans.back().stamp_us - first_us)) + " s)");
+
+  auto c = [&](const char* name, std::size_t v) { context.count(name, static_cast<double>(v)); };
+  c("dropped_duplicate_stamp", listing.duplicate_stamps);
+  c("ignored_pngs", listing.ignored_pngs);
+  c("dropped_flagged_invalid", listing.flagged_invalid);
+  c("listed_but_missing", listing.listed_but_missing);
+  if (listing.duplicate_stamps > 0)
+    context.log(LogLevel::Warn, std::to_string(listing.duplicate_stamps) +
+                                    " PNGs repeat another PNG's timestamp: only the first of each is read");
+  if (listing.ignored_pngs > 0)
+    context.log(LogLevel::Warn, std::to_string(listing.ignored_pngs) + " PNGs in radar/ are not named <timestamp_us>.png: ignored");
+  if (listing.timestamps_file && !listing.timestamps_file_sorted)
+    context.log(LogLevel::Warn, "radar.timestamps is not in increasing order; scans are read in stamp order");
+  if (listing.listed_but_missing > 0)
+    context.log(LogLevel::Warn, std::to_string(listing.listed_but_missing) +
+                                    " stamps of radar.timestamps have no PNG in radar/");
+
+  // Ground truth.
+  if (p.getBool("read_ground_truth")) {
+    std::string gt = p.getString("ground_truth");
+    const bool explicit_gt = !gt.empty();
+    if (explicit_gt) gt = context.resolvePath(gt);
+    else gt = (fs::path(folder) / "gt" / "radar_odometry.csv").string();
+    std::vector<StampedPose> poses;
+    if (explicit_gt || fs::exists(gt)) {
+      if (!fs::exists(gt)) throw std::runtime_error("source.oxford_polar: ground_truth '" + gt + "' does not exist");
+      if (isRadarOdometryCsv(gt)) {
+        OdometryCsvStats st;
+        poses = readRadarOdometryCsv(gt, parseGroundTruthAxes(p.getString("ground_truth_axes")), &st);
+        c("ground_truth_gaps", st.gaps);
+        c("ground_truth_duplicate_rows", st.duplicate_rows);
+        if (st.gaps > 0)
+          context.log(LogLevel::Warn, "ground truth '" + gt + "': " + std::to_string(st.gaps) +
+                                          " rows do not start where the previous one ended (chained across the gap)");
+      } else {
+#if RSLAM_OXFORD_HAVE_EVAL
+        poses = eval::readTrajectory(gt, "auto");
+#else
+        throw std::runtime_error("source.oxford_polar: ground_truth '" + gt +
+                                 "' is not a radar_odometry.csv and this build has no rslam_eval to read other formats");
+#endif
+      }
+      std::stable_sort(poses.begin(), poses.end(),
+                       [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
+      const StampNs lo = fromMicroseconds(scans_.front().stamp_us), hi = fromMicroseconds(scans_.back().stamp_us);
+      for (const auto& g : poses)
+        if (g.stamp_ns >= lo && g.stamp_ns <= hi) ground_truth_.push_back(g);
+      context.log(LogLevel::Info, "ground truth '" + gt + "': " + std::to_string(ground_truth_.size()) + " of " +
+                                      std::to_string(poses.size()) + " poses within the scans' span");
+    }
+  }
+  std::ostringstream os;
+  os << "'" << folder << "': " << scans_.size() << " of " << listed << " scans, "
+     << 1e-6 * static_cast<double>(scans_.back().stamp_us - scans_.front().stamp_us) << " s, "
+     << (listing.timestamps_file ? "with" : "without") << " radar.timestamps";
+  context.log(LogLevel::Info, os.str());
+}
+
+bool OxfordPolarSource::next(Emitter& out) {
+  while (true) {
+    // Ground truth up to (and at) the next scan's stamp first, as the simulator orders them.
+    const bool scans_left = next_scan_ < scans_.size();
+    if (next_gt_ < ground_truth_.size() &&
+        (!scans_left || ground_truth_[next_gt_].stamp_ns <= fromMicroseconds(scans_[next_scan_].stamp_us))) {
+      const GroundTruthPose& g = ground_truth_[next_gt_++];
+      out.emit(kGroundTruthPort, makeMessage(g.stamp_ns, g));
+      ctx_->count("ground_truth_poses");
+      return true;
+    }
+    if (!scans_left) {
+      report();
+      return false;
+    }
+    const ScanFile& f = scans_[next_scan_++];
+    DecodedScan d = readPolarPng(f.path, format_, width_, fromMicroseconds(f.stamp_us));
+    if (width_ == 0) width_ = d.width;
+    if (d.invalid_rows > 0) ctx_->count("dropped_invalid_rows", static_cast<double>(d.invalid_rows));
+    if (d.scan.rows() == 0) {
+      ctx_->count("dropped_empty_scans");
+      ctx_->log(LogLevel::Warn, "'" + f.path + "' has no valid row (no row has the valid flag 255): skipped");
+      continue;
+    }
+    const StampNs stamp = d.scan.stamp_ns;
+    ++emitted_scans_;
+    ctx_->count("scans");
+    out.emit(kPolarPort, makeMessage(stamp, std::move(d.scan)));
+    return true;
+  }
+}
+
+double OxfordPolarSource::progress() const {
+  return scans_.empty() ? 1.0 : static_cast<double>(next_scan_) / static_cast<double>(scans_.size());
+}
+
+void OxfordPolarSource::report() {
+  if (reported_ || !ctx_) return;
+  reported_ = true;
+  ctx_->log(LogLevel::Info, "read " + std::to_string(emitted_scans_) + " scans (" +
+                                std::to_string(width_ > 0 ? width_ - kRowMetadataBytes : 0) + " range bins) and " +
+                                std::to_string(next_gt_) + " ground-truth poses");
+}
+
+}  // namespace rslam::oxford
