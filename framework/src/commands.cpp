@@ -167,6 +167,13 @@ std::string rangeText(const ParamSpec& s) {
   return r;
 }
 
+// Text for a Markdown table cell: a '|' (choices "a | b", descriptions) would end the cell.
+std::string cell(const std::string& text) {
+  std::string c;
+  for (char ch : text) c += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return c;
+}
+
 void describePlugin(PluginRegistry& registry, const PluginDescriptor& d, std::ostream& out, bool markdown) {
   std::vector<PortSpec> inputs, outputs;
   if (isStreamingRole(d.role)) {
@@ -190,8 +197,8 @@ void describePlugin(PluginRegistry& registry, const PluginDescriptor& d, std::os
     ports("Outputs", outputs);
     out << "\n| key | type | default | unit | range | description |\n| --- | --- | --- | --- | --- | --- |\n";
     for (const auto& s : d.schema.specs())
-      out << "| `" << s.key << "` | " << toString(s.type) << " | `" << formatParamValue(s.default_value) << "` | "
-          << s.unit << " | " << rangeText(s) << " | " << s.description << " |\n";
+      out << "| `" << s.key << "` | " << toString(s.type) << " | `" << cell(formatParamValue(s.default_value)) << "` | "
+          << cell(s.unit) << " | " << cell(rangeText(s)) << " | " << cell(s.description) << " |\n";
     out << "\n";
     return;
   }
