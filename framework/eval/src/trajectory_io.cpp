@@ -239,15 +239,23 @@ std::string formatStampSeconds(StampNs stamp_ns) {
   return (negative ? "-" : "") + std::to_string(seconds) + "." + fraction_text;
 }
 
-std::vector<StampedPose> readTum(std::istream& in, const std::string& source_name) {
-  std::vector<StampedPose> poses;
+// Calls row(data, at) for every non-empty, non-comment line of a trajectory text ("at" names the
+// source and line for error messages); a stream error after the last line is reported.
+template <typename Row>
+void forEachDataLine(std::istream& in, const std::string& source_name, Row&& row) {
   std::string line;
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
     const std::string_view data = dataPart(line);
-    if (data.empty()) continue;
-    const auto at = where(source_name, line_number);
+    if (!data.empty()) row(data, where(source_name, line_number));
+  }
+  if (in.bad()) throw std::runtime_error(source_name + ": read error");
+}
+
+std::vector<StampedPose> readTum(std::istream& in, const std::string& source_name) {
+  std::vector<StampedPose> poses;
+  forEachDataLine(in, source_name, [&](std::string_view data, const std::string& at) {
     const auto tokens = splitWhitespace(data);
     if (tokens.size() != 8)
       throw std::runtime_error(at + "expected 8 columns (timestamp tx ty tz qx qy qz qw), found " +
@@ -261,8 +269,7 @@ std::vector<StampedPose> readTum(std::istream& in, const std::string& source_nam
     double v[7];
     for (int k = 0; k < 7; ++k) v[k] = parseNumber(tokens[static_cast<std::size_t>(k + 1)], at, kTumColumns[k + 1]);
     poses.push_back(makePose(stamp_ns, v[0], v[1], v[2], normalisedQuaternion(v[3], v[4], v[5], v[6], at)));
-  }
-  if (in.bad()) throw std::runtime_error(source_name + ": read error");
+  });
   return poses;
 }
 
@@ -273,13 +280,7 @@ std::vector<StampedPose> readTum(const std::string& path) {
 
 std::vector<StampedPose> readKitti(std::istream& in, const std::string& source_name) {
   std::vector<StampedPose> poses;
-  std::string line;
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string_view data = dataPart(line);
-    if (data.empty()) continue;
-    const auto at = where(source_name, line_number);
+  forEachDataLine(in, source_name, [&](std::string_view data, const std::string& at) {
     const auto tokens = splitWhitespace(data);
     if (tokens.size() != 12)
       throw std::runtime_error(at + "expected 12 columns (row-major 3x4 pose [R | t]), found " +
@@ -300,8 +301,7 @@ std::vector<StampedPose> readKitti(std::istream& in, const std::string& source_n
     pose.T_world_base.linear() = svd.matrixU() * svd.matrixV().transpose();
     pose.T_world_base.translation() = M.col(3);
     poses.push_back(pose);
-  }
-  if (in.bad()) throw std::runtime_error(source_name + ": read error");
+  });
   return poses;
 }
 
@@ -321,14 +321,8 @@ std::vector<StampedPose> readKitti(const std::string& path, const std::vector<St
 
 std::vector<StampedPose> readDatasetCsv(std::istream& in, const std::string& source_name) {
   std::vector<StampedPose> poses;
-  std::string line;
-  std::size_t line_number = 0;
   bool first_row = true;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string_view data = dataPart(line);
-    if (data.empty()) continue;
-    const auto at = where(source_name, line_number);
+  forEachDataLine(in, source_name, [&](std::string_view data, const std::string& at) {
     const auto fields = splitCommas(data);
     std::int64_t seconds = 0;
     const bool starts_with_integer = parseInteger(fields[0], seconds);
@@ -336,7 +330,7 @@ std::vector<StampedPose> readDatasetCsv(std::istream& in, const std::string& sou
       first_row = false;
       // The optional header: a first row that does not start with a number at all. A row that
       // starts with a non-integer number (e.g. "1600000000.5") is data, and reported below.
-      if (!starts_with_integer && !looksNumeric(fields[0])) continue;
+      if (!starts_with_integer && !looksNumeric(fields[0])) return;
     }
     if (fields.size() != 9)
       throw std::runtime_error(at + "expected 9 comma-separated columns (seconds, nanoseconds, x, y, z, qx, qy, qz, qw), found " +
@@ -354,8 +348,7 @@ std::vector<StampedPose> readDatasetCsv(std::istream& in, const std::string& sou
     for (int k = 0; k < 7; ++k) v[k] = parseNumber(fields[static_cast<std::size_t>(k + 2)], at, kCsvColumns[k + 2]);
     poses.push_back(makePose(seconds * kNsPerSecond + nanoseconds, v[0], v[1], v[2],
                              normalisedQuaternion(v[3], v[4], v[5], v[6], at)));
-  }
-  if (in.bad()) throw std::runtime_error(source_name + ": read error");
+  });
   return poses;
 }
 
