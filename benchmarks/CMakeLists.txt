@@ -4,6 +4,8 @@ function(rslam_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(bench_${name} ${ARG_SOURCES})
   target_link_libraries(bench_${name} PRIVATE rslam_sdk benchmark::benchmark benchmark::benchmark_main ${ARG_LINK})
+  # The tests' harness (TestContext, CountingEmitter, defaultParams) drives plugin classes here too.
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   rslam_warnings(bench_${name})
 endfunction()
 file(GLOB RSLAM_BENCH_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -10,6 +10,7 @@
 
 #include "rslam/oxford/oxford_polar_source.hpp"
 #include "rslam/oxford/polar_png.hpp"
+#include "rslam/testing/harness.hpp"
 
 using namespace rslam;
 using namespace rslam::oxford;
@@ -54,24 +55,7 @@ const std::filesystem::path& dataset() {
   return dir;
 }
 
-class NullContext : public Context {
- public:
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string&) override {}
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override { return nullptr; }
-  void count(const std::string&, double) override {}
 
- private:
-  std::string name_ = "data";
-};
-
-class NullEmitter : public Emitter {
- public:
-  void emit(std::size_t, Message m) override { benchmark::DoNotOptimize(m.stamp_ns); }
-};
 
 void BM_ReadPolarPng(benchmark::State& state) {
   const FolderListing l = listDataset(dataset().string());
@@ -95,9 +79,9 @@ void BM_SourceStream(benchmark::State& state) {
   std::size_t scans = 0;
   for (auto _ : state) {
     OxfordPolarSource src;
-    NullContext ctx;
+    rslam::testing::TestContext ctx("data");
     src.configure(p, ctx);
-    NullEmitter out;
+    rslam::testing::CountingEmitter out;
     while (src.next(out)) {
     }
     scans += src.scans().size();

@@ -7,44 +7,26 @@
 
 #include "../../tests/cfear_odometry/synthetic_polar.hpp"
 #include "rslam/cfear/cfear_odometry.hpp"
+#include "rslam/testing/harness.hpp"
 
 using namespace rslam;
 
 namespace {
 
-class NullContext : public Context {
- public:
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string&) override {}
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override { return nullptr; }
-  void count(const std::string&, double) override {}
 
- private:
-  std::string name_ = "bench";
-};
-
-class Discard : public Emitter {
- public:
-  void emit(std::size_t, Message m) override { benchmark::DoNotOptimize(m); }
-};
 
 void BM_CfearOdometrySequence(benchmark::State& state) {
   const auto& scans = testing::polar::sequence();
   std::vector<Message> messages;
   for (const auto& s : scans) messages.push_back(makeMessage(s.stamp_ns, s));
-  Params p;
-  const ParamSchema schema = cfear::CfearOdometry::schema();
-  for (const auto& spec : schema.specs()) p.set(spec.key, spec.default_value);
+  Params p = rslam::testing::defaultParams<cfear::CfearOdometry>();
   p.set("compensation_passes", static_cast<std::int64_t>(state.range(0)));
   p.set("cost", std::string(state.range(1) == 0 ? "p2l" : "p2d"));
   for (auto _ : state) {
-    NullContext ctx;
+    rslam::testing::TestContext ctx("bench");
     cfear::CfearOdometry odom;
     odom.configure(p, ctx);
-    Discard out;
+    rslam::testing::CountingEmitter out;
     for (const auto& m : messages) odom.process(0, m, out);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(messages.size()));

@@ -3,39 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "rslam/framework/registry.hpp"
+#include "rslam/testing/harness.hpp"
 #include "synthetic_surfaces.hpp"
 
 using namespace rslam;
 using namespace rslam::testing;
 
 namespace {
-
-class NullContext : public Context {
- public:
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(LogLevel, const std::string&) override {}
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<Plugin> createPlugin(const std::string&, Role, const std::string&) override { return nullptr; }
-  void count(const std::string&, double) override {}
-
- private:
-  std::string name_ = "test";
-};
-
-class Collect : public Emitter {
- public:
-  void emit(std::size_t, Message m) override { messages.push_back(std::move(m)); }
-  std::vector<Message> messages;
-};
-
-Params defaults(const ParamSchema& schema, const std::map<std::string, ParamValue>& overrides = {}) {
-  Params p;
-  for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
-  for (const auto& [k, v] : overrides) p.set(k, v);
-  return p;
-}
 
 template <typename T>
 std::shared_ptr<T> make(PluginRegistry& reg, const std::string& name, Role role,
@@ -44,8 +18,8 @@ std::shared_ptr<T> make(PluginRegistry& reg, const std::string& name, Role role,
   EXPECT_EQ(d.role, role);
   auto plugin = std::dynamic_pointer_cast<T>(reg.create(name));
   if (!plugin) return nullptr;
-  NullContext ctx;
-  plugin->configure(defaults(d.schema, overrides), ctx);
+  TestContext ctx;
+  plugin->configure(paramsFrom(d.schema, overrides), ctx);
   return plugin;
 }
 
@@ -110,10 +84,10 @@ TEST(RegistrationPlugins, KStrongestNodeFiltersPolarScans) {
   s.bins = 10;
   s.azimuth_rad = {0.0, 1.0, 2.0};
   s.power.assign(30, 100.0f);
-  Collect out;
+  RecordingEmitter out;
   node->process(0, makeMessage(s.stamp_ns, s), out);
-  ASSERT_EQ(out.messages.size(), 1u);
-  EXPECT_EQ(out.messages[0].get<RadarCloud>()->size(), 6u);
+  ASSERT_EQ(out.emitted.size(), 1u);
+  EXPECT_EQ(out.emitted[0].second.get<RadarCloud>()->size(), 6u);
 }
 
 }  // namespace

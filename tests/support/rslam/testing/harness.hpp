@@ -65,6 +65,17 @@ class RecordingEmitter : public Emitter {
   std::vector<std::pair<std::size_t, Message>> emitted;
 };
 
+// Counts what is emitted and keeps nothing (benchmarks: no memory growth across iterations).
+class CountingEmitter : public Emitter {
+ public:
+  void emit(std::size_t, Message msg) override {
+    ++count;
+    last_stamp_ns = msg.stamp_ns;
+  }
+  std::size_t count = 0;
+  StampNs last_stamp_ns = 0;
+};
+
 // Every schema key at its default, then the overrides; an override the schema lacks is a test bug.
 inline Params paramsFrom(const ParamSchema& schema, const std::map<std::string, ParamValue>& overrides = {}) {
   Params p;
