@@ -15,3 +15,7 @@ for world in ${WORLDS:-forest mine}; do
     --evaluate models/radar4d/$world/roc --out runs/roc/$world --run-dir runs/roc/$world-eval
   grep -h "AUROC" runs/roc/$world-eval/log.txt
 done
+# The figure (one panel per world): runs/roc/alignment_roc.png and .pdf. Needs python3-matplotlib;
+# without it the ROC data above still stand, so a failure here does not fail the script.
+/usr/bin/python3 scripts/plot_roc.py --root runs/roc --out runs/roc/alignment_roc ${WORLDS:-forest mine} ||
+  echo "alignment-roc.sh: ROC figure not drawn (see above; python3-matplotlib missing?)" >&2

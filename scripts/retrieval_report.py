@@ -12,21 +12,7 @@ import json
 import os
 import sys
 
-
-def average_precision(scores_labels, positives):
-    """Step-wise AP (sum of precision × recall increments), higher score = more confident."""
-    if positives == 0:
-        return float("nan")
-    ranked = sorted(scores_labels, key=lambda x: -x[0])
-    tp = fp = 0
-    ap = 0.0
-    for _, label in ranked:
-        if label:
-            tp += 1
-            ap += tp / (tp + fp) / positives
-        else:
-            fp += 1
-    return ap
+from verification_pr import average_precision  # scripts/verification_pr.py, beside this one
 
 
 def main():

@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_args.out_dir, "Output folder (default: runs/bench-<suite name>)");
   bench->add_option("-j,--jobs", bench_args.jobs, "Jobs run at once (independent processes)");
   bench->add_flag("--quiet", bench_args.quiet, "Only errors");
+  bool bench_no_plot = false;
+  bench->add_flag("--no-plot", bench_no_plot, "Do not draw the suite figures (out/figures)");
 
   rslam::SimArgs sim_args;
   auto* sim = app.add_subcommand("sim", "Write a simulated sequence as a ROS1 bag (Mine-and-Forest layout) + ground truth");
@@ -123,7 +125,10 @@ int main(int argc, char** argv) {
     }
     return rslam::commandTrain(train_args, std::cout, std::cerr);
   }
-  if (*bench) return rslam::commandBench(bench_args, std::cout, std::cerr);
+  if (*bench) {
+    bench_args.plot = !bench_no_plot;
+    return rslam::commandBench(bench_args, std::cout, std::cerr);
+  }
   if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
   return 2;
 }

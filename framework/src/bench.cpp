@@ -305,6 +305,12 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   std::ofstream(out_dir + "/results.md") << md.str();
   std::ofstream(out_dir + "/results.csv") << csv.str();
   if (!args.quiet) out << "\n" << md.str() << "\ntable: " << out_dir << "/results.md, " << out_dir << "/results.csv\n";
+  if (args.plot) {
+    const bool drawn = runPlotScript("plot_suite.py", out_dir, out_dir + "/figures.log");
+    if (!args.quiet)
+      out << (drawn ? "figures: " + out_dir + "/figures/\n"
+                    : "figures not drawn (python3-matplotlib missing? see " + out_dir + "/figures.log)\n");
+  }
   if (failed) {
     err << "rslam: " << failed << " of " << jobs.size() << " jobs failed; each job's log is in its folder\n";
     return 1;

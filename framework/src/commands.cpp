@@ -19,6 +19,15 @@
 namespace fs = boost::filesystem;
 
 namespace rslam {
+
+bool runPlotScript(const std::string& script_name, const std::string& dir, const std::string& log_path) {
+  boost::system::error_code ec;
+  const fs::path script = boost::dll::program_location(ec).parent_path() / ".." / "share" / "rslam" / script_name;
+  if (ec || !fs::exists(script) || !fs::exists("/usr/bin/python3")) return false;
+  // Debian's python3 (with python3-matplotlib), not whatever python3 is first on PATH.
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir + "' >> '" + log_path + "' 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
 namespace {
 
 void printProblems(const ConfigError& e, const std::string& config, std::ostream& err) {
@@ -95,14 +104,8 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   if (m.loops_accepted || m.loop_candidates)
     out << "loops      " << m.loop_candidates << " candidates, " << m.loops_accepted << " accepted\n";
   if (args.plot && !r.run_dir.empty()) {
-    boost::system::error_code ec;
-    const fs::path script = boost::dll::program_location(ec).parent_path() / ".." / "share" / "rslam" / "plot_run.py";
-    if (!ec && fs::exists(script) && fs::exists("/usr/bin/python3")) {
-      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + r.run_dir + "' >> '" + r.run_dir +
-                              "/log.txt' 2>&1";
-      if (std::system(cmd.c_str()) == 0) out << "figure     " << r.run_dir << "/trajectory.png\n";
-      else out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
-    }
+    if (runPlotScript("plot_run.py", r.run_dir, r.run_dir + "/log.txt")) out << "figure     " << r.run_dir << "/trajectory.png\n";
+    else out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
   }
   out << "run folder " << r.run_dir << "\n";
   if (!r.ok) {

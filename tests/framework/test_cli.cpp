@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <sys/wait.h>
 
 #include "test_util.hpp"
@@ -113,6 +114,9 @@ TEST(Cli, BenchRunsA2x2MatrixInParallelAndResumes) {
     EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
   // The odometry ATE column has a number in each row, and more bias means more error.
   EXPECT_NE(rslam::test::readFile(out + "/results.md").find("| large_bias | r30 | ok |"), std::string::npos);
+  // The suite's figures (scripts/plot_suite.py, Debian's python3-matplotlib): timing per node, the table.
+  for (const char* fig : {"/figures/timing.png", "/figures/timing.pdf", "/figures/table.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + fig)) << out << fig << "\n" << first.text;
   const Output second = rslamCli("bench " + cfg("suite_2x2.yaml") + " -j 2 --out " + out);
   EXPECT_EQ(second.code, 0) << second.text;
   EXPECT_EQ(std::count(second.text.begin(), second.text.end(), '\n') > 0, true);

@@ -32,7 +32,12 @@ struct BenchArgs {
   std::string out_dir;
   int jobs = 1;
   bool quiet = false;
+  bool plot = true;  // draw the suite's figures (share/rslam/plot_suite.py) into out_dir/figures
 };
+
+// Runs share/rslam/<script_name> (beside the binary's ../share/rslam) with /usr/bin/python3 on
+// dir, appending its output to log_path; false when the script, python or matplotlib is missing.
+bool runPlotScript(const std::string& script_name, const std::string& dir, const std::string& log_path);
 
 struct SimArgs {
   std::string world;
