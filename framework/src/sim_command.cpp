@@ -62,8 +62,11 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
                                                     " spinning-radar scans, "
                                               : std::string())
         << r.data_duration_s << " s\nbag          " << bag << "\nground truth " << (dir / "ground_truth.tum").string()
-        << ", " << (dir / "ground_truth.csv").string() << "\nread it with source.rosbag (T_base_radar for Hugin axes: "
-        << "[0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476])\n";
+        << ", " << (dir / "ground_truth.csv").string() << "\nread it with source.rosbag; at the simulator's default mounts (radar_mount_xyz_m, "
+        << "imu_mount_xyz_m) with Hugin axes and the IMU turned -90 deg:\n"
+        << "  T_base_radar: [0.35, 0, 0.75, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
+        << "  T_base_imu:   [0.25, 0, 0.6, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
+        << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n";
     if (args.spinning)
       out << "oxford       " << oxford << " (radar/*.png, radar.timestamps, gt/radar_odometry.csv; read it with "
           << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder=" << oxford
