@@ -212,3 +212,75 @@ TEST(EgoVelocity, InvalidInputThrows) {
   c.power_db.clear();
   EXPECT_THROW(estimateEgoVelocity(c, EgoVelocityOptions{}), std::invalid_argument);
 }
+
+namespace {
+// The static world (35 % of the points, all over the field of view) and a large object moving
+// with u, filling a 30° x 20° patch straight ahead with the rest: alone, RANSAC follows the object.
+RadarCloud makeSceneWithCloseMover(const Eigen::Vector3d& v_s, const Eigen::Vector3d& u, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> az(-50 * kDeg, 50 * kDeg), el(-20 * kDeg, 20 * kDeg), range(2.0, 40.0),
+      mover_az(-15 * kDeg, 15 * kDeg), mover_el(-10 * kDeg, 10 * kDeg);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  RadarCloud cloud;
+  const auto add = [&](double a, double e, double r, const Eigen::Vector3d& v_rel) {
+    const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    cloud.push_back((r * d).cast<float>(), static_cast<float>(-d.dot(v_rel) + noise(rng)), 20.0f);
+  };
+  for (int i = 0; i < 350; ++i) add(az(rng), el(rng), range(rng), v_s);
+  for (int i = 0; i < 650; ++i) add(mover_az(rng), mover_el(rng), 2.0, v_s - u);
+  return cloud;
+}
+}  // namespace
+
+TEST(EgoVelocity, MotionPriorRejectsAConsensusOnACloseMover) {
+  const Eigen::Vector3d v_s(1.5, 0.0, 0.0), u(1.3, 0.2, 0.0);
+  const RadarCloud cloud = makeSceneWithCloseMover(v_s, u, 5);
+  EgoVelocityEstimator estimator{EgoVelocityOptions{}};
+  // Without a prior the mover outvotes the static world.
+  const auto plain = estimator.estimate(cloud, 3);
+  ASSERT_EQ(plain.status, EgoVelocityStatus::Ok);
+  EXPECT_GT((plain.velocity_mps - v_s).norm(), 0.5);
+  EXPECT_FALSE(plain.prior_overrode_consensus);
+  // The last good velocity, a little off, with a gate far narrower than the jump to the mover.
+  VelocityPrior prior;
+  prior.velocity_mps = v_s + Eigen::Vector3d(0.05, -0.03, 0.0);
+  prior.gate_mps = 0.4;
+  const auto guided = estimator.estimate(cloud, 3, &prior);
+  ASSERT_EQ(guided.status, EgoVelocityStatus::Ok);
+  EXPECT_TRUE(guided.prior_overrode_consensus);
+  EXPECT_LT((guided.velocity_mps - v_s).head<2>().norm(), 0.05);
+  EXPECT_GE(guided.inliers.size(), 300u);
+  EXPECT_LE(guided.inliers.size(), 420u);  // the static points, not the mover's
+}
+
+TEST(EgoVelocity, MotionPriorKeepsAConsensusInsideTheGate) {
+  const Eigen::Vector3d v_true(3.0, -0.8, 0.3);
+  const auto scan = makeScan(v_true, 600, 0.4, 11);
+  EgoVelocityEstimator estimator{EgoVelocityOptions{}};
+  VelocityPrior prior;
+  prior.velocity_mps = v_true + Eigen::Vector3d(0.1, 0.1, 0.0);
+  prior.gate_mps = 0.4;
+  const auto plain = estimator.estimate(scan.cloud, 7);
+  const auto guided = estimator.estimate(scan.cloud, 7, &prior);
+  ASSERT_EQ(guided.status, EgoVelocityStatus::Ok);
+  EXPECT_FALSE(guided.prior_overrode_consensus);
+  EXPECT_FALSE(guided.prior_gate_empty);
+  EXPECT_EQ(guided.velocity_mps, plain.velocity_mps);
+  EXPECT_EQ(guided.inliers, plain.inliers);
+}
+
+TEST(EgoVelocity, StaleMotionPriorFallsBackToTheConsensus) {
+  // A prior 2 m/s off (e.g. after a long degraded stretch) finds no acceptable consensus in its
+  // gate: the unconstrained estimate is used, not a lock-in on the stale prediction.
+  const Eigen::Vector3d v_true(3.0, -0.8, 0.3);
+  const auto scan = makeScan(v_true, 600, 0.4, 11);
+  EgoVelocityEstimator estimator{EgoVelocityOptions{}};
+  VelocityPrior prior;
+  prior.velocity_mps = v_true + Eigen::Vector3d(-2.0, 0.0, 0.0);
+  prior.gate_mps = 0.4;
+  const auto guided = estimator.estimate(scan.cloud, 7, &prior);
+  ASSERT_EQ(guided.status, EgoVelocityStatus::Ok);
+  EXPECT_TRUE(guided.prior_gate_empty);
+  EXPECT_FALSE(guided.prior_overrode_consensus);
+  EXPECT_LT((guided.velocity_mps - v_true).head<2>().norm(), 0.02);
+}

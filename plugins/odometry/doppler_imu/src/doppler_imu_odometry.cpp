@@ -81,6 +81,16 @@ ParamSchema DopplerImuOdometry::schema() {
   s.add("ransac_min_inlier_fraction", 0.2, "",
         "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
       .range(0.0, 1.0);
+  s.add("motion_prior", true, "",
+        "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
+        "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
+        "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
+  s.add("motion_prior_gate_mps", 0.2, "m/s",
+        "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
+      .range(1e-3, 100.0);
+  s.add("motion_prior_max_accel_mps2", 2.0, "m/s^2",
+        "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
+      .range(0.0, 1000.0);
   s.add("zero_velocity_threshold_mps", 0.05, "m/s",
         "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
       .range(0.0, 100.0);
@@ -143,6 +153,9 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
   ego_options_.min_inliers = p.getInt("ransac_min_inliers");
   ego_options_.min_inlier_fraction = p.getDouble("ransac_min_inlier_fraction");
   ego_options_.zero_velocity_threshold_mps = p.getDouble("zero_velocity_threshold_mps");
+  motion_prior_ = p.getBool("motion_prior");
+  motion_prior_gate_mps_ = p.getDouble("motion_prior_gate_mps");
+  motion_prior_max_accel_mps2_ = p.getDouble("motion_prior_max_accel_mps2");
   ego_options_.min_sigma_mps = p.getDouble("min_velocity_sigma_mps");
   estimator_ = EgoVelocityEstimator(ego_options_);  // validates: e.g. doppler_sign 0, min >= max range
 
@@ -182,6 +195,9 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
   position_world_m_.setZero();
   velocity_base_mps_.setZero();
   velocity_world_mps_.setZero();
+  have_good_velocity_ = false;
+  good_velocity_stamp_ns_ = 0;
+  good_velocity_radar_mps_.setZero();
   position_covariance_world_.setZero();
   rotation_variance_rad2_ = 0.0;
   distance_travelled_m_ = 0.0;
@@ -261,9 +277,17 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
 
   const std::uint64_t seed = mixSeed(ctx.seed() + scan_index_);
   ++scan_index_;
+  // Motion prior: the last good velocity in the radar frame (what RANSAC estimates), the gate
+  // widened by the acceleration the platform may have had since.
+  VelocityPrior prior;
+  const bool use_prior = motion_prior_ && have_good_velocity_ && t_ns >= good_velocity_stamp_ns_;
+  if (use_prior) {
+    prior.velocity_mps = good_velocity_radar_mps_;
+    prior.gate_mps = motion_prior_gate_mps_ + motion_prior_max_accel_mps2_ * nsToSeconds(t_ns - good_velocity_stamp_ns_);
+  }
   EgoVelocityResult ego;
   try {
-    ego = estimator_.estimate(*scan.cloud, seed);
+    ego = estimator_.estimate(*scan.cloud, seed, use_prior ? &prior : nullptr);
   } catch (const std::invalid_argument& e) {
     ctx.count("invalid_scans");
     ctx.log(LogLevel::Warn, std::string("scan skipped: ") + e.what());
@@ -282,6 +306,12 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
     if (compensate_lever_arm_ && rate_known) velocity_base_mps -= gyro_base_radps.cross(T_base_radar_.translation());
     velocity_cov_base = R_base_radar * ego.covariance * R_base_radar.transpose();
     if (ego.status == EgoVelocityStatus::ZeroVelocity) ctx.count("zero_velocity_scans");
+    if (ego.prior_overrode_consensus) ctx.count("motion_prior_overrides");
+    if (ego.velocity_mps.allFinite()) {
+      have_good_velocity_ = true;
+      good_velocity_stamp_ns_ = t_ns;
+      good_velocity_radar_mps_ = ego.velocity_mps;
+    }
   }
   if (!velocity_base_mps.allFinite() || !velocity_cov_base.allFinite()) {
     degraded = true;

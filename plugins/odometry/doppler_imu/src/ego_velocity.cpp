@@ -200,7 +200,7 @@ int ransacIterations(double inlier_fraction, double success_probability, int sam
 struct EgoVelocityEstimator::Workspace {
   Rays rays;
   std::vector<float> abs_vr;
-  std::vector<std::uint32_t> ray_ids, refined;
+  std::vector<std::uint32_t> ray_ids, refined, prior_ids;
 };
 
 EgoVelocityEstimator::EgoVelocityEstimator(const EgoVelocityOptions& options)
@@ -215,7 +215,9 @@ EgoVelocityResult estimateEgoVelocity(const RadarCloud& cloud, const EgoVelocity
   return EgoVelocityEstimator(options).estimate(cloud, options.seed);
 }
 
-EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::uint64_t seed) const {
+EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::uint64_t seed,
+                                                 const VelocityPrior* prior) const {
+  if (prior && !(prior->velocity_mps.allFinite() && prior->gate_mps > 0.0)) prior = nullptr;
   const EgoVelocityOptions& o = options_;
   if (cloud.doppler_mps.size() != cloud.size() || cloud.power_db.size() != cloud.size())
     throw std::invalid_argument("estimateEgoVelocity: doppler_mps/power_db length differs from xyz_m");
@@ -295,28 +297,47 @@ EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::u
     return count >= static_cast<std::size_t>(o.min_inliers) &&
            static_cast<double>(count) >= o.min_inlier_fraction * static_cast<double>(n);
   };
-  if (!enough(best_count)) {
-    result.status = EgoVelocityStatus::NoConsensus;
-    return result;
-  }
-
   // Refit on the consensus set, then re-select the inliers under the refined model once: the
   // minimal-sample model is noisy, so points near the threshold move in or out.
+  const auto refine = [&](const Eigen::Vector3d& v0, std::vector<std::uint32_t>& ids,
+                          std::vector<std::uint32_t>& scratch) {
+    collectInliers(rays, v0, o.inlier_threshold_mps, ids);
+    Fit fit = leastSquares(rays, ids);
+    if (fit.valid) {
+      collectInliers(rays, fit.velocity_mps, o.inlier_threshold_mps, scratch);
+      if (scratch != ids && enough(scratch.size())) {
+        Fit refit = leastSquares(rays, scratch);
+        if (refit.valid) {
+          ids.swap(scratch);
+          fit = refit;
+        }
+      }
+    }
+    if (!enough(ids.size())) fit.valid = false;
+    return fit;
+  };
   std::vector<std::uint32_t>& ray_ids = w.ray_ids;
-  collectInliers(rays, best_velocity, o.inlier_threshold_mps, ray_ids);
-  Fit fit = leastSquares(rays, ray_ids);
-  if (fit.valid) {
-    std::vector<std::uint32_t>& refined = w.refined;
-    collectInliers(rays, fit.velocity_mps, o.inlier_threshold_mps, refined);
-    if (refined != ray_ids && enough(refined.size())) {
-      Fit refit = leastSquares(rays, refined);
-      if (refit.valid) {
-        ray_ids.swap(refined);
-        fit = refit;
+  Fit fit;
+  if (enough(best_count)) fit = refine(best_velocity, ray_ids, w.refined);
+  if (prior) {
+    const auto in_gate = [&](const Fit& f) {
+      return f.valid && (f.velocity_mps - prior->velocity_mps).norm() <= prior->gate_mps;
+    };
+    if (!in_gate(fit)) {
+      // The consensus contradicts the motion prior (or there is none): the static world seen
+      // from the predicted velocity, refined like a RANSAC winner, if it is an acceptable
+      // consensus that stays inside the gate.
+      Fit prior_fit = refine(prior->velocity_mps, w.prior_ids, w.refined);
+      if (in_gate(prior_fit)) {
+        fit = prior_fit;
+        ray_ids.swap(w.prior_ids);
+        result.prior_overrode_consensus = true;
+      } else {
+        result.prior_gate_empty = true;
       }
     }
   }
-  if (!fit.valid || !enough(ray_ids.size())) {
+  if (!fit.valid) {
     result.status = EgoVelocityStatus::NoConsensus;
     return result;
   }

@@ -56,6 +56,9 @@ class DopplerImuOdometry : public Odometry {
   bool surface_points_enabled_ = true;
   surface::SurfacePointOptions surface_options_;
   StampNs max_imu_gap_ns_ = 0;
+  bool motion_prior_ = true;
+  double motion_prior_gate_mps_ = 0.2;
+  double motion_prior_max_accel_mps2_ = 2.0;
 
   // State.
   OrientationTracker orientation_;
@@ -67,6 +70,10 @@ class DopplerImuOdometry : public Odometry {
   Eigen::Vector3d position_world_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_base_mps_ = Eigen::Vector3d::Zero();  // held through degraded scans
   Eigen::Vector3d velocity_world_mps_ = Eigen::Vector3d::Zero();
+  // The last non-degraded ego-velocity (radar frame) and its stamp: the motion prior.
+  bool have_good_velocity_ = false;
+  StampNs good_velocity_stamp_ns_ = 0;
+  Eigen::Vector3d good_velocity_radar_mps_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d position_covariance_world_ = Eigen::Matrix3d::Zero();
   double rotation_variance_rad2_ = 0.0;
   double distance_travelled_m_ = 0.0;

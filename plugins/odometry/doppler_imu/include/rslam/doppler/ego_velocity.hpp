@@ -67,7 +67,26 @@ struct EgoVelocityResult {
   int iterations = 0;            // RANSAC hypotheses drawn
   double sigma_mps = 0.0;        // residual standard deviation of the inliers (after the floor)
 
+  // Motion prior (estimate with a prior only): the unconstrained consensus lay outside the
+  // prior's gate and the best consensus inside it was used instead; or none inside was
+  // acceptable and the unconstrained one was kept.
+  bool prior_overrode_consensus = false;
+  bool prior_gate_empty = false;
+
   bool ok() const { return status == EgoVelocityStatus::Ok || status == EgoVelocityStatus::ZeroVelocity; }
+};
+
+// A predicted sensor velocity (sensor frame), e.g. the previous scan's estimate propagated with
+// a bounded acceleration. When RANSAC's refined winner lies farther than gate_mps from the
+// prediction, the inliers of the prediction itself are refined the same way, and that consensus
+// is used if it is acceptable (min_inliers, min_inlier_fraction) and stays inside the gate: a
+// close, slowly moving object (a person walking just ahead) can rally as many points as the
+// static world behind it, and the velocity such a consensus implies (a jump of ~1 m/s within one
+// scan period) is physically impossible for the platform. Otherwise the prediction is assumed
+// stale and the unconstrained consensus is kept.
+struct VelocityPrior {
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  double gate_mps = 0.5;
 };
 
 // Hypotheses needed so that, with probability success_probability, at least one minimal sample
@@ -89,7 +108,9 @@ class EgoVelocityEstimator {
   // Deterministic: the same cloud and seed give the same result. Throws std::invalid_argument for
   // a cloud whose doppler/power arrays do not match its points; every other input (NaN points,
   // empty clouds, degenerate geometry) yields a status, never NaN.
-  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed) const;
+  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed) const { return estimate(cloud, seed, nullptr); }
+  // With a motion prior (nullptr: none). The zero-velocity test does not use it.
+  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed, const VelocityPrior* prior) const;
   EgoVelocityResult estimate(const RadarCloud& cloud) const { return estimate(cloud, options_.seed); }
 
  private:
