@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [C_f, C_o, C_a]
-coefficients: [-1.5315128055707738, 0.095159084629803214, -0.014917494801985145]
-intercept: 1.129724586250294
-mean: [7.3952646300948119, 70.61705685618729, 230.69695652173914]
-std: [4.8113241025813336, 35.072275733364783, 21.697748617888088]
+coefficients: [-1.5563646076125657, 0.09583046278060485, -0.015096432869202692]
+intercept: 1.2109940806264667
+mean: [7.411284239738321, 70.668695652173909, 230.89608695652174]
+std: [4.8070751205856448, 35.057405431038404, 21.743861350441414]
 standardized:
-  coefficients: [-7.3686044748546236, 3.3374456546710531, -0.32367605222212592]
-  intercept: -6.917784055385809
+  coefficients: [-7.4815615838144041, 3.3595673863437003, -0.32825474319418979]
+  intercept: -7.0371598751102322
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14950 samples, training AUROC 0.999108)"
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14950 samples, training AUROC 0.999479)"
   samples: 14950
   positives: 1150
   negatives: 13800
-  date_utc: "2026-12-13T22:43:02Z"
+  date_utc: "2026-12-14T01:19:22Z"

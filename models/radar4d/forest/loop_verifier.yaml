@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-7.1888167819421254, -45.896481922629889, 0.71160967394428065]
-intercept: 7.8221934626973697
-mean: [0.019832319070177025, 0.11647537961065353, 7.2417720941643475]
-std: [0.093712040175887981, 0.041410992084489964, 3.7629427741891135]
+coefficients: [-8.0490725072689919, -41.516151920573158, 0.77501324275920169]
+intercept: 7.0678168648503021
+mean: [0.01974306023983333, 0.11866938354989189, 7.1797795604296155]
+std: [0.093398928258046493, 0.041207691589828593, 3.7340301153106563]
 standardized:
-  coefficients: [-0.67367868708645817, -1.9006188496039631, 2.677746480611702]
-  intercept: 7.4871274785161184
+  coefficients: [-0.75177474565023106, -1.7107847843394488, 2.8939227882274277]
+  intercept: 7.5466316251112193
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/forest/alignment_cfear.yaml (621 candidates, 575 true; training AUROC 1.000000)"
-  samples: 621
-  positives: 575
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/forest/alignment_cfear.yaml (623 candidates, 577 true; training AUROC 1.000000)"
+  samples: 623
+  positives: 577
   negatives: 46
-  date_utc: "2026-12-13T22:44:40Z"
+  date_utc: "2026-12-14T01:20:34Z"

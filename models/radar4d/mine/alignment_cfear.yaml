@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [C_f, C_o, C_a]
-coefficients: [-2.2310288077691349, 0.12381994672682288, -0.057717270572537928]
-intercept: 2.0126119945538501
-mean: [2.66867062277435, 27.727083891718038, 60.089285714285715]
-std: [2.5065162682891926, 14.535650617811113, 7.8233211518635901]
+coefficients: [-2.2656848742224653, 0.12368763916039283, -0.05473250865959977]
+intercept: 1.8629436240509332
+mean: [2.6759537269722542, 27.813464894616725, 60.232547993019196]
+std: [2.5072093807064819, 14.460631208321796, 7.7686203693551379]
 standardized:
-  coefficients: [-5.592110001695179, 1.7998034851370821, -0.45154074369796993]
-  intercept: -3.9762925550222126
+  coefficients: [-5.6805463703753505, 1.7886013349264216, -0.42519608163887324]
+  intercept: -4.0564209042014108
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14924 samples, training AUROC 0.925240)"
-  samples: 14924
-  positives: 1148
-  negatives: 13776
-  date_utc: "2026-12-13T22:45:43Z"
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14898 samples, training AUROC 0.926747)"
+  samples: 14898
+  positives: 1146
+  negatives: 13752
+  date_utc: "2026-12-14T01:21:31Z"
