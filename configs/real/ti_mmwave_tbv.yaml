@@ -4,7 +4,7 @@
 # and the models are the simulated forest's (no labelled real data exists here) — read the
 # verifier's decisions in loops.csv as a test of transfer, not as a calibrated probability.
 # Measured (docs/results.md): without the odometry consistency gate the forest verifier accepts
-# 5 loops here whose registered yaw contradicts the gyro-integrated odometry by 24–137° after
+# 4 loops here whose registered yaw contradicts the gyro-integrated odometry by 19–58° after
 # 20 s of walking — false loops on 2–9 correspondences. The gate rejects a loop whose yaw differs
 # from the odometry's by more than 10° (+2°/100 m): a gyro cannot drift that far in 40 s.
 include: ti_mmwave_doppler_imu.yaml

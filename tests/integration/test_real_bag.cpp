@@ -78,7 +78,7 @@ TEST(RealTiBag, LoopClosureRunsAndRejectsLoopsThatContradictTheOdometry) {
   const double inconsistent = m["counters"]["loops"]["candidates_inconsistent_with_odometry"]
                                   ? m["counters"]["loops"]["candidates_inconsistent_with_odometry"].as<double>()
                                   : 0.0;
-  // Measured: 6 candidates pass the verifier with 19–138° of yaw disagreement; none is accepted.
+  // Measured: 4 candidates pass the verifier with 19–58° of yaw disagreement; none is accepted.
   EXPECT_GT(inconsistent, 0.0);
   EXPECT_EQ(r.metrics.loops_accepted, 0u);
   EXPECT_TRUE(boost::filesystem::exists(out + "/loops.csv"));

@@ -1,0 +1,12 @@
+# Spinning radar (CFEAR odometry + TBV loop closure) in the simulated mine, half route, seed 202.
+# No spinning-radar models were trained in the mine: the forest's (seed 101,
+# scripts/train-spinning-models.sh) are used as they are — a test of transfer between
+# environments, with the mine's opposite-direction revisits as the trap.
+# Run: rslam bench configs/bench/spinning_mine.yaml --out runs/bench/spinning_mine
+rslam_suite: 1
+name: spinning_mine
+pipelines:
+  - { name: spinning_tbv, config: ../spinning/tbv.yaml }
+sequences:
+  - name: mine_half_seed202
+    set: [nodes.data.params.world=mine, nodes.data.params.seed=202, nodes.data.params.route_length_scale=0.5]
