@@ -11,6 +11,7 @@
 #include <string>
 
 #include "rslam/oxford/polar_png.hpp"
+#include "rslam/testing/scratch.hpp"
 
 namespace rslam::oxford::test {
 
@@ -19,14 +20,7 @@ constexpr StampNs kStart_ns = 1547131046353776000LL;  // an Oxford-like µs epoc
 constexpr StampNs kPeriod_ns = 250000000LL;           // 4 Hz
 
 // A fresh folder per test under the gtest temporary folder.
-inline std::filesystem::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(::testing::TempDir()) /
-                   ("rslam_oxford_" + std::string(info->test_suite_name()) + "_" + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+inline std::filesystem::path scratchDir() { return rslam::testing::scratchDir("rslam_oxford"); }
 
 // Scan k: stamps on the µs grid and azimuths on the encoder grid when `on_grid`, else off both
 // (ns stamps, arbitrary angles) to exercise the rounding; power covers [-5, 300] (clamped on write).

@@ -12,6 +12,7 @@
 
 #include "rslam/rosbag/bag_reader.hpp"
 #include "rslam/testing/harness.hpp"
+#include "rslam/testing/scratch.hpp"
 
 namespace rslam::bagio::test {
 
@@ -38,14 +39,7 @@ inline BagReaderOptions tiOptions() {
 }
 
 // A fresh folder per test under the gtest temporary folder.
-inline std::filesystem::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(::testing::TempDir()) /
-                   ("rslam_rosbag_" + std::string(info->test_suite_name()) + "_" + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+inline std::filesystem::path scratchDir() { return rslam::testing::scratchDir("rslam_rosbag"); }
 
 struct ReadResult {
   std::vector<Message> messages;
