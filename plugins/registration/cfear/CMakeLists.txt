@@ -4,7 +4,7 @@ if(NOT TARGET rslam_ceres)
   message(WARNING "Ceres not found: registration.cfear is not built")
   return()
 endif()
-add_library(rslam_cfear_registration STATIC src/cfear_registration.cpp)
+add_library(rslam_cfear_registration STATIC src/cfear_registration.cpp src/registration_params.cpp)
 target_include_directories(rslam_cfear_registration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # nanoflann is header-only (libnanoflann-dev); used inside the .cpp only.
 target_link_libraries(rslam_cfear_registration PUBLIC rslam_sdk PRIVATE rslam_ceres)

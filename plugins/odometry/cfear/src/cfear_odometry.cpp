@@ -73,21 +73,8 @@ ParamSchema CfearOdometry::schema() {
   s.add("surface_voxel_factor", 1.0, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
   s.add("surface_min_points", 6, "", "Neighbourhoods with fewer points give no surface point.").range(3, 1000000);
   s.add("surface_intensity_weighting", true, "", "Weight points by max(power - z_min, 0); false: uniform.");
-  // registration
-  s.add("cost", "p2l", "", "Registration residual: p2p, p2l or p2d.").choices({"p2p", "p2l", "p2d"});
-  s.add("loss", "huber", "", "Robust loss (Cauchy for long windows).").choices({"huber", "cauchy", "none"});
-  s.add("loss_scale", 0.1, "m", "Scale of the robust loss.").min(1e-9);
-  s.add("p2d_regularisation_m2", 0.1, "m^2", "lambda_reg of the p2d covariance Sigma' = lambda_reg I + R Sigma R^T.")
-      .min(0.0);
-  s.add("weighting", "similarity", "", "Residual weights: similarity (count, normal, planarity) or uniform.")
-      .choices({"similarity", "uniform"});
-  s.add("association_radius_m", 2.0, "m", "Largest scan-to-keyframe correspondence distance.").min(1e-3);
-  s.add("first_association_radius_m", 4.0, "m", "Association radius of the first outer iteration.").min(1e-3);
-  s.add("max_normal_angle_deg", 30.0, "deg", "Largest angle between paired normals.").range(0.0, 180.0);
-  s.add("outer_iterations", 8, "", "Re-association iterations per scan.").range(1, 100);
-  s.add("max_inner_iterations", 20, "", "Ceres iterations per outer iteration.").range(1, 1000);
-  s.add("normalise_outer_cost", true, "",
-        "Outer-loop stopping rule on the cost per correspondence (true) or CFEAR's summed cost (false).");
+  // registration (the parameters of registration.cfear; dof is 2 here)
+  cfear::addRegistrationParams(s);
   // odometry
   s.add("window_keyframes", 4, "", "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).").range(1, 1000);
   s.add("keyframe_distance_m", 1.5, "m", "A new keyframe when the motion since the last exceeds this distance.")
@@ -128,19 +115,7 @@ void CfearOdometry::configure(const Params& p, Context& context) {
   surface_.intensity_min = kstrongest_.z_min;  // CFEAR: weights max(I − z_min, 0)
   surface::validate(surface_);
 
-  RegistrationOptions o;
-  o.dof = 2;
-  o.cost = parseCost(p.getString("cost"));
-  o.loss = parseLoss(p.getString("loss"));
-  o.loss_scale = p.getDouble("loss_scale");
-  o.p2d_regularisation_m2 = p.getDouble("p2d_regularisation_m2");
-  o.similarity_weights = p.getString("weighting") == "similarity";
-  o.association_radius_m = p.getDouble("association_radius_m");
-  o.first_association_radius_m = p.getDouble("first_association_radius_m");
-  o.max_normal_angle_rad = p.getAngleRad("max_normal_angle_deg");
-  o.outer_iterations = p.getInt("outer_iterations");
-  o.max_inner_iterations = p.getInt("max_inner_iterations");
-  o.normalise_outer_cost = p.getBool("normalise_outer_cost");
+  const RegistrationOptions o = cfear::registrationOptionsFromParams(p, 2);
   registration_ = std::make_unique<CfearRegistration>(o);
 
   window_keyframes_ = static_cast<std::size_t>(p.getInt("window_keyframes"));

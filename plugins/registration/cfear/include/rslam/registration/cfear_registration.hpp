@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "rslam/params.hpp"
 #include "rslam/roles.hpp"
 #include "rslam/types.hpp"
 
@@ -53,6 +54,12 @@ struct RegistrationOptions {
   // are "known" (a large value rather than 0 keeps the 6×6 matrix invertible for the pose graph).
   double planar_fixed_axis_information = 1e6;
 };
+
+// The registration's parameters — every RegistrationOptions field but dof, with its defaults —
+// defined once for the component plugin registration.cfear and for nodes that register directly
+// (odometry.cfear), and read back into options of the given dof.
+void addRegistrationParams(ParamSchema& schema);
+RegistrationOptions registrationOptionsFromParams(const Params& params, int dof);
 
 // A prepared target: surface points expressed in the registration's common frame (e.g. world),
 // with a KD-tree over their means and, for p2d, the whitening matrices. Build it once per
