@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rslam/conditioning.hpp"
 #include "rslam/message.hpp"
 #include "rslam/params.hpp"
 #include "rslam/role.hpp"
@@ -127,7 +128,12 @@ struct RegistrationResult {
   int source_size = 0;
   int target_size = 0;
   int iterations = 0;
+  // Information over the right perturbation [δx δy δz δroll δpitch δyaw] of T_target_source.
+  // Registrations that analyse their conditioning remove the unobservable directions from it
+  // (observableInformation), so a loop edge built from it claims nothing along a tunnel's axis.
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Identity();
+  // Which directions the matched geometry constrains (rslam/conditioning.hpp).
+  Conditioning conditioning;
 };
 
 class RSLAM_API Registration : public Plugin {

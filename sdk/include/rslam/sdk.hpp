@@ -1,5 +1,6 @@
 // Everything a plugin author includes.
 #pragma once
+#include "rslam/conditioning.hpp"
 #include "rslam/keyframes.hpp"
 #include "rslam/message.hpp"
 #include "rslam/params.hpp"

@@ -75,6 +75,7 @@ struct SourcePoint {
 struct Correspondence {
   Eigen::Vector3d source_mean;
   Eigen::Vector3d target_mean;
+  Eigen::Vector3d target_normal;  // unit, common frame (the conditioning's point-to-plane Jacobian)
   Eigen::Matrix3d A;
   int rows = 1;
   double weight = 1.0;
@@ -255,6 +256,10 @@ class Solver {
       p.normal.normalize();
       source_.push_back(p);
     }
+    std::vector<Eigen::Vector3d> means;
+    means.reserve(source_.size());
+    for (const auto& p : source_) means.push_back(p.mean);
+    characteristic_length_m_ = characteristicLength(means);
   }
 
   std::vector<Correspondence> associate(const Eigen::Isometry3d& T, double radius_m) const {
@@ -272,6 +277,7 @@ class Solver {
         Correspondence c;
         c.source_mean = sp.mean;
         c.target_mean = t.mean[j];
+        c.target_normal = t.normal[j];
         c.A.setZero();
         switch (o_.cost) {
           case Cost::PointToPoint:
@@ -365,8 +371,9 @@ class Solver {
   }
 
   // Σ w ρ'(‖r‖²) JᵀJ with J the Jacobian of each residual with respect to a right perturbation
-  // T·Exp([δt, δθ]) (base frame), in the [x y z roll pitch yaw] layout.
-  Mat6 information(const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) const {
+  // T·Exp([δt, δθ]) (base frame), in the [x y z roll pitch yaw] layout. geometric: J = n_tᵀ ∂p/∂δ
+  // (point-to-plane on the target normal, whatever the cost) for the conditioning analysis.
+  Mat6 information(const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr, bool geometric = false) const {
     Mat6 H = Mat6::Zero();
     const Eigen::Matrix3d R = T.linear();
     for (const auto& c : corr) {
@@ -379,10 +386,15 @@ class Solver {
         J.rightCols<3>() = -R * skew;
         return J;
       }();
-      const Eigen::Matrix<double, 3, 6> J = c.A * Jp;  // unused rows of A are 0
       const Eigen::Vector3d r = c.A * (T * c.source_mean - c.target_mean);
       const double w = c.weight * lossDerivative(o_.loss, o_.loss_scale, r.squaredNorm());
-      H.noalias() += w * J.transpose() * J;
+      if (geometric) {
+        const Eigen::Matrix<double, 1, 6> Jn = c.target_normal.transpose() * Jp;
+        H.noalias() += w * Jn.transpose() * Jn;
+      } else {
+        const Eigen::Matrix<double, 3, 6> J = c.A * Jp;  // unused rows of A are 0
+        H.noalias() += w * J.transpose() * J;
+      }
     }
     if (planar_) {
       // The planar problem has no z/roll/pitch; the skew terms above put z-dependence there only
@@ -398,11 +410,17 @@ class Solver {
 
   int sourceSize() const { return static_cast<int>(source_.size()); }
 
+  // The conditioning of the problem at T over the given correspondences.
+  Conditioning conditioning(const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) const {
+    return analyseConditioning(information(T, corr, true), planar_, characteristic_length_m_, o_.degeneracy_threshold);
+  }
+
  private:
   const RegistrationOptions& o_;
   const std::vector<std::shared_ptr<const TargetSet>>& targets_;
   bool planar_;
   double cos_max_angle_;
+  double characteristic_length_m_ = 1.0;
   std::vector<SourcePoint> source_;
 };
 
@@ -438,6 +456,7 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
   double prev_cost = std::numeric_limits<double>::infinity();
   double prev_compared = prev_cost;
   bool have_estimate = false;
+  bool remapped = false;
   out.stop_reason = "max_outer_iterations";
   for (int it = 0; it < options_.outer_iterations; ++it) {
     OuterIteration rec;
@@ -472,6 +491,15 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
                                                 std::max(prev_compared, std::numeric_limits<double>::min())
                                           : 1.0;
     T = step.T;
+    if (options_.remap_degenerate_directions) {
+      // Solution remapping: along what these correspondences cannot observe, keep the guess.
+      const Conditioning c = solver.conditioning(T, corr);
+      if (c.degenerate()) {
+        T = remapToObservable(c, guess, T);
+        if (planar) T = toPlanar(T);
+        remapped = true;
+      }
+    }
     prev_cost = step.cost;
     prev_compared = rec.compared_cost;
     accepted = std::move(corr);
@@ -492,7 +520,10 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
   out.result.T_target_source = T;
   out.result.final_cost = prev_cost;
   out.result.correspondences = static_cast<int>(accepted.size());
-  out.result.information = solver.information(T, accepted);
+  out.result.conditioning = solver.conditioning(T, accepted);
+  out.result.conditioning.remapped = remapped && out.result.conditioning.degenerate();
+  // The information a pose-graph edge may use: none along what the geometry does not observe.
+  out.result.information = observableInformation(out.result.conditioning, solver.information(T, accepted));
   out.result.converged = out.result.information.allFinite();
   if (!out.result.converged) out.result.information = Mat6::Zero();
   return out;

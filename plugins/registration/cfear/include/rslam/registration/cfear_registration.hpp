@@ -53,6 +53,15 @@ struct RegistrationOptions {
   // Information put on z, roll and pitch for dof 2: the planar solution holds them fixed, so they
   // are "known" (a large value rather than 0 keeps the 6×6 matrix invertible for the pose graph).
   double planar_fixed_axis_information = 1e6;
+  // Degeneracy (rslam/conditioning.hpp): the conditioning is analysed on the point-to-plane
+  // Jacobians of the correspondences (target normals), whatever the cost — a p2d or p2p cost has
+  // information along a flat wall that comes from where voxels cut it, not from the world. A
+  // direction whose normalised eigenvalue is below the threshold is unobservable.
+  double degeneracy_threshold = 0.02;
+  // Solution remapping: after every outer iteration the estimate is moved back onto the initial
+  // guess along the unobservable directions (the guess — odometry, motion prior — is kept there
+  // instead of sliding). false: analysed and reported only.
+  bool remap_degenerate_directions = true;
 };
 
 // The registration's parameters — every RegistrationOptions field but dof, with its defaults —

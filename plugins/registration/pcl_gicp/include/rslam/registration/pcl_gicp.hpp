@@ -18,12 +18,19 @@ struct GicpOptions {
   // 2: the result is projected onto x, y, yaw (planar clouds); 3: full 6-DoF.
   int dof = 3;
   double planar_fixed_axis_information = 1e6;  // as in CFEAR: z, roll, pitch held fixed for dof 2
+  // Conditioning (rslam/conditioning.hpp) from point-to-plane Jacobians on the target normals (PCA
+  // of covariance_neighbours target points around each correspondence), as registration.cfear.
+  double degeneracy_threshold = 0.02;
+  // PCL's solver cannot be constrained from outside, so the remapping is applied to its result:
+  // the final estimate is moved back onto the guess along the unobservable directions.
+  bool remap_degenerate_directions = true;
 };
 
 // T_target_source maps source points into the target. final_cost is PCL's fitness (mean squared
 // distance of correspondences within max_correspondence_distance_m at the solution);
 // correspondences counts those source points; information is the point-to-point JᵀJ over them
-// (right perturbation, [x y z roll pitch yaw], unit noise). Clouds too small for the covariance
+// (right perturbation, [x y z roll pitch yaw], unit noise) with the unobservable directions removed;
+// conditioning is filled as registration.cfear fills it. Clouds too small for the covariance
 // neighbourhoods give converged=false with the guess.
 RegistrationResult alignGicp(const RadarCloud& source, const RadarCloud& target,
                              const Eigen::Isometry3d& initial_guess_target_source, const GicpOptions& options);

@@ -1,0 +1,227 @@
+// Registration that knows its degenerate directions (issue #12): on constructed geometry — a
+// corridor of two parallel walls, a tunnel with floor and roof, a closed room — the conditioning
+// names what the walls cannot observe (translation along the axis), the solution remapping keeps
+// the initial guess there instead of sliding, and a box reports nothing unobservable. Every cost
+// (p2p, p2l, p2d), 2D and 3D, and PCL GICP on clouds sampled from the same walls.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "rslam/conditioning.hpp"
+#include "rslam/registration/cfear_registration.hpp"
+#include "rslam/registration/pcl_gicp.hpp"
+#include "synthetic_surfaces.hpp"
+
+using namespace rslam;
+using namespace rslam::cfear;
+using namespace rslam::testing;
+
+namespace {
+
+// Two walls y = ±2 m from x = −30 to 30 m.
+std::vector<Segment2> corridor2d() { return {{{-30, -2}, {30, -2}}, {{-30, 2}, {30, 2}}}; }
+
+// A closed 20 m × 14 m room.
+std::vector<Segment2> room2d() { return {{{-10, -7}, {10, -7}}, {{10, -7}, {10, 7}}, {{10, 7}, {-10, 7}}, {{-10, 7}, {-10, -7}}}; }
+
+// A 4 m × 4 m tunnel 60 m long: floor, roof and both walls.
+std::vector<Plane3> tunnel3d() {
+  return {{{-30, -2, -1.5}, {60, 0, 0}, {0, 4, 0}},
+          {{-30, -2, 2.5}, {60, 0, 0}, {0, 4, 0}},
+          {{-30, -2, -1.5}, {60, 0, 0}, {0, 0, 4}},
+          {{-30, 2, -1.5}, {60, 0, 0}, {0, 0, 4}}};
+}
+
+// A closed 20 m × 14 m × 5 m room.
+std::vector<Plane3> room3d() {
+  return {{{-10, -7, -1.5}, {20, 0, 0}, {0, 14, 0}}, {{-10, -7, 3.5}, {20, 0, 0}, {0, 14, 0}},
+          {{-10, -7, -1.5}, {20, 0, 0}, {0, 0, 5}},  {{-10, 7, -1.5}, {20, 0, 0}, {0, 0, 5}},
+          {{-10, -7, -1.5}, {0, 14, 0}, {0, 0, 5}},  {{10, -7, -1.5}, {0, 14, 0}, {0, 0, 5}}};
+}
+
+RegistrationOptions options(int dof, Cost cost, bool remap = true) {
+  RegistrationOptions o;
+  o.dof = dof;
+  o.cost = cost;
+  o.remap_degenerate_directions = remap;
+  return o;
+}
+
+std::string costName(Cost c) { return c == Cost::PointToPoint ? "p2p" : c == Cost::PointToLine ? "p2l" : "p2d"; }
+
+// The component of T_a⁻¹·T_b along the world x axis (the corridor's), in metres.
+double alongAxis(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return b.translation().x() - a.translation().x(); }
+
+const Eigen::Isometry3d kTrue2d = pose2(1.0, 0.3, 2.0);
+const Eigen::Isometry3d kTrue3d = pose3(1.0, 0.3, 0.1, 1.0, -1.0, 2.0);
+// The guess is 0.6 m off along the axis (not a multiple of the 1.5 / 2 m sampling, so a solver
+// pulled onto the sample lattice would leave it) and a little off across it and in yaw.
+const Eigen::Isometry3d kOffset2d = pose2(0.6, 0.15, 1.0);
+const Eigen::Isometry3d kOffset3d = pose3(0.6, 0.15, 0.1, 0.5, 0.5, 1.0);
+
+class Corridor : public ::testing::TestWithParam<Cost> {};
+
+TEST_P(Corridor, TwoWallsReportAlongAxisUnobservableAndKeepTheGuessThere2d) {
+  const auto scene = corridor2d();
+  const auto target = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 1.5, 0.0, 1);
+  const auto source = sampleSurfaces2d(scene, kTrue2d, 1.5, GetParam() == Cost::PointToLine ? 0.55 : 0.0, 2);
+  const Eigen::Isometry3d guess = kTrue2d * kOffset2d;
+  const auto r = CfearRegistration(options(2, GetParam())).align(source, target, guess).result;
+  ASSERT_TRUE(r.converged);
+  const Conditioning& c = r.conditioning;
+  ASSERT_TRUE(c.analysed);
+  EXPECT_TRUE(c.degenerate());
+  EXPECT_EQ(c.unobservable_translation, 1);
+  EXPECT_EQ(c.unobservable_rotation, 0);
+  EXPECT_EQ(c.constrainedDof(), 2);
+  EXPECT_TRUE(c.remapped);
+  // The unobservable direction is the corridor's axis, seen from the source (rotated by 2°).
+  const Eigen::Vector3d axis_in_source = kTrue2d.linear().transpose() * Eigen::Vector3d::UnitX();
+  EXPECT_GT(std::abs(c.translation_eigenvectors.col(0).dot(axis_in_source)), 0.99);
+  EXPECT_LT(c.translation_eigenvalues(0), 0.02);
+  // Along the axis: the guess, not the truth 0.6 m away nor a lattice point.
+  EXPECT_NEAR(alongAxis(guess, r.T_target_source), 0.0, 0.05);
+  // Across the axis and in yaw: the truth.
+  EXPECT_NEAR(r.T_target_source.translation().y(), kTrue2d.translation().y(), 0.05);
+  EXPECT_LT(std::abs(Pose2::fromIsometry3(r.T_target_source).yaw_rad - 2.0 * kDeg), 0.2 * kDeg);
+  // The information claims nothing along the axis.
+  const Eigen::Vector3d v = c.translation_eigenvectors.col(0);
+  const Eigen::Matrix3d Ht = r.information.topLeftCorner<3, 3>();
+  const double along = v.dot(Ht * v);
+  const double total = Ht.trace();
+  EXPECT_LT(along, 1e-6 * total);
+}
+
+TEST_P(Corridor, TunnelReportsAlongAxisUnobservableAndKeepsTheGuessThere3d) {
+  const auto scene = tunnel3d();
+  const auto target = sampleSurfaces3d(scene, Eigen::Isometry3d::Identity(), 2.0, 0.0, 1);
+  const auto source = sampleSurfaces3d(scene, kTrue3d, 2.0, GetParam() == Cost::PointToLine ? 0.7 : 0.0, 2);
+  const Eigen::Isometry3d guess = kTrue3d * kOffset3d;
+  const auto r = CfearRegistration(options(3, GetParam())).align(source, target, guess).result;
+  ASSERT_TRUE(r.converged);
+  const Conditioning& c = r.conditioning;
+  ASSERT_TRUE(c.analysed);
+  EXPECT_EQ(c.unobservable_translation, 1);
+  const Eigen::Vector3d axis_in_source = kTrue3d.linear().transpose() * Eigen::Vector3d::UnitX();
+  EXPECT_GT(std::abs(c.translation_eigenvectors.col(0).dot(axis_in_source)), 0.99);
+  // Roll about the axis of a 4 m tunnel 60 m long moves a typical point far less than yaw or
+  // pitch do (the criterion compares with the RMS radius): it may be reported weak, never more.
+  EXPECT_LE(c.unobservable_rotation, 1);
+  if (c.unobservable_rotation == 1) {
+    EXPECT_GT(std::abs(c.rotation_eigenvectors.col(0).dot(axis_in_source)), 0.99);
+  }
+  EXPECT_NEAR(alongAxis(guess, r.T_target_source), 0.0, 0.05);
+  EXPECT_NEAR(r.T_target_source.translation().y(), kTrue3d.translation().y(), 0.05);
+  EXPECT_NEAR(r.T_target_source.translation().z(), kTrue3d.translation().z(), 0.05);
+}
+
+TEST_P(Corridor, RoomReportsNothingUnobservableAndRecoversTheTruth) {
+  {
+    const auto scene = room2d();
+    const auto target = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
+    const auto source = sampleSurfaces2d(scene, kTrue2d, 1.0, GetParam() == Cost::PointToLine ? 0.35 : 0.0, 2);
+    const auto r = CfearRegistration(options(2, GetParam())).align(source, target, kTrue2d * pose2(0.3, 0.15, 1.0)).result;
+    ASSERT_TRUE(r.converged);
+    EXPECT_TRUE(r.conditioning.analysed);
+    EXPECT_FALSE(r.conditioning.degenerate());
+    EXPECT_FALSE(r.conditioning.remapped);
+    EXPECT_EQ(r.conditioning.constrainedDof(), 3);
+    EXPECT_LT(translationError(r.T_target_source, kTrue2d), 0.05);
+  }
+  {
+    const auto scene = room3d();
+    const auto target = sampleSurfaces3d(scene, Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
+    const auto source = sampleSurfaces3d(scene, kTrue3d, 1.0, GetParam() == Cost::PointToLine ? 0.35 : 0.0, 2);
+    const auto r = CfearRegistration(options(3, GetParam())).align(source, target, kTrue3d * pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0)).result;
+    ASSERT_TRUE(r.converged);
+    EXPECT_TRUE(r.conditioning.analysed);
+    EXPECT_FALSE(r.conditioning.degenerate()) << r.conditioning.translation_eigenvalues.transpose() << " / "
+                                              << r.conditioning.rotation_eigenvalues.transpose();
+    EXPECT_EQ(r.conditioning.constrainedDof(), 6);
+    EXPECT_LT(translationError(r.T_target_source, kTrue3d), 0.05);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCosts, Corridor,
+                         ::testing::Values(Cost::PointToPoint, Cost::PointToLine, Cost::PointToDistribution),
+                         [](const auto& info) { return costName(info.param); });
+
+// The parameter turns the remapping off: the conditioning is still reported, the solution is the
+// solver's (p2d pulls the source onto the target's sample lattice, away from the guess).
+TEST(Degeneracy, RemappingOffReportsButDoesNotHold) {
+  const auto scene = corridor2d();
+  const auto target = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 1.5, 0.0, 1);
+  const auto source = sampleSurfaces2d(scene, kTrue2d, 1.5, 0.0, 2);
+  const Eigen::Isometry3d guess = kTrue2d * kOffset2d;
+  const auto r = CfearRegistration(options(2, Cost::PointToDistribution, false)).align(source, target, guess).result;
+  ASSERT_TRUE(r.converged);
+  EXPECT_TRUE(r.conditioning.degenerate());
+  EXPECT_FALSE(r.conditioning.remapped);
+  EXPECT_GT(std::abs(alongAxis(guess, r.T_target_source)), 0.1);
+}
+
+// Remapping helpers: a delta along an unobservable direction is removed, others are kept.
+TEST(Degeneracy, RemapKeepsGuessOnlyAlongUnobservableDirections) {
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  H(1, 1) = 50.0;  // y observed, x not
+  H(2, 2) = 50.0;
+  H(3, 3) = H(4, 4) = H(5, 5) = 50.0 * 100.0;
+  const Conditioning c = analyseConditioning(H, false, 10.0, 0.02);
+  ASSERT_TRUE(c.analysed);
+  EXPECT_EQ(c.unobservable_translation, 1);
+  EXPECT_EQ(c.unobservable_rotation, 0);
+  const Eigen::Isometry3d T0 = pose3(1, 2, 3, 10, 0, 30);
+  const Eigen::Isometry3d T = T0 * pose3(0.7, 0.2, -0.1, 0, 0, 3);
+  const Eigen::Isometry3d Tr = remapToObservable(c, T0, T);
+  const Eigen::Matrix<double, 6, 1> d = poseDelta(T0, Tr);
+  EXPECT_NEAR(d(0), 0.0, 1e-9);
+  EXPECT_NEAR(d(1), 0.2, 1e-9);
+  EXPECT_NEAR(d(2), -0.1, 1e-9);
+  EXPECT_NEAR(d(5), 3.0 * kDeg, 1e-9);
+  EXPECT_NEAR(observableInformation(c, H)(0, 0), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(observableInformation(c, H)(1, 1), 50.0);
+}
+
+// PCL GICP fills the same conditioning from target normals and holds the guess along the axis.
+TEST(Degeneracy, GicpCorridorAndRoom) {
+  const auto cloudOf = [](const std::vector<SurfacePoint>& sps, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> noise(0.0f, 0.02f);
+    RadarCloud c;
+    for (const auto& sp : sps)
+      for (int k = -2; k <= 2; ++k)
+        for (int h = -1; h <= 1; ++h) {
+          // Points spread along the surface (perpendicular to its normal) around each sample.
+          Eigen::Vector3d t = sp.normal.cross(Eigen::Vector3d::UnitZ());
+          if (t.norm() < 1e-6) t = sp.normal.cross(Eigen::Vector3d::UnitX());
+          t.normalize();
+          const Eigen::Vector3d b = sp.normal.cross(t);
+          const Eigen::Vector3d p = sp.mean_m + 0.3 * k * t + 0.3 * h * b + noise(rng) * sp.normal;
+          c.push_back(p.cast<float>(), 0.0f, 10.0f);
+        }
+    return c;
+  };
+  gicp::GicpOptions o;
+  o.dof = 3;
+  {
+    const auto scene = tunnel3d();
+    const RadarCloud target = cloudOf(sampleSurfaces3d(scene, Eigen::Isometry3d::Identity(), 1.5, 0.0, 1), 3);
+    const RadarCloud source = cloudOf(sampleSurfaces3d(scene, kTrue3d, 1.5, 0.0, 2), 4);
+    const Eigen::Isometry3d guess = kTrue3d * kOffset3d;
+    const auto r = gicp::alignGicp(source, target, guess, o);
+    ASSERT_TRUE(r.conditioning.analysed);
+    EXPECT_EQ(r.conditioning.unobservable_translation, 1);
+    EXPECT_TRUE(r.conditioning.remapped);
+    EXPECT_NEAR(alongAxis(guess, r.T_target_source), 0.0, 0.05);
+  }
+  {
+    const auto scene = room3d();
+    const RadarCloud target = cloudOf(sampleSurfaces3d(scene, Eigen::Isometry3d::Identity(), 1.0, 0.0, 1), 3);
+    const RadarCloud source = cloudOf(sampleSurfaces3d(scene, kTrue3d, 1.0, 0.0, 2), 4);
+    const auto r = gicp::alignGicp(source, target, kTrue3d * pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0), o);
+    ASSERT_TRUE(r.conditioning.analysed);
+    EXPECT_FALSE(r.conditioning.degenerate());
+  }
+}
+
+}  // namespace
