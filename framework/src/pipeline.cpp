@@ -526,6 +526,9 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
       } else {
         for (std::size_t i = 0; i < consumer.inputs.size() && in_index == consumer.inputs.size(); ++i)
           if (!bound[i] && consumer.inputs[i].kind == out.kind) in_index = i;
+        // Every input of the kind is taken: a fan-in input takes another producer.
+        for (std::size_t i = 0; i < consumer.inputs.size() && in_index == consumer.inputs.size(); ++i)
+          if (consumer.inputs[i].many && consumer.inputs[i].kind == out.kind) in_index = i;
         if (in_index == consumer.inputs.size()) {
           bool any_kind = std::any_of(consumer.inputs.begin(), consumer.inputs.end(),
                                       [&](const PortSpec& p) { return p.kind == out.kind; });
@@ -536,7 +539,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
           continue;
         }
       }
-      if (bound[in_index]) {
+      if (bound[in_index] && !consumer.inputs[in_index].many) {
         problems.push_back(where(*loc) + ": " + ctx + ": input '" + consumer.inputs[in_index].name +
                            "' is connected twice");
         continue;

@@ -70,6 +70,9 @@ struct PortSpec {
   DataKind kind;
   std::string description;
   bool optional = false;  // inputs only: the pipeline may leave it unconnected
+  // inputs only: several producers may feed it (fan-in, e.g. the loops of two loop detectors into
+  // one optimizer); messages arrive in the executor's deterministic order.
+  bool many = false;
 };
 
 // Where a node puts its results: emit(output_port_index, message). The executor delivers the

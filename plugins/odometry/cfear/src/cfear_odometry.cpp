@@ -150,7 +150,22 @@ void CfearOdometry::process(std::size_t, const Message& msg, Emitter& out) {
 
 Mat6 CfearOdometry::covarianceFrom(const RegistrationResult& r, bool degraded) const {
   if (!degraded) {
-    Eigen::LDLT<Mat6> ldlt(r.information);
+    // Along what the registration could not observe (a tunnel's axis) the pose is the motion
+    // prior's: give those directions the prior's uncertainty instead of the registration's none.
+    Mat6 H = r.information;
+    const double sigma2 = registration_sigma_m_ * registration_sigma_m_;
+    for (int i = 0; i < r.conditioning.unobservable_translation; ++i) {
+      Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
+      v.head<3>() = r.conditioning.translation_eigenvectors.col(i);
+      H += sigma2 / (degraded_position_sigma_m_ * degraded_position_sigma_m_) * v * v.transpose();
+    }
+    for (int i = 0; i < r.conditioning.unobservable_rotation; ++i) {
+      Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
+      v.tail<3>() = r.conditioning.rotation_eigenvectors.col(i);
+      H += sigma2 / (degraded_yaw_sigma_rad_ * degraded_yaw_sigma_rad_) * v * v.transpose();
+    }
+    if (r.conditioning.degenerate()) context_->count("degenerate_scans");
+    Eigen::LDLT<Mat6> ldlt(H);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
       const Mat6 cov = registration_sigma_m_ * registration_sigma_m_ * ldlt.solve(Mat6::Identity());
       if (cov.allFinite() && (cov.diagonal().array() > 0.0).all()) return 0.5 * (cov + cov.transpose());

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -15,9 +16,15 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 // Square root of an information matrix: S with SᵀS = Ω, so that ‖S r‖² = rᵀΩr.
 template <int N>
 Eigen::Matrix<double, N, N> sqrtInformation(const Eigen::Matrix<double, N, N>& info) {
-  Eigen::LLT<Eigen::Matrix<double, N, N>> llt(info);
-  if (llt.info() != Eigen::Success) throw std::invalid_argument("pose graph: an edge information matrix is not positive definite");
-  return llt.matrixL().transpose();
+  using M = Eigen::Matrix<double, N, N>;
+  Eigen::LLT<M> llt(info);
+  if (llt.info() == Eigen::Success) return llt.matrixL().transpose();
+  // Positive semi-definite (a measured loop edge with no information along a tunnel's axis):
+  // S = Λ^½ Vᵀ, so SᵀS = info and the unobserved directions add nothing to the cost.
+  Eigen::SelfAdjointEigenSolver<M> es(0.5 * (info + info.transpose()));
+  if (es.info() != Eigen::Success || es.eigenvalues().minCoeff() < -1e-9 * std::max(1.0, es.eigenvalues().maxCoeff()))
+    throw std::invalid_argument("pose graph: an edge information matrix is not positive semi-definite");
+  return es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
 }
 
 struct RelativePose3Error {

@@ -27,8 +27,13 @@ class CeresPoseGraph : public rslam::Optimizer {
     s.add("odometry_information_from_keyframes", false, "",
           "Use the inverse of each keyframe's odometry covariance instead of odometry_information.");
     s.add("loop_information_scale", 2e-6, "",
-          "Loop edge information = odometry information × this (TBV's published 1/500000 down-weights loops).")
+          "Loop edge information = odometry (or measured) information × this (TBV's published 1/500000 down-weights "
+          "loops).")
         .min(0.0);
+    s.add("loop_information", "scaled_odometry", "",
+          "scaled_odometry: odometry information x loop_information_scale (TBV); measured: the information the "
+          "loop's registration measured (none along its unobservable directions) x loop_information_scale.")
+        .choices({"scaled_odometry", "measured"});
     s.add("loop_loss", "cauchy", "", "Robust loss on loop edges.").choices({"cauchy", "huber", "none"});
     s.add("loop_loss_scale", 0.1, "", "Scale of the robust loss on the whitened loop residual.").min(1e-9);
     s.add("max_iterations", 200, "", "Ceres iterations per optimisation.").range(1, 100000);
@@ -50,11 +55,12 @@ class CeresPoseGraph : public rslam::Optimizer {
     odom_info_ = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(diag.data()).asDiagonal();
     from_keyframes_ = p.getBool("odometry_information_from_keyframes");
     loop_scale_ = p.getDouble("loop_information_scale");
+    measured_loop_information_ = p.getString("loop_information") == "measured";
   }
 
   std::vector<rslam::PortSpec> inputs() const override {
     return {{"keyframe", rslam::DataKind::Keyframe, "odometry keyframes, in order"},
-            {"loop", rslam::DataKind::Loop, "verified loop constraints", true}};
+            {"loop", rslam::DataKind::Loop, "verified loop constraints (from one or several loop detectors)", true, true}};
   }
   std::vector<rslam::PortSpec> outputs() const override {
     return {{"pose", rslam::DataKind::Pose, "optimised keyframe poses (world <- base)"}};
@@ -119,7 +125,16 @@ class CeresPoseGraph : public rslam::Optimizer {
     e.from_id = l.from_id;
     e.to_id = l.to_id;
     e.T_from_to = l.T_from_to;
-    e.information = odom_info_ * loop_scale_;
+    if (measured_loop_information_) {
+      if (!l.information.allFinite() || l.information.isZero(0.0)) {
+        // A loop without measured information cannot be weighted by it: say so and skip it.
+        ctx_->count("loops_without_measured_information");
+        return;
+      }
+      e.information = 0.5 * (l.information + l.information.transpose()) * loop_scale_;
+    } else {
+      e.information = odom_info_ * loop_scale_;
+    }
     graph_.edges.push_back(e);
     pending_loops_ = true;
     ctx_->count("loop_edges");
@@ -139,7 +154,7 @@ class CeresPoseGraph : public rslam::Optimizer {
   rslam::PoseGraph graph_;
   rslam::pose_graph::Options options_;
   Mat6 odom_info_ = Mat6::Identity();
-  bool from_keyframes_ = false, incremental_ = false, pending_loops_ = false;
+  bool from_keyframes_ = false, incremental_ = false, pending_loops_ = false, measured_loop_information_ = false;
   double loop_scale_ = 2e-6;
   rslam::StampNs period_ns_ = 0, last_optimised_ns_ = 0;
   rslam::Context* ctx_ = nullptr;
