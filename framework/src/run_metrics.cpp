@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -79,16 +80,55 @@ std::optional<double> gtDistance(const std::vector<StampedPose>& gt, StampNs a, 
 }
 
 // Fraction of the query keyframe's points near the candidate's, under the true relative pose.
-std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, const LoopCandidate& c) {
-  auto q = r.keyframe_points.find(c.query_id), k = r.keyframe_points.find(c.candidate_id);
-  const StampedPose* gq = gtNearest(gt, c.query_stamp_ns);
-  const StampedPose* gc = gtNearest(gt, c.candidate_stamp_ns);
+std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, std::int64_t query_id,
+                                StampNs query_stamp_ns, std::int64_t candidate_id, StampNs candidate_stamp_ns) {
+  auto q = r.keyframe_points.find(query_id), k = r.keyframe_points.find(candidate_id);
+  const StampedPose* gq = gtNearest(gt, query_stamp_ns);
+  const StampedPose* gc = gtNearest(gt, candidate_stamp_ns);
   if (q == r.keyframe_points.end() || k == r.keyframe_points.end() || !gq || !gc) return std::nullopt;
   const Eigen::Isometry3d T = gq->T_world_base.inverse() * gc->T_world_base;
   std::vector<Eigen::Vector3d> moved;
   moved.reserve(k->second.size());
   for (const auto& p : k->second) moved.push_back(T * p);
   return eval::overlapFraction(q->second, moved, kOverlapRadiusM);
+}
+
+std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, const LoopCandidate& c) {
+  return gtOverlap(r, gt, c.query_id, c.query_stamp_ns, c.candidate_id, c.candidate_stamp_ns);
+}
+
+// Yaw (degrees) of the true relative pose T_query_candidate: ≈0° same direction, ≈±180° opposite.
+double yawDeg(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI; }
+
+LoopDirection directionOf(const Eigen::Isometry3d& T_query_candidate_gt) {
+  return std::abs(yawDeg(T_query_candidate_gt)) > kOppositeDirectionYawDeg ? LoopDirection::Opposite
+                                                                            : LoopDirection::Same;
+}
+
+// Direction of a pair from ground truth at the two stamps; empty when either is not covered.
+std::optional<LoopDirection> gtDirection(const std::vector<StampedPose>& gt, StampNs query, StampNs candidate) {
+  const StampedPose* gq = gtNearest(gt, query);
+  const StampedPose* gc = gtNearest(gt, candidate);
+  if (!gq || !gc) return std::nullopt;
+  return directionOf(gq->T_world_base.inverse() * gc->T_world_base);
+}
+
+// The distance rule's truth for a pair d metres apart in ground truth: d < 6 m, and for an
+// opposite-direction pair also true when the overlap rule says true (the 6 m rule is meaningless
+// for opposite views: facing away at one spot they see disjoint scenes, facing each other 20-40 m
+// apart they see one scene). Same-direction pairs (and pairs of unknown direction or overlap) keep
+// the pure 6 m rule. `overlap` is evaluated only when needed.
+template <class Overlap>
+bool distanceRuleTruth(double d, std::optional<LoopDirection> direction, Overlap&& overlap) {
+  if (d < kLoopTruthDistanceM) return true;
+  if (direction != LoopDirection::Opposite) return false;
+  const std::optional<double> o = overlap();
+  return o && *o >= kOverlapThreshold;
+}
+
+bool distanceRuleTruth(const RunResult& r, const std::vector<StampedPose>& gt, const LoopCandidate& c, double d) {
+  return distanceRuleTruth(d, gtDirection(gt, c.query_stamp_ns, c.candidate_stamp_ns),
+                           [&] { return gtOverlap(r, gt, c); });
 }
 
 void writeTrajectory(eval::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
@@ -128,9 +168,11 @@ RunMetrics computeRunMetrics(const RunResult& r) {
         all_known = false;
         continue;
       }
-      const bool truth = *d < kLoopTruthDistanceM;
+      const bool truth = distanceRuleTruth(r, gt, c, *d);
       counts.add(eval::classifyLoop(truth, c.accepted));
-      if (truth && c.accepted) found_queries.insert(c.query_id);
+      // Recall stays the pure 6 m rule in numerator and denominator (the opportunities below);
+      // loops.by_direction has the direction-aware recall.
+      if (*d < kLoopTruthDistanceM && c.accepted) found_queries.insert(c.query_id);
     }
     // The overlap rule on the same candidates.
     std::size_t otp = 0, ofp = 0, odanger = 0;
@@ -181,6 +223,7 @@ RunMetrics computeRunMetrics(const RunResult& r) {
     std::size_t tp = 0, fp = 0;
     bool all_known = true;
     for (const auto& l : r.loops) {
+      // from = the query keyframe, to = the candidate.
       auto a = kf_stamp.find(l.from_id), b = kf_stamp.find(l.to_id);
       std::optional<Eigen::Vector3d> pa, pb;
       if (a != kf_stamp.end()) pa = gtPositionAt(gt, a->second);
@@ -189,13 +232,108 @@ RunMetrics computeRunMetrics(const RunResult& r) {
         all_known = false;
         continue;
       }
-      ((*pa - *pb).norm() < kLoopTruthDistanceM ? tp : fp)++;
+      const bool truth = distanceRuleTruth((*pa - *pb).norm(), gtDirection(gt, a->second, b->second),
+                                           [&] { return gtOverlap(r, gt, l.from_id, a->second, l.to_id, b->second); });
+      (truth ? tp : fp)++;
     }
     if (all_known) {
       m.loops_true_positive = tp;
       m.loops_false_positive = fp;
       m.loop_precision = static_cast<double>(tp) / static_cast<double>(tp + fp);
     }
+  }
+  return m;
+}
+
+const char* toString(LoopDirection direction) { return direction == LoopDirection::Same ? "same" : "opposite"; }
+
+LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
+  LoopDirectionMetrics m;
+  const std::vector<StampedPose> gt = sortedGroundTruth(r);
+  if (gt.empty()) return m;
+  m.available = true;
+  const auto index = [](LoopDirection d) { return d == LoopDirection::Same ? 0 : 1; };
+
+  // The judged candidates by direction, accepted ones judged by the overlap rule.
+  std::set<std::int64_t> accepted_true_queries[2];
+  for (const auto& [node, c] : r.loop_candidates) {
+    const auto direction = gtDirection(gt, c.query_stamp_ns, c.candidate_stamp_ns);
+    if (!direction) continue;
+    LoopDirectionStats& s = m.of(*direction);
+    ++s.candidates;
+    if (!c.accepted) continue;
+    const auto o = gtOverlap(r, gt, c);
+    if (!o) continue;
+    if (*o >= kOverlapThreshold) {
+      ++s.accepted_true;
+      accepted_true_queries[index(*direction)].insert(c.query_id);
+    } else {
+      ++s.accepted_false;
+    }
+  }
+
+  // Opportunities. Keyframes with a ground-truth pose and points (the overlap rule needs both),
+  // in odometry order; their points' bounding box in the world under ground truth.
+  struct Kf {
+    const Keyframe* kf;
+    const StampedPose* gt;
+    const std::vector<Eigen::Vector3d>* points;
+    Eigen::AlignedBox3d world_box;
+  };
+  std::vector<Kf> kfs;
+  double max_range = 0.0;
+  for (const auto& kf : r.keyframes) {
+    const StampedPose* g = gtNearest(gt, kf.stamp_ns);
+    auto pts = r.keyframe_points.find(kf.id);
+    if (!g || pts == r.keyframe_points.end() || pts->second.empty()) continue;
+    Kf k{&kf, g, &pts->second, {}};
+    for (const auto& p : pts->second) {
+      max_range = std::max(max_range, p.norm());
+      k.world_box.extend(g->T_world_base * p);
+    }
+    kfs.push_back(k);
+  }
+  // A query point within the radius of a candidate point lies within max_range + radius of the
+  // candidate's origin and within max_range of the query's, so pairs farther apart than this
+  // cannot overlap at all.
+  m.pair_bound_m = 2.0 * max_range + kOverlapRadiusM;
+  // A revisit, not the stretch just driven: on one pass a forward-looking radar still sees, up to
+  // its range, what it saw from a keyframe behind it (measured: 26 of 101 "opportunities" of the
+  // small world and 248 of 826 in the forest were such same-pass pairs 10–50 m back). So the
+  // earlier keyframe must lie at least the largest point range further back than the 10 m rule.
+  m.min_travel_m = kLoopOpportunityMinTravelM + max_range;
+  std::vector<std::unique_ptr<eval::OverlapIndex>> grids(kfs.size());  // each built at most once
+  std::set<std::int64_t> opportunity[2];
+  for (std::size_t q = 0; q < kfs.size(); ++q) {
+    bool found[2] = {false, false};
+    const Eigen::Isometry3d& T_world_q = kfs[q].gt->T_world_base;
+    for (std::size_t c = 0; c < q && !(found[0] && found[1]); ++c) {
+      if (kfs[q].kf->distance_travelled_m - kfs[c].kf->distance_travelled_m < m.min_travel_m) break;
+      const Eigen::Isometry3d& T_world_c = kfs[c].gt->T_world_base;
+      if ((T_world_q.translation() - T_world_c.translation()).norm() > m.pair_bound_m) continue;
+      const LoopDirection direction = directionOf(T_world_q.inverse() * T_world_c);
+      if (found[index(direction)]) continue;
+      // No query point can be within the radius of a candidate point outside the candidate's box
+      // grown by the radius.
+      Eigen::AlignedBox3d grown = kfs[c].world_box;
+      grown.min().array() -= kOverlapRadiusM;
+      grown.max().array() += kOverlapRadiusM;
+      if (!grown.intersects(kfs[q].world_box)) continue;
+      if (!grids[c]) grids[c] = std::make_unique<eval::OverlapIndex>(*kfs[c].points, kOverlapRadiusM);
+      ++m.pairs_tested;
+      // The overlap rule's fraction with the query's points moved into the candidate's frame
+      // (distances are the same in either frame).
+      if (grids[c]->fractionAtLeast(*kfs[q].points, T_world_c.inverse() * T_world_q, kOverlapThreshold)) {
+        found[index(direction)] = true;
+        opportunity[index(direction)].insert(kfs[q].kf->id);
+      }
+    }
+  }
+  for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
+    LoopDirectionStats& s = m.of(d);
+    s.opportunities = opportunity[index(d)].size();
+    for (const std::int64_t id : accepted_true_queries[index(d)]) s.found += opportunity[index(d)].count(id);
+    if (s.opportunities > 0) s.recall = static_cast<double>(s.found) / static_cast<double>(s.opportunities);
   }
   return m;
 }
@@ -230,7 +368,9 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   optCount("safe_failures_false_rejected", m.safe_failures_false_rejected);
   optCount("safe_failures_true_rejected", m.safe_failures_true_rejected);
   optCount("successes", m.successes);
-  j.key("truth_rule").value("ground-truth distance < 6 m");
+  j.key("truth_rule")
+      .value("ground-truth distance < 6 m; an opposite-direction pair (|ground-truth relative yaw| > 90 deg) is "
+             "also true when the overlap rule says true");
   j.key("overlap_rule").beginObject();
   optCount("true_positive", m.overlap_true_positive);
   optCount("false_positive", m.overlap_false_positive);
@@ -242,6 +382,30 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   j.key("recall_rule")
       .value("accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
              "along the path within 6 m in ground truth");
+  {
+    const LoopDirectionMetrics dm = computeLoopDirectionMetrics(r);
+    j.key("by_direction").beginObject();
+    for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
+      const LoopDirectionStats& s = dm.of(d);
+      auto count = [&](const char* k, std::size_t v) {
+        if (dm.available) j.key(k).value(static_cast<double>(v));
+        else j.key(k).value(std::optional<double>());
+      };
+      j.key(toString(d)).beginObject();
+      count("candidates", s.candidates);
+      count("opportunities", s.opportunities);
+      count("accepted_true", s.accepted_true);
+      count("accepted_false", s.accepted_false);
+      j.key("recall").value(s.recall);
+      j.endObject();
+    }
+    j.key("definition")
+        .value("direction: opposite when |ground-truth relative yaw| > 90 deg, else same; truth: the overlap rule; "
+               "opportunity: a keyframe with an earlier keyframe >= 10 m + the largest point range back along the path (a revisit, not the same pass), of that direction, "
+               "overlapping under the overlap rule; recall: opportunity keyframes with an accepted true loop of "
+               "that direction / opportunities");
+    j.endObject();
+  }
   j.endObject();
   j.key("timing").beginObject();
   j.key("total_s").value(r.total_s);
@@ -285,8 +449,8 @@ std::string loopsCsv(const RunResult& r) {
   std::ostringstream os;
   os << "node,query_id,candidate_id,query_stamp_s,candidate_stamp_s,rank";
   for (const auto& f : feature_names) os << "," << f;
-  os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,gt_yaw_deg,label_distance,"
-        "outcome,gt_overlap,label_overlap,outcome_overlap\n";
+  os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,gt_yaw_deg,direction,"
+        "label_distance,outcome,gt_overlap,label_overlap,outcome_overlap\n";
   os << std::setprecision(10);
   for (const auto& [node, c] : r.loop_candidates) {
     os << node << "," << c.query_id << "," << c.candidate_id << "," << eval::formatStampSeconds(c.query_stamp_ns) << ","
@@ -306,11 +470,12 @@ std::string loopsCsv(const RunResult& r) {
       // The true relative pose: its yaw tells same-direction (≈0°) from opposite-direction (≈180°) revisits.
       const Eigen::Isometry3d T = gq->T_world_base.inverse() * gc->T_world_base;
       const double d = T.translation().norm();
-      const bool truth = d < kLoopTruthDistanceM;
-      os << d << "," << std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI << "," << (truth ? 1 : 0) << ","
+      const LoopDirection direction = directionOf(T);
+      const bool truth = distanceRuleTruth(d, direction, [&] { return gtOverlap(r, gt, c); });
+      os << d << "," << yawDeg(T) << "," << toString(direction) << "," << (truth ? 1 : 0) << ","
          << eval::toString(eval::classifyLoop(truth, c.accepted));
     } else {
-      os << ",,,";
+      os << ",,,,";
     }
     if (const auto o = gtOverlap(r, gt, c)) {
       const bool truth = *o >= kOverlapThreshold;

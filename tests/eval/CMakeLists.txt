@@ -8,3 +8,8 @@ rslam_add_test(test_eval
     test_json.cpp
     test_eval_command.cpp
   LINK rslam_eval GTest::gmock)
+
+# Direction-aware loop statistics of a run (loops.by_direction, the direction column of loops.csv):
+# the runtime's run_metrics, through its internal header.
+rslam_add_test(test_loop_direction SOURCES test_loop_direction.cpp LINK rslam_framework)
+target_include_directories(test_loop_direction PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)

@@ -6,8 +6,10 @@
 #include <rslam/types.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace rslam::eval {
@@ -220,6 +222,36 @@ bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt,
 // overlapFraction(...) > the caller's threshold.
 double overlapFraction(const std::vector<Eigen::Vector3d>& query_points,
                        const std::vector<Eigen::Vector3d>& match_points, double radius_m);
+
+// The neighbour search of overlapFraction, built once over one match cloud and reused for many
+// query clouds (overlapFraction builds one per call). A hash grid with cells of the radius: every
+// neighbour within the radius lies in one of the 27 cells around a point.
+class OverlapIndex {
+ public:
+  // Copies the points; throws std::invalid_argument for radius_m <= 0.
+  OverlapIndex(std::vector<Eigen::Vector3d> match_points, double radius_m);
+  // A match point within radius_m of p (inclusive).
+  bool hasNeighbour(const Eigen::Vector3d& p) const;
+  // overlapFraction(query_points, match_points, radius_m).
+  double fraction(const std::vector<Eigen::Vector3d>& query_points) const;
+  // The same with every query point first moved by T_match_query (query frame → the match
+  // cloud's frame), without copying the query cloud.
+  double fraction(const std::vector<Eigen::Vector3d>& query_points, const Eigen::Isometry3d& T_match_query) const;
+  // fraction(query_points, T_match_query) >= threshold, stopping as soon as the answer is known
+  // (false for an empty query, like fraction's 0).
+  bool fractionAtLeast(const std::vector<Eigen::Vector3d>& query_points, const Eigen::Isometry3d& T_match_query,
+                       double threshold) const;
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  double radius_m() const { return radius_m_; }
+
+ private:
+  Eigen::Array3i cellOf(const Eigen::Vector3d& p) const;
+  static std::uint64_t keyOf(const Eigen::Array3i& c);
+
+  std::vector<Eigen::Vector3d> points_;
+  double radius_m_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Loop outcome classes (the paper's safety view of loop closure)
