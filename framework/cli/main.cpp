@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
   train->add_option("--evaluate", train_args.evaluate_model, "alignment: score this trained model instead of training");
   train->add_option("--samples", train_args.samples_csv, "alignment: also write the samples as CSV");
   train->add_option("--run-dir", train_args.run_dir, "Run folder of the data run (default beside --out)");
+  train->add_option("--node", train_args.node, "loops: the loop node whose verifier is trained (default: the first)");
   train->add_flag("--quiet", train_args.quiet, "No progress bar");
 
   try {

@@ -4,7 +4,8 @@
 //               or with --evaluate scores a trained model on this run's data (a held-out seed).
 //   loops     — the run's loop node records every candidate without a verifier; candidates are
 //               labelled from ground truth by the TBV rule (true within 6 m; a true candidate is
-//               kept only when its registration lands within 4 m and 2.5° of the true relative
+//               kept only when its registration lands within 4 m (across an axis the registration
+//               reported unobservable, if any) and 2.5° of the true relative
 //               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved.
 #include <boost/filesystem.hpp>
 #include <cmath>
@@ -94,6 +95,12 @@ std::map<StampNs, Eigen::Isometry3d> gtPosesAt(const std::vector<StampedPose>& g
 }
 
 // The data run's folder: --run-dir, or beside the output ("model.yaml" → "model.run").
+// A recorded candidate feature, or 0 when the node did not record it.
+double featureOr(const LoopCandidate& c, const std::string& name) {
+  auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == name; });
+  return it == c.features.end() ? 0.0 : it->second;
+}
+
 RunOptions runOptionsFor(const TrainArgs& a) {
   RunOptions options;
   const fs::path out(a.out);
@@ -149,8 +156,20 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
 int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
   PipelineSpec probe = buildPipeline(root, a.config, registry);
-  const std::string loop = firstNodeOfRole(probe, Role::LoopDetector);
+  const std::string loop = a.node.empty() ? firstNodeOfRole(probe, Role::LoopDetector) : a.node;
   if (loop.empty()) throw ConfigError(a.config + ": train loops needs a pipeline with a loop node");
+  if (!a.node.empty()) {
+    const auto& nodes = probe.nodes;
+    const bool found = std::any_of(nodes.begin(), nodes.end(), [&](const auto& n) {
+      return n.name == a.node && n.descriptor->role == Role::LoopDetector;
+    });
+    if (!found) {
+      std::string have;
+      for (const auto& n : nodes)
+        if (n.descriptor->role == Role::LoopDetector) have += (have.empty() ? "" : ", ") + n.name;
+      throw ConfigError(a.config + ": --node " + a.node + ": no loop node of that name; loop nodes: " + have);
+    }
+  }
   applyOverride(root, "nodes." + loop + ".params.verifier=none");
   PipelineSpec spec = buildPipeline(root, a.config, registry);
   const RunOptions options = runOptionsFor(a);
@@ -172,6 +191,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   for (const auto& [node, c] : r.loop_candidates) stamps.insert(stamps.end(), {c.query_stamp_ns, c.candidate_stamp_ns});
   const auto truth = gtPosesAt(gt, stamps);
   for (const auto& [node, c] : r.loop_candidates) {
+    if (node != loop) continue;  // another loop node's candidates (it kept its own verifier)
     const auto q = truth.find(c.query_stamp_ns), k = truth.find(c.candidate_stamp_ns);
     if (q == truth.end() || k == truth.end()) {
       ++no_truth;
@@ -182,7 +202,13 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
     if (near) {
       const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;
       const double rot_deg = Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI;
-      if (E.translation().norm() > 4.0 || rot_deg > 2.5) {
+      // Along an axis the registration reported unobservable (a tunnel's) it kept its guess and
+      // claims nothing: judge the translation error only across it.
+      Eigen::Vector3d e = E.translation();
+      const Eigen::Vector3d axis(featureOr(c, "reg_unobservable_axis_x"), featureOr(c, "reg_unobservable_axis_y"),
+                                 featureOr(c, "reg_unobservable_axis_z"));
+      if (axis.norm() > 0.5) e -= e.dot(axis.normalized()) * axis.normalized();
+      if (e.norm() > 4.0 || rot_deg > 2.5) {
         ++dropped_bad_registration;
         continue;
       }

@@ -64,6 +64,7 @@ struct TrainArgs {
   std::string evaluate_model;  // alignment: score this model instead of training
   std::string samples_csv;
   std::string run_dir;
+  std::string node;  // loops: the loop node to train (default: the first loop node)
   bool quiet = false;
 };
 

@@ -9,7 +9,9 @@
 #include <rslam/sdk.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <set>
 #include <deque>
 #include <map>
 
@@ -49,6 +51,35 @@ class TbvLoopNode : public LoopDetector {
     s.add("yaw_drift_deg_per_100m", 2.0, "deg/100m",
           "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
         .min(0.0);
+    s.add("submap_distance_m", 0.0, "m",
+          "0: descriptors and registration use `keyframes` keyframes. > 0: they use every keyframe of the last this "
+          "many metres travelled (a forward-looking radar's submap then reaches behind the vehicle, which is what an "
+          "opposite-direction pass sees ahead).")
+        .min(0.0);
+    s.add("submap_voxel_m", 1.0, "m",
+          "Submaps (submap_distance_m > 0): surface points thinned to one per voxel of this size before registration.")
+        .min(0.0);
+    s.add("direction", "any", "",
+          "Which candidates are judged, by the odometry's relative yaw between query and candidate: any; same (below "
+          "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
+          "revisits.")
+        .choices({"any", "same", "opposite"});
+    s.add("initial_translation", "descriptor", "",
+          "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
+          "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
+          "where the registration keeps its guess).")
+        .choices({"descriptor", "odometry"});
+    s.add("initial_rotation", "descriptor", "",
+          "Rotation of the registration's initial guess: descriptor (ScanContext's yaw, levelled; TBV) or odometry (the "
+          "odometry's relative rotation of the two keyframes). A straight tunnel looks alike from both ends: the "
+          "descriptor's best shift is as often 0 as 180 deg (measured in the simulated mine), the odometry's yaw "
+          "drift is a few degrees.")
+        .choices({"descriptor", "odometry"});
+    s.add("opposite_edge", "candidate", "",
+          "Which keyframe of an accepted opposite-direction candidate's submap the loop edge goes to: candidate (the "
+          "retrieved keyframe, beside the query but facing away) or facing (the oldest keyframe of the candidate's "
+          "submap, submap_distance_m ahead of the query and facing it: the pair whose views overlap).")
+        .choices({"candidate", "facing"});
     return s;
   }
 
@@ -65,6 +96,16 @@ class TbvLoopNode : public LoopDetector {
     require_valid_measures_ = p.getBool("require_valid_measures");
     max_yaw_disagreement_deg_ = p.getDouble("max_yaw_disagreement_deg");
     yaw_drift_deg_per_100m_ = p.getDouble("yaw_drift_deg_per_100m");
+    submap_distance_m_ = p.getDouble("submap_distance_m");
+    submap_voxel_m_ = p.getDouble("submap_voxel_m");
+    const std::string direction = p.getString("direction");
+    direction_ = direction == "same" ? Direction::Same : direction == "opposite" ? Direction::Opposite : Direction::Any;
+    facing_edge_ = p.getString("opposite_edge") == "facing";
+    odometry_translation_ = p.getString("initial_translation") == "odometry";
+    odometry_rotation_ = p.getString("initial_rotation") == "odometry";
+    if (facing_edge_ && !(submap_distance_m_ > 0.0))
+      throw std::invalid_argument("opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
+                                  "of the candidate's submap)");
     const auto reg = p.getComponent("registration");
     if (reg.plugin.empty()) throw std::invalid_argument("'registration' must name a registration plugin");
     registration_ = ctx.create<Registration>(reg.plugin, Role::Registration, reg.params_yaml);
@@ -88,7 +129,12 @@ class TbvLoopNode : public LoopDetector {
     auto kf = msg.share<Keyframe>();
     keyframes_[kf->id] = kf;
     submap_.push_back(kf);
-    while (submap_.size() > submap_size_) submap_.pop_front();
+    if (submap_distance_m_ > 0.0) {
+      while (submap_.size() > 1 && kf->distance_travelled_m - submap_.front()->distance_travelled_m > submap_distance_m_)
+        submap_.pop_front();
+    } else {
+      while (submap_.size() > submap_size_) submap_.pop_front();
+    }
     const std::vector<std::shared_ptr<const Keyframe>> submap(submap_.begin(), submap_.end());
     scancontext::ScanContext sc = descriptor_->compute(submap);
     const Eigen::Vector3d position = kf->T_world_base.translation();
@@ -104,13 +150,19 @@ class TbvLoopNode : public LoopDetector {
     for (const auto& c : candidates) {
       auto it = keyframes_.find(c.keyframe_id);
       if (it == keyframes_.end()) continue;
-      LoopCandidate record = judge(*kf, *it->second, c, rank++);
+      if (!directionSelected(*kf, *it->second)) {
+        ctx_->count("candidates_other_direction");
+        continue;
+      }
+      Judged judged = judge(*kf, *it->second, c, rank++);
+      LoopCandidate& record = judged.record;
       if (record.accepted && (!best || record.probability > best->probability)) {
         LoopConstraint l;
         l.from_id = kf->id;
-        l.to_id = c.keyframe_id;
+        l.to_id = record.candidate_id;
         l.stamp_ns = kf->stamp_ns;
         l.T_from_to = record.T_query_candidate;
+        l.information = judged.edge_information;
         l.probability = record.probability;
         best = l;
       }
@@ -124,17 +176,92 @@ class TbvLoopNode : public LoopDetector {
   }
 
  private:
-  static AlignmentInput inputOf(const Keyframe& kf) {
+  enum class Direction { Any, Same, Opposite };
+
+  static double relativeYawRad(const Keyframe& a, const Keyframe& b) {
+    const Eigen::Matrix3d R = a.T_world_base.linear().transpose() * b.T_world_base.linear();
+    return std::atan2(R(1, 0), R(0, 0));
+  }
+
+  bool directionSelected(const Keyframe& query, const Keyframe& candidate) const {
+    if (direction_ == Direction::Any) return true;
+    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
+    return opposite == (direction_ == Direction::Opposite);
+  }
+
+  // The keyframes of the submap that ends at `newest`: the last submap_distance_m travelled, or
+  // the last `keyframes` keyframes (oldest first).
+  std::vector<std::shared_ptr<const Keyframe>> submapEndingAt(const Keyframe& newest) const {
+    std::vector<std::shared_ptr<const Keyframe>> kfs;
+    auto it = keyframes_.find(newest.id);
+    if (it == keyframes_.end()) return kfs;
+    for (;;) {
+      const auto& kf = it->second;
+      if (submap_distance_m_ > 0.0) {
+        if (!kfs.empty() && newest.distance_travelled_m - kf->distance_travelled_m > submap_distance_m_) break;
+      } else if (kfs.size() >= submap_size_) {
+        break;
+      }
+      kfs.push_back(kf);
+      if (it == keyframes_.begin()) break;
+      --it;
+    }
+    std::reverse(kfs.begin(), kfs.end());
+    return kfs;
+  }
+
+  // Registration and quality input of a keyframe: its own points, or (submap_distance_m > 0) the
+  // surface points of its submap in its base frame, thinned to one per voxel.
+  AlignmentInput inputOf(const Keyframe& kf) const {
     AlignmentInput in;
-    in.surface_points = kf.surface_points;
     in.cloud = kf.cloud;
+    if (!(submap_distance_m_ > 0.0)) {
+      in.surface_points = kf.surface_points;
+      return in;
+    }
+    const Eigen::Isometry3d T_kf_world = kf.T_world_base.inverse();
+    std::set<std::array<std::int64_t, 3>> occupied;
+    const auto submap = submapEndingAt(kf);
+    // Newest first: where voxels collide the point seen from nearest in time wins.
+    for (auto k = submap.rbegin(); k != submap.rend(); ++k) {
+      const Eigen::Isometry3d T = T_kf_world * (*k)->T_world_base;
+      for (const auto& sp : (*k)->surface_points) {
+        SurfacePoint moved = sp;
+        moved.mean_m = T * sp.mean_m;
+        moved.normal = T.linear() * sp.normal;
+        moved.covariance = T.linear() * sp.covariance * T.linear().transpose();
+        if (submap_voxel_m_ > 0.0) {
+          const std::array<std::int64_t, 3> key{static_cast<std::int64_t>(std::floor(moved.mean_m.x() / submap_voxel_m_)),
+                                                static_cast<std::int64_t>(std::floor(moved.mean_m.y() / submap_voxel_m_)),
+                                                static_cast<std::int64_t>(std::floor(moved.mean_m.z() / submap_voxel_m_))};
+          if (!occupied.insert(key).second) continue;
+        }
+        in.surface_points.push_back(moved);
+      }
+    }
     return in;
   }
 
+  struct Judged {
+    LoopCandidate record;
+    Eigen::Matrix<double, 6, 6> edge_information = Eigen::Matrix<double, 6, 6>::Zero();
+  };
+
+  // The registration's information (right perturbation of T_query_candidate, candidate frame)
+  // expressed over the pose-graph residual of the edge (translation and rotation errors in the
+  // query frame): H_from = M H M^T with M = blockdiag(R, R), R the edge's rotation.
+  static Eigen::Matrix<double, 6, 6> edgeInformation(const RegistrationResult& reg, const Eigen::Isometry3d& T_qc) {
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    M.topLeftCorner<3, 3>() = T_qc.linear();
+    M.bottomRightCorner<3, 3>() = T_qc.linear();
+    return M * reg.information * M.transpose();
+  }
+
   // Registration, measures, alignment score and verification of one candidate.
-  LoopCandidate judge(const Keyframe& query, const Keyframe& candidate, const scancontext::LoopCandidate& c, int rank) {
+  Judged judge(const Keyframe& query, const Keyframe& candidate, const scancontext::LoopCandidate& c, int rank) {
     ctx_->count("loop_candidates");
-    LoopCandidate r;
+    Judged judged;
+    LoopCandidate& r = judged.record;
     r.query_id = query.id;
     r.candidate_id = candidate.id;
     r.query_stamp_ns = query.stamp_ns;
@@ -143,7 +270,10 @@ class TbvLoopNode : public LoopDetector {
     // The retrieval guess lives in levelled frames; registration works in the keyframes' base
     // frames, so the tilt of both keyframes is put back around the yaw guess.
     const Eigen::Isometry3d Lq(query.levelling), Lc(candidate.levelling);
-    const Eigen::Isometry3d guess = Lq.inverse() * c.T_query_candidate * Lc;
+    Eigen::Isometry3d guess = Lq.inverse() * c.T_query_candidate * Lc;
+    const Eigen::Isometry3d T_odom_qc = query.T_world_base.inverse() * candidate.T_world_base;
+    if (odometry_translation_) guess.translation() = T_odom_qc.translation();
+    if (odometry_rotation_) guess.linear() = T_odom_qc.linear();
     const AlignmentInput src = inputOf(candidate), tgt = inputOf(query);
     const RegistrationResult reg = registration_->align(src, tgt, guess);
     r.registration_converged = reg.converged;
@@ -155,6 +285,22 @@ class TbvLoopNode : public LoopDetector {
     measures["joint_cost"] = c.joint_cost;
     measures["registration_cost"] = reg.final_cost;
     measures["registration_correspondences"] = reg.correspondences;
+    // Conditioning (rslam/conditioning.hpp): how many directions the matched geometry fixes and
+    // how weak the weakest is — a tunnel loop fixes 5 of 6, a junction or a box all 6.
+    const Conditioning& cond = reg.conditioning;
+    const double min_fraction = cond.analysed ? cond.minFraction() : 0.0;
+    measures["reg_min_fraction"] = min_fraction;
+    measures["reg_log_min_fraction"] = std::log10(std::max(min_fraction, 1e-6));
+    measures["reg_constrained_dof"] = cond.analysed ? cond.constrainedDof() : 0.0;
+    measures["reg_unobservable"] = cond.analysed ? cond.unobservable() : 6.0;
+    // The unobservable translation axis (candidate frame; zero when there is none), so that
+    // training and evaluation can judge the registration only where it could observe.
+    const Eigen::Vector3d axis = cond.analysed && cond.unobservable_translation > 0
+                                     ? Eigen::Vector3d(cond.translation_eigenvectors.col(0))
+                                     : Eigen::Vector3d::Zero();
+    measures["reg_unobservable_axis_x"] = axis.x();
+    measures["reg_unobservable_axis_y"] = axis.y();
+    measures["reg_unobservable_axis_z"] = axis.z();
     bool measures_valid = true;
     for (const auto& q : qualities_) {
       const QualityMeasures m = q->evaluate(src, tgt, reg.T_target_source);
@@ -165,7 +311,6 @@ class TbvLoopNode : public LoopDetector {
     if (verifier_) r.probability = verifier_->probability(select(*verifier_, measures));
     measures["measures_valid"] = measures_valid ? 1.0 : 0.0;
     // Yaw of the registered relative pose against the odometry's, about the query's z axis.
-    const Eigen::Isometry3d T_odom_qc = query.T_world_base.inverse() * candidate.T_world_base;
     const Eigen::Matrix3d dR = T_odom_qc.linear().transpose() * reg.T_target_source.linear();
     const double yaw_disagreement_deg = std::abs(std::atan2(dR(1, 0), dR(0, 0))) * 180.0 / M_PI;
     measures["yaw_disagreement_deg"] = yaw_disagreement_deg;
@@ -177,8 +322,38 @@ class TbvLoopNode : public LoopDetector {
     r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
                  (measures_valid || !require_valid_measures_) && odometry_consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
+    if (cond.degenerate()) ctx_->count("candidates_degenerate");
+    judged.edge_information = edgeInformation(reg, reg.T_target_source);
+    if (facing_edge_ && std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI) {
+      // The edge goes to the oldest keyframe of the candidate's submap: ahead of the query and
+      // facing it, so the two keyframes' own views overlap. Its pose in the candidate's frame is
+      // the odometry's over at most submap_distance_m.
+      const auto submap = submapEndingAt(candidate);
+      const Keyframe& facing = *submap.front();
+      const Eigen::Isometry3d T_c_f = candidate.T_world_base.inverse() * facing.T_world_base;
+      r.candidate_id = facing.id;
+      r.candidate_stamp_ns = facing.stamp_ns;
+      r.T_query_candidate = reg.T_target_source * T_c_f;
+      // Information of the composed edge: the registration's, moved to the facing keyframe
+      // (first order: the odometry over the submap is taken as exact).
+      Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
+      const Eigen::Matrix3d R = T_c_f.linear().transpose();
+      const Eigen::Vector3d t = T_c_f.translation();
+      Eigen::Matrix3d skew;
+      skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+      // δ_f = Ad δ_c for right perturbations: δθ_f = Rᵀ δθ_c, δt_f = Rᵀ (δt_c + δθ_c × t).
+      Ad.topLeftCorner<3, 3>() = R;
+      Ad.topRightCorner<3, 3>() = -R * skew;
+      Ad.bottomRightCorner<3, 3>() = R;
+      // H_f = Ad⁻ᵀ H_c Ad⁻¹
+      const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();
+      RegistrationResult moved = reg;
+      moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
+      judged.edge_information = edgeInformation(moved, r.T_query_candidate);
+      ctx_->count("facing_edges");
+    }
     for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
-    return r;
+    return judged;
   }
 
   // The classifier's features, by name, from the measures of this candidate.
@@ -211,6 +386,12 @@ class TbvLoopNode : public LoopDetector {
   bool require_valid_measures_ = true;
   double max_yaw_disagreement_deg_ = 0.0;
   double yaw_drift_deg_per_100m_ = 2.0;
+  double submap_distance_m_ = 0.0;
+  double submap_voxel_m_ = 1.0;
+  Direction direction_ = Direction::Any;
+  bool facing_edge_ = false;
+  bool odometry_translation_ = false;
+  bool odometry_rotation_ = false;
 };
 
 }  // namespace
