@@ -17,3 +17,16 @@ for world in forest mine; do
     --set nodes.loops.params.alignment_classifier.params.model="$PWD/$out/alignment_cfear.yaml" \
     --out "$out/loop_verifier.yaml" --run-dir "runs/train/$world-loops"
 done
+# The mine's two direction-specialised verifiers of configs/radar4d/tbv_mine.yaml. Each run prints
+# the probability above which no false candidate of the training data scored; tbv_mine.yaml's
+# thresholds are those values rounded up.
+mine=models/radar4d/mine
+"$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
+  --set nodes.data.params.world=mine --set nodes.data.params.seed=101 \
+  --set nodes.loops.params.alignment_classifier.params.model="$PWD/$mine/alignment_cfear.yaml" \
+  --set nodes.loops.params.direction=same \
+  --out "$mine/same_loop_verifier.yaml" --run-dir runs/train/mine-same-loops
+"$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet \
+  --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate \
+  --set nodes.loops.params.verifier=none \
+  --out "$mine/opposite_loop_verifier.yaml" --run-dir runs/train/mine-opposite-loops

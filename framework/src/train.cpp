@@ -246,11 +246,18 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
     pos.push_back(y[i] == 1);
   }
   const double auroc = eval::computeRoc(scores, pos).auroc;
+  // The verifier's threshold that accepts no false candidate of the training data: a class-
+  // balanced model need not put true loops above the paper's 0.9, and the threshold is then chosen
+  // here, on the training seed, never on evaluation data.
+  double max_negative_p = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (y[i] == 0) max_negative_p = std::max(max_negative_p, classifier->probability(x[i]));
   classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " + std::to_string(positives) +
                               " true; training AUROC " + std::to_string(auroc) + ")");
   out << "trained " << a.classifier << " " << yamlList(a.features) << " on " << x.size() << " candidates (" << positives
       << " true loops; " << dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
-      << no_truth << " without ground truth); training AUROC " << auroc << "\nmodel " << a.out << "\nrun folder "
+      << no_truth << " without ground truth); training AUROC " << auroc
+      << "\nno false candidate of the training data above probability " << max_negative_p << "\nmodel " << a.out << "\nrun folder "
       << r.run_dir << "\n";
   return 0;
 }

@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-17.442990491491475, -4.3681817761658888, 0.86793339488489374]
-intercept: -1.6877583188603396
-mean: [0.081443167800660965, 0.078598025577862343, 1.1857914761282013]
-std: [0.16365490815259623, 0.0362181304943767, 2.4018621978517416]
+coefficients: [-17.344092740790042, -1.6869751427851869, 0.93773998435902584]
+intercept: -1.9744046758110694
+mean: [0.079556832533258529, 0.077981820430841148, 1.1617062263904223]
+std: [0.16218125424861257, 0.036032202355434355, 2.4284952974687748]
 standardized:
-  coefficients: [-2.8546310067916467, -0.15820737759233436, 2.0846564114271544]
-  intercept: -2.4225131618745328
+  coefficients: [-2.8128867145055856, -0.060785429713423621, 2.2772971422643367]
+  intercept: -2.3964207715222372
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml (333 candidates, 70 true; training AUROC 0.893427)"
-  samples: 333
-  positives: 70
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.direction=any (341 candidates, 78 true; training AUROC 0.886175)"
+  samples: 341
+  positives: 78
   negatives: 263
-  date_utc: "2026-12-14T01:22:25Z"
+  date_utc: "2026-12-15T05:48:00Z"

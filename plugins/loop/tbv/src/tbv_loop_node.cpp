@@ -64,6 +64,11 @@ class TbvLoopNode : public LoopDetector {
           "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
           "revisits.")
         .choices({"any", "same", "opposite"});
+    s.add("facing_min_overlap", 0.3, "",
+          "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
+          "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
+        .range(0.0, 1.0);
+    s.add("facing_radius_m", 1.0, "m", "opposite_edge: facing — neighbour radius of that overlap estimate.").min(0.01);
     s.add("initial_translation", "descriptor", "",
           "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
           "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
@@ -77,8 +82,8 @@ class TbvLoopNode : public LoopDetector {
         .choices({"descriptor", "odometry"});
     s.add("opposite_edge", "candidate", "",
           "Which keyframe of an accepted opposite-direction candidate's submap the loop edge goes to: candidate (the "
-          "retrieved keyframe, beside the query but facing away) or facing (the oldest keyframe of the candidate's "
-          "submap, submap_distance_m ahead of the query and facing it: the pair whose views overlap).")
+          "retrieved keyframe, beside the query but facing away) or facing (the keyframe of the candidate's submap "
+          "whose view overlaps the query's most under the registered pose: ahead of the query, facing it).")
         .choices({"candidate", "facing"});
     return s;
   }
@@ -103,6 +108,8 @@ class TbvLoopNode : public LoopDetector {
     facing_edge_ = p.getString("opposite_edge") == "facing";
     odometry_translation_ = p.getString("initial_translation") == "odometry";
     odometry_rotation_ = p.getString("initial_rotation") == "odometry";
+    facing_min_overlap_ = p.getDouble("facing_min_overlap");
+    facing_radius_m_ = p.getDouble("facing_radius_m");
     if (facing_edge_ && !(submap_distance_m_ > 0.0))
       throw std::invalid_argument("opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
                                   "of the candidate's submap)");
@@ -242,6 +249,43 @@ class TbvLoopNode : public LoopDetector {
     return in;
   }
 
+  // Fraction of the query keyframe's cloud points with a point of `other`'s cloud within
+  // facing_radius_m under T_query_other (estimated poses only; the run's overlap truth rule does
+  // the same with ground truth).
+  double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eigen::Isometry3d& T_query_other) const {
+    if (!query.cloud || !other.cloud || query.cloud->empty() || other.cloud->empty()) return 0.0;
+    const double cell = facing_radius_m_;
+    const auto keyOf = [cell](const Eigen::Vector3d& p) {
+      return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                                         static_cast<std::int64_t>(std::floor(p.y() / cell)),
+                                         static_cast<std::int64_t>(std::floor(p.z() / cell))};
+    };
+    std::map<std::array<std::int64_t, 3>, std::vector<Eigen::Vector3d>> grid;
+    for (const auto& p : other.cloud->xyz_m) {
+      const Eigen::Vector3d q = T_query_other * p.cast<double>();
+      grid[keyOf(q)].push_back(q);
+    }
+    std::size_t covered = 0;
+    for (const auto& pf : query.cloud->xyz_m) {
+      const Eigen::Vector3d p = pf.cast<double>();
+      const auto k = keyOf(p);
+      bool hit = false;
+      for (int dx = -1; dx <= 1 && !hit; ++dx)
+        for (int dy = -1; dy <= 1 && !hit; ++dy)
+          for (int dz = -1; dz <= 1 && !hit; ++dz) {
+            auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+            if (it == grid.end()) continue;
+            for (const auto& q : it->second)
+              if ((q - p).squaredNorm() <= cell * cell) {
+                hit = true;
+                break;
+              }
+          }
+      covered += hit ? 1 : 0;
+    }
+    return static_cast<double>(covered) / static_cast<double>(query.cloud->size());
+  }
+
   struct Judged {
     LoopCandidate record;
     Eigen::Matrix<double, 6, 6> edge_information = Eigen::Matrix<double, 6, 6>::Zero();
@@ -324,33 +368,49 @@ class TbvLoopNode : public LoopDetector {
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (cond.degenerate()) ctx_->count("candidates_degenerate");
     judged.edge_information = edgeInformation(reg, reg.T_target_source);
-    if (facing_edge_ && std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI) {
-      // The edge goes to the oldest keyframe of the candidate's submap: ahead of the query and
-      // facing it, so the two keyframes' own views overlap. Its pose in the candidate's frame is
-      // the odometry's over at most submap_distance_m.
+    if (facing_edge_ && r.accepted && std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI) {
+      // The edge goes to the keyframe of the candidate's submap whose own view overlaps the
+      // query's most under the registered pose (ahead of the query, facing it): a co-located
+      // keyframe facing away shares no view with the query. Its pose in the candidate's frame is
+      // the odometry's over at most submap_distance_m. No keyframe overlapping enough: rejected.
       const auto submap = submapEndingAt(candidate);
-      const Keyframe& facing = *submap.front();
-      const Eigen::Isometry3d T_c_f = candidate.T_world_base.inverse() * facing.T_world_base;
-      r.candidate_id = facing.id;
-      r.candidate_stamp_ns = facing.stamp_ns;
-      r.T_query_candidate = reg.T_target_source * T_c_f;
-      // Information of the composed edge: the registration's, moved to the facing keyframe
-      // (first order: the odometry over the submap is taken as exact).
-      Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
-      const Eigen::Matrix3d R = T_c_f.linear().transpose();
-      const Eigen::Vector3d t = T_c_f.translation();
-      Eigen::Matrix3d skew;
-      skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-      // δ_f = Ad δ_c for right perturbations: δθ_f = Rᵀ δθ_c, δt_f = Rᵀ (δt_c + δθ_c × t).
-      Ad.topLeftCorner<3, 3>() = R;
-      Ad.topRightCorner<3, 3>() = -R * skew;
-      Ad.bottomRightCorner<3, 3>() = R;
-      // H_f = Ad⁻ᵀ H_c Ad⁻¹
-      const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();
-      RegistrationResult moved = reg;
-      moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
-      judged.edge_information = edgeInformation(moved, r.T_query_candidate);
-      ctx_->count("facing_edges");
+      const Keyframe* facing = nullptr;
+      double best_overlap = -1.0;
+      for (const auto& k : submap) {
+        const Eigen::Isometry3d T_q_k = reg.T_target_source * candidate.T_world_base.inverse() * k->T_world_base;
+        const double o = estimatedOverlap(query, *k, T_q_k);
+        if (o > best_overlap) {
+          best_overlap = o;
+          facing = k.get();
+        }
+      }
+      r.features.emplace_back("facing_overlap", best_overlap);
+      if (!facing || best_overlap < facing_min_overlap_) {
+        r.accepted = false;
+        ctx_->count("opposite_without_facing_keyframe");
+      } else {
+        const Eigen::Isometry3d T_c_f = candidate.T_world_base.inverse() * facing->T_world_base;
+        r.candidate_id = facing->id;
+        r.candidate_stamp_ns = facing->stamp_ns;
+        r.T_query_candidate = reg.T_target_source * T_c_f;
+        // Information of the composed edge: the registration's, moved to the facing keyframe
+        // (first order: the odometry over the submap is taken as exact).
+        Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
+        const Eigen::Matrix3d R = T_c_f.linear().transpose();
+        const Eigen::Vector3d t = T_c_f.translation();
+        Eigen::Matrix3d skew;
+        skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+        // δ_f = Ad δ_c for right perturbations: δθ_f = Rᵀ δθ_c, δt_f = Rᵀ (δt_c + δθ_c × t).
+        Ad.topLeftCorner<3, 3>() = R;
+        Ad.topRightCorner<3, 3>() = -R * skew;
+        Ad.bottomRightCorner<3, 3>() = R;
+        // H_f = Ad⁻ᵀ H_c Ad⁻¹
+        const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();
+        RegistrationResult moved = reg;
+        moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
+        judged.edge_information = edgeInformation(moved, r.T_query_candidate);
+        ctx_->count("facing_edges");
+      }
     }
     for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
     return judged;
@@ -392,6 +452,8 @@ class TbvLoopNode : public LoopDetector {
   bool facing_edge_ = false;
   bool odometry_translation_ = false;
   bool odometry_rotation_ = false;
+  double facing_min_overlap_ = 0.3;
+  double facing_radius_m_ = 1.0;
 };
 
 }  // namespace

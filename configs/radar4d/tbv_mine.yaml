@@ -1,0 +1,47 @@
+# The paper's 4D radar SLAM in the simulated mine, in one command, with the mine's own models
+# (trained on seed 101 by scripts/train-models.sh; this file runs held-out seed 202):
+#   build/bin/rslam run configs/radar4d/tbv_mine.yaml --out runs/mine
+# Two loop nodes feed one pose graph:
+# - loops: the paper's single-keyframe loop closure for same-direction revisits, with a
+#   registration that keeps its initial guess along a tunnel's unobservable axis, and loop
+#   edges that claim no information along that axis;
+# - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
+#   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
+#   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext,
+#   yaw ≈ 180° from the shift search), and the edge goes to the candidate-submap keyframe that
+#   faces the query (the pair whose own views overlap).
+include: tbv.yaml
+pipeline: radar4d_tbv_mine
+nodes:
+  - name: data
+    params: { world: mine, seed: 202 }
+  - name: loops
+    params:
+      direction: same
+      alignment_classifier: { params: { model: ../../models/radar4d/mine/alignment_cfear.yaml } }
+      verifier: { params: { model: ../../models/radar4d/mine/same_loop_verifier.yaml } }
+      # No false candidate of the training seed scored above 0.826 (rslam train loops prints it).
+      threshold: 0.83
+  - name: loops_opposite
+    plugin: loop.tbv
+    inputs: [odom.keyframe]
+    params:
+      direction: opposite
+      submap_distance_m: 30.0
+      submap_voxel_m: 1.0
+      candidates: 3
+      initial_rotation: odometry
+      opposite_edge: facing
+      registration: { plugin: registration.cfear, params: { dof: 3, cost: p2d } }
+      quality: [quality.cfear]
+      alignment_classifier:
+        plugin: classifier.logistic_regression
+        params: { model: ../../models/radar4d/mine/alignment_cfear.yaml, features: [C_f, C_o, C_a] }
+      verifier:
+        plugin: classifier.logistic_regression
+        params: { model: ../../models/radar4d/mine/opposite_loop_verifier.yaml, features: [d_odom, d_sc, d_align] }
+      # No false candidate of the training seed scored above 0.845.
+      threshold: 0.85
+  - name: graph
+    inputs: [odom.keyframe, loops.loop, loops_opposite.loop]
+    params: { loop_information: measured, loop_information_scale: 1.0e-3 }
