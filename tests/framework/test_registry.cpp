@@ -31,7 +31,7 @@ TEST(Registry, WrongApiVersionIsRefusedBeforeAnyPluginCodeRuns) {
   // The bad library's factory and schema functions abort: reaching them would kill the test.
   const std::string msg = messageOf([] { PluginRegistry::inspect(lib("rslam_test_bad_api")); });
   EXPECT_NE(msg.find("built against rslam plugin API 999"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("this runtime provides API 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("this runtime provides API " + std::to_string(kApiVersion)), std::string::npos) << msg;
   EXPECT_NE(msg.find("rebuild the plugin"), std::string::npos) << msg;
 }
 

@@ -243,6 +243,10 @@ TEST(CfearRegistration, OuterLoopRevertsWhenCostRises) {
     o.similarity_weights = false;
     o.normalise_outer_cost = normalise;
     o.association_radius_m = o.first_association_radius_m = 1.0;
+    // Every normal here is the same: read as surfaces, this is one wall, whose along-wall
+    // direction the conditioning reports unobservable. This test is about the revert, so the
+    // solution remapping is off (test_degeneracy.cpp tests it).
+    o.remap_degenerate_directions = false;
     const auto r = CfearRegistration(o).align(source, target, pose2(-0.5, 0.0, 0.0));
     ASSERT_EQ(r.trace.size(), 2u);
     EXPECT_EQ(r.trace[0].correspondences, 30);

@@ -1,0 +1,32 @@
+# Loop closure in degenerate tunnels and opposite-direction revisits (issue #12): the parts of
+# configs/radar4d/tbv_mine.yaml switched off one at a time, on held-out seed 202 (every model
+# and threshold was chosen on seed 101). Run: rslam bench configs/bench/mine_ablation.yaml -j 2
+rslam_suite: 1
+name: mine_ablation
+pipelines:
+  - { name: full, config: ../radar4d/tbv_mine.yaml }
+  - name: no_degeneracy_handling
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops.params.registration.params.remap_degenerate_directions=false
+      - nodes.loops_opposite.params.registration.params.remap_degenerate_directions=false
+  - name: tbv_loop_information
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6]
+  - name: conditioning_features
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops.params.verifier.params.model=models/radar4d/mine/same_loop_verifier_conditioning.yaml
+      - "nodes.loops.params.verifier.params.features=[d_odom, d_sc, d_align, reg_log_min_fraction, reg_constrained_dof]"
+      - nodes.loops.params.threshold=0.9  # no false training candidate above 0.894
+  - name: no_opposite_submaps
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops_opposite.params.threshold=1.0]
+  - name: paper_single_node
+    config: ../radar4d/tbv.yaml
+    set:
+      - nodes.loops.params.alignment_classifier.params.model=models/radar4d/mine/alignment_cfear.yaml
+      - nodes.loops.params.verifier.params.model=models/radar4d/mine/loop_verifier.yaml
+sequences:
+  - name: mine_seed202
+    set: [nodes.data.params.world=mine, nodes.data.params.seed=202]
