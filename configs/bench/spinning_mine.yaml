@@ -7,6 +7,8 @@ rslam_suite: 1
 name: spinning_mine
 pipelines:
   - { name: spinning_tbv, config: ../spinning/tbv.yaml }
+  # Mine models (seed 101) and degeneracy handling in the odometry (docs/results.md, issue #12).
+  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml }
 sequences:
   - name: mine_half_seed202
     set: [nodes.data.params.world=mine, nodes.data.params.seed=202, nodes.data.params.route_length_scale=0.5]

@@ -1,0 +1,47 @@
+// Loop closure where the paper stops (issue #12), end to end: configs/radar4d/tbv_mine.yaml on a
+// short simulated mine (route scaled to 30 %, seed 303; the mine's models were trained on seed
+// 101 at full scale). Its tunnels are degenerate along their axes and are revisited in both
+// directions: loops must be accepted, none of them false under either truth rule, and at least
+// one opposite-direction revisit closed.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <boost/filesystem.hpp>
+
+#include "rslam/framework/config.hpp"
+#include "rslam/framework/executor.hpp"
+#include "rslam/framework/pipeline.hpp"
+
+using namespace rslam;
+
+TEST(MineLoops, ShortMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
+  ConfigNode root = loadConfigFile(config);
+  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"}) applyOverride(root, o);
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
+  PipelineSpec spec = buildPipeline(root, config, registry);
+  RunOptions options;
+  options.out_dir = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%")).string();
+  options.quiet = true;
+  const RunResult r = runPipeline(spec, registry, options);
+  ASSERT_TRUE(r.ok) << r.error;
+  const RunMetrics& m = r.metrics;
+  EXPECT_GT(m.loops_accepted, 0u);
+  ASSERT_TRUE(m.dangerous_failures.has_value());
+  EXPECT_EQ(*m.dangerous_failures, 0u);
+  ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
+  EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
+  ASSERT_TRUE(m.odometry.ate_m && m.slam.ate_m);
+  EXPECT_LT(*m.slam.ate_m, *m.odometry.ate_m);
+
+  const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
+  const YAML::Node opposite = j["loops"]["by_direction"]["opposite"];
+  ASSERT_TRUE(opposite.IsMap()) << "metrics.json has no loops.by_direction.opposite";
+  EXPECT_GT(opposite["opportunities"].as<int>(), 0);
+  EXPECT_GE(opposite["accepted_true"].as<int>(), 1);
+  EXPECT_EQ(opposite["accepted_false"].as<int>(), 0);
+  EXPECT_EQ(j["loops"]["by_direction"]["same"]["accepted_false"].as<int>(), 0);
+  // The registration reported tunnel candidates degenerate (not every candidate is a junction).
+  EXPECT_GT(j["counters"]["loops"]["candidates_degenerate"].as<double>(), 0.0);
+  boost::filesystem::remove_all(r.run_dir);
+}
