@@ -10,6 +10,13 @@ pipelines:
     set:
       - nodes.loops.params.registration.params.remap_degenerate_directions=false
       - nodes.loops_opposite.params.registration.params.remap_degenerate_directions=false
+  - name: no_odometry_along_axis
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops.params.along_axis_from_odometry=false
+      - nodes.loops.params.reanchor_distance_m=0
+      - nodes.loops_opposite.params.along_axis_from_odometry=false
+      - nodes.loops_opposite.params.reanchor_distance_m=0
   - name: tbv_loop_information
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6]
@@ -18,7 +25,7 @@ pipelines:
     set:
       - nodes.loops.params.verifier.params.model=models/radar4d/mine/same_loop_verifier_conditioning.yaml
       - "nodes.loops.params.verifier.params.features=[d_odom, d_sc, d_align, reg_log_min_fraction, reg_constrained_dof]"
-      - nodes.loops.params.threshold=0.9  # no false training candidate above 0.894
+      - nodes.loops.params.threshold=0.9  # the paper's; no false training candidate above 0.470
   - name: no_opposite_submaps
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops_opposite.params.threshold=1.0]

@@ -18,10 +18,13 @@ nodes:
   - name: loops
     params:
       direction: same
+      along_axis_from_odometry: true
+      reanchor_distance_m: 10.0
       alignment_classifier: { params: { model: ../../models/radar4d/mine/alignment_cfear.yaml } }
       verifier: { params: { model: ../../models/radar4d/mine/same_loop_verifier.yaml } }
-      # No false candidate of the training seed scored above 0.826 (rslam train loops prints it).
-      threshold: 0.83
+      # The paper's y_th; no false candidate of the training seed scored above 0.332 (rslam train
+      # loops prints it): the threshold is the larger of the two.
+      threshold: 0.9
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
@@ -31,6 +34,8 @@ nodes:
       submap_voxel_m: 1.0
       candidates: 3
       initial_rotation: odometry
+      along_axis_from_odometry: true
+      reanchor_distance_m: 10.0
       opposite_edge: facing
       registration: { plugin: registration.cfear, params: { dof: 3, cost: p2d } }
       quality: [quality.cfear]
@@ -40,8 +45,10 @@ nodes:
       verifier:
         plugin: classifier.logistic_regression
         params: { model: ../../models/radar4d/mine/opposite_loop_verifier.yaml, features: [d_odom, d_sc, d_align] }
-      # No false candidate of the training seed scored above 0.845.
-      threshold: 0.85
+      # No false candidate of the training seed scored above 0.911 (> the paper's 0.9).
+      threshold: 0.92
   - name: graph
     inputs: [odom.keyframe, loops.loop, loops_opposite.loop]
-    params: { loop_information: measured, loop_information_scale: 1.0e-3 }
+    # Scale chosen on seed 101: SLAM ATE 1.174 m at 1e-2, 1.262 at 1e-3, 1.281 with TBV's odometry
+    # information × 2e-6.
+    params: { loop_information: measured, loop_information_scale: 1.0e-2 }

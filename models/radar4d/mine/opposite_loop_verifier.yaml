@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-58.713820067254865, 8.0968787994179099, 0.16913573832579912]
-intercept: 1.6089032922072741
-mean: [0.041477510421937813, 0.14735910006402184, -15.570399703954426]
-std: [0.12202803561040693, 0.099864966325158636, 7.6483819520589567]
+coefficients: [-47.982677681605473, 3.2057244401168998, 0.19903996186419096]
+intercept: 3.4893961854259037
+mean: [0.044133279674169183, 0.14960532815195299, -15.95982863237268]
+std: [0.12610234845160892, 0.10311764449444193, 7.7397569431003435]
 standardized:
-  coefficients: [-7.1647321259900014, 0.80859452864276038, 1.2936147284592083]
-  intercept: -2.2667620682905261
+  coefficients: [-6.0507283406470522, 0.33056675316311834, 1.5405209267927995]
+  intercept: -1.3252869737299631
 training:
-  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none (1322 candidates, 487 true; training AUROC 0.837654)"
-  samples: 1322
-  positives: 487
-  negatives: 835
-  date_utc: "2026-12-15T05:58:55Z"
+  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none (1230 candidates, 800 true; training AUROC 0.915616)"
+  samples: 1230
+  positives: 800
+  negatives: 430
+  date_utc: "2026-12-15T06:32:19Z"

@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-21.339414563097279, -15.552949067235506, 0.53271616429538315]
-intercept: 0.100199889249728
-mean: [0.053887047693096678, 0.072461041782462959, 1.7720451467361089]
-std: [0.13188391670618943, 0.036638273652891649, 2.5537878288583116]
+coefficients: [-27.492771373295202, -47.874444668283871, 1.3448091804927342]
+intercept: 3.5381250894109542
+mean: [0.05752284933963836, 0.073923684731447115, 1.6487669815630146]
+std: [0.13563737846294227, 0.036382756423618691, 2.6246116297154196]
 standardized:
-  coefficients: [-2.8143255727983671, -0.56983320403486037, 1.3604440566136342]
-  intercept: -1.2327039597286178
+  coefficients: [-3.7290474357547865, -1.7418042592821825, 3.5296018148692929]
+  intercept: 0.63488416272368198
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same (154 candidates, 78 true; training AUROC 0.882085)"
-  samples: 154
-  positives: 78
-  negatives: 76
-  date_utc: "2026-12-15T05:46:43Z"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.998298)"
+  samples: 144
+  positives: 94
+  negatives: 50
+  date_utc: "2026-12-15T06:32:23Z"

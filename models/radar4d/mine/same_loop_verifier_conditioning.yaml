@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align, reg_log_min_fraction, reg_constrained_dof]
-coefficients: [-23.35675771857964, -24.610080417541493, 0.47187455325927913, 2.9657524553803882, 2.534463446026757]
-intercept: -3.0294229014141076
-mean: [0.053887047693096678, 0.072461041782462959, 1.7720451467361089, -2.2782895652876305, 4.2142857142857144]
-std: [0.13188391670618943, 0.036638273652891649, 2.5537878288583116, 0.23357773516211025, 0.41032590332414498]
+coefficients: [-27.008665777205273, -46.652975138576139, 1.3807784325445842, 1.9021915165907382, 0.84960099740304096]
+intercept: 4.0821413675119134
+mean: [0.05752284933963836, 0.073923684731447115, 1.6487669815630146, -2.2783245945844328, 4.229166666666667]
+std: [0.13563737846294227, 0.036382756423618691, 2.6246116297154196, 0.23767295087388193, 0.42029668753816701]
 standardized:
-  coefficients: [-3.0803806894838042, -0.90167086095755522, 1.2050674908615002, 0.69273374157921852, 1.0399560029329544]
-  intercept: -1.3110284503345873
+  coefficients: [-3.6633846218019084, -1.697363830903954, 3.624007132116744, 0.45209947087538549, 0.35708448493762096]
+  intercept: 0.61564251997594377
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same (154 candidates, 78 true; training AUROC 0.914980)"
-  samples: 154
-  positives: 78
-  negatives: 76
-  date_utc: "2026-12-15T06:13:13Z"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.999574)"
+  samples: 144
+  positives: 94
+  negatives: 50
+  date_utc: "2026-12-15T06:33:27Z"

@@ -69,6 +69,15 @@ class TbvLoopNode : public LoopDetector {
           "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
         .range(0.0, 1.0);
     s.add("facing_radius_m", 1.0, "m", "opposite_edge: facing — neighbour radius of that overlap estimate.").min(0.01);
+    s.add("along_axis_from_odometry", false, "",
+          "Along the translation directions the registration reported unobservable (a tunnel's axis) the loop's "
+          "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
+          "uniform tunnel the system has.");
+    s.add("reanchor_distance_m", 0.0, "m",
+          "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
+          "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
+          "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
+        .min(0.0);
     s.add("initial_translation", "descriptor", "",
           "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
           "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
@@ -109,6 +118,8 @@ class TbvLoopNode : public LoopDetector {
     odometry_translation_ = p.getString("initial_translation") == "odometry";
     odometry_rotation_ = p.getString("initial_rotation") == "odometry";
     facing_min_overlap_ = p.getDouble("facing_min_overlap");
+    along_axis_from_odometry_ = p.getBool("along_axis_from_odometry");
+    reanchor_distance_m_ = p.getDouble("reanchor_distance_m");
     facing_radius_m_ = p.getDouble("facing_radius_m");
     if (facing_edge_ && !(submap_distance_m_ > 0.0))
       throw std::invalid_argument("opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
@@ -291,6 +302,30 @@ class TbvLoopNode : public LoopDetector {
     Eigen::Matrix<double, 6, 6> edge_information = Eigen::Matrix<double, 6, 6>::Zero();
   };
 
+  // Puts the loop edge on keyframe k (of the candidate's pass) instead of the candidate: its pose
+  // in the candidate's frame is the odometry's, and the registration's information moves with it
+  // (first order: that odometry is taken as exact).
+  void moveEdge(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& candidate,
+                const Keyframe& k) const {
+    const Eigen::Isometry3d T_c_k = candidate.T_world_base.inverse() * k.T_world_base;
+    judged.record.candidate_id = k.id;
+    judged.record.candidate_stamp_ns = k.stamp_ns;
+    judged.record.T_query_candidate = T_qc * T_c_k;
+    Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
+    const Eigen::Matrix3d R = T_c_k.linear().transpose();
+    const Eigen::Vector3d t = T_c_k.translation();
+    Eigen::Matrix3d skew;
+    skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+    // δ_k = Ad δ_c for right perturbations: δθ_k = Rᵀ δθ_c, δt_k = Rᵀ (δt_c + δθ_c × t).
+    Ad.topLeftCorner<3, 3>() = R;
+    Ad.topRightCorner<3, 3>() = -R * skew;
+    Ad.bottomRightCorner<3, 3>() = R;
+    const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();  // H_k = Ad⁻ᵀ H_c Ad⁻¹
+    RegistrationResult moved = reg;
+    moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
+    judged.edge_information = edgeInformation(moved, judged.record.T_query_candidate);
+  }
+
   // The registration's information (right perturbation of T_query_candidate, candidate frame)
   // expressed over the pose-graph residual of the edge (translation and rotation errors in the
   // query frame): H_from = M H M^T with M = blockdiag(R, R), R the edge's rotation.
@@ -367,8 +402,41 @@ class TbvLoopNode : public LoopDetector {
                  (measures_valid || !require_valid_measures_) && odometry_consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (cond.degenerate()) ctx_->count("candidates_degenerate");
-    judged.edge_information = edgeInformation(reg, reg.T_target_source);
-    if (facing_edge_ && r.accepted && std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI) {
+    // The loop's relative pose: the registration's, and along what it could not observe the
+    // odometry's (along_axis_from_odometry).
+    Eigen::Isometry3d T_qc = reg.T_target_source;
+    if (along_axis_from_odometry_ && cond.analysed && cond.unobservable_translation > 0) {
+      Eigen::Vector3d t = T_qc.translation();
+      for (int i = 0; i < cond.unobservable_translation; ++i) {
+        const Eigen::Vector3d v = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
+        t += v * v.dot(T_odom_qc.translation() - t);
+      }
+      T_qc.translation() = t;
+    }
+    r.T_query_candidate = T_qc;
+    judged.edge_information = edgeInformation(reg, T_qc);
+    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
+    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && cond.analysed && cond.unobservable_translation > 0) {
+      // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the
+      // keyframe near the retrieved one that lies nearest the query under T_qc.
+      const Keyframe* nearest = &candidate;
+      double best_m = T_qc.translation().norm();
+      for (auto k = keyframes_.begin(); k != keyframes_.end(); ++k) {
+        const Keyframe& kf = *k->second;
+        if (std::abs(kf.distance_travelled_m - candidate.distance_travelled_m) > reanchor_distance_m_) continue;
+        if (std::abs(query.distance_travelled_m - kf.distance_travelled_m) < submap_distance_m_ + 10.0) continue;
+        const double d = (T_qc * candidate.T_world_base.inverse() * kf.T_world_base).translation().norm();
+        if (d < best_m) {
+          best_m = d;
+          nearest = &kf;
+        }
+      }
+      if (nearest != &candidate) {
+        moveEdge(judged, reg, T_qc, candidate, *nearest);
+        ctx_->count("reanchored_edges");
+      }
+    }
+    if (facing_edge_ && r.accepted && opposite) {
       // The edge goes to the keyframe of the candidate's submap whose own view overlaps the
       // query's most under the registered pose (ahead of the query, facing it): a co-located
       // keyframe facing away shares no view with the query. Its pose in the candidate's frame is
@@ -377,7 +445,7 @@ class TbvLoopNode : public LoopDetector {
       const Keyframe* facing = nullptr;
       double best_overlap = -1.0;
       for (const auto& k : submap) {
-        const Eigen::Isometry3d T_q_k = reg.T_target_source * candidate.T_world_base.inverse() * k->T_world_base;
+        const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
         const double o = estimatedOverlap(query, *k, T_q_k);
         if (o > best_overlap) {
           best_overlap = o;
@@ -389,26 +457,7 @@ class TbvLoopNode : public LoopDetector {
         r.accepted = false;
         ctx_->count("opposite_without_facing_keyframe");
       } else {
-        const Eigen::Isometry3d T_c_f = candidate.T_world_base.inverse() * facing->T_world_base;
-        r.candidate_id = facing->id;
-        r.candidate_stamp_ns = facing->stamp_ns;
-        r.T_query_candidate = reg.T_target_source * T_c_f;
-        // Information of the composed edge: the registration's, moved to the facing keyframe
-        // (first order: the odometry over the submap is taken as exact).
-        Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
-        const Eigen::Matrix3d R = T_c_f.linear().transpose();
-        const Eigen::Vector3d t = T_c_f.translation();
-        Eigen::Matrix3d skew;
-        skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-        // δ_f = Ad δ_c for right perturbations: δθ_f = Rᵀ δθ_c, δt_f = Rᵀ (δt_c + δθ_c × t).
-        Ad.topLeftCorner<3, 3>() = R;
-        Ad.topRightCorner<3, 3>() = -R * skew;
-        Ad.bottomRightCorner<3, 3>() = R;
-        // H_f = Ad⁻ᵀ H_c Ad⁻¹
-        const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();
-        RegistrationResult moved = reg;
-        moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
-        judged.edge_information = edgeInformation(moved, r.T_query_candidate);
+        moveEdge(judged, reg, T_qc, candidate, *facing);
         ctx_->count("facing_edges");
       }
     }
@@ -454,6 +503,8 @@ class TbvLoopNode : public LoopDetector {
   bool odometry_rotation_ = false;
   double facing_min_overlap_ = 0.3;
   double facing_radius_m_ = 1.0;
+  bool along_axis_from_odometry_ = false;
+  double reanchor_distance_m_ = 0.0;
 };
 
 }  // namespace
