@@ -19,13 +19,22 @@ for world in forest mine; do
 done
 # The mine's two direction-specialised verifiers of configs/radar4d/tbv_mine.yaml. Each run prints
 # the probability above which no false candidate of the training data scored; tbv_mine.yaml's
-# thresholds are those values rounded up.
+# thresholds are the larger of that (rounded up) and the paper's 0.9.
 mine=models/radar4d/mine
 "$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
   --set nodes.data.params.world=mine --set nodes.data.params.seed=101 \
   --set nodes.loops.params.alignment_classifier.params.model="$PWD/$mine/alignment_cfear.yaml" \
-  --set nodes.loops.params.direction=same \
+  --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true \
+  --set nodes.loops.params.reanchor_distance_m=10 \
   --out "$mine/same_loop_verifier.yaml" --run-dir runs/train/mine-same-loops
+# ... and with the conditioning features (configs/bench/mine_ablation.yaml, row conditioning_features).
+"$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
+  --set nodes.data.params.world=mine --set nodes.data.params.seed=101 \
+  --set nodes.loops.params.alignment_classifier.params.model="$PWD/$mine/alignment_cfear.yaml" \
+  --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true \
+  --set nodes.loops.params.reanchor_distance_m=10 \
+  --features d_odom --features d_sc --features d_align --features reg_log_min_fraction --features reg_constrained_dof \
+  --out "$mine/same_loop_verifier_conditioning.yaml" --run-dir runs/train/mine-same-loops-conditioning
 "$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet \
   --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate \
   --set nodes.loops.params.verifier=none \
