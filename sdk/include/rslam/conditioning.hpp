@@ -24,6 +24,8 @@
 #include <limits>
 #include <vector>
 
+#include "rslam/params.hpp"
+
 namespace rslam {
 
 struct Conditioning {
@@ -167,6 +169,30 @@ inline Eigen::Isometry3d remapToObservable(const Conditioning& c, const Eigen::I
                                            const Eigen::Isometry3d& T) {
   if (!c.degenerate()) return T;
   return applyDelta(T0, observableProjector(c) * poseDelta(T0, T));
+}
+
+// What a registration plugin lets its users set about degeneracy, declared once for every
+// registration that uses this analysis (registration.cfear, registration.pcl_gicp, odometry.cfear).
+struct DegeneracyOptions {
+  double threshold = 0.02;  // a direction with a smaller share of the constraint is unobservable
+  bool remap = true;        // keep the initial guess along unobservable directions
+};
+
+inline void addDegeneracyParams(ParamSchema& s) {
+  const DegeneracyOptions d;
+  s.add("degeneracy_threshold", d.threshold, "",
+        "A direction is unobservable when its share of the point-to-plane information is below this (translation: "
+        "eigenvalue / trace; rotation: eigenvalue / (trace L^2), L the RMS source radius).")
+      .range(0.0, 1.0);
+  s.add("remap_degenerate_directions", d.remap, "",
+        "Keep the initial guess along unobservable directions (solution remapping); false: only report them.");
+}
+
+inline DegeneracyOptions degeneracyOptionsFromParams(const Params& p) {
+  DegeneracyOptions o;
+  o.threshold = p.getDouble("degeneracy_threshold");
+  o.remap = p.getBool("remap_degenerate_directions");
+  return o;
 }
 
 }  // namespace rslam

@@ -164,6 +164,7 @@ class TbvLoopNode : public LoopDetector {
                                      : retriever_->query(sc, position, kf->distance_travelled_m);
     ctx_->count("queries");
     std::optional<LoopConstraint> best;
+    std::optional<AlignmentInput> query_input;
     int rank = 0;
     for (const auto& c : candidates) {
       auto it = keyframes_.find(c.keyframe_id);
@@ -172,7 +173,8 @@ class TbvLoopNode : public LoopDetector {
         ctx_->count("candidates_other_direction");
         continue;
       }
-      Judged judged = judge(*kf, *it->second, c, rank++);
+      if (!query_input) query_input = inputOf(*kf);  // built once per query, for every candidate
+      Judged judged = judge(*kf, *query_input, *it->second, c, rank++);
       LoopCandidate& record = judged.record;
       if (record.accepted && (!best || record.probability > best->probability)) {
         LoopConstraint l;
@@ -337,7 +339,8 @@ class TbvLoopNode : public LoopDetector {
   }
 
   // Registration, measures, alignment score and verification of one candidate.
-  Judged judge(const Keyframe& query, const Keyframe& candidate, const scancontext::LoopCandidate& c, int rank) {
+  Judged judge(const Keyframe& query, const AlignmentInput& tgt, const Keyframe& candidate,
+               const scancontext::LoopCandidate& c, int rank) {
     ctx_->count("loop_candidates");
     Judged judged;
     LoopCandidate& r = judged.record;
@@ -353,7 +356,7 @@ class TbvLoopNode : public LoopDetector {
     const Eigen::Isometry3d T_odom_qc = query.T_world_base.inverse() * candidate.T_world_base;
     if (odometry_translation_) guess.translation() = T_odom_qc.translation();
     if (odometry_rotation_) guess.linear() = T_odom_qc.linear();
-    const AlignmentInput src = inputOf(candidate), tgt = inputOf(query);
+    const AlignmentInput src = inputOf(candidate);
     const RegistrationResult reg = registration_->align(src, tgt, guess);
     r.registration_converged = reg.converged;
     r.T_query_candidate = reg.T_target_source;

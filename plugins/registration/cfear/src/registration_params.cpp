@@ -37,12 +37,7 @@ void addRegistrationParams(ParamSchema& s) {
   s.add("planar_fixed_axis_information", d.planar_fixed_axis_information, "",
         "dof 2: information put on z, roll, pitch (held fixed by the planar solution).")
       .min(0.0);
-  s.add("degeneracy_threshold", d.degeneracy_threshold, "",
-        "A direction is unobservable when its share of the point-to-plane information is below this (translation: "
-        "eigenvalue / trace; rotation: eigenvalue / (trace L^2), L the RMS source radius).")
-      .range(0.0, 1.0);
-  s.add("remap_degenerate_directions", d.remap_degenerate_directions, "",
-        "Keep the initial guess along unobservable directions (solution remapping); false: only report them.");
+  addDegeneracyParams(s);
 }
 
 RegistrationOptions registrationOptionsFromParams(const Params& p, int dof) {
@@ -62,8 +57,9 @@ RegistrationOptions registrationOptionsFromParams(const Params& p, int dof) {
   o.normalise_outer_cost = p.getBool("normalise_outer_cost");
   o.min_correspondences = p.getInt("min_correspondences");
   o.planar_fixed_axis_information = p.getDouble("planar_fixed_axis_information");
-  o.degeneracy_threshold = p.getDouble("degeneracy_threshold");
-  o.remap_degenerate_directions = p.getBool("remap_degenerate_directions");
+  const DegeneracyOptions dg = degeneracyOptionsFromParams(p);
+  o.degeneracy_threshold = dg.threshold;
+  o.remap_degenerate_directions = dg.remap;
   return o;
 }
 

@@ -18,13 +18,7 @@ class PclGicpPlugin : public rslam::Registration {
     s.add("covariance_neighbours", 20, "", "Neighbours of each point's covariance.").range(3, 1000);
     s.add("dof", 3, "", "3: 6-DoF; 2: project the result onto x, y, yaw (planar clouds).").range(2, 3);
     s.add("planar_fixed_axis_information", 1e6, "", "dof 2: information on z, roll, pitch.").min(0.0);
-    const rslam::gicp::GicpOptions d;
-    s.add("degeneracy_threshold", d.degeneracy_threshold, "",
-          "A direction is unobservable when its share of the point-to-plane information is below this (as in "
-          "registration.cfear).")
-        .range(0.0, 1.0);
-    s.add("remap_degenerate_directions", d.remap_degenerate_directions, "",
-          "Move GICP's result back onto the guess along unobservable directions; false: only report them.");
+    rslam::addDegeneracyParams(s);
     return s;
   }
 
@@ -36,8 +30,9 @@ class PclGicpPlugin : public rslam::Registration {
     o_.covariance_neighbours = p.getInt("covariance_neighbours");
     o_.dof = p.getInt("dof");
     o_.planar_fixed_axis_information = p.getDouble("planar_fixed_axis_information");
-    o_.degeneracy_threshold = p.getDouble("degeneracy_threshold");
-    o_.remap_degenerate_directions = p.getBool("remap_degenerate_directions");
+    const rslam::DegeneracyOptions dg = rslam::degeneracyOptionsFromParams(p);
+    o_.degeneracy_threshold = dg.threshold;
+    o_.remap_degenerate_directions = dg.remap;
   }
 
   rslam::RegistrationResult align(const rslam::AlignmentInput& source, const rslam::AlignmentInput& target,
