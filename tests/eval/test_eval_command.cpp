@@ -143,6 +143,32 @@ TEST(EvalCommand, KittiFilesArePairedByIndex) {
   EXPECT_THAT(mismatch.err, HasSubstr("paired by index"));
 }
 
+// Issue #13: one pose gave "ATE 0.0000 m over 1 pairs", a 1e308 coordinate an ATE of inf.
+TEST(EvalCommand, TooFewPairsReturn2InsteadOfAZeroAte) {
+  const auto files = writeRun(2, 0.0);
+  EvalOptions options;
+  options.gt_path = files.gt_csv;
+  options.est_path = files.est_tum;
+  const auto r = run(options);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, HasSubstr("expected at least 3 associated pose pairs"));
+  EXPECT_THAT(r.err, HasSubstr("found 2"));
+}
+
+TEST(EvalCommand, NonFiniteAteReturns2) {
+  const auto files = writeRun(10, 0.0);
+  std::vector<StampedPose> est = readTrajectory(files.est_tum);
+  est[5].T_world_base.translation().x() = 1e308;
+  writeTum(files.est_tum, est);
+  EvalOptions options;
+  options.gt_path = files.gt_csv;
+  options.est_path = files.est_tum;
+  const auto r = run(options);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("not finite"));
+}
+
 TEST(EvalCommand, MissingFileReturns2AndNamesIt) {
   const auto files = writeRun(10, 0.0);
   EvalOptions options;

@@ -147,12 +147,22 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
                          "; check that both files use the same clock and unit, or widen the tolerance");
     }
 
+    // An ATE over one or two pairs is 0 by construction after alignment: a number that looks like
+    // a result and is not one.
+    if (matched.pairs.size() < 3)
+      throw InputError("expected at least 3 associated pose pairs for an ATE, found " +
+                       std::to_string(matched.pairs.size()) + " (ground truth " + gt.path + ": " +
+                       std::to_string(gt.poses.size()) + " poses, estimate " + est.path + ": " +
+                       std::to_string(est.poses.size()) + ")");
     AteResult ate;
     try {
       ate = computeAte(matched.pairs, alignment);
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
+    if (!std::isfinite(ate.rmse_m))
+      throw InputError("the ATE is not finite (" + std::to_string(ate.rmse_m) + "): a pose in " + gt.path + " or " +
+                       est.path + " has coordinates too large to square (e.g. 1e308)");
     DriftOptions drift_options;
     const DriftResult drift_se3 = computeKittiDrift(matched.pairs, drift_options);
     std::optional<DriftResult> drift_se2;
