@@ -3,9 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <boost/filesystem.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -85,18 +86,30 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin) {
 // ${VAR} → its value; an unset variable is an error (a silent empty string would hide a typo).
 void expandEnvironment(ConfigNode& n) {
   if (n.type == ConfigNode::Type::Scalar) {
-    static const std::regex var(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
+    // A linear scan for ${NAME} (NAME: a letter or '_', then letters, digits, '_'), no std::regex
+    // on user input (issue #13).
     std::string out;
     std::string rest = n.scalar;
-    std::smatch m;
     bool changed = false;
-    while (std::regex_search(rest, m, var)) {
-      const char* value = std::getenv(m[1].str().c_str());
+    for (std::size_t start = rest.find("${"); start != std::string::npos; start = rest.find("${")) {
+      const std::size_t close = rest.find('}', start + 2);
+      if (close == std::string::npos) break;
+      const std::string name = rest.substr(start + 2, close - start - 2);
+      const bool valid = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                         std::all_of(name.begin(), name.end(), [](char c) {
+                           return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                         });
+      if (!valid) {  // not a variable reference: keep the text and look further on
+        out += rest.substr(0, start + 2);
+        rest = rest.substr(start + 2);
+        continue;
+      }
+      const char* value = std::getenv(name.c_str());
       if (!value)
-        throw ConfigError(n.loc.str() + ": environment variable '" + m[1].str() + "' is not set (written as ${" +
-                          m[1].str() + "}); set it or write the value directly");
-      out += m.prefix().str() + value;
-      rest = m.suffix().str();
+        throw ConfigError(n.loc.str() + ": environment variable '" + name + "' is not set (written as ${" + name +
+                          "}); set it or write the value directly");
+      out += rest.substr(0, start) + value;
+      rest = rest.substr(close + 1);
       changed = true;
     }
     if (changed) n.scalar = out + rest;

@@ -2,11 +2,12 @@
 
 #include <boost/filesystem.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <limits>
 #include <cmath>
 #include <cstdlib>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -40,19 +41,50 @@ std::vector<std::string> topKeyNames() {
   return k;
 }
 
+// Numbers and names from user input are checked by linear scanners, never std::regex: libstdc++'s
+// regex recurses per character and a 100 000-digit number or a 50 000-character name overflowed
+// the stack (issue #13).
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
 bool parseInt(const std::string& s, std::int64_t& out) {
-  static const std::regex re(R"([-+]?[0-9]+)");
-  if (!std::regex_match(s, re)) return false;
+  std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  if (i == s.size() || !std::all_of(s.begin() + static_cast<std::ptrdiff_t>(i), s.end(), isDigit)) return false;
   errno = 0;
   out = std::strtoll(s.c_str(), nullptr, 10);
   return errno == 0;
 }
+// YAML 1.2 floats: [sign] (digits [. digits] | . digits) [e|E [sign] digits], and .inf / .Inf /
+// .INF with an optional sign. .nan is never a valid parameter value; a literal too large for a
+// double (it would read as inf) is refused rather than silently made infinite.
 bool parseDouble(const std::string& s, double& out) {
-  static const std::regex re(R"([-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?|[-+]?\.inf|\.nan)");
-  if (!std::regex_match(s, re)) return false;
-  if (s == ".nan") return false;  // NaN is never a valid parameter value
+  std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  const std::string body = s.substr(i);
+  if (body == ".inf" || body == ".Inf" || body == ".INF") {
+    out = (s[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+    return true;
+  }
+  std::size_t digits = 0;
+  while (i < s.size() && isDigit(s[i])) ++i, ++digits;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && isDigit(s[i])) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t exponent_digits = 0;
+    while (i < s.size() && isDigit(s[i])) ++i, ++exponent_digits;
+    if (exponent_digits == 0) return false;
+  }
+  if (i != s.size()) return false;
+  errno = 0;
   out = std::strtod(s.c_str(), nullptr);
-  return !std::isnan(out);
+  return std::isfinite(out) && errno != ERANGE;
 }
 bool parseBool(const std::string& s, bool& out) {
   if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
@@ -138,6 +170,8 @@ std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue&
     case ParamType::Double: {
       double d;
       if (!n.isScalar() || n.quoted || !parseDouble(n.scalar, d)) return scalarOnly("");
+      // Every parameter is a finite quantity: YAML's .inf parses, and is refused here by name.
+      if (!std::isfinite(d)) return "expected a finite number, found " + n.scalar;
       if (!checkRange(d, spec)) return "value " + n.scalar + " is out of range " + describeRange(spec);
       out = d;
       return "";
@@ -157,6 +191,7 @@ std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue&
         double d;
         if (!item.isScalar() || item.quoted || !parseDouble(item.scalar, d))
           return expected + ", entry " + std::to_string(v.size()) + " is not a number";
+        if (!std::isfinite(d)) return expected + ", entry " + std::to_string(v.size()) + " is " + item.scalar;
         if (!checkRange(d, spec))
           return "entry " + std::to_string(v.size()) + " = " + item.scalar + " is out of range " + describeRange(spec);
         v.push_back(d);
@@ -371,7 +406,6 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
 
   // Pass 1: nodes, plugins, parameters, ports.
   static const std::vector<std::string> node_keys = {"name", "plugin", "params", "inputs"};
-  static const std::regex name_re("[A-Za-z_][A-Za-z0-9_]*");
   std::map<std::string, std::size_t> by_name;
   std::set<std::string> invalid_names;  // nodes already reported: edges to them are not reported again
   std::vector<const ConfigNode*> input_nodes;
@@ -390,7 +424,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
     pn.name = name->scalar;
     invalid_names.insert(pn.name);  // until it passes every check below
     const std::string ctx = "node '" + pn.name + "'";
-    if (!std::regex_match(pn.name, name_re))
+    if (!isIdentifier(pn.name))
       problems.push_back(where(*name) + ": " + ctx + ": names may use letters, digits and '_' only");
     if (by_name.count(pn.name)) {
       problems.push_back(where(*name) + ": two nodes are named '" + pn.name + "' (the first is at " +

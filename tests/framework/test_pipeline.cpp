@@ -153,3 +153,40 @@ TEST(Pipeline, PathParametersResolveAgainstTheFileThatWroteThem) {
   PipelineSpec spec = buildPipeline(root, dir + "/main.yaml", registry);
   EXPECT_EQ(spec.nodes[0].params.getString("path"), dir + "/fragments/data/x.bag");
 }
+
+namespace {
+std::string problemsWith(const std::string& override_text) {
+  test::setTestEnvironment();
+  const std::string path = test::configPath("good.yaml");
+  try {
+    ConfigNode root = loadConfigFile(path);
+    applyOverride(root, override_text);
+    PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, path)));
+    buildPipeline(root, path, registry);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// Issue #13: YAML's .inf read as 0 (strtod does not know YAML's spelling), and a 100 000-digit
+// number crashed std::regex. Numbers are scanned linearly; non-finite parameter values are refused.
+TEST(Pipeline, YamlInfinityAndNanAreRefusedAsParameterValues) {
+  for (const std::string v : {".inf", "-.inf", "+.Inf", ".nan", ".NaN"}) {
+    const std::string p = problemsWith("nodes.data.params.radius_m=" + v);
+    EXPECT_NE(p.find("parameter 'radius_m'"), std::string::npos) << v << ": " << p;
+  }
+  EXPECT_NE(problemsWith("nodes.data.params.radius_m=.inf").find("expected a finite number, found .inf"),
+            std::string::npos);
+  EXPECT_EQ(problemsWith("nodes.data.params.radius_m=1.5e1"), "");
+  EXPECT_EQ(problemsWith("nodes.data.params.radius_m=2."), "");
+  EXPECT_NE(problemsWith("nodes.data.params.radius_m=.5").find("value .5 is out of range"), std::string::npos);
+}
+
+TEST(Pipeline, HugeNumbersAreAnErrorNotACrash) {
+  const std::string digits(100000, '7');
+  EXPECT_NE(problemsWith("nodes.data.params.radius_m=" + digits).find("parameter 'radius_m'"), std::string::npos);
+  EXPECT_NE(problemsWith("nodes.data.params.scans=" + digits).find("parameter 'scans'"), std::string::npos);
+  EXPECT_NE(problemsWith("nodes.data.params.radius_m=1e999").find("parameter 'radius_m'"), std::string::npos);
+}
