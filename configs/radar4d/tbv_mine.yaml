@@ -3,13 +3,15 @@
 #   build/bin/rslam run configs/radar4d/tbv_mine.yaml --out runs/mine
 # Two loop nodes feed one pose graph:
 # - loops: the paper's single-keyframe loop closure for same-direction revisits, with a
-#   registration that keeps its initial guess along a tunnel's unobservable axis, and loop
-#   edges that claim no information along that axis;
+#   registration that keeps its initial guess along a tunnel's unobservable axis; along that axis
+#   the loop takes the odometry's position and goes to the keyframe nearest the query
+#   (re-anchoring), and its edge claims no information there;
 # - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
 #   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
-#   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext,
-#   yaw ≈ 180° from the shift search), and the edge goes to the candidate-submap keyframe that
-#   faces the query (the pair whose own views overlap).
+#   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
+#   the guess's rotation is the odometry's (a straight tunnel's descriptor cannot tell its two
+#   ends apart), and the edge goes to the candidate-submap keyframe that faces the query (the
+#   pair whose own views overlap).
 include: tbv.yaml
 pipeline: radar4d_tbv_mine
 nodes:
