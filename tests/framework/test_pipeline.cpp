@@ -8,12 +8,14 @@
 using namespace rslam;
 
 namespace {
-// Builds a pipeline from a fixture and returns all problems joined ("" when valid).
-std::string problemsOf(const std::string& fixture) {
+// Builds a pipeline from a fixture (with an optional --set override) and returns all problems
+// joined ("" when valid).
+std::string problemsOf(const std::string& fixture, const std::string& override_text = "") {
   test::setTestEnvironment();
   const std::string path = test::configPath(fixture);
   try {
     ConfigNode root = loadConfigFile(path);
+    if (!override_text.empty()) applyOverride(root, override_text);
     PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, path)));
     buildPipeline(root, path, registry);
   } catch (const ConfigError& e) {
@@ -155,19 +157,7 @@ TEST(Pipeline, PathParametersResolveAgainstTheFileThatWroteThem) {
 }
 
 namespace {
-std::string problemsWith(const std::string& override_text) {
-  test::setTestEnvironment();
-  const std::string path = test::configPath("good.yaml");
-  try {
-    ConfigNode root = loadConfigFile(path);
-    applyOverride(root, override_text);
-    PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, path)));
-    buildPipeline(root, path, registry);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string problemsWith(const std::string& override_text) { return problemsOf("good.yaml", override_text); }
 }  // namespace
 
 // Issue #13: YAML's .inf read as 0 (strtod does not know YAML's spelling), and a 100 000-digit
