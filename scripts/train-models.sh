@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Trains the classifiers the shipped 4D-radar pipelines use, one set per environment, on seed 101
-# only (results are reported on other seeds). Usage: scripts/train-models.sh [build-dir]
+# only (results are reported on other seeds). Usage, from the repository root (paths below are
+# relative to it, as the models' recorded commands are): scripts/train-models.sh [build-dir]
 set -euo pipefail
 BUILD=${1:-build}
 RSLAM="$BUILD/bin/rslam"
@@ -14,7 +15,7 @@ for world in forest mine; do
   # Loop verifier over [d_odom, d_sc, d_align], from every candidate of a run without verifier.
   "$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
     --set nodes.data.params.world=$world --set nodes.data.params.seed=101 \
-    --set nodes.loops.params.alignment_classifier.params.model="$PWD/$out/alignment_cfear.yaml" \
+    --set nodes.loops.params.alignment_classifier.params.model="$out/alignment_cfear.yaml" \
     --out "$out/loop_verifier.yaml" --run-dir "runs/train/$world-loops"
 done
 # The mine's two direction-specialised verifiers of configs/radar4d/tbv_mine.yaml. Each run prints
@@ -23,14 +24,14 @@ done
 mine=models/radar4d/mine
 "$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
   --set nodes.data.params.world=mine --set nodes.data.params.seed=101 \
-  --set nodes.loops.params.alignment_classifier.params.model="$PWD/$mine/alignment_cfear.yaml" \
+  --set nodes.loops.params.alignment_classifier.params.model="$mine/alignment_cfear.yaml" \
   --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true \
   --set nodes.loops.params.reanchor_distance_m=10 \
   --out "$mine/same_loop_verifier.yaml" --run-dir runs/train/mine-same-loops
 # ... and with the conditioning features (configs/bench/mine_ablation.yaml, row conditioning_features).
 "$RSLAM" train loops configs/radar4d/tbv.yaml --quiet \
   --set nodes.data.params.world=mine --set nodes.data.params.seed=101 \
-  --set nodes.loops.params.alignment_classifier.params.model="$PWD/$mine/alignment_cfear.yaml" \
+  --set nodes.loops.params.alignment_classifier.params.model="$mine/alignment_cfear.yaml" \
   --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true \
   --set nodes.loops.params.reanchor_distance_m=10 \
   --features d_odom --features d_sc --features d_align --features reg_log_min_fraction --features reg_constrained_dof \

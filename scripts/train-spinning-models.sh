@@ -16,6 +16,6 @@ for world in ${WORLDS:-forest mine}; do
   "$RSLAM" train alignment configs/spinning/odometry.yaml --quiet --quality quality.cfear "${common[@]}" \
     --out "$out/alignment_cfear.yaml" --run-dir runs/train/spinning-$world-alignment
   "$RSLAM" train loops configs/spinning/tbv.yaml --quiet "${common[@]}" \
-    --set nodes.loops.params.alignment_classifier.params.model="$PWD/$out/alignment_cfear.yaml" \
+    --set nodes.loops.params.alignment_classifier.params.model="$out/alignment_cfear.yaml" \
     --out "$out/loop_verifier.yaml" --run-dir runs/train/spinning-$world-loops
 done

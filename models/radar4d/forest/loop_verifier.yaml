@@ -13,7 +13,7 @@ standardized:
   coefficients: [-0.75177474565023106, -1.7107847843394488, 2.8939227882274277]
   intercept: 7.5466316251112193
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/forest/alignment_cfear.yaml (623 candidates, 577 true; training AUROC 1.000000)"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=models/radar4d/forest/alignment_cfear.yaml (623 candidates, 577 true; training AUROC 1.000000)"
   samples: 623
   positives: 577
   negatives: 46

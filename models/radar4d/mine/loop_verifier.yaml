@@ -13,7 +13,7 @@ standardized:
   coefficients: [-2.8128867145055856, -0.060785429713423621, 2.2772971422643367]
   intercept: -2.3964207715222372
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.direction=any (341 candidates, 78 true; training AUROC 0.886175)"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.direction=any (341 candidates, 78 true; training AUROC 0.886175)"
   samples: 341
   positives: 78
   negatives: 263

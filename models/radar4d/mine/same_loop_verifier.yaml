@@ -13,7 +13,7 @@ standardized:
   coefficients: [-3.7290474357547865, -1.7418042592821825, 3.5296018148692929]
   intercept: 0.63488416272368198
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.998298)"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.998298)"
   samples: 144
   positives: 94
   negatives: 50

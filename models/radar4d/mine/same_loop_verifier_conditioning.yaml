@@ -13,7 +13,7 @@ standardized:
   coefficients: [-3.6633846218019084, -1.697363830903954, 3.624007132116744, 0.45209947087538549, 0.35708448493762096]
   intercept: 0.61564251997594377
 training:
-  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.999574)"
+  origin: "rslam train loops configs/radar4d/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.loops.params.alignment_classifier.params.model=models/radar4d/mine/alignment_cfear.yaml --set nodes.loops.params.direction=same --set nodes.loops.params.along_axis_from_odometry=true --set nodes.loops.params.reanchor_distance_m=10 (144 candidates, 94 true; training AUROC 0.999574)"
   samples: 144
   positives: 94
   negatives: 50

@@ -13,7 +13,7 @@ standardized:
   coefficients: [-2.4193914846747622, -1.1436274098827162, 4.9889591470448664]
   intercept: 4.9292268747392098
 training:
-  origin: "rslam train loops configs/spinning/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/spinning/forest/alignment_cfear.yaml (657 candidates, 564 true; training AUROC 0.999276)"
+  origin: "rslam train loops configs/spinning/tbv.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.loops.params.alignment_classifier.params.model=models/spinning/forest/alignment_cfear.yaml (657 candidates, 564 true; training AUROC 0.999276)"
   samples: 657
   positives: 564
   negatives: 93

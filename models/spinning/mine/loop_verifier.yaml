@@ -13,7 +13,7 @@ standardized:
   coefficients: [2.5360212379715317, 0.25850747337116614, 4.267445197422175]
   intercept: -6.1034314415643793
 training:
-  origin: "rslam train loops configs/spinning/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.odom.params.degeneracy_threshold=0.05 --set nodes.loops.params.alignment_classifier.params.model=/work/main/models/spinning/mine/alignment_cfear.yaml (802 candidates, 38 true; training AUROC 0.989150)"
+  origin: "rslam train loops configs/spinning/tbv.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.odom.params.degeneracy_threshold=0.05 --set nodes.loops.params.alignment_classifier.params.model=models/spinning/mine/alignment_cfear.yaml (802 candidates, 38 true; training AUROC 0.989150)"
   samples: 802
   positives: 38
   negatives: 764
