@@ -82,7 +82,7 @@ std::string errorOf(const Params& p) {
 TEST(OxfordSource, SchemaDeclaresEveryParameterAndThePorts) {
   const ParamSchema s = OxfordPolarSource::schema();
   for (const char* key : {"folder", "range_resolution_m", "encoder_size", "counter_clockwise", "start_s", "end_s",
-                          "max_scans", "ground_truth", "read_ground_truth", "ground_truth_axes"}) {
+                          "max_scans", "max_invalid_row_fraction", "ground_truth", "read_ground_truth", "ground_truth_axes"}) {
     const ParamSpec* p = s.find(key);
     ASSERT_NE(p, nullptr) << key;
     EXPECT_FALSE(p->description.empty()) << key;
@@ -305,6 +305,71 @@ TEST(OxfordSourceBadInput, InvalidRowsAreDroppedAndCountedAndAllInvalidScansSkip
   const PolarScan ref = syntheticScan(1, 400, 50);
   EXPECT_EQ(s1->azimuth_stamp_ns[10], ref.azimuth_stamp_ns[15]);  // the rows after the gap moved up
   EXPECT_EQ(r.ground_truth, 3u);  // ground truth of the skipped scan still in order
+}
+
+TEST(OxfordSourceBadInput, EncoderBeyondAFullTurnNamesTheFileAndRow) {
+  const auto dir = scratchDir();
+  writeDataset(dir, 3, 50);
+  const PolarScan s = syntheticScan(1, 400, 50);
+  std::vector<std::uint8_t> img = encodePolarImage(s, PolarFormat{});
+  const std::uint16_t encoder = 6000;  // Oxford's encoder_size is 5600
+  img[7 * 61 + 8] = static_cast<std::uint8_t>(encoder & 0xFF);
+  img[7 * 61 + 9] = static_cast<std::uint8_t>(encoder >> 8);
+  const std::string bad = (dir / "radar" / fileNameForStamp(toMicroseconds(s.stamp_ns))).string();
+  writeGrayPng(bad, img, 400, 61);
+  const std::string msg = errorOf(paramsFor(dir));
+  EXPECT_NE(msg.find("'" + bad + "': row 7 (counting from 0) has encoder value 6000, expected 0 to 5599"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("encoder_size 5600"), std::string::npos) << msg;
+  // With the dataset's true encoder_size the same file reads.
+  EXPECT_EQ(errorOf(paramsFor(dir, {{"encoder_size", std::int64_t{8192}}})), "no error");
+}
+
+namespace {
+// A dataset of n scans whose rows are all flagged invalid but `valid_rows` per scan.
+void writeMostlyInvalidDataset(const std::filesystem::path& dir, int n, int valid_rows) {
+  writeDataset(dir, n, 50);
+  for (int k = 0; k < n; ++k) {
+    const PolarScan s = syntheticScan(k, 400, 50);
+    std::vector<std::uint8_t> img = encodePolarImage(s, PolarFormat{});
+    for (int r = valid_rows; r < 400; ++r) img[static_cast<std::size_t>(r) * 61 + 10] = 0;
+    writeGrayPng((dir / "radar" / fileNameForStamp(toMicroseconds(s.stamp_ns))).string(), img, 400, 61);
+  }
+}
+}  // namespace
+
+TEST(OxfordSourceBadInput, MostlyInvalidRowsAreAnErrorAboveTheDeclaredFraction) {
+  const auto dir = scratchDir();
+  writeMostlyInvalidDataset(dir, 12, 1);  // 399 of 400 rows invalid: 99.75 %
+  TestContext ctx;
+  OxfordPolarSource src;
+  src.configure(paramsFor(dir), ctx);
+  std::string msg;
+  try {
+    runAll(src);
+  } catch (const std::runtime_error& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("3990 of the 4000 rows of the first 10 scans (99.75 %) are flagged invalid"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("max_invalid_row_fraction 0.50"), std::string::npos) << msg;
+  EXPECT_EQ(ctx.counter("scans"), 9.0);  // the check runs after the 10th scan is read, before it is emitted
+
+  // Accepted on request, and then still counted and warned about.
+  TestContext ctx2;
+  OxfordPolarSource src2;
+  src2.configure(paramsFor(dir, {{"max_invalid_row_fraction", 1.0}}), ctx2);
+  const Stream r = runAll(src2);
+  EXPECT_EQ(r.scans, 12u);
+  EXPECT_EQ(ctx2.counter("dropped_invalid_rows"), 12.0 * 399.0);
+  EXPECT_TRUE(ctx2.logged(LogLevel::Warn, "4788 of 4800 rows (99.75 %) were flagged invalid")) << ctx2.logs.back();
+
+  // Fewer than 10 scans: checked at the end.
+  const auto few = scratchDir();
+  writeMostlyInvalidDataset(few, 3, 100);
+  EXPECT_NE(errorOf(paramsFor(few)).find("900 of the 1200 rows of the first 3 scans (75.00 %)"), std::string::npos)
+      << errorOf(paramsFor(few));
 }
 
 TEST(OxfordSourceBadInput, UnsortedAndDuplicateStampsAreSortedAndDroppedAndCounted) {

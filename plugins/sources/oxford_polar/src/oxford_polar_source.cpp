@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,6 +44,11 @@ ParamSchema OxfordPolarSource::schema() {
   s.add("start_s", 0.0, "s", "Skip the scans before this time after the first scan.").min(0.0);
   s.add("end_s", 0.0, "s", "Stop at this time after the first scan; 0 reads to the last scan.").min(0.0);
   s.add("max_scans", 0, "", "Read at most this many scans (after start_s); 0: no limit.").min(0);
+  s.add("max_invalid_row_fraction", 0.5, "fraction",
+        "Largest share of rows (azimuths) whose valid flag is not 255 that the run accepts, over all scans read "
+        "(checked from the 10th scan on and at the end); more is an error. Invalid rows are dropped and counted "
+        "(dropped_invalid_rows) either way; 1 accepts any number.")
+      .range(0.0, 1.0);
   s.add("ground_truth", "", "path",
         "Ground truth: an Oxford radar_odometry.csv (relative poses, chained from identity) or an absolute "
         "trajectory (TUM, KITTI, dataset CSV); empty: <folder>/gt/radar_odometry.csv when it exists.");
@@ -66,6 +72,7 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
   format_.encoder_size = p.getInt("encoder_size");
   format_.counter_clockwise = p.getBool("counter_clockwise");
   validate(format_);
+  max_invalid_row_fraction_ = p.getDouble("max_invalid_row_fraction");
   const std::string folder_param = p.getString("folder");
   if (folder_param.empty())
     throw std::runtime_error("source.oxford_polar: parameter 'folder' is empty; set it to the dataset folder that "
@@ -161,12 +168,17 @@ bool OxfordPolarSource::next(Emitter& out) {
     }
     if (!scans_left) {
       report();
+      checkInvalidRows(true);
       return false;
     }
     const ScanFile& f = scans_[next_scan_++];
     DecodedScan d = readPolarPng(f.path, format_, width_, fromMicroseconds(f.stamp_us));
     if (width_ == 0) width_ = d.width;
+    ++scans_read_;
+    rows_read_ += d.invalid_rows + static_cast<std::size_t>(d.scan.rows());
+    invalid_rows_ += d.invalid_rows;
     if (d.invalid_rows > 0) ctx_->count("dropped_invalid_rows", static_cast<double>(d.invalid_rows));
+    checkInvalidRows(false);
     if (d.scan.rows() == 0) {
       ctx_->count("dropped_empty_scans");
       ctx_->log(LogLevel::Warn, "'" + f.path + "' has no valid row (no row has the valid flag 255): skipped");
@@ -184,9 +196,32 @@ double OxfordPolarSource::progress() const {
   return scans_.empty() ? 1.0 : static_cast<double>(next_scan_) / static_cast<double>(scans_.size());
 }
 
+void OxfordPolarSource::checkInvalidRows(bool at_end) const {
+  // From the 10th scan on, so that one odd scan at the start does not decide for the folder.
+  constexpr std::size_t kScansBeforeChecking = 10;
+  if (rows_read_ == 0 || (!at_end && scans_read_ < kScansBeforeChecking)) return;
+  const double fraction = static_cast<double>(invalid_rows_) / static_cast<double>(rows_read_);
+  if (fraction <= max_invalid_row_fraction_) return;
+  std::ostringstream os;
+  os << "source.oxford_polar: " << invalid_rows_ << " of the " << rows_read_ << " rows of the first " << scans_read_
+     << " scans (" << std::fixed << std::setprecision(2) << 100.0 * fraction << " %) are flagged invalid (valid byte "
+     << "not 255), more than max_invalid_row_fraction " << max_invalid_row_fraction_ << " ("
+     << 100.0 * max_invalid_row_fraction_ << " %); last scan read: '" << scans_[next_scan_ - 1].path
+     << "'. The folder's scans are mostly not sensor readings; raise max_invalid_row_fraction (up to 1) to run on "
+        "them anyway.";
+  throw std::runtime_error(os.str());
+}
+
 void OxfordPolarSource::report() {
   if (reported_ || !ctx_) return;
   reported_ = true;
+  if (invalid_rows_ > 0) {
+    std::ostringstream os;
+    os << invalid_rows_ << " of " << rows_read_ << " rows (" << std::fixed << std::setprecision(2)
+       << 100.0 * static_cast<double>(invalid_rows_) / static_cast<double>(rows_read_)
+       << " %) were flagged invalid and dropped (dropped_invalid_rows)";
+    ctx_->log(LogLevel::Warn, os.str());
+  }
   ctx_->log(LogLevel::Info, "read " + std::to_string(emitted_scans_) + " scans (" +
                                 std::to_string(width_ > 0 ? width_ - kRowMetadataBytes : 0) + " range bins) and " +
                                 std::to_string(next_gt_) + " ground-truth poses");

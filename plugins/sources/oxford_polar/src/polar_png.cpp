@@ -167,6 +167,13 @@ DecodedScan decodePolarImage(const std::uint8_t* pixels, int rows, int width, St
       continue;
     }
     const auto encoder = static_cast<std::uint16_t>(row[8] | (row[9] << 8));
+    // An encoder at or past a full turn is not an angle of this radar: either encoder_size does
+    // not match the dataset or the row is damaged; wrapping it would place the row silently wrong.
+    if (encoder >= format.encoder_size)
+      throw std::runtime_error("'" + what + "': row " + std::to_string(r) + " (counting from 0) has encoder value " +
+                               std::to_string(encoder) + ", expected 0 to " + std::to_string(format.encoder_size - 1) +
+                               " (encoder_size " + std::to_string(format.encoder_size) +
+                               " ticks per revolution); set encoder_size to the dataset's, or the file is damaged");
     s.azimuth_stamp_ns.push_back(fromMicroseconds(readInt64Le(row)));
     s.azimuth_rad.push_back(azimuthFromEncoder(encoder, format));
     std::copy(row + kRowMetadataBytes, row + kRowMetadataBytes + bins, out);  // uint8 → float

@@ -6,7 +6,9 @@
 //
 // Damaged data. Scans are sorted by their file-name stamp; PNGs with the same stamp are dropped
 // but the first (`dropped_duplicate_stamp`). Rows whose valid flag is not 255 are dropped
-// (`dropped_invalid_rows`); a scan with no valid row is skipped (`dropped_empty_scans`). A PNG
+// (`dropped_invalid_rows`, with a warning); a scan with no valid row is skipped (`dropped_empty_scans`).
+// More invalid rows than max_invalid_row_fraction of all rows read is an error: a folder of
+// mostly invalid rows (a dead sensor, a wrong export) otherwise runs on and gives a wrong trajectory. A PNG
 // whose width differs from the first scan's is an error naming the file and both widths: the
 // range bins would silently change meaning.
 #pragma once
@@ -35,6 +37,8 @@ class OxfordPolarSource : public Source {
 
  private:
   void report();
+  // Throws when the invalid rows so far exceed max_invalid_row_fraction (see above).
+  void checkInvalidRows(bool at_end) const;
 
   Context* ctx_ = nullptr;
   PolarFormat format_;
@@ -44,6 +48,8 @@ class OxfordPolarSource : public Source {
   std::size_t next_gt_ = 0;
   int width_ = 0;  // of the first scan read
   std::size_t emitted_scans_ = 0;
+  std::size_t rows_read_ = 0, invalid_rows_ = 0, scans_read_ = 0;  // every PNG read, valid or not
+  double max_invalid_row_fraction_ = 1.0;
   bool reported_ = false;
 };
 
