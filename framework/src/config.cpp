@@ -49,7 +49,30 @@ const char* ConfigNode::typeName() const {
 
 namespace {
 
-ConfigNode convert(const YAML::Node& y, const std::string& origin) {
+// What one loadConfigFile (or parseYaml) call may still spend; see kMaxConfig* in config.hpp.
+struct LoadBudget {
+  std::size_t nodes = 0;  // built so far
+  std::size_t bytes = 0;  // read so far
+};
+
+std::string sizeText(std::size_t bytes) {
+  return bytes % (std::size_t{1} << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
+// yaml-cpp keeps an alias as a reference to its anchor's node, so the parse itself stays small;
+// the copy into ConfigNode is where nested aliases multiply, hence the count here.
+ConfigNode convert(const YAML::Node& y, const std::string& origin, LoadBudget& budget, int depth) {
+  if (++budget.nodes > kMaxConfigNodes)
+    throw ConfigError(origin + ": the YAML expands to more than " + std::to_string(kMaxConfigNodes) +
+                      " values (an alias counts each time it is used; nested anchors and aliases multiply); "
+                      "rslam refuses configurations beyond this limit (kMaxConfigNodes). Write the values out "
+                      "instead of nesting aliases.");
+  if (depth > kMaxConfigDepth) {
+    const auto m = y.Mark();
+    throw ConfigError(origin + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
+                      ": lists and maps nested more than " + std::to_string(kMaxConfigDepth) +
+                      " deep (kMaxConfigDepth); a pipeline file needs a handful of levels");
+  }
   ConfigNode n;
   const auto mark = y.Mark();
   n.loc = {origin, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
@@ -61,7 +84,7 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin) {
       break;
     case YAML::NodeType::Sequence:
       n.type = ConfigNode::Type::Sequence;
-      for (const auto& item : y) n.items.push_back(convert(item, origin));
+      for (const auto& item : y) n.items.push_back(convert(item, origin, budget, depth + 1));
       break;
     case YAML::NodeType::Map: {
       n.type = ConfigNode::Type::Map;
@@ -73,7 +96,7 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin) {
           throw ConfigError(origin + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
                             ": key '" + key + "' appears twice in the same map");
         }
-        n.entries.emplace_back(key, convert(kv.second, origin));
+        n.entries.emplace_back(key, convert(kv.second, origin, budget, depth + 1));
       }
       break;
     }
@@ -123,21 +146,67 @@ std::string nodeName(const ConfigNode& node) {
   return name && name->isScalar() ? name->scalar : "";
 }
 
-ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack) {
-  const fs::path canonical = fs::weakly_canonical(path);
+ConfigNode parseYamlWithBudget(const std::string& text, const std::string& origin, LoadBudget& budget) {
+  try {
+    return convert(YAML::Load(text), origin, budget, 0);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": YAML syntax error: " + e.msg);
+  }
+}
+
+// The file's text, read in pieces so that a device or pipe without end (/dev/zero, `yes |`)
+// stops at the byte limit instead of filling memory.
+std::string readCapped(const fs::path& path, const std::string& where, LoadBudget& budget) {
+  std::ifstream in(path.string(), std::ios::binary);
+  if (!in) {
+    boost::system::error_code ec;
+    throw ConfigError("cannot open config file '" + path.string() + "'" + where + ": " +
+                      (fs::exists(path, ec) ? "permission denied" : "no such file"));
+  }
+  const std::size_t before = budget.bytes;
+  std::string text;
+  char chunk[65536];
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (budget.bytes + got > kMaxConfigBytes) {
+      const std::string limit = sizeText(kMaxConfigBytes) +
+                                " (the limit for a pipeline file and its includes together, kMaxConfigBytes; an "
+                                "include counts each time it is read)";
+      throw ConfigError("config file '" + path.string() + "'" + where +
+                        (before == 0 ? " is larger than " + limit
+                                     : " takes the configuration past " + limit + ": " +
+                                           std::to_string(before) + " bytes were read before it") +
+                        "; a pipeline file is YAML of a few KiB");
+    }
+    budget.bytes += got;
+    text.append(chunk, got);
+  }
+  if (in.bad()) throw ConfigError("cannot read config file '" + path.string() + "'" + where);
+  return text;
+}
+
+ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack, LoadBudget& budget) {
+  const std::string where = stack.empty() ? "" : " (included from '" + stack.back() + "')";
+  boost::system::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::directory_file)
+    throw ConfigError("config file '" + path.string() + "'" + where +
+                      " is a directory; give the pipeline YAML file inside it (e.g. '" +
+                      (path / "pipeline.yaml").string() + "')");
+  // A pipe (/dev/stdin, a FIFO) has no lasting name to canonicalise (/dev/stdin → /proc/self/fd/0
+  // → "pipe:[…]"); it is read once, so its path as given serves for the include-cycle check.
+  fs::path canonical = status.type() == fs::regular_file ? fs::weakly_canonical(path, ec) : fs::absolute(path);
+  if (ec) canonical = fs::absolute(path);
   for (const auto& s : stack)
     if (s == canonical.string())
       throw ConfigError("include cycle: " + joinQuoted(stack, " → ") + " → '" + canonical.string() + "'");
-  std::ifstream in(path.string());
-  if (!in) {
-    std::string where = stack.empty() ? "" : " (included from '" + stack.back() + "')";
-    throw ConfigError("cannot open config file '" + path.string() + "'" + where + ": " +
-                      (fs::exists(path) ? "permission denied" : "no such file"));
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  ConfigNode root = parseYaml(text.str(), path.string());
-  if (root.isNull()) throw ConfigError(path.string() + ": the file is empty");
+  const std::string text = readCapped(path, where, budget);
+  ConfigNode root = parseYamlWithBudget(text, path.string(), budget);
+  if (root.isNull())
+    throw ConfigError(path.string() + where + (text.empty() ? ": the file is empty" : ": the file holds no YAML value") +
+                      " (expected a map with keys rslam, pipeline, nodes, ...)");
   if (!root.isMap())
     throw ConfigError(root.loc.str() + ": a pipeline file must be a map (keys rslam, pipeline, nodes, ...), found " +
                       root.typeName());
@@ -161,9 +230,9 @@ ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack) 
     if (!f->isScalar()) throw ConfigError(f->loc.str() + ": 'include' entries must be file names");
     fs::path p(f->scalar);
     if (p.is_relative()) p = path.parent_path() / p;
-    if (!fs::exists(p))
+    if (!fs::exists(p, ec))
       throw ConfigError(f->loc.str() + ": included file '" + f->scalar + "' not found (looked for '" + p.string() + "')");
-    mergeInto(merged, loadRecursive(p, stack));
+    mergeInto(merged, loadRecursive(p, stack, budget));
   }
   stack.pop_back();
   ConfigNode own = root;
@@ -177,17 +246,14 @@ ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack) 
 }  // namespace
 
 ConfigNode parseYaml(const std::string& text, const std::string& origin) {
-  try {
-    return convert(YAML::Load(text), origin);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": YAML syntax error: " + e.msg);
-  }
+  LoadBudget budget;
+  return parseYamlWithBudget(text, origin, budget);
 }
 
 ConfigNode loadConfigFile(const std::string& path) {
   std::vector<std::string> stack;
-  return loadRecursive(fs::path(path), stack);
+  LoadBudget budget;
+  return loadRecursive(fs::path(path), stack, budget);
 }
 
 void mergeInto(ConfigNode& base, const ConfigNode& overlay, bool is_nodes_list) {

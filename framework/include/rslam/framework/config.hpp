@@ -3,6 +3,7 @@
 // `include:` fragments, `${VAR}` references and `--set path=value` overrides, and writes the
 // resolved configuration back as YAML (saved beside every run).
 #pragma once
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,12 +33,27 @@ struct ConfigNode {
   const char* typeName() const;
 };
 
-// Parses YAML text; `origin` names it in errors. Throws ConfigError with line and column.
+// Limits on what a configuration may cost to load (issue #13): a pipeline file is a few KiB, so
+// these are far beyond any real one and only stop hostile or accidental input (a 561-byte YAML
+// "billion laughs" of nested aliases expands to 10^9 nodes; `rslam validate /dev/zero` would
+// read forever). Both apply to one loadConfigFile call as a whole, every include counted each
+// time it is read, so repeated includes cannot multiply them either.
+// Bytes read from the pipeline file and its includes together.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;  // 16 MiB
+// Nodes (scalars, lists, maps) built from the YAML, an alias counted each time it is expanded.
+inline constexpr std::size_t kMaxConfigNodes = 1000000;
+// Nesting depth of lists and maps.
+inline constexpr int kMaxConfigDepth = 500;
+
+// Parses YAML text; `origin` names it in errors. Throws ConfigError with line and column, and
+// for YAML beyond kMaxConfigNodes or kMaxConfigDepth.
 ConfigNode parseYaml(const std::string& text, const std::string& origin);
 
 // Loads a pipeline file: parses it, expands ${VAR}, resolves `include:` (paths relative to the
 // including file; later files and the including file override earlier ones; `nodes` lists merge
-// by node name). Throws ConfigError.
+// by node name). The file may be a pipe (`/dev/stdin`, a FIFO): it is read once, up to the byte
+// limit. Throws ConfigError naming the file for a directory, a missing or unreadable file, or
+// input beyond the limits above.
 ConfigNode loadConfigFile(const std::string& path);
 
 // Applies one `path=value` override. Path segments are map keys; inside `nodes` a segment names a
