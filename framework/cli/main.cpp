@@ -1,8 +1,12 @@
-// The rslam command line. Exit codes: 0 success, 1 the run failed, 2 bad input (config, usage).
+// The rslam command line. Exit codes: 0 success, 1 the run failed (a node, or a file that could not
+// be written), 2 bad input (config, usage, an output folder that cannot be used), 130/143/129 a run
+// stopped by SIGINT/SIGTERM/SIGHUP (its run folder is complete, metrics.json status "interrupted").
 #include <CLI/CLI.hpp>
 
 #include <boost/filesystem.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -21,6 +25,9 @@ int main(int argc, char** argv) {
   run->add_option("config", run_args.config, "Pipeline YAML file")->required();
   run->add_option("--out", run_args.out_dir, "Run folder (default: runs/<pipeline>-<date>-<time>)");
   run->add_option("--set", run_args.overrides, "Override a config value: path=value (repeatable)");
+  run->add_flag("--overwrite", run_args.overwrite,
+                "Delete the contents of an existing run folder first (only one holding metrics.json or "
+                "config.resolved.yaml); without it a non-empty --out is refused");
   run->add_flag("--quiet", run_args.quiet, "No progress bar or info lines");
   bool no_plot = false;
   run->add_flag("--no-plot", no_plot, "Do not draw the trajectory figure");
@@ -72,6 +79,9 @@ int main(int argc, char** argv) {
   sim->add_option("--set", sim_args.overrides, "Simulator parameter: key=value (see rslam plugins describe source.sim)");
   sim->add_flag("--spinning", sim_args.spinning,
                 "Also simulate the spinning radar and write OUT/oxford (Oxford Radar RobotCar polar PNGs + ground truth)");
+  sim->add_flag("--overwrite", sim_args.overwrite,
+                "Delete the contents of an existing sim folder first (only one holding sim.yaml); without it a "
+                "non-empty --out is refused");
   sim->add_flag("--quiet", sim_args.quiet, "No progress bar");
 
   rslam::TrainArgs train_args;
@@ -99,37 +109,47 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  if (*run) {
-    run_args.plot = !no_plot;
-    return rslam::commandRun(run_args, std::cout, std::cerr);
-  }
-  if (*validate) return rslam::commandValidate(validate_args, print_resolved, std::cout, std::cerr);
-  if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
-  if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
-  if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
-  if (*sim) return rslam::commandSim(sim_args, std::cout, std::cerr);
-  if (*train) {
-    if (train_args.features.empty())
-      train_args.features = train_args.kind == "loops" ? std::vector<std::string>{"d_odom", "d_sc", "d_align"}
-                                                       : std::vector<std::string>{"C_f", "C_o", "C_a"};
-    for (const auto& fsdef : feature_sets) {
-      const auto eq = fsdef.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        std::cerr << "rslam: --feature-set expects NAME=f1,f2,..., got '" << fsdef << "'\n";
-        return 2;
-      }
-      std::vector<std::string> names;
-      std::stringstream ss(fsdef.substr(eq + 1));
-      for (std::string f; std::getline(ss, f, ',');)
-        if (!f.empty()) names.push_back(f);
-      train_args.feature_sets.emplace_back(fsdef.substr(0, eq), names);
+  // The command's summary on standard output is part of its result: a full disk there is a failure too.
+  auto command = [&]() -> int {
+    if (*run) {
+      run_args.plot = !no_plot;
+      return rslam::commandRun(run_args, std::cout, std::cerr);
     }
-    return rslam::commandTrain(train_args, std::cout, std::cerr);
+    if (*validate) return rslam::commandValidate(validate_args, print_resolved, std::cout, std::cerr);
+    if (*list) return rslam::commandPluginsList(plugin_paths, std::cout, std::cerr);
+    if (*describe) return rslam::commandPluginsDescribe(describe_name, plugin_paths, std::cout, std::cerr);
+    if (*reference) return rslam::commandPluginsReference(reference_out, plugin_paths, std::cout, std::cerr);
+    if (*sim) return rslam::commandSim(sim_args, std::cout, std::cerr);
+    if (*train) {
+      if (train_args.features.empty())
+        train_args.features = train_args.kind == "loops" ? std::vector<std::string>{"d_odom", "d_sc", "d_align"}
+                                                         : std::vector<std::string>{"C_f", "C_o", "C_a"};
+      for (const auto& fsdef : feature_sets) {
+        const auto eq = fsdef.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          std::cerr << "rslam: --feature-set expects NAME=f1,f2,..., got '" << fsdef << "'\n";
+          return 2;
+        }
+        std::vector<std::string> names;
+        std::stringstream ss(fsdef.substr(eq + 1));
+        for (std::string f; std::getline(ss, f, ',');)
+          if (!f.empty()) names.push_back(f);
+        train_args.feature_sets.emplace_back(fsdef.substr(0, eq), names);
+      }
+      return rslam::commandTrain(train_args, std::cout, std::cerr);
+    }
+    if (*bench) {
+      bench_args.plot = !bench_no_plot;
+      return rslam::commandBench(bench_args, std::cout, std::cerr);
+    }
+    if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
+    return 2;
+  };
+  const int code = command();
+  std::cout.flush();
+  if (!std::cout && code == 0) {
+    std::cerr << "rslam: writing the standard output failed (" << std::strerror(errno) << ")\n";
+    return 1;
   }
-  if (*bench) {
-    bench_args.plot = !bench_no_plot;
-    return rslam::commandBench(bench_args, std::cout, std::cerr);
-  }
-  if (*eval) return rslam::commandEval(eval_args, std::cout, std::cerr);
-  return 2;
+  return code;
 }

@@ -84,9 +84,14 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   RunOptions options;
   options.out_dir = args.out_dir.empty() ? defaultRunDir(spec.name) : args.out_dir;
   options.quiet = args.quiet;
+  options.overwrite = args.overwrite;
   RunResult r = runPipeline(spec, *registry, options);
+  if (r.output_folder_error) {
+    err << "rslam: " << r.error << "\n";
+    return 2;
+  }
   const RunMetrics& m = r.metrics;
-  out << "pipeline   " << spec.name << (r.ok ? "" : "  (FAILED)") << "\n"
+  out << "pipeline   " << spec.name << (r.ok ? "" : r.signal ? "  (INTERRUPTED)" : "  (FAILED)") << "\n"
       << "data       " << r.scans << " scans, " << std::fixed << std::setprecision(1) << r.data_duration_s << " s"
       << (m.distance_m ? ", " + fmt(m.distance_m, 1, " m") : "") << "\n"
       << "time       " << std::setprecision(2) << r.total_s << " s"
@@ -103,17 +108,24 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   traj("slam       ", m.slam);
   if (m.loops_accepted || m.loop_candidates)
     out << "loops      " << m.loop_candidates << " candidates, " << m.loops_accepted << " accepted\n";
-  if (args.plot && !r.run_dir.empty()) {
+  if (args.plot && !r.run_dir.empty() && r.write_errors.empty()) {
     if (runPlotScript("plot_run.py", r.run_dir, r.run_dir + "/log.txt")) out << "figure     " << r.run_dir << "/trajectory.png\n";
     else out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
   }
-  out << "run folder " << r.run_dir << "\n";
-  if (!r.ok) {
-    err << "rslam: run failed: " << r.error << "\n"
-        << "rslam: what was written so far is in " << r.run_dir << " (metrics.json says status \"failed\")\n";
-    return 1;
+  out << "run folder " << (r.run_dir.empty() ? "none (nothing was written)" : r.run_dir) << "\n";
+  if (r.ok) return 0;
+  for (const auto& e : r.write_errors)
+    if (e != r.error) err << "rslam: " << e << "\n";
+  const std::string metrics = r.metrics_written ? "metrics.json says status \"" + std::string(r.signal ? "interrupted" : "failed") + "\""
+                                                : "no metrics.json was written";
+  if (r.signal) {
+    err << "rslam: run interrupted by " << r.signal_name << " after " << r.scans << " scans" << (r.error != "interrupted by " + r.signal_name ? ": " + r.error : "") << "\n";
+    if (!r.run_dir.empty()) err << "rslam: what was processed is in " << r.run_dir << " (" << metrics << ")\n";
+    return 128 + r.signal;  // the shell's convention: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
   }
-  return 0;
+  err << "rslam: run failed: " << r.error << "\n";
+  if (!r.run_dir.empty()) err << "rslam: what was written so far is in " << r.run_dir << " (" << metrics << ")\n";
+  return 1;
 }
 
 int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out, std::ostream& err) {

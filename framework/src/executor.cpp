@@ -1,11 +1,16 @@
 #include "rslam/framework/executor.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
 #include <boost/filesystem.hpp>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <fstream>
 #include <iomanip>
@@ -14,6 +19,7 @@
 
 #include "rslam/eval/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
+#include "rslam/framework/run_folder.hpp"
 #include "rslam/framework/text.hpp"
 #include "run_metrics.hpp"
 
@@ -23,6 +29,105 @@ namespace rslam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Set by the handler of SIGINT/SIGTERM/SIGHUP (only this and _exit: async-signal-safe); the source
+// loop polls it between messages, so the message in flight is finished and the run closed properly.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void onStopSignal(int sig) {
+  if (g_stop_signal != 0) _exit(128 + sig);  // the second signal: leave now (streamed files hold whole lines)
+  g_stop_signal = sig;
+}
+
+// Installs the handlers for the length of one run and restores the previous ones (a test or a
+// command running several pipelines gets its own handling back).
+class StopSignalGuard {
+ public:
+  StopSignalGuard() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;  // reads and writes in flight continue; the flag is polled
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &sa, &old_[i]);
+  }
+  ~StopSignalGuard() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &old_[i], nullptr);
+  }
+  StopSignalGuard(const StopSignalGuard&) = delete;
+  StopSignalGuard& operator=(const StopSignalGuard&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, 3> old_{};
+};
+
+// A file written with one write(2) per line. After a failed write (a full disk) it is cut back to
+// its last complete line, so a reader never sees half a pose, and the error is kept to report.
+class LineFile {
+ public:
+  LineFile() = default;
+  LineFile(const LineFile&) = delete;
+  LineFile& operator=(const LineFile&) = delete;
+  ~LineFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool open(const fs::path& path) {
+    path_ = path;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) error_ = std::strerror(errno);
+    return fd_ >= 0;
+  }
+  bool isOpen() const { return fd_ >= 0; }
+  bool failed() const { return !error_.empty(); }
+  // `text`: whole lines.
+  bool write(const std::string& text) {
+    if (fd_ < 0 || failed()) return false;
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        error_ = n < 0 ? std::strerror(errno) : "the system wrote nothing";
+        if (::ftruncate(fd_, size_) != 0) {
+          // Nothing more to do: the error above is what gets reported.
+        }
+        return false;
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    size_ += static_cast<off_t>(done);
+    return true;
+  }
+  // With `durable`, fsync first: for a file whose presence says the run is complete.
+  bool close(bool durable = false) {
+    if (fd_ < 0) return !failed();
+    if (durable && !failed() && ::fsync(fd_) != 0) error_ = std::strerror(errno);
+    if (::close(fd_) != 0 && !failed()) error_ = std::strerror(errno);
+    fd_ = -1;
+    return !failed();
+  }
+  std::string describe() const { return "cannot write '" + path_.string() + "': " + error_; }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+  off_t size_ = 0;
+  std::string error_;
+};
+
+// Writes a whole file; returns "" or the error naming the file. A file that could not be written in
+// full is removed, and with `atomic` it appears only complete (written beside, then renamed).
+std::string writeWholeFile(const fs::path& path, const std::string& text, bool atomic = false) {
+  const fs::path target = atomic ? fs::path(path.string() + ".partial") : path;
+  LineFile f;
+  std::string error;
+  if (!f.open(target) || !f.write(text) || !f.close(atomic)) error = f.describe();
+  if (error.empty() && atomic && std::rename(target.c_str(), path.c_str()) != 0)
+    error = "cannot rename '" + target.string() + "' to '" + path.string() + "': " + std::strerror(errno);
+  if (!error.empty()) ::unlink(target.c_str());
+  return error;
+}
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -75,7 +180,10 @@ class Runner {
   void log(const std::string& node, LogLevel level, const std::string& message) {
     static const char* names[] = {"debug", "info", "warn", "error"};
     const std::string line = "[" + std::string(names[static_cast<int>(level)]) + "] " + node + ": " + message;
-    if (log_file_.is_open()) log_file_ << line << "\n" << std::flush;
+    if (log_file_.isOpen() && !log_file_.write(line + "\n") && !log_failed_) {
+      log_failed_ = true;  // reported once, at the end; the terminal still gets the lines below
+      result_.write_errors.push_back(log_file_.describe());
+    }
     if (level >= LogLevel::Warn || (!options_.quiet && level == LogLevel::Info)) {
       clearProgress();
       std::cerr << line << "\n";
@@ -115,7 +223,8 @@ class Runner {
   void timed(std::size_t node, const char* phase, const Message* msg, F&& fn);
   void record(std::size_t node, std::size_t port, const Message& msg);
   void openOutputs();
-  void closeOutputs(const std::string& status);
+  void closeOutputs(std::string status);
+  void writeFailed(const std::string& what);
   bool refill(std::size_t source_index);
   void updateProgress(bool force);
   void clearProgress() {
@@ -141,7 +250,8 @@ class Runner {
   std::map<StampNs, StampedPose> slam_by_stamp_;
   StampNs first_stamp_ = 0, last_stamp_ = 0;
   bool have_stamp_ = false;
-  std::ofstream log_file_, odom_file_, gt_file_;
+  LineFile log_file_, odom_file_, gt_file_;
+  bool log_failed_ = false;
   bool show_progress_ = false, progress_shown_ = false;
   Clock::time_point start_, last_progress_;
 };
@@ -227,7 +337,8 @@ void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
       if (role == Role::Source) {
         const auto* gt = msg.get<GroundTruthPose>();
         result_.ground_truth.push_back(*gt);
-        if (gt_file_.is_open()) gt_file_ << eval::formatTumLine(*gt) << "\n" << std::flush;
+        if (gt_file_.isOpen() && !gt_file_.write(eval::formatTumLine(*gt) + "\n"))
+          throw RunError(gt_file_.describe(), "");
       }
       break;
     case DataKind::Pose: {
@@ -235,7 +346,8 @@ void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
       StampedPose sp{p->stamp_ns, p->T_world_base};
       if (role == Role::Odometry && node == odometry_node_) {
         result_.odometry.push_back(sp);
-        if (odom_file_.is_open()) odom_file_ << eval::formatTumLine(sp) << "\n" << std::flush;
+        if (odom_file_.isOpen() && !odom_file_.write(eval::formatTumLine(sp) + "\n"))
+          throw RunError(odom_file_.describe(), "");
       } else if (role == Role::Optimizer) {
         slam_by_stamp_[sp.stamp_ns] = sp;
       }
@@ -269,52 +381,89 @@ void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
 
 void Runner::openOutputs() {
   if (options_.out_dir.empty()) return;
-  fs::create_directories(options_.out_dir);
-  result_.run_dir = fs::weakly_canonical(options_.out_dir).string();
-  const fs::path dir(result_.run_dir);
-  {
-    std::ofstream cfg((dir / "config.resolved.yaml").string());
-    cfg << "# resolved configuration of this run (includes and --set overrides applied)\n"
-        << "# source: " << spec_.config_path << "\n"
-        << toYaml(spec_.resolved);
-  }
-  log_file_.open((dir / "log.txt").string());
-  odom_file_.open((dir / "trajectory_odom.tum").string());
-  odom_file_ << "# timestamp tx ty tz qx qy qz qw  (odometry, world <- base)\n";
-  gt_file_.open((dir / "ground_truth.tum").string());
-  gt_file_ << "# timestamp tx ty tz qx qy qz qw  (ground truth, world <- base)\n";
-  for (auto* f : {&log_file_, &odom_file_, &gt_file_})
-    if (!f->is_open()) throw std::runtime_error("cannot write into the run folder '" + result_.run_dir + "'");
+  // Throws OutputFolderError before anything is written: a refused folder is left as it was.
+  const std::string dir_text = prepareOutputFolder(options_.out_dir, options_.overwrite);
+  const fs::path dir(dir_text);
+  const std::string cfg = "# resolved configuration of this run (includes and --set overrides applied)\n# source: " +
+                          spec_.config_path + "\n" + toYaml(spec_.resolved);
+  if (const std::string e = writeWholeFile(dir / "config.resolved.yaml", cfg); !e.empty()) throw RunError(e, "");
+  result_.run_dir = dir_text;  // from here on the folder gets metrics.json whatever happens
+  if (!log_file_.open(dir / "log.txt")) throw RunError(log_file_.describe(), "");
+  if (!odom_file_.open(dir / "trajectory_odom.tum") ||
+      !odom_file_.write("# timestamp tx ty tz qx qy qz qw  (odometry, world <- base)\n"))
+    throw RunError(odom_file_.describe(), "");
+  if (!gt_file_.open(dir / "ground_truth.tum") ||
+      !gt_file_.write("# timestamp tx ty tz qx qy qz qw  (ground truth, world <- base)\n"))
+    throw RunError(gt_file_.describe(), "");
 }
 
-void Runner::closeOutputs(const std::string& status) {
+void Runner::writeFailed(const std::string& what) {
+  result_.write_errors.push_back(what);
+  log("runtime", LogLevel::Error, what);
+}
+
+void Runner::closeOutputs(std::string status) {
   result_.total_s = std::chrono::duration<double>(Clock::now() - start_).count();
   result_.data_duration_s = have_stamp_ ? nsToSeconds(last_stamp_ - first_stamp_) : 0.0;
   result_.slam.clear();
   for (const auto& [stamp, pose] : slam_by_stamp_) result_.slam.push_back(pose);
   try {
     result_.metrics = computeRunMetrics(result_);
-    result_.metrics_json = metricsToJson(result_, spec_, status);
   } catch (const std::exception& e) {
-    result_.metrics_json = "{\"status\": \"" + status + "\", \"metrics_error\": \"see log\"}\n";
     log("runtime", LogLevel::Error, std::string("computing metrics failed: ") + e.what());
   }
-  if (result_.run_dir.empty()) return;
-  const fs::path dir(result_.run_dir);
-  if (!result_.slam.empty()) {
-    std::ofstream slam((dir / "trajectory_slam.tum").string());
-    slam << "# timestamp tx ty tz qx qy qz qw  (SLAM, optimised keyframes, world <- base)\n";
-    for (const auto& p : result_.slam) slam << eval::formatTumLine(p) << "\n";
+  auto metricsText = [&] {
+    try {
+      return metricsToJson(result_, spec_, status);
+    } catch (const std::exception& e) {
+      log("runtime", LogLevel::Error, std::string("writing the metrics failed: ") + e.what());
+      return "{\"status\": \"" + status + "\", \"metrics_error\": \"see log\"}\n";
+    }
+  };
+  if (result_.run_dir.empty()) {
+    result_.metrics_json = metricsText();
+    return;
   }
-  std::ofstream((dir / "metrics.json").string()) << result_.metrics_json;
+  const fs::path dir(result_.run_dir);
+  // Every write is checked: a run whose files are not all on disk is not reported as a success.
+  if (!result_.slam.empty()) {
+    std::string text = "# timestamp tx ty tz qx qy qz qw  (SLAM, optimised keyframes, world <- base)\n";
+    for (const auto& p : result_.slam) text += eval::formatTumLine(p) + "\n";
+    if (const std::string e = writeWholeFile(dir / "trajectory_slam.tum", text); !e.empty()) writeFailed(e);
+  }
   try {
-    std::ofstream((dir / "loops.csv").string()) << loopsCsv(result_);
+    if (const std::string e = writeWholeFile(dir / "loops.csv", loopsCsv(result_)); !e.empty()) writeFailed(e);
   } catch (const std::exception& e) {
     log("runtime", LogLevel::Error, std::string("writing loops.csv failed: ") + e.what());
   }
-  for (auto* f : {&odom_file_, &gt_file_}) f->close();
-  if (log_file_.is_open()) log_file_ << "[info] runtime: run " << status << "\n";
-  log_file_.close();
+  for (auto* f : {&odom_file_, &gt_file_})
+    if (f->isOpen() && !f->close()) writeFailed(f->describe());
+  auto downgrade = [&] {
+    if (status == "interrupted" || status == "failed") return;
+    status = "failed";
+    result_.ok = false;
+    result_.error = result_.write_errors.front();
+  };
+  if (!result_.write_errors.empty()) downgrade();
+  // The log's last line before metrics.json, so metrics.json can still say the log is incomplete.
+  if (log_file_.isOpen() && !log_file_.write("[info] runtime: run " + status + "\n") && !log_failed_) {
+    log_failed_ = true;
+    result_.write_errors.push_back(log_file_.describe());
+    downgrade();
+  }
+  result_.metrics_json = metricsText();
+  if (const std::string e = writeWholeFile(dir / "metrics.json", result_.metrics_json, true); !e.empty()) {
+    result_.ok = false;
+    if (result_.error.empty()) result_.error = e;
+    writeFailed(e);
+  } else {
+    result_.metrics_written = true;
+  }
+  if (!log_file_.close() && !log_failed_) {
+    result_.write_errors.push_back(log_file_.describe());
+    result_.ok = false;
+    if (result_.error.empty()) result_.error = result_.write_errors.back();
+  }
 }
 
 bool Runner::refill(std::size_t s) {
@@ -323,7 +472,7 @@ bool Runner::refill(std::size_t s) {
   auto* src = static_cast<Source*>(spec_.nodes[node].node);
   bool more = true;
   // A well-behaved source emits one message per call; tolerate zero (skip) by asking again.
-  while (cap.queue.empty() && more) timed(node, "while producing", nullptr, [&] { more = src->next(cap); });
+  while (cap.queue.empty() && more && g_stop_signal == 0) timed(node, "while producing", nullptr, [&] { more = src->next(cap); });
   return !cap.queue.empty();
 }
 
@@ -369,6 +518,7 @@ RunResult Runner::run() {
   for (const auto& e : spec_.edges) subscribers_[e.producer][e.output].emplace_back(e.consumer, e.input);
 
   std::string status = "failed";
+  StopSignalGuard signal_guard;
   try {
     openOutputs();
     log("runtime", LogLevel::Debug, "pipeline '" + spec_.name + "' with " + std::to_string(n) + " nodes");
@@ -382,6 +532,7 @@ RunResult Runner::run() {
     std::vector<bool> live(sources_.size());
     for (std::size_t s = 0; s < sources_.size(); ++s) live[s] = refill(s);
     while (true) {
+      if (g_stop_signal != 0) break;
       std::size_t best = sources_.size();
       for (std::size_t s = 0; s < sources_.size(); ++s)
         if (live[s] && (best == sources_.size() ||
@@ -403,11 +554,28 @@ RunResult Runner::run() {
       if (captures_[best].queue.empty()) live[best] = refill(best);
       updateProgress(false);
     }
+    // Interrupted or not, the nodes finish: an optimizer emits its graph of what it has.
+    if (g_stop_signal != 0) {
+      result_.signal = g_stop_signal;
+      result_.signal_name = signalName(result_.signal);
+      clearProgress();
+      log("runtime", LogLevel::Warn,
+          "interrupted by " + result_.signal_name + " after " + std::to_string(result_.scans) +
+              " scans; finishing the nodes and writing the run folder (a second signal quits at once)");
+    }
     for (std::size_t i = 0; i < n; ++i) timed(i, "while finishing", nullptr, [&] { spec_.nodes[i].node->finish(emitters_[i]); });
     updateProgress(true);
     clearProgress();
-    status = "ok";
-    result_.ok = true;
+    if (result_.signal != 0) {
+      status = "interrupted";
+      result_.error = "interrupted by " + result_.signal_name;
+    } else {
+      status = "ok";
+      result_.ok = true;
+    }
+  } catch (const OutputFolderError& e) {
+    result_.error = e.what();
+    result_.output_folder_error = true;
   } catch (const RunError& e) {
     clearProgress();
     result_.error = e.what();
@@ -416,7 +584,7 @@ RunResult Runner::run() {
     clearProgress();
     result_.error = e.what();
   }
-  if (!result_.ok) log("runtime", LogLevel::Debug, "run failed: " + result_.error);
+  if (!result_.ok && result_.signal == 0) log("runtime", LogLevel::Debug, "run failed: " + result_.error);
   closeOutputs(status);
   return std::move(result_);
 }

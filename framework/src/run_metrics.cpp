@@ -343,6 +343,7 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   eval::JsonWriter j(2);
   j.beginObject();
   j.key("status").value(status);
+  if (!r.signal_name.empty()) j.key("signal").value(r.signal_name);
   if (!r.ok && !r.error.empty()) {
     j.key("error").value(r.error);
     if (!r.failed_node.empty()) j.key("failed_node").value(r.failed_node);

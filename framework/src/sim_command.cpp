@@ -4,8 +4,13 @@
 // --spinning the simulator's spinning radar is on too and oxford/ holds it as an Oxford Radar
 // RobotCar folder (radar/<stamp_us>.png, radar.timestamps, gt/radar_odometry.csv). It is an
 // ordinary pipeline (source.sim → sink.rosbag_writer [+ sink.oxford_polar_writer]), saved as
-// sim.yaml beside the output.
+// sim.yaml beside the output. A non-empty --out is refused unless --overwrite (which empties a
+// folder holding sim.yaml). Interrupted (SIGINT/SIGTERM/SIGHUP) or failed, the run still closes the
+// bag (indexed, readable) and the ground truth of what was generated, and the file INCOMPLETE
+// says so; only a complete sequence has no INCOMPLETE.
 #include <boost/filesystem.hpp>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -14,6 +19,7 @@
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"
+#include "rslam/framework/run_folder.hpp"
 
 namespace fs = boost::filesystem;
 
@@ -21,8 +27,16 @@ namespace rslam {
 
 int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
   try {
-    fs::create_directories(args.out_dir);
-    const fs::path dir = fs::absolute(args.out_dir);
+    OutputFolderRules rules;
+    rules.what = "sim folder";
+    rules.markers = {"sim.yaml"};
+    fs::path dir;
+    try {
+      dir = prepareOutputFolder(args.out_dir, args.overwrite, rules);
+    } catch (const OutputFolderError& e) {
+      err << "rslam: sim: " << e.what() << "\n";
+      return 2;
+    }
     const std::string bag = (dir / (args.world + ".bag")).string();
     const std::string config = (dir / "sim.yaml").string();
     const std::string oxford = (dir / "oxford").string();
@@ -37,6 +51,8 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
       if (args.spinning)
         f << "  - name: oxford\n    plugin: sink.oxford_polar_writer\n    inputs: [data.polar, data.ground_truth]\n"
           << "    params: { folder: \"" << oxford << "\" }\n";
+      f.close();
+      if (!f) throw std::runtime_error("cannot write '" + config + "': " + std::strerror(errno));
     }
     ConfigNode root = loadConfigFile(config);
     for (const auto& o : args.overrides) applyOverride(root, "nodes.data.params." + o);
@@ -46,11 +62,36 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
     options.out_dir = (dir / "run").string();
     options.quiet = args.quiet;
     const RunResult r = runPipeline(spec, registry, options);
+    boost::system::error_code copy_ec;
+    if (!r.run_dir.empty())
+      fs::copy_file(dir / "run" / "ground_truth.tum", dir / "ground_truth.tum", fs::copy_options::overwrite_existing,
+                    copy_ec);
+    // Interrupted cleanly: the nodes finished, so the bag is closed and indexed.
+    const bool clean_interrupt = r.signal != 0 && r.error == "interrupted by " + r.signal_name;
     if (!r.ok) {
-      err << "rslam: sim failed: " << r.error << "\n";
-      return 1;
+      const std::string marker = (dir / "INCOMPLETE").string();
+      std::ofstream m(marker);
+      if (clean_interrupt)
+        m << "rslam sim was interrupted by " << r.signal_name << " after " << r.data_duration_s
+          << " s of simulated data: " << bag << " is a valid, indexed bag of what was generated, and "
+          << "ground_truth.tum / ground_truth.csv hold its ground truth; the sequence is shorter than asked.\n";
+      else
+        m << "rslam sim failed: " << r.error << "\nThe files here are partial and may be unreadable.\n";
+      m.close();
+      if (clean_interrupt) {
+        err << "rslam: sim interrupted by " << r.signal_name << " after " << r.data_duration_s << " s: " << bag
+            << " is a valid, indexed bag of what was generated, with its ground truth; marked incomplete by "
+            << marker << (m ? "" : " (which could not be written: " + std::string(std::strerror(errno)) + ")")
+            << "\n";
+        return 128 + r.signal;
+      }
+      err << "rslam: sim failed: " << r.error << "\nrslam: the partial output in " << dir.string()
+          << " is marked by " << marker << "\n";
+      return r.output_folder_error ? 2 : 1;
     }
-    fs::copy_file(dir / "run" / "ground_truth.tum", dir / "ground_truth.tum", fs::copy_options::overwrite_existing);
+    if (copy_ec)
+      throw std::runtime_error("cannot copy '" + (dir / "run" / "ground_truth.tum").string() + "' to '" +
+                               (dir / "ground_truth.tum").string() + "': " + copy_ec.message());
     auto counter = [&](const char* node, const char* name) {
       const auto n = r.counters.find(node);
       if (n == r.counters.end()) return 0.0;

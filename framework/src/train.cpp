@@ -106,6 +106,9 @@ RunOptions runOptionsFor(const TrainArgs& a) {
   const fs::path out(a.out);
   options.out_dir = a.run_dir.empty() ? (out.parent_path() / (out.stem().string() + ".run")).string() : a.run_dir;
   options.quiet = a.quiet;
+  // The data run is a by-product of training, replaced on every training (emptied first, and only
+  // if it looks like a run folder), so a re-run never mixes with the previous one.
+  options.overwrite = true;
   return options;
 }
 
@@ -145,7 +148,7 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   const RunResult r = runPipeline(spec, registry, options);
   if (!r.ok) {
     err << "rslam: training run failed: " << r.error << "\n";
-    return 1;
+    return r.signal ? 128 + r.signal : r.output_folder_error ? 2 : 1;
   }
   out << (evaluate ? "evaluated " : "trained ") << sets.size() << " classifier(s) on "
       << r.counters.at("train_alignment").at("samples") << " samples; " << (evaluate ? "reports in " : "models in ")
@@ -176,7 +179,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   const RunResult r = runPipeline(spec, registry, options);
   if (!r.ok) {
     err << "rslam: collection run failed: " << r.error << "\n";
-    return 1;
+    return r.signal ? 128 + r.signal : r.output_folder_error ? 2 : 1;
   }
   if (r.ground_truth.empty()) {
     err << "rslam: train loops needs ground truth, and the run had none\n";

@@ -1,5 +1,6 @@
 // The subcommands of the rslam CLI as functions, so tests can call them in-process and check
-// their output and exit codes (0 ok, 1 run failed, 2 bad input).
+// their output and exit codes (0 ok, 1 run failed, 2 bad input or unusable output folder,
+// 128 + signal when SIGINT/SIGTERM/SIGHUP stopped a run).
 #pragma once
 #include <cstdint>
 #include <iosfwd>
@@ -16,6 +17,7 @@ struct RunArgs {
   std::vector<std::string> overrides;
   bool quiet = false;
   bool plot = true;  // draw trajectory.png/.pdf with share/rslam/plot_run.py (matplotlib)
+  bool overwrite = false;  // empty an existing run folder first (refused unless it looks like one)
 };
 
 struct EvalArgs {
@@ -48,6 +50,7 @@ struct SimArgs {
   // (out_dir/oxford: radar/*.png, radar.timestamps, gt/radar_odometry.csv).
   bool spinning = false;
   bool quiet = false;
+  bool overwrite = false;  // empty an existing sim folder (one holding sim.yaml) first
 };
 int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err);
 

@@ -16,6 +16,9 @@ namespace rslam {
 
 struct RunOptions {
   std::string out_dir;        // run folder; empty = do not record
+  // A run folder that holds anything is refused unless this is set, which empties it first
+  // (only a folder that looks like a run folder; see prepareOutputFolder in run_folder.hpp).
+  bool overwrite = false;
   bool quiet = false;         // no progress bar and no info lines on the terminal
   bool progress_bar = true;   // shown only when stderr is a terminal and not quiet
 };
@@ -58,7 +61,13 @@ struct RunResult {
   bool ok = false;
   std::string error;       // the failure, naming node and plugin, when !ok
   std::string failed_node;
-  std::string run_dir;
+  std::string run_dir;     // empty when the folder was refused or could not be created
+  bool output_folder_error = false;  // the run did not start: `error` says why the folder cannot be used
+  // SIGINT/SIGTERM/SIGHUP stopped the run early (status "interrupted"); 0 otherwise.
+  int signal = 0;
+  std::string signal_name;
+  std::vector<std::string> write_errors;  // files that could not be written, each named with the reason
+  bool metrics_written = false;           // metrics.json is on disk and complete
   double total_s = 0.0;
   double data_duration_s = 0.0;
   std::uint64_t scans = 0;
