@@ -114,16 +114,22 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   }
   out << "run folder " << (r.run_dir.empty() ? "none (nothing was written)" : r.run_dir) << "\n";
   if (r.ok) return 0;
-  for (const auto& e : r.write_errors)
-    if (e != r.error) err << "rslam: " << e << "\n";
+  // The first failure, then the other files that could not be written.
+  auto otherWriteErrors = [&] {
+    for (const auto& e : r.write_errors)
+      if (e != r.error) err << "rslam: also " << e << "\n";
+  };
   const std::string metrics = r.metrics_written ? "metrics.json says status \"" + std::string(r.signal ? "interrupted" : "failed") + "\""
                                                 : "no metrics.json was written";
   if (r.signal) {
-    err << "rslam: run interrupted by " << r.signal_name << " after " << r.scans << " scans" << (r.error != "interrupted by " + r.signal_name ? ": " + r.error : "") << "\n";
+    err << "rslam: run interrupted by " << r.signal_name << " after " << r.scans << " scans"
+        << (r.error != "interrupted by " + r.signal_name ? ": " + r.error : "") << "\n";
+    otherWriteErrors();
     if (!r.run_dir.empty()) err << "rslam: what was processed is in " << r.run_dir << " (" << metrics << ")\n";
     return 128 + r.signal;  // the shell's convention: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
   }
   err << "rslam: run failed: " << r.error << "\n";
+  otherWriteErrors();
   if (!r.run_dir.empty()) err << "rslam: what was written so far is in " << r.run_dir << " (" << metrics << ")\n";
   return 1;
 }

@@ -108,6 +108,7 @@ class LineFile {
     return !failed();
   }
   std::string describe() const { return "cannot write '" + path_.string() + "': " + error_; }
+  const std::string& reason() const { return error_; }
 
  private:
   fs::path path_;
@@ -122,7 +123,8 @@ std::string writeWholeFile(const fs::path& path, const std::string& text, bool a
   const fs::path target = atomic ? fs::path(path.string() + ".partial") : path;
   LineFile f;
   std::string error;
-  if (!f.open(target) || !f.write(text) || !f.close(atomic)) error = f.describe();
+  // The error names the file the user looks for (metrics.json, not metrics.json.partial).
+  if (!f.open(target) || !f.write(text) || !f.close(atomic)) error = "cannot write '" + path.string() + "': " + f.reason();
   if (error.empty() && atomic && std::rename(target.c_str(), path.c_str()) != 0)
     error = "cannot rename '" + target.string() + "' to '" + path.string() + "': " + std::strerror(errno);
   if (!error.empty()) ::unlink(target.c_str());

@@ -4,6 +4,8 @@
 // into the dataset's CSV (seconds, nanoseconds, x, y, z, qx, qy, qz, qw).
 #include <rslam/sdk.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 
@@ -37,7 +39,9 @@ class RosbagWriter : public Sink {
     o.radar_receive_delay_s = p.getDouble("radar_receive_delay_s");
     o.imu_receive_delay_s = p.getDouble("imu_receive_delay_s");
     writer_ = std::make_unique<bagio::BagWriter>(path, o);
+    path_ = path;
     const std::string gt = p.getString("ground_truth_csv");
+    gt_path_ = gt;
     if (!gt.empty()) {
       gt_.open(gt);
       if (!gt_) throw std::runtime_error("cannot write '" + gt + "'");
@@ -52,12 +56,18 @@ class RosbagWriter : public Sink {
             {"ground_truth", DataKind::GroundTruth, "ground-truth poses", true}};
   }
 
+  ~RosbagWriter() override {
+    // After a failed write rosbag::Bag's destructor closes again, throws out of a destructor and
+    // terminates the process before the run can report the error: that bag is abandoned instead.
+    if (bag_failed_) (void)writer_.release();
+  }
+
   void process(std::size_t port, const Message& msg, Emitter&) override {
     if (port == 0) {
-      writer_->write(*msg.get<RadarCloud>());
+      bagCall([&] { writer_->write(*msg.get<RadarCloud>()); });
       ctx_->count("radar_messages");
     } else if (port == 1) {
-      writer_->write(*msg.get<ImuSample>());
+      bagCall([&] { writer_->write(*msg.get<ImuSample>()); });
       ctx_->count("imu_messages");
     } else if (gt_.is_open()) {
       const auto& g = *msg.get<GroundTruthPose>();
@@ -65,15 +75,35 @@ class RosbagWriter : public Sink {
       const Eigen::Vector3d t = g.T_world_base.translation();
       gt_ << g.stamp_ns / 1000000000 << "," << g.stamp_ns % 1000000000 << "," << t.x() << "," << t.y() << ","
           << t.z() << "," << q.x() << "," << q.y() << "," << q.z() << "," << q.w() << "\n";
+      if (!gt_) throw std::runtime_error("cannot write '" + gt_path_ + "': " + std::strerror(errno));
     }
   }
 
   void finish(Emitter&) override {
-    writer_->close();
-    if (gt_.is_open()) gt_.close();
+    bagCall([&] { writer_->close(); });
+    if (gt_.is_open()) {
+      gt_.close();
+      if (!gt_) throw std::runtime_error("cannot write '" + gt_path_ + "': " + std::strerror(errno));
+    }
   }
 
  private:
+  template <typename F>
+  void bagCall(F&& f) {
+    if (bag_failed_) throw std::runtime_error("the bag '" + path_ + "' failed earlier");
+    try {
+      errno = 0;
+      f();
+    } catch (const std::exception& e) {
+      const int err = errno;
+      bag_failed_ = true;
+      throw std::runtime_error("cannot write the bag '" + path_ + "': " + e.what() +
+                               (err ? std::string(" (") + std::strerror(err) + ")" : std::string()));
+    }
+  }
+
+  std::string path_, gt_path_;
+  bool bag_failed_ = false;
   std::unique_ptr<bagio::BagWriter> writer_;
   std::ofstream gt_;
   Context* ctx_ = nullptr;
