@@ -217,6 +217,8 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
         ++next;
         continue;
       }
+      // Not finished ok (never run, failed, interrupted): it re-runs into an empty folder, since
+      // `rslam run` refuses a folder holding another run's files (job.log, its own output, is fine).
       fs::remove_all(j.dir);
       const pid_t pid = spawn(j);
       if (pid < 0) {
