@@ -2,9 +2,13 @@
 // or field the bag does not have, a truncated bag, a damaged chunk.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "rosbag_test_support.hpp"
+#include "rslam/rosbag/bag_writer.hpp"
 
 using namespace rslam;
 using namespace rslam::bagio;
@@ -175,12 +179,51 @@ TEST(BadInput, BagCutBeforeItsFirstChunkNamesWhatSurvived) {
   EXPECT_NE(e.find("Nothing of /ti_mmwave/radar_scan_pcl survived"), std::string::npos) << e;
 }
 
-TEST(BadInput, NotABagFailsAtOpen) {
-  const std::string path = (scratchDir() / "text.bag").string();
-  std::ofstream(path) << "hello\n";
-  const std::string e = errorOf([&] { BagReader(path, BagReaderOptions{}); });
+// A file that does not start with the ROS1 version line is refused as such, without the
+// reindex attempt (whose advice, "install python3-rosbag", and Python traceback misled).
+TEST(BadInput, NotABagFailsAtOpenSayingWhy) {
+  const fs::path dir = scratchDir();
+  BagReaderOptions o;
+  o.recovery_dir = (dir / "run").string();
+  const std::string text = (dir / "text.bag").string();
+  std::ofstream(text) << "hello\n";
+  std::string e = errorOf([&] { BagReader(text, o); });
+  EXPECT_NE(e.find("'" + text + "' (6 bytes) is not a ROS1 bag: it does not start with the ROS1 bag version line "
+                   "'#ROSBAG V2.0' (its first bytes: 'hello\\x0A')"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(e.find("python3-rosbag"), std::string::npos) << e;
+
+  const std::string empty = (dir / "empty.bag").string();
+  std::ofstream{empty};
+  e = errorOf([&] { BagReader(empty, o); });
+  EXPECT_NE(e.find("'" + empty + "' (0 bytes) is not a ROS1 bag: the file is empty"), std::string::npos) << e;
+  EXPECT_EQ(e.find("python3-rosbag"), std::string::npos) << e;
+
+  const std::string db3 = (dir / "ros2.bag").string();
+  std::ofstream(db3, std::ios::binary) << std::string("SQLite format 3\0", 16) << std::string(4000, '\x01');
+  e = errorOf([&] { BagReader(db3, o); });
+  EXPECT_NE(e.find("not a ROS1 bag"), std::string::npos) << e;
+  EXPECT_NE(e.find("perhaps a ROS2 bag"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(dir / "run" / "recovered_bags")) << "no repair is attempted";
+}
+
+// The version line, then noise: it looks like a bag, reindexing fails, and the error says so in
+// a sentence, not with the reindex tool's Python traceback.
+TEST(BadInput, BagBeyondRepairFailsWithoutATraceback) {
+  const fs::path dir = scratchDir();
+  std::string bytes = "#ROSBAG V2.0\n";
+  std::uint32_t x = 12345;
+  for (int i = 0; i < 5000; ++i) bytes += static_cast<char>((x = x * 1664525u + 1013904223u) >> 24);
+  const std::string path = (dir / "noise.bag").string();
+  std::ofstream(path, std::ios::binary) << bytes;
+  BagReaderOptions o;
+  o.recovery_dir = (dir / "run").string();
+  const std::string e = errorOf([&] { BagReader(path, o); });
   EXPECT_NE(e.find(path), std::string::npos) << e;
-  EXPECT_NE(e.find("cannot be opened as a ROS1 bag"), std::string::npos) << e;
+  EXPECT_EQ(e.find("most recent call last"), std::string::npos) << e;
+  EXPECT_EQ(e.find("File \""), std::string::npos) << e;
+  EXPECT_NE(e.find("copy the bag again"), std::string::npos) << e;
 }
 
 namespace {
@@ -252,4 +295,188 @@ TEST(BadInput, ExtrinsicListsAreChecked) {
   // x_std = y_hugin, y_std = −x_hugin
   EXPECT_TRUE((T * Eigen::Vector3d(0, 1, 0)).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
   EXPECT_TRUE((T * Eigen::Vector3d(1, 0, 0)).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
+}
+
+// Malformed or implausible data inside a well-formed bag, written with the repo's BagWriter.
+namespace {
+
+constexpr StampNs kT0 = 1'600'000'000'000'000'000LL;
+
+struct RawCloud {
+  std::vector<FieldDesc> fields;
+  std::uint32_t height = 1, width = 0, point_step = 0;
+  std::vector<std::uint8_t> data;
+};
+
+void writeRawClouds(BagWriter& w, const RawCloud& c, int n) {
+  for (int k = 0; k < n; ++k) {
+    CloudView v;
+    v.stamp_ns = kT0 + k * 100'000'000LL;
+    v.fields = c.fields;
+    v.height = c.height;
+    v.width = c.width;
+    v.point_step = c.point_step;
+    v.row_step = c.point_step * c.width;
+    v.data = c.data.data();
+    v.data_size = c.data.size();
+    w.writeRaw(v);
+  }
+}
+
+BagReaderOptions radarOnly() {
+  BagReaderOptions o;
+  o.imu_topic = "";
+  return o;
+}
+
+}  // namespace
+
+TEST(BadInput, OverlappingFieldsNameTheTopicAndBothFields) {
+  // z written as float64 at offset 8 covers doppler@12: z would be read from half of each.
+  RawCloud c;
+  c.fields = {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 8, 1}, {"doppler", 12, 7, 1}, {"power", 16, 7, 1}};
+  c.width = 3;
+  c.point_step = 20;
+  c.data.assign(60, 0);
+  const std::string path = (scratchDir() / "overlap.bag").string();
+  {
+    BagWriter w(path);
+    writeRawClouds(w, c, 2);
+  }
+  BagReader reader(path, radarOnly());
+  const std::string e = errorOf([&] { readAll(reader); });
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("topic '/hugin_raf_1/radar_data'"), std::string::npos) << e;
+  EXPECT_NE(e.find("fields 'z'@8 float64 (bytes 8–15) and 'doppler'@12 float32 (bytes 12–15) overlap"),
+            std::string::npos)
+      << e;
+}
+
+TEST(BadInput, HeightZeroCloudsAreAnErrorNotEmptyScans) {
+  RawCloud c;
+  c.fields = {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"doppler", 12, 7, 1}, {"power", 16, 7, 1}};
+  c.height = 0;
+  c.width = 4;
+  c.point_step = 20;
+  c.data.assign(80, 0);
+  const std::string path = (scratchDir() / "height0.bag").string();
+  {
+    BagWriter w(path);
+    writeRawClouds(w, c, 3);
+  }
+  BagReader reader(path, radarOnly());
+  const std::string e = errorOf([&] { readAll(reader); });
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("topic '/hugin_raf_1/radar_data'"), std::string::npos) << e;
+  EXPECT_NE(e.find("height 0 but width 4 and 80 bytes of data"), std::string::npos) << e;
+
+  // A truly empty scan (width 0, no data) stays an empty scan.
+  c.height = 1;
+  c.width = 0;
+  c.data.clear();
+  const std::string empty = (scratchDir() / "empty_scans.bag").string();
+  {
+    BagWriter w(empty);
+    writeRawClouds(w, c, 3);
+  }
+  BagReader ok(empty, radarOnly());
+  const ReadResult r = readAll(ok);
+  EXPECT_EQ(r.clouds.size(), 3u);
+  EXPECT_EQ(ok.stats().empty_scans, 3u);
+}
+
+namespace {
+// 200 IMU samples at 100 Hz and a scan every 0.1 s; samples [first_bad, first_bad + bad) get a
+// NaN gyro (nan_orientation: a NaN AHRS quaternion instead).
+std::string imuBag(const std::string& name, int first_bad, int bad, bool nan_orientation) {
+  const std::string path = (scratchDir() / name).string();
+  BagWriter w(path);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < 200; ++k) {
+    ImuSample s;
+    s.stamp_ns = kT0 + k * 10'000'000LL;
+    s.gyro_radps = Eigen::Vector3d(0.01, 0.0, 0.1);
+    s.accel_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);
+    s.orientation = Eigen::Quaterniond::Identity();
+    if (k >= first_bad && k < first_bad + bad) {
+      if (nan_orientation) s.orientation = Eigen::Quaterniond(nan, nan, nan, nan);
+      else s.gyro_radps = Eigen::Vector3d(nan, nan, nan);
+    }
+    w.write(s);
+    if (k % 10 == 0) {
+      RadarCloud c;
+      c.stamp_ns = s.stamp_ns + 1;
+      c.push_back(Eigen::Vector3f(10, 0, 0), 0.0f, 30.0f);
+      w.write(c);
+    }
+  }
+  return path;
+}
+}  // namespace
+
+TEST(BadInput, NanImuIsCountedAndAnErrorAboveTheDeclaredFraction) {
+  // An AHRS sending NaN for every sample: the error comes at the 100th message, naming the topic.
+  {
+    BagReader reader(imuBag("nan_ahrs.bag", 0, 200, true), BagReaderOptions{});
+    const std::string e = errorOf([&] { readAll(reader); });
+    EXPECT_NE(e.find("topic '/imu/data': 100 of the first 100 IMU messages (100.00 %) have a NaN or infinite gyro, "
+                     "accelerometer or orientation"),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("max_nonfinite_imu_fraction 0.05"), std::string::npos) << e;
+  }
+  // NaN gyro in 20 of 200 (from the 150th on). Accepted on request, and counted.
+  {
+    const std::string path = imuBag("nan_gyro.bag", 150, 20, false);
+    BagReader reader(path, BagReaderOptions{});
+    const std::string e = errorOf([&] { readAll(reader); });
+    // Checked as it goes: 8 NaN samples in the first 158 are the first share above 5 %.
+    EXPECT_NE(e.find("8 of the first 158 IMU messages (5.06 %)"), std::string::npos) << e;
+    EXPECT_NE(e.find("(8 without a finite gyro and accelerometer)"), std::string::npos) << e;
+    BagReaderOptions o;
+    o.max_nonfinite_imu_fraction = 1.0;
+    BagReader accepting(path, o);
+    const ReadResult r = readAll(accepting);
+    EXPECT_EQ(r.imu.size(), 180u);  // the NaN samples are dropped
+    EXPECT_EQ(accepting.stats().nonfinite_imu, 20u);
+    EXPECT_EQ(accepting.stats().dropped_nonfinite_imu, 20u);
+    for (const auto& s : r.imu) EXPECT_TRUE(s->gyro_radps.allFinite());
+  }
+  // A few NaN orientations (2 %): delivered without orientation, counted, no error.
+  {
+    BagReader reader(imuBag("few_nan.bag", 50, 4, true), BagReaderOptions{});
+    const ReadResult r = readAll(reader);
+    EXPECT_EQ(r.imu.size(), 200u);
+    EXPECT_EQ(reader.stats().nonfinite_imu, 4u);
+    EXPECT_EQ(reader.stats().dropped_nonfinite_imu, 0u);
+    std::size_t without = 0;
+    for (const auto& s : r.imu) without += s->orientation ? 0 : 1;
+    EXPECT_EQ(without, 4u);
+  }
+}
+
+TEST(BadInput, TriggersOutOfOrderAreCounted) {
+  // Trigger k precedes scan k by 20 ms of receive time; triggers 3 and 6 carry stamps earlier
+  // than the trigger before them.
+  const std::string path = (scratchDir() / "triggers.bag").string();
+  {
+    BagWriter w(path);
+    for (int k = 0; k < 10; ++k) {
+      const StampNs receive = kT0 + k * 100'000'000LL;
+      const StampNs stamp = (k == 3 || k == 6) ? receive - 150'000'000LL : receive;
+      w.writeTrigger("/radar/trigger", stamp, receive);
+      RadarCloud c;
+      c.stamp_ns = receive + 20'000'000LL;
+      c.push_back(Eigen::Vector3f(10, 0, 0), 0.0f, 30.0f);
+      w.write(c, receive + 20'000'000LL);
+    }
+  }
+  BagReaderOptions o = radarOnly();
+  o.stamp_source = StampSource::Trigger;
+  o.trigger_topic = "/radar/trigger";
+  BagReader reader(path, o);
+  const ReadResult r = readAll(reader);
+  EXPECT_EQ(reader.stats().triggers_out_of_order, 2u);
+  EXPECT_EQ(r.clouds.size(), 10u);
+  for (std::size_t k = 1; k < r.clouds.size(); ++k) EXPECT_LE(r.clouds[k - 1]->stamp_ns, r.clouds[k]->stamp_ns);
 }

@@ -46,7 +46,7 @@ TEST(SourcePlugin, SchemaDeclaresEveryParameterWithDefaultsAndPorts) {
   const ParamSchema s = RosbagSource::schema();
   for (const char* key : {"path", "radar_topic", "imu_topic", "doppler_field", "power_field", "doppler_sign",
                           "T_base_radar", "T_base_imu", "start_s", "duration_s", "reorder_window_s", "ground_truth",
-                          "stamp_source", "trigger_topic", "on_corrupt", "base_frame"}) {
+                          "stamp_source", "trigger_topic", "on_corrupt", "base_frame", "max_nonfinite_imu_fraction"}) {
     const ParamSpec* p = s.find(key);
     ASSERT_NE(p, nullptr) << key;
     EXPECT_FALSE(p->description.empty()) << key;

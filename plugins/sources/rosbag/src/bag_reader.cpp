@@ -7,17 +7,23 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 
+#include <console_bridge/console.h>
+
 #include <stdlib.h>  // mkdtemp
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <iterator>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <new>
 #include <queue>
 #include <sstream>
@@ -115,6 +121,76 @@ std::string describeFolder(const fs::path& path) {
   return s;
 }
 
+// rosbag_storage and cpp_common report every bad record header through console_bridge, two
+// lines each on stderr by default; a damaged bag can print thousands before the exception that
+// names the damage. This handler prints the first kMaxLibraryLogLines per bag, one line each,
+// and counts the rest (BagReaderStats::library_log_lines). console_bridge has one handler per
+// process, so it is installed once and never removed (the library may log until exit).
+class CappedLibraryLog : public console_bridge::OutputHandler {
+ public:
+  static CappedLibraryLog& instance() {
+    static CappedLibraryLog* handler = [] {
+      auto* h = new CappedLibraryLog;  // leaked on purpose, see above
+      console_bridge::useOutputHandler(h);
+      return h;
+    }();
+    return *handler;
+  }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++total_;
+    if (printed_ >= kMaxLibraryLogLines) return;
+    ++printed_;
+    const char* name = level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR  ? "error"
+                       : level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN ? "warning"
+                                                                          : "info";
+    std::cerr << "rosbag_storage " << name << ": " << text << (bag_.empty() ? "" : " (reading '" + bag_ + "')")
+              << (printed_ == kMaxLibraryLogLines ? "; further lines are counted, not printed" : "") << "\n";
+  }
+  // Starts a bag: its first lines are printed again. Returns the running total, the bag's origin.
+  std::size_t begin(const std::string& bag) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    printed_ = 0;
+    bag_ = bag;
+    return total_;
+  }
+  std::size_t total() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return total_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t total_ = 0, printed_ = 0;
+  std::string bag_;
+};
+
+// Why `path` is not a ROS1 bag, or "" if it starts like one. rosbag_storage's own message for
+// these ("Error reading version line") reads like a damaged bag and sends the user to reindex.
+std::string notABagReason(const std::string& path, std::uintmax_t size) {
+  if (size == 0) return "the file is empty";
+  static const std::string kVersionLine = "#ROSBAG V2.0\n";
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.compare(0, kVersionLine.size(), kVersionLine) == 0) return "";
+  std::string shown;
+  for (char c : head.substr(0, 16)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7F) shown += c;
+    else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", u);
+      shown += hex;
+    }
+  }
+  std::string why = "it does not start with the ROS1 bag version line '#ROSBAG V2.0' (its first bytes: '" + shown + "')";
+  if (head.rfind("#ROSBAG V1", 0) == 0) why += "; it is a ROS1 bag of format 1.x, which rosbag_storage cannot read";
+  else if (head.rfind("SQLite format 3", 0) == 0) why += "; it is an SQLite file, perhaps a ROS2 bag (.db3)";
+  return why;
+}
+
 enum TopicSlot : int { kRadar = 0, kImu = 1, kTrigger = 2 };
 
 struct Buffered {
@@ -149,6 +225,8 @@ struct BagReader::Impl {
   std::optional<StampNs> last_released_ns;
   std::optional<StampNs> last_released_by_slot[2];
   std::optional<StampNs> pending_trigger_ns;
+  std::optional<StampNs> last_trigger_ns;
+  std::size_t library_log_origin = 0;  // CappedLibraryLog total when this bag was opened
   bool input_done = false;
   bool error_thrown = false;
   bool recovered_from_truncated = false;
@@ -188,6 +266,11 @@ struct BagReader::Impl {
     if (!fs::is_regular_file(p, ec))
       throw std::runtime_error("rosbag source: '" + path + "' is not a regular file.");
     const auto size = fs::file_size(p, ec);
+    const std::string not_a_bag = notABagReason(path, size);
+    if (!not_a_bag.empty())
+      throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) + " bytes) is not a ROS1 bag: " +
+                               not_a_bag + ". Set path to a .bag recorded by ROS1 (rosbag record).");
+    library_log_origin = CappedLibraryLog::instance().begin(path);
     try {
       bag.open(path, rosbag::bagmode::Read);
     } catch (const std::exception& e) {
@@ -300,11 +383,19 @@ struct BagReader::Impl {
     if (rc != 0 || !fs::exists(copy, ec)) {
       std::ifstream in(log);
       std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      // A Python traceback says nothing to the user but its last line, the exception.
+      if (tail.find("Traceback (most recent call last)") != std::string::npos) {
+        while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' ')) tail.pop_back();
+        tail = tail.substr(tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1);
+      }
+      while (!tail.empty() && tail.back() == '\n') tail.pop_back();
       if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
       throw std::runtime_error(cannot + " It looks truncated (no index at its end); recovering its intact chunks with `" +
                                opt.reindex_tool + " reindex` failed (exit status " + std::to_string(rc) + ")" +
-                               (tail.empty() ? std::string(".") : ": " + tail) +
-                               " Install Debian's python3-rosbag for the rosbag tool, or copy the bag again.");
+                               (tail.empty() ? std::string(".") : ": " + tail + ".") +
+                               (rc == 127 || rc == 127 * 256 ? " Install Debian's python3-rosbag for the rosbag tool, or"
+                                                             : " The bag is beyond repair:") +
+                               " copy the bag again.");
     }
     return copy.string();
   }
@@ -397,22 +488,51 @@ struct BagReader::Impl {
     s.accel_mps2 =
         R * Eigen::Vector3d(im->linear_acceleration.x, im->linear_acceleration.y, im->linear_acceleration.z);
     const auto& q = im->orientation;
+    ++stats.imu_messages_read;
+    const bool motion_finite = s.gyro_radps.allFinite() && s.accel_mps2.allFinite();
+    const bool orientation_finite =
+        std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+    if (!motion_finite || !orientation_finite) ++stats.nonfinite_imu;
+    if (!motion_finite) ++stats.dropped_nonfinite_imu;
+    if (stats.nonfinite_imu > 0) checkNonfiniteImu(false);
     // sensor_msgs/Imu says "unknown orientation" with covariance[0] = -1; gyro-only drivers (the
-    // TI bag's ADIS16448) leave an all-zero quaternion instead.
-    const bool unknown = (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) || im->orientation_covariance[0] == -1.0;
+    // TI bag's ADIS16448) leave an all-zero quaternion instead. A non-finite one is unknown too.
+    const bool unknown = !orientation_finite || (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) ||
+                         im->orientation_covariance[0] == -1.0;
     if (!unknown) {
       const Eigen::Quaterniond q_world_imu = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
       s.orientation = (q_world_imu * Eigen::Quaterniond(R).conjugate()).normalized();
     }
+    if (!motion_finite) return;  // counted above
     const StampNs stamp = s.stamp_ns;
     push(stamp, kImu, makeMessage(stamp, std::move(s)));
+  }
+
+  // See BagReaderOptions::max_nonfinite_imu_fraction.
+  void checkNonfiniteImu(bool at_end) const {
+    constexpr std::size_t kMessagesBeforeChecking = 100;
+    const std::size_t n = stats.imu_messages_read;
+    if (stats.nonfinite_imu == 0 || (!at_end && n < kMessagesBeforeChecking)) return;
+    const double fraction = static_cast<double>(stats.nonfinite_imu) / static_cast<double>(n);
+    if (fraction <= opt.max_nonfinite_imu_fraction) return;
+    std::ostringstream os;
+    os << "rosbag source: '" << path << "', topic '" << opt.imu_topic << "': " << stats.nonfinite_imu << " of the "
+       << (at_end ? "" : "first ") << n << " IMU messages (" << std::fixed << std::setprecision(2) << 100.0 * fraction
+       << " %) have a NaN or infinite gyro, accelerometer or orientation (" << stats.dropped_nonfinite_imu
+       << " without a finite gyro and accelerometer), more than max_nonfinite_imu_fraction "
+       << opt.max_nonfinite_imu_fraction << ". The IMU (or its AHRS) is not delivering data; set imu_topic to "
+       << "another topic, empty to read the radar only, or raise max_nonfinite_imu_fraction (up to 1) to run anyway.";
+    throw std::runtime_error(os.str());
   }
 
   void readTrigger(const rosbag::MessageInstance& m) {
     const auto h = m.instantiate<std_msgs::Header>();
     if (!h) throw std::runtime_error(where(m) + ": not a " + std::string(kHeaderType) + " (" + m.getDataType() + ")");
     if (pending_trigger_ns) ++stats.unused_triggers;
-    pending_trigger_ns = toNs(h->stamp);
+    const StampNs t = toNs(h->stamp);
+    if (last_trigger_ns && t < *last_trigger_ns) ++stats.triggers_out_of_order;
+    last_trigger_ns = t;
+    pending_trigger_ns = t;
   }
 
   // Takes one message from the view into the buffer. Damage shows up as a rosbag exception
@@ -423,6 +543,7 @@ struct BagReader::Impl {
       input_done = true;
       if (pending_trigger_ns) ++stats.unused_triggers;
       pending_trigger_ns.reset();
+      checkNonfiniteImu(true);
       return;
     }
     try {
@@ -489,6 +610,9 @@ BagReader::BagReader(const std::string& path, BagReaderOptions options) : impl_(
                                 std::to_string(impl_->opt.doppler_sign));
   if (!(impl_->opt.reorder_window_s >= 0.0))
     throw std::invalid_argument("rosbag source: reorder_window_s must be >= 0");
+  if (!(impl_->opt.max_nonfinite_imu_fraction >= 0.0 && impl_->opt.max_nonfinite_imu_fraction <= 1.0))
+    throw std::invalid_argument("rosbag source: max_nonfinite_imu_fraction must be in [0, 1], found " +
+                                std::to_string(impl_->opt.max_nonfinite_imu_fraction));
   impl_->open();
 }
 
@@ -504,7 +628,10 @@ double BagReader::progress() const {
   return std::clamp(f, 0.0, 1.0);
 }
 
-const BagReaderStats& BagReader::stats() const { return impl_->stats; }
+const BagReaderStats& BagReader::stats() const {
+  impl_->stats.library_log_lines = CappedLibraryLog::instance().total() - impl_->library_log_origin;
+  return impl_->stats;
+}
 const std::vector<TopicInfo>& BagReader::topics() const { return impl_->topics; }
 StampNs BagReader::bagBeginNs() const { return impl_->bag_begin_ns; }
 StampNs BagReader::bagEndNs() const { return impl_->bag_end_ns; }

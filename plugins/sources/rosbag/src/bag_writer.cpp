@@ -3,6 +3,7 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Header.h>
 
 #include <stdexcept>
 
@@ -21,7 +22,7 @@ struct BagWriter::Impl {
   std::string path;
   BagWriterOptions opt;
   rosbag::Bag bag;
-  std::uint32_t radar_seq = 0, imu_seq = 0;
+  std::uint32_t radar_seq = 0, imu_seq = 0, trigger_seq = 0;
 };
 
 BagWriter::BagWriter(const std::string& path, BagWriterOptions options) : impl_(std::make_unique<Impl>()) {
@@ -113,6 +114,36 @@ void BagWriter::write(const ImuSample& imu, std::optional<StampNs> receive_ns) {
   }
   const StampNs recv = receive_ns ? *receive_ns : imu.stamp_ns + secondsToNs(o.imu_receive_delay_s);
   impl_->bag.write(o.imu_topic, rosTime(recv), msg);
+}
+
+void BagWriter::writeRaw(const CloudView& cloud, std::optional<StampNs> receive_ns) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header.seq = impl_->radar_seq++;
+  msg.header.stamp = rosTime(cloud.stamp_ns);
+  msg.header.frame_id = cloud.frame_id.empty() ? impl_->opt.radar_frame : cloud.frame_id;
+  msg.height = cloud.height;
+  msg.width = cloud.width;
+  msg.is_bigendian = cloud.is_bigendian;
+  msg.point_step = cloud.point_step;
+  msg.row_step = cloud.row_step;
+  msg.is_dense = false;
+  for (const auto& f : cloud.fields) {
+    sensor_msgs::PointField pf;
+    pf.name = f.name;
+    pf.offset = f.offset;
+    pf.datatype = f.datatype;
+    pf.count = f.count;
+    msg.fields.push_back(pf);
+  }
+  if (cloud.data_size > 0) msg.data.assign(cloud.data, cloud.data + cloud.data_size);
+  impl_->bag.write(impl_->opt.radar_topic, rosTime(receive_ns ? *receive_ns : cloud.stamp_ns), msg);
+}
+
+void BagWriter::writeTrigger(const std::string& topic, StampNs stamp_ns, std::optional<StampNs> receive_ns) {
+  std_msgs::Header msg;
+  msg.seq = impl_->trigger_seq++;
+  msg.stamp = rosTime(stamp_ns);
+  impl_->bag.write(topic, rosTime(receive_ns ? *receive_ns : stamp_ns), msg);
 }
 
 }  // namespace rslam::bagio

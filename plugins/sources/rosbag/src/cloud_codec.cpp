@@ -106,6 +106,36 @@ Accessor requireField(const CloudView& view, const std::string& name, const char
   return resolve(view, *f, swap);
 }
 
+std::string describeOne(const FieldDesc& f) {
+  std::ostringstream os;
+  os << "'" << f.name << "'@" << f.offset << ' ' << typeName(f.datatype);
+  if (f.count != 1) os << '[' << f.count << ']';
+  return os.str();
+}
+
+// Two fields sharing bytes of a point make at least one of them garbage (a float64 z over a
+// float32 doppler reads half of each); drivers never do it on purpose, so it is an error.
+void requireDisjointFields(const CloudView& view) {
+  for (std::size_t a = 0; a < view.fields.size(); ++a) {
+    const FieldDesc& fa = view.fields[a];
+    const std::size_t sa = sizeOf(fa.datatype) * fa.count;
+    if (sa == 0) continue;  // unknown datatypes are reported when (if) the field is read
+    for (std::size_t b = a + 1; b < view.fields.size(); ++b) {
+      const FieldDesc& fb = view.fields[b];
+      const std::size_t sb = sizeOf(fb.datatype) * fb.count;
+      if (sb == 0) continue;
+      const std::size_t ea = std::size_t{fa.offset} + sa, eb = std::size_t{fb.offset} + sb;
+      if (fa.offset < eb && fb.offset < ea)
+        throw std::runtime_error("fields " + describeOne(fa) + " (bytes " + std::to_string(fa.offset) + "–" +
+                                 std::to_string(ea - 1) + ") and " + describeOne(fb) + " (bytes " +
+                                 std::to_string(fb.offset) + "–" + std::to_string(eb - 1) +
+                                 ") overlap in the point layout (point_step " + std::to_string(view.point_step) +
+                                 "; the cloud has fields " + describeFields(view.fields) +
+                                 "): the message is malformed, a value read from either would be wrong");
+    }
+  }
+}
+
 }  // namespace
 
 std::string describeFields(const std::vector<FieldDesc>& fields) {
@@ -127,6 +157,7 @@ RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, Deco
   const Accessor az = requireField(view, m.z, "z", swap);
   const Accessor ad = requireField(view, m.doppler, "doppler", swap);
   const Accessor ap = requireField(view, m.power, "power", swap);
+  requireDisjointFields(view);
 
   std::vector<std::pair<std::string, Accessor>> extras;
   for (const auto& f : view.fields) {
@@ -139,6 +170,18 @@ RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, Deco
   const std::size_t width = view.width;
   const std::size_t height = view.height;
   const std::size_t points = width * height;
+  // An empty scan is width 0 and no data; a height of 0 under a non-zero width (or data that no
+  // point accounts for) is a broken message, and decoding it as empty would feed the estimator
+  // scan after scan of nothing (an all-zero trajectory) without a word.
+  if (height == 0 && (width > 0 || view.data_size > 0))
+    throw std::runtime_error("the cloud has height 0 but width " + std::to_string(width) + " and " +
+                             std::to_string(view.data_size) +
+                             " bytes of data: a PointCloud2 has height >= 1 (1 for an unordered cloud, as radar "
+                             "drivers write), so its points are lost; the message is malformed");
+  if (points == 0 && view.data_size > 0)
+    throw std::runtime_error("the cloud declares " + std::to_string(height) + " rows × " + std::to_string(width) +
+                             " points = 0 points but carries " + std::to_string(view.data_size) +
+                             " bytes of data; the message is malformed");
   if (points > 0) {
     if (view.row_step < width * view.point_step)
       throw std::runtime_error("row_step " + std::to_string(view.row_step) + " is less than width " +

@@ -58,6 +58,12 @@ ParamSchema RosbagSource::schema() {
         "Command that rebuilds a truncated bag's index (`rosbag`, Debian package python3-rosbag): a bag without "
         "an index is reindexed into a copy under the run folder's recovered_bags/, its intact part read, then "
         "on_corrupt applies. Empty: a truncated bag fails at open.");
+  s.add("max_nonfinite_imu_fraction", 0.05, "fraction",
+        "Largest share of IMU messages with a NaN or infinite gyro, accelerometer or orientation that the run "
+        "accepts (checked from the 100th IMU message on, and at the end); more is an error. Such messages are "
+        "counted (nonfinite_imu) either way: without a finite gyro and accelerometer they are dropped, with only a "
+        "non-finite orientation they are delivered without orientation. 1 accepts any number.")
+      .range(0.0, 1.0);
   s.add("ground_truth", "", "path",
         "Ground-truth trajectory (TUM, or the dataset CSV sec, nsec, x, y, z, qx, qy, qz, qw) emitted on the "
         "ground_truth port, interleaved by stamp; empty: none.");
@@ -99,6 +105,7 @@ void RosbagSource::configure(const Params& p, Context& context) {
   o.on_corrupt = parseCorruptPolicy(p.getString("on_corrupt"));
   o.reindex_tool = p.getString("reindex_tool");
   o.recovery_dir = context.runDirectory();
+  o.max_nonfinite_imu_fraction = p.getDouble("max_nonfinite_imu_fraction");
 
   reader_ = std::make_unique<BagReader>(context.resolvePath(path), o);
 
@@ -169,6 +176,10 @@ void RosbagSource::report() {
   c("dropped_no_trigger", s.dropped_no_trigger);
   c("unused_triggers", s.unused_triggers);
   c("corrupt_bag", s.corrupt ? 1 : 0);
+  c("triggers_out_of_order", s.triggers_out_of_order);
+  c("nonfinite_imu", s.nonfinite_imu);
+  c("dropped_nonfinite_imu", s.dropped_nonfinite_imu);
+  c("library_log_lines", s.library_log_lines);
 
   std::ostringstream os;
   os << "read '" << reader_->path() << "': " << s.radar_scans << " scans (" << s.points << " points, "
@@ -183,6 +194,18 @@ void RosbagSource::report() {
       << s.dropped_no_trigger << " scans without a trigger";
     ctx_->log(LogLevel::Warn, w.str());
   }
+  if (s.triggers_out_of_order > 0)
+    ctx_->log(LogLevel::Warn, std::to_string(s.triggers_out_of_order) +
+                                  " trigger stamps were earlier than the trigger before them: the scans they stamp were "
+                                  "put back in stamp order (the sensor's order is not the bag's)");
+  if (s.nonfinite_imu > 0)
+    ctx_->log(LogLevel::Warn, std::to_string(s.nonfinite_imu) + " of " + std::to_string(s.imu_messages_read) +
+                                  " IMU messages had a NaN or infinite value (" + std::to_string(s.dropped_nonfinite_imu) +
+                                  " dropped, the others delivered without orientation)");
+  if (s.library_log_lines > kMaxLibraryLogLines)
+    ctx_->log(LogLevel::Warn, "rosbag_storage logged " + std::to_string(s.library_log_lines) + " lines while reading '" +
+                                  reader_->path() + "'; the first " + std::to_string(kMaxLibraryLogLines) +
+                                  " were printed (counter library_log_lines)");
   if (s.corrupt) ctx_->log(LogLevel::Warn, s.corrupt_message);
 }
 

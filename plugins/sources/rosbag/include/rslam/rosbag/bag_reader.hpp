@@ -27,7 +27,9 @@
 // python3-rosbag). A bag with an intact index but a damaged chunk opens, and reading stops with
 // an exception at the damaged chunk: the reader then releases what it has buffered and either
 // throws (CorruptPolicy::Error, the default: a silently shortened sequence would give plausible
-// but wrong metrics) or ends the data with `stats().corrupt` set (CorruptPolicy::Stop).
+// but wrong metrics) or ends the data with `stats().corrupt` set (CorruptPolicy::Stop). A file
+// that does not start with the ROS1 version line `#ROSBAG V2.0` (empty, random, a ROS2 .db3) is
+// refused at once as "not a ROS1 bag", without trying to repair it.
 #pragma once
 #include <rslam/message.hpp>
 #include <rslam/types.hpp>
@@ -83,6 +85,11 @@ struct BagReaderOptions {
   // Empty reindex_tool: fail at open. Empty recovery_dir: a fresh folder under the temp directory.
   std::string reindex_tool = "rosbag";
   std::string recovery_dir;
+  // IMU messages with a NaN or infinite gyro, accelerometer or orientation: counted; a sample
+  // without a finite gyro and accelerometer is dropped, one with only a non-finite orientation is
+  // delivered without orientation. More than this fraction of the IMU messages read (checked from
+  // the 100th on, and at the end) is an error: an AHRS that sends NaN otherwise goes unnoticed.
+  double max_nonfinite_imu_fraction = 0.05;
 };
 
 struct TopicInfo {
@@ -101,10 +108,23 @@ struct BagReaderStats {
   std::size_t dropped_duplicate_stamp = 0;
   std::size_t dropped_no_trigger = 0;  // StampSource::Trigger: a scan with no trigger before it
   std::size_t unused_triggers = 0;     // StampSource::Trigger: a trigger followed by no scan
+  // Trigger stamps earlier than the previous trigger's: the scans they stamp are put back in stamp
+  // order by the reorder buffer (or dropped as out of order), so the sensor order is not the bag's.
+  std::size_t triggers_out_of_order = 0;
+  std::size_t imu_messages_read = 0;         // IMU messages of the window, finite or not
+  std::size_t nonfinite_imu = 0;             // of which with a NaN/Inf (see max_nonfinite_imu_fraction)
+  std::size_t dropped_nonfinite_imu = 0;     // of which dropped (gyro or accelerometer not finite)
+  // Lines rosbag_storage and its libraries logged (console_bridge) while this bag was read; only
+  // the first kMaxLibraryLogLines of them are printed, a damaged bag can log thousands.
+  std::size_t library_log_lines = 0;
   bool corrupt = false;                // reading stopped at a damaged part of the bag
   std::string corrupt_message;
   std::string recovered_copy;  // non-empty: the bag had no index; this reindexed copy was read
 };
+
+// How many lines logged by rosbag_storage (through console_bridge) are printed per bag; the rest
+// are counted (BagReaderStats::library_log_lines) and summarised in one line.
+inline constexpr std::size_t kMaxLibraryLogLines = 5;
 
 class BagReader {
  public:

@@ -48,6 +48,13 @@ class BagWriter {
   void write(const RadarCloud& cloud, std::optional<StampNs> receive_ns = std::nullopt);
   // Orientation nullopt → all-zero quaternion with orientation_covariance[0] = -1 (ROS: unknown).
   void write(const ImuSample& imu, std::optional<StampNs> receive_ns = std::nullopt);
+  // A PointCloud2 on radar_topic exactly as `cloud` describes it (fields, height, width, steps,
+  // endianness, bytes; no transform, no check), stamped and received at cloud.stamp_ns unless
+  // receive_ns is given: other drivers' layouts, and malformed messages for the reader's tests.
+  void writeRaw(const CloudView& cloud, std::optional<StampNs> receive_ns = std::nullopt);
+  // A std_msgs/Header stamped `stamp_ns` on `topic`, as hardware-triggered sensors publish their
+  // trigger (the reader's StampSource::Trigger); received at receive_ns or the stamp.
+  void writeTrigger(const std::string& topic, StampNs stamp_ns, std::optional<StampNs> receive_ns = std::nullopt);
   void close();
 
  private:
