@@ -67,7 +67,8 @@ struct DecodedScan {
 };
 
 // Decodes an image held in memory (rows × width bytes, row-major). `what` names the image in
-// errors (a file path). Throws std::runtime_error when the width is below 12.
+// errors (a file path). Throws std::runtime_error when the width is below 12, or when a valid row
+// has an encoder value >= encoder_size (naming the row).
 DecodedScan decodePolarImage(const std::uint8_t* pixels, int rows, int width, StampNs scan_stamp_ns,
                              const PolarFormat& format, const std::string& what);
 // The image bytes of a scan: rows × (11 + bins), every row flagged valid. Throws
