@@ -26,6 +26,7 @@ namespace fs = boost::filesystem;
 namespace rslam {
 
 int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
+  std::string written_config;  // sim.yaml, removed again when the configuration is refused
   try {
     OutputFolderRules rules;
     rules.what = "sim folder";
@@ -40,6 +41,7 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
     const std::string bag = (dir / (args.world + ".bag")).string();
     const std::string config = (dir / "sim.yaml").string();
     const std::string oxford = (dir / "oxford").string();
+    written_config = config;
     {
       std::ofstream f(config);
       f << "# written by rslam sim; rerun with: rslam run " << config << "\n"
@@ -58,6 +60,7 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
     for (const auto& o : args.overrides) applyOverride(root, "nodes.data.params." + o);
     PluginRegistry registry(PluginRegistry::defaultSearchPath());
     PipelineSpec spec = buildPipeline(root, config, registry);
+    written_config.clear();  // valid: it stays beside the output it made
     RunOptions options;
     options.out_dir = (dir / "run").string();
     options.quiet = args.quiet;
@@ -116,6 +119,10 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
   } catch (const ConfigError& e) {
     err << "rslam: sim:\n";
     for (const auto& p : e.problems()) err << "  - " << p << "\n";
+    // Nothing ran: a refused sim.yaml left behind would look like a sim folder (and block a re-run).
+    boost::system::error_code ec;
+    if (!written_config.empty() && fs::remove(written_config, ec))
+      err << "rslam: sim: nothing was simulated; " << written_config << " removed\n";
     return 2;
   } catch (const std::exception& e) {
     err << "rslam: sim: " << e.what() << "\n";
