@@ -206,8 +206,8 @@ TEST(SignalsTwice, ASecondSignalQuitsAtOnceLeavingWholeLines) {
   ASSERT_TRUE(waitForLines(c, dir / "trajectory_odom.tum", 150)) << c.output();
   ASSERT_EQ(::kill(c.pid, SIGINT), 0);
   ASSERT_EQ(::kill(c.pid, SIGINT), 0);
-  // Either the second signal arrived while the run was closing (_exit) or after the handlers were
-  // restored... both times the exit code is 130 and the streamed files hold whole lines.
+  // The second arrives while the first is being handled (the flag is set): _exit(128 + SIGINT) at
+  // once, wherever the run was; the streamed files still hold whole lines.
   const int code = c.wait();
   EXPECT_EQ(code, 130) << c.output();
   expectWholeTumLines(dir / "trajectory_odom.tum");
