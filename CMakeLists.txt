@@ -18,6 +18,27 @@ endif()
 
 option(RSLAM_BUILD_TESTS "Build the tests" ON)
 option(RSLAM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(RSLAM_SANITIZE "Instrument everything (libraries, plugins, executables, tests) with ASan + UBSan" OFF)
+option(RSLAM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+
+# ASan + UBSan on the whole tree (make test-sanitize, build-asan/). Global flags rather than per
+# target: the plugins Boost.DLL loads are separate .so files, and ASan needs every one of them and
+# every executable instrumented and linked against the same runtime. No recover: a UBSan finding
+# fails the test instead of scrolling past in its log.
+if(RSLAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# The fuzz build instruments every library for libFuzzer's coverage and for ASan + UBSan; only the
+# fuzz targets themselves link the fuzzer's main (fuzz/CMakeLists.txt). Clang only, so the normal
+# g++ build never sees any of it.
+if(RSLAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RSLAM_FUZZ=ON needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Layout of the build tree mirrors the install tree, so the CLI finds its plugins the same way in
 # both: <prefix>/bin/rslam and <prefix>/lib/rslam/plugins/*.so.
@@ -62,4 +83,8 @@ if(RSLAM_BUILD_TESTS)
 endif()
 if(RSLAM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+# libFuzzer targets (make fuzz, build-fuzz/).
+if(RSLAM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -11,6 +11,7 @@ PACKAGES=(
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev librcpputils-dev librcutils-dev
   libament-index-cpp-dev python3-rosbag
   python3-matplotlib
+  clang-14 libclang-rt-14-dev  # make fuzz: libFuzzer + ASan/UBSan runtimes (fuzz/)
 )
 
 missing=()
