@@ -225,3 +225,54 @@ TEST(Degeneracy, GicpCorridorAndRoom) {
 }
 
 }  // namespace
+
+// The motion prior (MotionPrior), remapping off. In the corridor p2d's whitened residuals pull the
+// source along the axis onto the target's sample lattice — information that comes from sampling,
+// not from the walls (like the sensor-fixed sampling of a real tunnel wall); a strong prior at the
+// guess holds the axis while across it the walls still correct the guess. In a room the data
+// outweigh a weak prior that is 0.3 m off. (The spinning-mine odometry measured with the prior:
+// docs/results.md, issue #12.)
+TEST(Degeneracy, MotionPriorHoldsTheUnobservedAxisAndYieldsToTheData) {
+  for (int dof : {2, 3}) {
+    SCOPED_TRACE("dof " + std::to_string(dof));
+    const bool planar = dof == 2;
+    const Eigen::Isometry3d truth = planar ? kTrue2d : kTrue3d;
+    const Eigen::Isometry3d guess = truth * (planar ? kOffset2d : kOffset3d);
+    const auto corridor_target = planar ? sampleSurfaces2d(corridor2d(), Eigen::Isometry3d::Identity(), 1.5, 0.0, 1)
+                                        : sampleSurfaces3d(tunnel3d(), Eigen::Isometry3d::Identity(), 1.5, 0.0, 1);
+    const auto corridor_source = planar ? sampleSurfaces2d(corridor2d(), truth, 1.5, 0.0, 2)
+                                        : sampleSurfaces3d(tunnel3d(), truth, 1.5, 0.0, 2);
+    MotionPrior prior;
+    prior.T_common_source = guess;
+    // Strong along the prior's x (≈ the axis: σ_prior = σ_data / 100), nothing elsewhere.
+    prior.sqrt_information(0, 0) = 100.0;
+    const CfearRegistration reg(options(dof, Cost::PointToDistribution, false));
+    const auto free = reg.alignToTargets(corridor_source, {reg.prepareTarget(corridor_target)}, guess).result;
+    const auto held = reg.alignToTargets(corridor_source, {reg.prepareTarget(corridor_target)}, guess, &prior).result;
+    ASSERT_TRUE(free.converged);
+    ASSERT_TRUE(held.converged);
+    EXPECT_GT(std::abs(alongAxis(guess, free.T_target_source)), 0.1);
+    EXPECT_LT(std::abs(alongAxis(guess, held.T_target_source)), 0.05);
+    // Across the axis and in yaw the walls still correct the guess (0.15 m, 1° off).
+    EXPECT_LT(std::abs((truth.translation() - held.T_target_source.translation()).y()), 0.03);
+    EXPECT_LT(Eigen::AngleAxisd(truth.linear().transpose() * held.T_target_source.linear()).angle(), 0.2 * kDeg);
+
+    const auto room_target = planar ? sampleSurfaces2d(room2d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1)
+                                    : sampleSurfaces3d(room3d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
+    const auto room_source = planar ? sampleSurfaces2d(room2d(), truth, 1.0, 0.0, 2)
+                                    : sampleSurfaces3d(room3d(), truth, 1.0, 0.0, 2);
+    const Eigen::Isometry3d room_guess = truth * (planar ? pose2(0.3, 0.15, 1.0) : pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0));
+    prior.T_common_source = room_guess;
+    prior.sqrt_information.diagonal() << 0.3, 0.3, 0.3, 1.0 / (5.0 * kDeg), 1.0 / (5.0 * kDeg), 1.0 / (5.0 * kDeg);
+    const auto room = reg.alignToTargets(room_source, {reg.prepareTarget(room_target)}, room_guess, &prior).result;
+    ASSERT_TRUE(room.converged);
+    EXPECT_LT(translationError(room.T_target_source, truth), 0.05);
+  }
+  // A prior with NaN is refused, not silently used.
+  MotionPrior bad;
+  bad.sqrt_information(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  const CfearRegistration reg(options(2, Cost::PointToLine));
+  const auto target = sampleSurfaces2d(room2d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
+  EXPECT_THROW(reg.alignToTargets(target, {reg.prepareTarget(target)}, Eigen::Isometry3d::Identity(), &bad),
+               std::invalid_argument);
+}

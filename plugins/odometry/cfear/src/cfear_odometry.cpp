@@ -95,6 +95,13 @@ ParamSchema CfearOdometry::schema() {
   s.add("registration_sigma_m", 0.1, "m",
         "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
       .min(1e-9);
+  s.add("motion_prior_position_sigma_m", 0.0, "m",
+        "Standard deviation of the constant-velocity prediction's position per scan, used as a prior inside the "
+        "registration (weighed against data residuals of noise registration_sigma_m); 0: no prior (CFEAR).")
+      .min(0.0);
+  s.add("motion_prior_yaw_sigma_deg", 0.0, "deg",
+        "... and of its yaw per scan; 0: no prior on yaw. Both 0: the registration alone decides (CFEAR).")
+      .range(0.0, 180.0);
   s.add("degraded_position_sigma_m", 1.0, "m", "Position standard deviation reported for a degraded scan.").min(0.0);
   s.add("degraded_yaw_sigma_deg", 5.0, "deg", "Yaw standard deviation reported for a degraded scan.").min(0.0);
   return s;
@@ -129,6 +136,8 @@ void CfearOdometry::configure(const Params& p, Context& context) {
   registration_sigma_m_ = p.getDouble("registration_sigma_m");
   degraded_position_sigma_m_ = p.getDouble("degraded_position_sigma_m");
   degraded_yaw_sigma_rad_ = p.getAngleRad("degraded_yaw_sigma_deg");
+  prior_position_sigma_m_ = p.getDouble("motion_prior_position_sigma_m");
+  prior_yaw_sigma_rad_ = p.getAngleRad("motion_prior_yaw_sigma_deg");
 }
 
 std::vector<PortSpec> CfearOdometry::inputs() const {
@@ -252,6 +261,15 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
   bool degraded = false;
   if (have_pose_) {
     Eigen::Isometry3d guess = T_world_last_ * integrateTwist(twist_, dt_s);
+    // The prediction as a prior inside every pass (not the pass's guess): the second pass starts
+    // from the first's result but is still pulled towards what the motion model expects.
+    MotionPrior prior;
+    prior.T_common_source = guess;
+    if (prior_position_sigma_m_ > 0.0)
+      prior.sqrt_information(0, 0) = prior.sqrt_information(1, 1) = registration_sigma_m_ / prior_position_sigma_m_;
+    if (prior_yaw_sigma_rad_ > 0.0) prior.sqrt_information(5, 5) = registration_sigma_m_ / prior_yaw_sigma_rad_;
+    // Without a velocity yet the prediction is "no motion", which is no knowledge at all.
+    const bool use_prior = have_twist_ && (prior_position_sigma_m_ > 0.0 || prior_yaw_sigma_rad_ > 0.0);
     std::vector<std::shared_ptr<const TargetSet>> targets;
     bool window_pending = false;
     for (const auto& kf : window_) {
@@ -267,7 +285,7 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
         frame = buildFrame(raw, &implied);
         guess = T_world_base;
       }
-      const RegistrationResult r = registration_->alignToTargets(frame.surface_points, targets, guess).result;
+      const RegistrationResult r = registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
       if (!r.converged) {
         if (pass == 0) degraded = true;
         break;  // a failed refinement keeps the previous pass

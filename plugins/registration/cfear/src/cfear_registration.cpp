@@ -129,6 +129,58 @@ struct SpatialResidual {
   Eigen::Matrix<double, Rows, 3> A_;
 };
 
+// The motion prior's residual, planar: S₃ [R_pᵀ (t − t_p); wrap(yaw − yaw_p)].
+class PlanarPriorResidual : public ceres::SizedCostFunction<3, 3> {
+ public:
+  PlanarPriorResidual(const Pose2& prior, const Eigen::Matrix3d& S) : prior_(prior), S_(S) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* x = parameters[0];
+    const double c = std::cos(prior_.yaw_rad), s = std::sin(prior_.yaw_rad);
+    const double dx = x[0] - prior_.x_m, dy = x[1] - prior_.y_m;
+    const Eigen::Vector3d e(c * dx + s * dy, -s * dx + c * dy, std::remainder(x[2] - prior_.yaw_rad, 2.0 * M_PI));
+    Eigen::Map<Eigen::Vector3d> r(residuals);
+    r = S_ * e;
+    if (jacobians && jacobians[0]) {
+      Eigen::Matrix3d de;
+      de << c, s, 0, -s, c, 0, 0, 0, 1;
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> J(jacobians[0]);
+      J = S_ * de;
+    }
+    return true;
+  }
+
+ private:
+  Pose2 prior_;
+  Eigen::Matrix3d S_;
+};
+
+// The motion prior's residual, 3D: S [R_pᵀ (t − t_p); 2 vec(q_p⁻¹ q)] (the rotation vector to
+// first order, sign-fixed so that q and −q give the same residual).
+struct SpatialPriorResidual {
+  SpatialPriorResidual(const Eigen::Isometry3d& prior, const Eigen::Matrix<double, 6, 6>& S)
+      : t_p_(prior.translation()), q_p_(Eigen::Quaterniond(prior.linear()).normalized()), S_(S) {}
+
+  template <typename T>
+  bool operator()(const T* t, const T* q, T* out) const {
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> trans(t);
+    Eigen::Map<const Eigen::Quaternion<T>> rot(q);
+    const Eigen::Quaternion<T> qp = q_p_.cast<T>();
+    Eigen::Matrix<T, 6, 1> e;
+    e.template head<3>() = qp.conjugate() * (trans - t_p_.cast<T>());
+    const Eigen::Quaternion<T> dq = qp.conjugate() * rot;
+    const T sign = dq.w() < T(0) ? T(-1) : T(1);
+    e.template tail<3>() = T(2) * sign * dq.vec();
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(out);
+    r = S_.cast<T>() * e;
+    return true;
+  }
+
+  Eigen::Vector3d t_p_;
+  Eigen::Quaterniond q_p_;
+  Eigen::Matrix<double, 6, 6> S_;
+};
+
 // Derivative ρ'(s) of the robust loss at squared residual norm s (for the information matrix).
 double lossDerivative(Loss loss, double scale, double s) {
   switch (loss) {
@@ -311,7 +363,8 @@ class Solver {
     bool usable = false;
   };
 
-  Step solve(const Eigen::Isometry3d& T0, const std::vector<Correspondence>& corr) const {
+  Step solve(const Eigen::Isometry3d& T0, const std::vector<Correspondence>& corr,
+             const MotionPrior* prior) const {
     ceres::Problem::Options problem_options;
     problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
@@ -342,6 +395,21 @@ class Solver {
         if (c.rows == 1) f = new ceres::AutoDiffCostFunction<SpatialResidual<1>, 1, 3, 4>(new SpatialResidual<1>(c));
         else f = new ceres::AutoDiffCostFunction<SpatialResidual<3>, 3, 3, 4>(new SpatialResidual<3>(c));
         problem.AddResidualBlock(f, loss, t.data(), q.data());
+      }
+    }
+    if (prior) {
+      if (planar_) {
+        // Rows/columns x, y, yaw of the 6×6 square root.
+        const std::array<int, 3> k{0, 1, 5};
+        Eigen::Matrix3d S;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) S(r, c) = prior->sqrt_information(k[r], k[c]);
+        problem.AddResidualBlock(new PlanarPriorResidual(Pose2::fromIsometry3(prior->T_common_source), S), nullptr,
+                                 xyyaw.data());
+      } else {
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpatialPriorResidual, 6, 3, 4>(
+                                     new SpatialPriorResidual(prior->T_common_source, prior->sqrt_information)),
+                                 nullptr, t.data(), q.data());
       }
     }
     if (!planar_) problem.SetManifold(q.data(), new ceres::EigenQuaternionManifold);
@@ -428,7 +496,10 @@ class Solver {
 
 CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& source,
                                               const std::vector<std::shared_ptr<const TargetSet>>& targets,
-                                              const Eigen::Isometry3d& initial_guess_common_source) const {
+                                              const Eigen::Isometry3d& initial_guess_common_source,
+                                              const MotionPrior* prior) const {
+  if (prior && !(prior->T_common_source.matrix().allFinite() && prior->sqrt_information.allFinite()))
+    throw std::invalid_argument("CFEAR registration: the motion prior has non-finite values");
   for (const auto& t : targets)
     if (!t || t->dof() != options_.dof)
       throw std::invalid_argument("CFEAR registration: a target set is null or was prepared for another dof");
@@ -469,7 +540,7 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
       out.stop_reason = have_estimate ? "too_few_correspondences" : "no_correspondences";
       break;
     }
-    const auto step = solver.solve(T, corr);
+    const auto step = solver.solve(T, corr, prior);
     rec.cost = step.cost;
     rec.inner_iterations = step.iterations;
     out.inner_iterations += step.iterations;

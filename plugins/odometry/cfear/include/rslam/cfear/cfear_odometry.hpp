@@ -90,6 +90,8 @@ class CfearOdometry : public Odometry {
   double registration_sigma_m_ = 0.1;
   double degraded_position_sigma_m_ = 1.0;
   double degraded_yaw_sigma_rad_ = 0.1;
+  double prior_position_sigma_m_ = 0.0;  // 0: no motion prior inside the registration
+  double prior_yaw_sigma_rad_ = 0.0;
 
   // State.
   bool have_pose_ = false;

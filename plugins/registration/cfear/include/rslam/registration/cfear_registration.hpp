@@ -111,6 +111,18 @@ struct CfearResult {
   std::string stop_reason;
 };
 
+// A Gaussian prior on the solution (a motion model's prediction): the residual
+// S · [R_pᵀ (t − t_p); θ] with θ the rotation vector of R_pᵀ R, both in the prior pose's frame
+// ([x y z roll pitch yaw] layout; dof 2 uses rows/columns x, y, yaw), added to the data terms
+// without a robust loss. Unlike solution remapping it needs no threshold: where the geometry
+// constrains a direction the data outweigh it, where it hardly does (a tunnel's axis, or the
+// screw motion along a curved tunnel that no single-block analysis flags) the prior holds the
+// prediction. S is in the units of a unit-weight data residual (metres): S = σ_data / σ_prior.
+struct MotionPrior {
+  Eigen::Isometry3d T_common_source = Eigen::Isometry3d::Identity();
+  Eigen::Matrix<double, 6, 6> sqrt_information = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
 class CfearRegistration {
  public:
   explicit CfearRegistration(RegistrationOptions options = {});
@@ -124,7 +136,8 @@ class CfearRegistration {
   // of each target. Returns T_common_source.
   CfearResult alignToTargets(const std::vector<SurfacePoint>& source,
                              const std::vector<std::shared_ptr<const TargetSet>>& targets,
-                             const Eigen::Isometry3d& initial_guess_common_source) const;
+                             const Eigen::Isometry3d& initial_guess_common_source,
+                             const MotionPrior* prior = nullptr) const;
 
   // Pairwise: T_target_source.
   CfearResult align(const std::vector<SurfacePoint>& source, const std::vector<SurfacePoint>& target,
