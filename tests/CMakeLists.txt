@@ -22,6 +22,11 @@ else()
   message(STATUS "rslam tests: no real data found (tried ${_rslam_shared_candidates}); real-bag tests will skip")
 endif()
 
+# The decoder and evaluation tests: label `sanitize`, the subset CI runs under ASan + UBSan. None
+# needs rslam_framework, whose ASan build alone would add ~10 min to CI
+# (make test-sanitize SANITIZE_SUBSET=1, see .ci/run); make test-sanitize alone runs everything.
+set(RSLAM_SANITIZE_SUBSET test_eval test_rosbag test_oxford_polar test_fuzz_regressions)
+
 # rslam_add_test(<name> SOURCES <src>... [LINK <lib>...])
 function(rslam_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
@@ -35,7 +40,11 @@ function(rslam_add_test name)
     RSLAM_PLUGIN_DIR="${RSLAM_PLUGIN_OUTPUT_DIR}")
   rslam_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  set(_labels)
+  if(name IN_LIST RSLAM_SANITIZE_SUBSET)
+    set(_labels PROPERTIES LABELS sanitize)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 ${_labels})
 endfunction()
 
 file(GLOB RSLAM_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -45,3 +54,12 @@ foreach(dir ${RSLAM_TEST_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The test binaries of the `sanitize` label, built alone by make test-sanitize SANITIZE_SUBSET=1.
+set(_subset_targets)
+foreach(t ${RSLAM_SANITIZE_SUBSET})
+  if(TARGET ${t})
+    list(APPEND _subset_targets ${t})
+  endif()
+endforeach()
+add_custom_target(rslam_sanitize_subset DEPENDS ${_subset_targets})

@@ -203,6 +203,9 @@ RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, Deco
   const Eigen::Isometry3f T = options.T_base_sensor.cast<float>();
   const bool identity = options.T_base_sensor.isApprox(Eigen::Isometry3d::Identity(), 0.0);
   const float sign = static_cast<float>(options.doppler_sign);
+  // Width 0 under any height is an empty cloud: walking its rows would offset a null `data`
+  // (undefined behaviour, found by fuzz_cloud_codec) up to 2^32 times for nothing.
+  if (points == 0) return cloud;
   std::size_t dropped = 0;
   for (std::size_t r = 0; r < height; ++r) {
     const std::uint8_t* row = view.data + r * static_cast<std::size_t>(view.row_step);

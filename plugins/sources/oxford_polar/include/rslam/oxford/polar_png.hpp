@@ -33,7 +33,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,7 +60,16 @@ inline std::uint8_t quantizePower(float power) {
   return power > 0.0f ? (power < 255.0f ? static_cast<std::uint8_t>(power + 0.5f) : std::uint8_t{255}) : std::uint8_t{0};
 }
 std::int64_t toMicroseconds(StampNs stamp_ns);  // nearest µs
-inline StampNs fromMicroseconds(std::int64_t stamp_us) { return stamp_us * 1000; }
+// µs → ns. Throws std::range_error (a runtime_error) beyond what int64 ns holds (±292 years from
+// 1970): the µs come from files (PNG rows, CSV columns), and a damaged one overflowed the
+// multiplication (undefined behaviour, found by fuzz_polar_png and fuzz_oxford_text).
+inline StampNs fromMicroseconds(std::int64_t stamp_us) {
+  constexpr std::int64_t kLimit = std::numeric_limits<std::int64_t>::max() / 1000;
+  if (stamp_us > kLimit || stamp_us < -kLimit)
+    throw std::range_error("timestamp " + std::to_string(stamp_us) +
+                           " us is out of range (more than 292 years from 1970); the file is damaged");
+  return stamp_us * 1000;
+}
 
 struct DecodedScan {
   PolarScan scan;                // valid rows only
