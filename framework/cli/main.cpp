@@ -10,6 +10,7 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "rslam/framework/commands.hpp"
@@ -75,7 +76,9 @@ int main(int argc, char** argv) {
   auto* sim = app.add_subcommand("sim", "Write a simulated sequence as a ROS1 bag (Mine-and-Forest layout) + ground truth");
   sim->add_option("world", sim_args.world, "forest | mine | small")->required()->check(CLI::IsMember({"forest", "mine", "small"}));
   sim->add_option("--out", sim_args.out_dir, "Output folder")->required();
-  sim->add_option("--seed", sim_args.seed, "Simulator seed (default 1)");
+  // Checked here, not by the generated sim.yaml, so that the error names what the user typed.
+  sim->add_option("--seed", sim_args.seed, "Simulator seed (default 1; -1: derived from the run seed)")
+      ->check(CLI::Range(std::int64_t{-1}, std::numeric_limits<std::int64_t>::max()));
   sim->add_option("--set", sim_args.overrides, "Simulator parameter: key=value (see rslam plugins describe source.sim)");
   sim->add_flag("--spinning", sim_args.spinning,
                 "Also simulate the spinning radar and write OUT/oxford (Oxford Radar RobotCar polar PNGs + ground truth)");
@@ -106,6 +109,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 reports an unknown first word as "A subcommand is required": name the word and the
+    // subcommands instead.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string names;
+      for (const auto* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "rslam: unknown subcommand '" << argv[1] << "'; subcommands: " << names
+                << " (rslam --help for more)\n";
+      return 2;
+    }
     return app.exit(e) == 0 ? 0 : 2;
   }
 

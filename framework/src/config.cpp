@@ -280,7 +280,11 @@ void mergeInto(ConfigNode& base, const ConfigNode& overlay, bool is_nodes_list) 
 
 void applyOverride(ConfigNode& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
-  const std::string origin = "--set " + assignment;
+  // Messages quote the override; a 100 000-character one is shown by its start and length.
+  const std::string origin =
+      "--set " + (assignment.size() <= 120 ? assignment
+                                           : assignment.substr(0, 80) + "... (" + std::to_string(assignment.size()) +
+                                                 " characters)");
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(origin + ": expected path=value, e.g. --set nodes.odom.params.keyframe_distance_m=2.0");
   const std::string path = assignment.substr(0, eq);

@@ -58,13 +58,18 @@ bool parseInt(const std::string& s, std::int64_t& out) {
   return errno == 0;
 }
 // YAML 1.2 floats: [sign] (digits [. digits] | . digits) [e|E [sign] digits], and .inf / .Inf /
-// .INF with an optional sign. .nan is never a valid parameter value; a literal too large for a
-// double (it would read as inf) is refused rather than silently made infinite.
+// .INF with an optional sign, and .nan / .NaN / .NAN. They parse (so that the caller can say
+// "expected a finite number" rather than "not a number"); a literal too large for a double reads
+// as infinite, so it is refused by the same check rather than silently made infinite.
 bool parseDouble(const std::string& s, double& out) {
   std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
   const std::string body = s.substr(i);
   if (body == ".inf" || body == ".Inf" || body == ".INF") {
     out = (s[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (i == 0 && (body == ".nan" || body == ".NaN" || body == ".NAN")) {
+    out = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
   std::size_t digits = 0;
@@ -82,9 +87,10 @@ bool parseDouble(const std::string& s, double& out) {
     if (exponent_digits == 0) return false;
   }
   if (i != s.size()) return false;
-  errno = 0;
   out = std::strtod(s.c_str(), nullptr);
-  return std::isfinite(out) && errno != ERANGE;
+  // Overflow gives ±HUGE_VAL (infinite): the caller's finiteness check names it. Underflow gives
+  // the nearest representable value (0 or a denormal), which is what the literal means.
+  return true;
 }
 bool parseBool(const std::string& s, bool& out) {
   if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
@@ -149,8 +155,14 @@ ConfigNode toConfigNode(const ParamValue& v) {
 std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue& out, const std::string& where_prefix,
                          std::vector<std::string>& problems, PluginRegistry& registry) {
   const std::string expected = std::string("expected ") + toString(spec.type);
+  // A value quoted back in full could be 100 000 characters: show its start and its length.
+  auto shown = [](const std::string& v) {
+    return v.size() <= 80 ? v : v.substr(0, 60) + "...' (" + std::to_string(v.size()) + " characters)";
+  };
   auto scalarOnly = [&](const char* what) -> std::string {
-    return expected + ", found " + n.typeName() + (n.isScalar() ? " '" + n.scalar + "'" : "") + what;
+    const std::string v = n.isScalar() ? shown(n.scalar) : "";
+    return expected + ", found " + n.typeName() + (n.isScalar() ? " '" + v + (n.scalar.size() <= 80 ? "'" : "") : "") +
+           what;
   };
   switch (spec.type) {
     case ParamType::Bool: {
@@ -171,7 +183,10 @@ std::string convertValue(const ConfigNode& n, const ParamSpec& spec, ParamValue&
       double d;
       if (!n.isScalar() || n.quoted || !parseDouble(n.scalar, d)) return scalarOnly("");
       // Every parameter is a finite quantity: YAML's .inf parses, and is refused here by name.
-      if (!std::isfinite(d)) return "expected a finite number, found " + n.scalar;
+      if (!std::isfinite(d))
+        return "expected a finite number, found " + n.scalar + (std::isinf(d) && n.scalar[0] != '.' && n.scalar[1] != '.'
+                                                                   ? " (too large for a double)"
+                                                                   : "");
       if (!checkRange(d, spec)) return "value " + n.scalar + " is out of range " + describeRange(spec);
       out = d;
       return "";
@@ -424,6 +439,13 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
     pn.name = name->scalar;
     invalid_names.insert(pn.name);  // until it passes every check below
     const std::string ctx = "node '" + pn.name + "'";
+    // Names become file names, CSV columns and log prefixes: a generous cap, said in the error.
+    constexpr std::size_t kMaxNodeName = 128;
+    if (pn.name.size() > kMaxNodeName) {
+      problems.push_back(where(*name) + ": node '" + pn.name.substr(0, 32) + "...': expected a name of at most " +
+                         std::to_string(kMaxNodeName) + " characters, found " + std::to_string(pn.name.size()));
+      continue;
+    }
     if (!isIdentifier(pn.name))
       problems.push_back(where(*name) + ": " + ctx + ": names may use letters, digits and '_' only");
     if (by_name.count(pn.name)) {

@@ -40,6 +40,15 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
   t.poses = readTrajectory(path, t.format);
   if (t.poses.empty())
     throw InputError(path + ": expected at least one pose in the " + role + " trajectory, found none");
+  // Association assumes time order; a file whose stamps go back (two files concatenated, a
+  // clock reset) would be matched pose by pose to the wrong ground truth without a word.
+  for (std::size_t i = 1; i < t.poses.size(); ++i)
+    if (t.poses[i].stamp_ns <= t.poses[i - 1].stamp_ns)
+      throw InputError(path + ": expected strictly increasing timestamps in the " + role + " trajectory, found pose " +
+                       std::to_string(i + 1) + " at t=" + formatStampSeconds(t.poses[i].stamp_ns) + " s after t=" +
+                       formatStampSeconds(t.poses[i - 1].stamp_ns) + " s (" +
+                       (t.poses[i].stamp_ns == t.poses[i - 1].stamp_ns ? "a duplicate" : "going back") +
+                       "); sort the file or split it");
   return t;
 }
 

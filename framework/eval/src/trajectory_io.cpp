@@ -46,6 +46,11 @@ std::string_view dataPart(const std::string& line) {
   return trim(s);
 }
 
+// A UTF-8 byte-order mark some editors put before the first line is not part of the data.
+void stripByteOrderMark(std::string& line, std::size_t line_number) {
+  if (line_number == 1 && line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
+}
+
 std::vector<std::string_view> splitWhitespace(std::string_view s) {
   std::vector<std::string_view> tokens;
   std::size_t i = 0;
@@ -247,6 +252,7 @@ void forEachDataLine(std::istream& in, const std::string& source_name, Row&& row
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    stripByteOrderMark(line, line_number);
     const std::string_view data = dataPart(line);
     if (!data.empty()) row(data, where(source_name, line_number));
   }
@@ -364,6 +370,7 @@ std::string detectTrajectoryFormat(const std::string& path) {
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    stripByteOrderMark(line, line_number);
     const std::string_view data = dataPart(line);
     if (data.empty()) continue;
     if (data.find(',') != std::string_view::npos) return "csv";
