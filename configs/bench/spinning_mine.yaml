@@ -1,13 +1,14 @@
 # Spinning radar (CFEAR odometry + TBV loop closure) in the simulated mine, half route, seed 202.
-# No spinning-radar models were trained in the mine: the forest's (seed 101,
-# scripts/train-spinning-models.sh) are used as they are — a test of transfer between
-# environments, with the mine's opposite-direction revisits as the trap.
+# Row spinning_tbv uses the forest's models (seed 101, scripts/train-spinning-models.sh) as they
+# are — a test of transfer between environments, with the mine's opposite-direction revisits as
+# the trap; row spinning_tbv_mine is the mine's own configuration and models.
 # Run: rslam bench configs/bench/spinning_mine.yaml --out runs/bench/spinning_mine
 rslam_suite: 1
 name: spinning_mine
 pipelines:
   - { name: spinning_tbv, config: ../spinning/tbv.yaml }
-  # Mine models (seed 101) and degeneracy handling in the odometry (docs/results.md, issue #12).
+  # Mine models (seed 101), degeneracy handling and 0.75 m surface points in the odometry
+  # (docs/results.md, issue #12).
   - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml }
 sequences:
   - name: mine_half_seed202

@@ -1,7 +1,7 @@
 # TBV SLAM for spinning radar in the simulated mine, with the mine's models (seed 101,
 # scripts/train-spinning-models.sh) and CFEAR odometry that keeps the motion prior along tunnel
 # axes where less than 5 % of the registration's constraint lies (degeneracy_threshold, chosen
-# on seed 101). Half route, held-out seed 202:
+# on seed 101) and fits surface points over 0.75 m. Half route, held-out seed 202:
 #   build/bin/rslam run configs/spinning/tbv_mine.yaml --out runs/spinning_mine
 include: tbv.yaml
 pipeline: spinning_tbv_mine
@@ -9,8 +9,15 @@ nodes:
   - name: data
     params: { world: mine, seed: 202, route_length_scale: 0.5 }
   - name: odom
-    params: { degeneracy_threshold: 0.05 }
+    # Surface points over 0.75 m, not CFEAR's 3 m: a 3 m fit averages the rough walls flat, and the
+    # tunnel's axis is then constrained only by the sensor-fixed sampling of the walls, which pulls
+    # the scan back onto the keyframe (drift, half route: 15.5 % / 27.0 % at 3 m, 5.9 % / 7.2 % at
+    # 0.75 m on seeds 101 / 102; docs/results.md, issue #12).
+    params: { degeneracy_threshold: 0.05, surface_radius_m: 0.75 }
   - name: loops
     params:
+      # No false candidate of the training run (seed 101) scored above 0.941: the larger of that,
+      # rounded up, and the paper's 0.9 (the rule of configs/radar4d/tbv_mine.yaml).
+      threshold: 0.95
       alignment_classifier: { params: { model: ../../models/spinning/mine/alignment_cfear.yaml } }
       verifier: { params: { model: ../../models/spinning/mine/loop_verifier.yaml } }

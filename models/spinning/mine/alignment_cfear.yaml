@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [C_f, C_o, C_a]
-coefficients: [-2.2926562247758864, 0.054599226509676586, -0.0071160894763595984]
-intercept: 1.854508094455702
-mean: [3.12479862991573, 26.249153362360911, 39.081761006289305]
-std: [2.0531626711476934, 8.0306626741404958, 4.0110725471526196]
+coefficients: [-0.71958980824674879, 0.019833317429672672, -0.0052328227196288763]
+intercept: 1.6644729729410352
+mean: [10.054203059080718, 83.930897198919382, 114.50184842883549]
+std: [6.6188168794107618, 20.01864769801962, 11.138764981266778]
 standardized:
-  coefficients: [-4.7071961784842458, 0.43846797036820201, -0.028543151141707645]
-  intercept: -4.1545067736874319
+  coefficients: [-4.7628331690755346, 0.39703619430760922, -0.058287182462579315]
+  intercept: -4.504968826011253
 training:
-  origin: "rslam train alignment configs/spinning/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.odom.params.degeneracy_threshold=0.05 (6201 samples, training AUROC 0.947345)"
-  samples: 6201
-  positives: 477
-  negatives: 5724
-  date_utc: "2026-12-15T06:07:15Z"
+  origin: "rslam train alignment configs/spinning/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 --set nodes.data.params.route_length_scale=0.5 --set nodes.odom.params.degeneracy_threshold=0.05 --set nodes.odom.params.surface_radius_m=0.75 (7033 samples, training AUROC 0.950060)"
+  samples: 7033
+  positives: 541
+  negatives: 6492
+  date_utc: "2026-12-15T09:41:28Z"
