@@ -3,7 +3,10 @@
 #   make:    inputs written first — text (YAML escapes allowed), random_bytes + seed, a copy
 #            `from` a file (${REAL_BAG}: the real TI recording; the case skips when it is absent),
 #            then `truncate` to N bytes and/or `flip_every` N bytes from `flip_from`; or a directory
-#            or `prefix` + `repeat` × `count` + `suffix`
+#            or `prefix` + `repeat` × `count` + `suffix`; or `tool: <kind>`: bad data inside a valid
+#            container (a bag, an Oxford folder) written by make_bad_input.cpp with the readers' own
+#            writers (`build/tests/make_bad_input` lists the kinds; the case skips when this build
+#            lacks the writer's library)
 #   args:    the rslam command line (${SRC}: the repository; ${REPEAT:c:n}: c written n times)
 #   exit:    the expected exit code (0 ok, 1 run failed, 2 bad input/config)
 #   message: fragments that must all appear in the output; absent: fragments that must not
@@ -1157,6 +1160,208 @@ cases:
   exit: 1
   message:
   - start
+# Bad data inside well-formed bags (make_bad_input writes them with the rosbag plugin's
+# BagWriter in the TI recording's layout, so the real TI config reads them with only `path`
+# changed). The first case is their control: the same scene without a fault reads cleanly.
+- name: bag_tool_scene_reads_cleanly
+  make:
+  - file: scene.bag
+    tool: scene
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=scene.bag
+  - --out
+  - o
+  - --no-plot
+  exit: 0
+  message:
+  - 'scene.bag'': 30 scans (720 points, 0 empty), 300 IMU samples'
+  - 30 scans, 3.0 s, 2.9 m
+  - 30 poses
+- name: bag_fields_overlap
+  make:
+  - file: overlap.bag
+    tool: overlapping_fields
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=overlap.bag
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - ${BIN}/tests/bad_input/bag_fields_overlap/overlap.bag'
+  - topic '/ti_mmwave/radar_scan_pcl'
+  - fields 'z'@8 float64 (bytes 8–15) and 'intensity'@12 float32 (bytes 12–15) overlap
+- name: bag_cloud_height_zero_with_data
+  make:
+  - file: height0.bag
+    tool: height_zero
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=height0.bag
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - ${BIN}/tests/bad_input/bag_cloud_height_zero_with_data/height0.bag'
+  - topic '/ti_mmwave/radar_scan_pcl'
+  - height 0 but width 4 and 80 bytes of data
+- name: bag_imu_all_nan_ahrs
+  make:
+  - file: nan_imu.bag
+    tool: nan_imu
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=nan_imu.bag
+  - --set
+  - nodes.odom.params.orientation_source=ahrs
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - nan_imu.bag', topic '/sensor_platform/imu'
+  - 100 of the first 100 IMU messages (100.00 %) have a NaN or infinite gyro, accelerometer or orientation
+  - (100 without a finite gyro and accelerometer)
+  - more than max_nonfinite_imu_fraction 0.05
+- name: bag_ahrs_orientation_all_nan
+  make:
+  - file: nan_q.bag
+    tool: nan_orientation
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=nan_q.bag
+  - --set
+  - nodes.odom.params.orientation_source=ahrs
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - nan_q.bag', topic '/sensor_platform/imu'
+  - 100 of the first 100 IMU messages (100.00 %)
+  - (0 without a finite gyro and accelerometer)
+  - max_nonfinite_imu_fraction 0.05
+# Accepted on request: the run completes and the source warns. Current behaviour, reported: the
+# odometry (orientation_source ahrs) then holds its initial orientation for all 30 scans and says
+# nothing (counter odom.scans_without_imu 30 in metrics.json only), though the gyro is finite.
+- name: bag_ahrs_orientation_all_nan_accepted
+  make:
+  - file: nan_q.bag
+    tool: nan_orientation
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=nan_q.bag
+  - --set
+  - nodes.odom.params.orientation_source=ahrs
+  - --set
+  - nodes.data.params.max_nonfinite_imu_fraction=1
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 0
+  message:
+  - 300 of 300 IMU messages had a NaN or infinite value (0 dropped, the others delivered without orientation)
+  - 30 poses
+- name: bag_trigger_stamps_out_of_order
+  make:
+  - file: triggers.bag
+    tool: triggers_out_of_order
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=triggers.bag
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 0
+  message:
+  - 2 trigger stamps were earlier than the trigger before them
+  - put back in stamp order
+  - 30 poses
+# NaN points are dropped and counted, the empty scan and the all-NaN scan become degraded poses
+# (velocity held: the 2.9 m of the fault-free scene), never a NaN pose.
+- name: bag_nan_points_and_empty_scans
+  make:
+  - file: nan_points.bag
+    tool: nan_points_empty_scan
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=nan_points.bag
+  - --out
+  - o
+  - --no-plot
+  exit: 0
+  message:
+  - 'nan_points.bag'': 30 scans (580 points, 2 empty)'
+  - dropped 116 non-finite points
+  - 30 scans, 3.0 s, 2.9 m
+  - 30 poses
+  absent:
+  - nan m
+# 1.5 s without IMU messages. Current behaviour, reported: the run succeeds with the orientation
+# held across the gap, and the terminal says nothing of it (counter odom.imu_gap_scans 14 in
+# metrics.json only); the info line's IMU count is the only trace.
+- name: bag_imu_gap
+  make:
+  - file: gap.bag
+    tool: imu_gap
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=gap.bag
+  - --out
+  - o
+  - --no-plot
+  exit: 0
+  message:
+  - 'gap.bag'': 30 scans (720 points, 0 empty), 150 IMU samples'
+  - 30 poses
+# Header stamps: one scan 0.25 s early (re-sorted within reorder_window_s), one 1.2 s early
+# (dropped), one duplicating the scan before (dropped); both drops counted and warned about.
+- name: bag_radar_stamps_out_of_order
+  make:
+  - file: order.bag
+    tool: radar_out_of_order
+  args:
+  - run
+  - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=order.bag
+  - --set
+  - nodes.data.params.stamp_source=header
+  - --out
+  - o
+  - --no-plot
+  exit: 0
+  message:
+  - 'order.bag'': 28 scans'
+  - 1 messages later than reorder_window_s, 1 duplicate stamps
+  - 28 poses
 - name: oxford_missing_folder
   args:
   - run
@@ -1210,6 +1415,44 @@ cases:
   exit: 1
   message:
   - ox
+# Bad data inside well-formed Oxford folders (make_bad_input: the plugin's FolderWriter and PNG
+# encoder, then one byte edited).
+- name: oxford_encoder_beyond_a_turn
+  make:
+  - file: ox
+    tool: oxford_encoder_overflow
+  args:
+  - run
+  - ${SRC}/configs/spinning/oxford_odometry.yaml
+  - --set
+  - nodes.data.params.folder=ox
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - ${BIN}/tests/bad_input/oxford_encoder_beyond_a_turn/ox/radar/1547131046603776.png'
+  - row 7 (counting from 0) has encoder value 6000, expected 0 to 5599
+  - encoder_size 5600
+- name: oxford_mostly_invalid_rows
+  make:
+  - file: ox
+    tool: oxford_mostly_invalid
+  args:
+  - run
+  - ${SRC}/configs/spinning/oxford_odometry.yaml
+  - --set
+  - nodes.data.params.folder=ox
+  - --out
+  - o
+  - --quiet
+  - --no-plot
+  exit: 1
+  message:
+  - 3990 of the 4000 rows of the first 10 scans (99.75 %) are flagged invalid
+  - more than max_invalid_row_fraction 0.50
+  - ${BIN}/tests/bad_input/oxford_mostly_invalid_rows/ox/radar/
 - name: bench_missing_suite
   args:
   - bench

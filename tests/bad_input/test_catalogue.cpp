@@ -17,6 +17,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct MakeStep {
   long random_bytes = -1;  // or write this many pseudo-random bytes
   unsigned seed = 1;
   bool directory = false;  // or make a directory
+  std::string tool;        // or run `make_bad_input <tool> <file>` (bad data in a valid container)
 };
 
 struct Case {
@@ -111,6 +113,7 @@ std::vector<Case> loadCases() {
       if (m["random_bytes"]) s.random_bytes = m["random_bytes"].as<long>();
       if (m["seed"]) s.seed = m["seed"].as<unsigned>();
       if (m["directory"]) s.directory = m["directory"].as<bool>();
+      if (m["tool"]) s.tool = m["tool"].as<std::string>();
       k.needs_real_bag = k.needs_real_bag || s.from.find("${REAL_BAG}") != std::string::npos;
       k.make.push_back(s);
     }
@@ -120,12 +123,36 @@ std::vector<Case> loadCases() {
   return cases;
 }
 
-void make(const MakeStep& s, const fs::path& dir) {
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The tool's exit code for a kind whose writer library this build lacks.
+constexpr int kToolUnsupported = 77;
+
+// Makes one input; returns why the case must be skipped (empty: made). A failure of the tool is
+// a failed case, with the tool's message.
+std::string make(const MakeStep& s, const fs::path& dir) {
   const fs::path path = dir / s.file;
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
   if (s.directory) {
     fs::create_directories(path);
-    return;
+    return "";
+  }
+  if (!s.tool.empty()) {
+    const std::string cmd = quote(RSLAM_MAKE_BAD_INPUT) + " " + quote(s.tool) + " " + quote(path.string()) + " 2>&1";
+    std::string text;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) throw std::runtime_error("cannot run " + cmd);
+    std::array<char, 4096> buf{};
+    while (fgets(buf.data(), buf.size(), p)) text += buf.data();
+    const int status = pclose(p);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == kToolUnsupported) return text;
+    if (code != 0) throw std::runtime_error(cmd + " failed (exit " + std::to_string(code) + "): " + text);
+    return "";
   }
   if (!s.from.empty()) {
     fs::copy_file(expand(s.from), path, fs::copy_options::overwrite_existing);
@@ -153,12 +180,7 @@ void make(const MakeStep& s, const fs::path& dir) {
       f.put(static_cast<char>(~c));
     }
   }
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+  return "";
 }
 
 class Catalogue : public ::testing::TestWithParam<Case> {};
@@ -169,7 +191,15 @@ TEST_P(Catalogue, FailsCleanly) {
   const fs::path dir = fs::path(RSLAM_BINARY_DIR) / "tests" / "bad_input" / c.name;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const auto& s : c.make) make(s, dir);
+  for (const auto& s : c.make) {
+    std::string skip;
+    try {
+      skip = make(s, dir);
+    } catch (const std::exception& e) {
+      FAIL() << "making " << s.file << ": " << e.what();
+    }
+    if (!skip.empty()) GTEST_SKIP() << skip;
+  }
   // A 4 GB address-space limit turns a runaway allocation into a failed case, not a dead machine;
   // `timeout` turns a hang into exit 124.
   std::string cmd = "cd " + quote(dir.string()) + " && ulimit -v 4000000 && timeout " + std::to_string(c.timeout_s) +
