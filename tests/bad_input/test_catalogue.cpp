@@ -202,8 +202,14 @@ TEST_P(Catalogue, FailsCleanly) {
   }
   // A 4 GB address-space limit turns a runaway allocation into a failed case, not a dead machine;
   // `timeout` turns a hang into exit 124.
-  std::string cmd = "cd " + quote(dir.string()) + " && ulimit -v 4000000 && timeout " + std::to_string(c.timeout_s) +
-                    " " + quote(RSLAM_CLI);
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan reserves terabytes of shadow address space, which an address-space limit refuses.
+  const std::string limit = "";
+#else
+  const std::string limit = "ulimit -v 4000000 && ";
+#endif
+  std::string cmd = "cd " + quote(dir.string()) + " && " + limit + "timeout " + std::to_string(c.timeout_s) + " " +
+                    quote(RSLAM_CLI);
   for (const auto& a : c.args) cmd += " " + quote(expand(a));
   cmd += " < /dev/null 2>&1";
   std::string text;

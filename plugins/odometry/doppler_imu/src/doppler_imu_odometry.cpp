@@ -271,9 +271,27 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
     rate_known = true;
   } else if (q.status == OrientationStatus::Gap) {
     ctx.count("imu_gap_scans");
+    // A gap is worth a word: a turn during it is missing from the pose. Once per gap, bounded.
+    constexpr int kMaxGapWarnings = 10;
+    if (!in_imu_gap_ && imu_gap_warnings_ < kMaxGapWarnings) {
+      ++imu_gap_warnings_;
+      ctx.log(LogLevel::Warn, "IMU gap at the scan of t=" + std::to_string(nsToSeconds(t_ns)) +
+                                  " s: no IMU sample within max_imu_gap_s (" + std::to_string(nsToSeconds(max_imu_gap_ns_)) +
+                                  " s); the orientation is held from the previous scan until the IMU returns (a turn "
+                                  "during the gap is missing; counter imu_gap_scans" +
+                                  (imu_gap_warnings_ == kMaxGapWarnings ? ", further gaps only counted)" : ")"));
+    }
+    in_imu_gap_ = true;
   } else {
     ctx.count("scans_without_imu");
+    if (!warned_without_imu_) {
+      warned_without_imu_ = true;
+      ctx.log(LogLevel::Warn, "scan at t=" + std::to_string(nsToSeconds(t_ns)) +
+                                  " s has no IMU orientation (no IMU sample yet, or none usable): the orientation is "
+                                  "held (counter scans_without_imu has the total)");
+    }
   }
+  if (q.status == OrientationStatus::Ok) in_imu_gap_ = false;
 
   const std::uint64_t seed = mixSeed(ctx.seed() + scan_index_);
   ++scan_index_;

@@ -56,6 +56,11 @@ class DopplerImuOdometry : public Odometry {
   bool surface_points_enabled_ = true;
   surface::SurfacePointOptions surface_options_;
   StampNs max_imu_gap_ns_ = 0;
+  // Warnings about scans without a usable IMU orientation: one per gap (at most kMaxGapWarnings),
+  // one for scans without any IMU; the counters in metrics.json have the totals.
+  bool in_imu_gap_ = false;
+  int imu_gap_warnings_ = 0;
+  bool warned_without_imu_ = false;
   bool motion_prior_ = true;
   double motion_prior_gate_mps_ = 0.2;
   double motion_prior_max_accel_mps2_ = 2.0;
