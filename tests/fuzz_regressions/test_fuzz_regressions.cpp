@@ -77,9 +77,8 @@ TEST(FuzzRegression, FileNameStampOverflowIsAnError) {
 // fuzz_bag_reader: the bag's file header record is 69 bytes, but its first field claims 261892
 // bytes. ros::Header::parse (Debian's roscpp_core, called by rosbag_storage's Bag::open) copies
 // the claimed length: an ASan heap-buffer-overflow read inside the library, before rslam sees any
-// of it. DISABLED_ until BagReader checks record and field lengths against the file before
-// handing it to rosbag_storage (reported in docs/testing.md); enabling it is that fix's test.
-TEST(FuzzRegression, DISABLED_BagHeaderFieldLongerThanHeaderIsAnError) {
+// of it. BagReader now walks the record layout against the file before rosbag_storage opens it.
+TEST(FuzzRegression, BagHeaderFieldLongerThanHeaderIsAnError) {
   std::string bag = "#ROSBAG V2.0\n";
   auto put32 = [&](std::uint32_t v) {
     for (int b = 0; b < 4; ++b) bag.push_back(static_cast<char>(v >> (8 * b)));
@@ -104,7 +103,14 @@ TEST(FuzzRegression, DISABLED_BagHeaderFieldLongerThanHeaderIsAnError) {
   }
   rslam::bagio::BagReaderOptions options;
   options.reindex_tool.clear();
-  EXPECT_THROW(rslam::bagio::BagReader(path.string(), options), std::runtime_error);
+  try {
+    rslam::bagio::BagReader reader(path.string(), options);
+    ADD_FAILURE() << "a bag whose header field overruns its header was opened";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is damaged: the record at byte 13: a header field claims 261892 bytes"),
+              std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove(path);
 }
 

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <iomanip>
 #include <iostream>
 #include <iterator>
@@ -191,6 +192,113 @@ std::string notABagReason(const std::string& path, std::uintmax_t size) {
   return why;
 }
 
+// rosbag_storage trusts the lengths a bag declares: ros::Header::parse copies as many bytes as a
+// header field claims (a heap over-read inside Bag::open on a damaged bag, found by
+// fuzz_bag_reader), and a record length sizes a buffer before it is compared with the file. So
+// what Bag::open parses — the bag header record, and the index records from index_pos to the end
+// — is walked here first, each header field and data length checked against what contains it.
+// Chunks are not walked: damage inside one is met while reading, where the intact part before it
+// is still delivered (on_damage). Only lengths are read, with a seek per record.
+struct RecordWalk {
+  std::string damage;          // why the layout is impossible, or ""
+  bool cut = false;            // a record runs past the end of the range
+  std::uint64_t index_pos = 0;  // from the bag header record (op 0x03)
+  bool have_index_pos = false;
+};
+
+bool readU32(std::ifstream& in, std::uint64_t at, std::uint32_t& v) {
+  unsigned char b[4];
+  in.seekg(static_cast<std::streamoff>(at));
+  if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+  v = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 | static_cast<std::uint32_t>(b[2]) << 16 |
+      static_cast<std::uint32_t>(b[3]) << 24;
+  return true;
+}
+
+// Walks records in [begin, end); at most max_records (the header alone: 1).
+void walkRecords(std::ifstream& in, std::uint64_t begin, std::uint64_t end, std::size_t max_records, RecordWalk& w) {
+  // A record header holds a few fields and at most a message definition: far below this.
+  constexpr std::uint32_t kMaxHeaderBytes = 64u << 20;
+  std::string header;
+  std::size_t records = 0;
+  for (std::uint64_t off = begin; off < end && w.damage.empty() && records < max_records; ++records) {
+    const std::string at = "the record at byte " + std::to_string(off);
+    std::uint32_t header_len = 0, data_len = 0;
+    if (end - off < 4 || !readU32(in, off, header_len) || header_len > end - off - 4) {
+      w.cut = true;
+      return;
+    }
+    if (header_len > kMaxHeaderBytes) {
+      w.damage = at + " declares a " + std::to_string(header_len) + "-byte header";
+      return;
+    }
+    header.resize(header_len);
+    in.seekg(static_cast<std::streamoff>(off + 4));
+    if (!in.read(header.data(), header_len)) {
+      w.damage = at + ": its header cannot be read";
+      return;
+    }
+    std::string op, index_pos;
+    for (std::size_t pos = 0; pos < header.size();) {
+      if (header.size() - pos < 4) {
+        w.damage = at + ": its header ends inside a field length";
+        return;
+      }
+      std::uint32_t field_len = 0;
+      for (int b = 3; b >= 0; --b)
+        field_len = field_len << 8 | static_cast<unsigned char>(header[pos + static_cast<std::size_t>(b)]);
+      pos += 4;
+      if (field_len > header.size() - pos) {
+        w.damage = at + ": a header field claims " + std::to_string(field_len) + " bytes, the header has " +
+                   std::to_string(header.size() - pos) + " left";
+        return;
+      }
+      const std::string_view field(header.data() + pos, field_len);
+      const auto eq = field.find('=');
+      if (eq == std::string_view::npos) {
+        w.damage = at + ": a header field has no '=' (name=value)";
+        return;
+      }
+      if (field.substr(0, eq) == "op") op = std::string(field.substr(eq + 1));
+      else if (field.substr(0, eq) == "index_pos") index_pos = std::string(field.substr(eq + 1));
+      pos += field_len;
+    }
+    const std::uint64_t data_at = off + 4 + header_len;
+    if (end - data_at < 4 || !readU32(in, data_at, data_len) || data_len > end - data_at - 4) {
+      w.cut = true;
+      return;
+    }
+    if (op == "\x03" && index_pos.size() == 8) {
+      w.index_pos = 0;
+      for (int b = 7; b >= 0; --b)
+        w.index_pos = w.index_pos << 8 | static_cast<unsigned char>(index_pos[static_cast<std::size_t>(b)]);
+      w.have_index_pos = true;
+    }
+    off = data_at + 4 + data_len;
+  }
+}
+
+// What is wrong with the parts of the bag Bag::open reads. `header`: the bag header record is
+// impossible (nothing can be recovered from such a file); `index`: the index is (a reindex rebuilds
+// it from the chunks). A bag cut short — its index beyond the end — is neither: the reindex path
+// handles it as before.
+struct LayoutDamage {
+  std::string header, index;
+};
+
+LayoutDamage damagedLayout(const std::string& path, std::uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  LayoutDamage d;
+  RecordWalk head;
+  walkRecords(in, 13, size, 1, head);  // 13: after the version line "#ROSBAG V2.0\n"
+  d.header = head.damage;
+  if (!d.header.empty() || !head.have_index_pos || head.index_pos >= size || head.index_pos < 13) return d;
+  RecordWalk index;
+  walkRecords(in, head.index_pos, size, std::numeric_limits<std::size_t>::max(), index);
+  d.index = !index.damage.empty() ? index.damage : index.cut ? "a record of the index runs past the end of the file" : "";
+  return d;
+}
+
 enum TopicSlot : int { kRadar = 0, kImu = 1, kTrigger = 2 };
 
 struct Buffered {
@@ -270,8 +378,14 @@ struct BagReader::Impl {
     if (!not_a_bag.empty())
       throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) + " bytes) is not a ROS1 bag: " +
                                not_a_bag + ". Set path to a .bag recorded by ROS1 (rosbag record).");
+    const LayoutDamage damage = damagedLayout(path, size);
+    if (!damage.header.empty())
+      throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) + " bytes) is damaged: " +
+                               damage.header + " (the bag header record). Copy or download the bag again.");
     library_log_origin = CappedLibraryLog::instance().begin(path);
     try {
+      // A damaged index is not handed to rosbag_storage (see damagedLayout): straight to reindex.
+      if (!damage.index.empty()) throw std::runtime_error("its index is damaged: " + damage.index);
       bag.open(path, rosbag::bagmode::Read);
     } catch (const std::exception& e) {
       const std::string cannot = "rosbag source: '" + path + "' (" + std::to_string(size) +
