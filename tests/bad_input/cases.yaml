@@ -1110,6 +1110,8 @@ cases:
   - run
   - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
   - --set
+  - nodes.data.params.path=${REAL_BAG}
+  - --set
   - nodes.data.params.radar_topic=/nope
   - --out
   - o
@@ -1123,6 +1125,8 @@ cases:
   args:
   - run
   - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
+  - --set
+  - nodes.data.params.path=${REAL_BAG}
   - --set
   - nodes.data.params.doppler_field=vel
   - --out
@@ -1138,6 +1142,8 @@ cases:
   - run
   - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
   - --set
+  - nodes.data.params.path=${REAL_BAG}
+  - --set
   - nodes.data.params.imu_topic=/ti_mmwave/radar_scan_pcl
   - --out
   - o
@@ -1152,6 +1158,8 @@ cases:
   - run
   - ${SRC}/configs/real/ti_mmwave_doppler_imu.yaml
   - --set
+  - nodes.data.params.path=${REAL_BAG}
+  - --set
   - nodes.data.params.start_s=10000
   - --out
   - o
@@ -1159,7 +1167,8 @@ cases:
   - --no-plot
   exit: 1
   message:
-  - start
+  - start_s = 10000
+  - is outside
 # Bad data inside well-formed bags (make_bad_input writes them with the rosbag plugin's
 # BagWriter in the TI recording's layout, so the real TI config reads them with only `path`
 # changed). The first case is their control: the same scene without a fault reads cleanly.

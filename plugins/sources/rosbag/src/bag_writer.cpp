@@ -16,6 +16,19 @@ ros::Time rosTime(StampNs ns) {
   t.fromNSec(static_cast<std::uint64_t>(ns));
   return t;
 }
+
+std::vector<sensor_msgs::PointField> pointFields(const std::vector<FieldDesc>& fields) {
+  std::vector<sensor_msgs::PointField> out;
+  for (const auto& f : fields) {
+    sensor_msgs::PointField pf;
+    pf.name = f.name;
+    pf.offset = f.offset;
+    pf.datatype = f.datatype;
+    pf.count = f.count;
+    out.push_back(pf);
+  }
+  return out;
+}
 }  // namespace
 
 struct BagWriter::Impl {
@@ -73,14 +86,7 @@ void BagWriter::write(const RadarCloud& cloud, std::optional<StampNs> receive_ns
   msg.point_step = enc.point_step;
   msg.row_step = enc.point_step * enc.width;
   msg.is_dense = true;
-  for (const auto& f : enc.fields) {
-    sensor_msgs::PointField pf;
-    pf.name = f.name;
-    pf.offset = f.offset;
-    pf.datatype = f.datatype;
-    pf.count = f.count;
-    msg.fields.push_back(pf);
-  }
+  msg.fields = pointFields(enc.fields);
   msg.data = enc.data;
   const StampNs recv = receive_ns ? *receive_ns : cloud.stamp_ns + secondsToNs(o.radar_receive_delay_s);
   impl_->bag.write(o.radar_topic, rosTime(recv), msg);
@@ -127,14 +133,7 @@ void BagWriter::writeRaw(const CloudView& cloud, std::optional<StampNs> receive_
   msg.point_step = cloud.point_step;
   msg.row_step = cloud.row_step;
   msg.is_dense = false;
-  for (const auto& f : cloud.fields) {
-    sensor_msgs::PointField pf;
-    pf.name = f.name;
-    pf.offset = f.offset;
-    pf.datatype = f.datatype;
-    pf.count = f.count;
-    msg.fields.push_back(pf);
-  }
+  msg.fields = pointFields(cloud.fields);
   if (cloud.data_size > 0) msg.data.assign(cloud.data, cloud.data + cloud.data_size);
   impl_->bag.write(impl_->opt.radar_topic, rosTime(receive_ns ? *receive_ns : cloud.stamp_ns), msg);
 }
