@@ -72,6 +72,27 @@ function(rslam_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)
 endfunction()
 
+# The real data (shared/data/real) is found at configure time: -DRSLAM_SHARED_DIR=..., the
+# environment's RSLAM_SHARED_DIR, ../shared beside the repository, or the workplace's /work/shared
+# (a CI clone may live elsewhere). Tests and fuzz seeds that need it skip it, with a message, when absent.
+if(NOT RSLAM_SHARED_DIR)
+  set(_rslam_shared_candidates "$ENV{RSLAM_SHARED_DIR}" "${PROJECT_SOURCE_DIR}/../shared" "/work/shared")
+  foreach(candidate ${_rslam_shared_candidates})
+    if(candidate AND EXISTS "${candidate}/data/real/ti_mmwave_rospkg_demo.bag")
+      get_filename_component(RSLAM_SHARED_DIR "${candidate}" ABSOLUTE)
+      break()
+    endif()
+  endforeach()
+  if(NOT RSLAM_SHARED_DIR)
+    get_filename_component(RSLAM_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+  endif()
+endif()
+if(EXISTS "${RSLAM_SHARED_DIR}/data/real/ti_mmwave_rospkg_demo.bag")
+  message(STATUS "rslam: real data in ${RSLAM_SHARED_DIR}")
+else()
+  message(STATUS "rslam: no real data found (tried ${_rslam_shared_candidates}); real-bag tests will skip")
+endif()
+
 add_subdirectory(sdk)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake/rslamPlugin.cmake)
 add_subdirectory(framework)

@@ -56,12 +56,11 @@ rslam_warnings(fuzz_make_seeds)
 set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 
 set(RSLAM_FUZZ_SEEDS ${PROJECT_BINARY_DIR}/fuzz/seeds)
+# RSLAM_SHARED_DIR: found by the top-level CMakeLists.txt (as for the tests).
 set(_real_bag "")
-foreach(candidate "$ENV{RSLAM_SHARED_DIR}" "${PROJECT_SOURCE_DIR}/../shared" "/work/shared")
-  if(candidate AND EXISTS "${candidate}/data/real/ti_mmwave_rospkg_demo.bag" AND NOT _real_bag)
-    set(_real_bag "${candidate}/data/real/ti_mmwave_rospkg_demo.bag")
-  endif()
-endforeach()
+if(EXISTS "${RSLAM_SHARED_DIR}/data/real/ti_mmwave_rospkg_demo.bag")
+  set(_real_bag "${RSLAM_SHARED_DIR}/data/real/ti_mmwave_rospkg_demo.bag")
+endif()
 # Debian's python3-rosbag lives in the system interpreter, not in a pyenv/venv one earlier on PATH.
 find_program(RSLAM_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(_bag_seed_cmd)

@@ -1,26 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The real data (shared/data/real) is found at configure time: -DRSLAM_SHARED_DIR=..., the
-# environment's RSLAM_SHARED_DIR, ../shared beside the repository, or the workplace's /work/shared
-# (a CI clone may live elsewhere). Tests that need it skip with a message when it is absent.
-if(NOT RSLAM_SHARED_DIR)
-  set(_rslam_shared_candidates "$ENV{RSLAM_SHARED_DIR}" "${PROJECT_SOURCE_DIR}/../shared" "/work/shared")
-  foreach(candidate ${_rslam_shared_candidates})
-    if(candidate AND EXISTS "${candidate}/data/real/ti_mmwave_rospkg_demo.bag")
-      get_filename_component(RSLAM_SHARED_DIR "${candidate}" ABSOLUTE)
-      break()
-    endif()
-  endforeach()
-  if(NOT RSLAM_SHARED_DIR)
-    get_filename_component(RSLAM_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
-  endif()
-endif()
-if(EXISTS "${RSLAM_SHARED_DIR}/data/real/ti_mmwave_rospkg_demo.bag")
-  message(STATUS "rslam tests: real data in ${RSLAM_SHARED_DIR}")
-else()
-  message(STATUS "rslam tests: no real data found (tried ${_rslam_shared_candidates}); real-bag tests will skip")
-endif()
+# RSLAM_SHARED_DIR (the real data) is found by the top-level CMakeLists.txt.
 
 # The decoder and evaluation tests: label `sanitize`, the subset CI runs under ASan + UBSan. None
 # needs rslam_framework, whose ASan build alone would add ~10 min to CI
