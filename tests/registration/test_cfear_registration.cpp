@@ -246,7 +246,7 @@ TEST(CfearRegistration, OuterLoopRevertsWhenCostRises) {
     // Every normal here is the same: read as surfaces, this is one wall, whose along-wall
     // direction the conditioning reports unobservable. This test is about the revert, so the
     // solution remapping is off (test_degeneracy.cpp tests it).
-    o.remap_degenerate_directions = false;
+    o.degeneracy.remap = false;
     const auto r = CfearRegistration(o).align(source, target, pose2(-0.5, 0.0, 0.0));
     ASSERT_EQ(r.trace.size(), 2u);
     EXPECT_EQ(r.trace[0].correspondences, 30);

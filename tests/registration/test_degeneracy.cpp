@@ -43,7 +43,7 @@ RegistrationOptions options(int dof, Cost cost, bool remap = true) {
   RegistrationOptions o;
   o.dof = dof;
   o.cost = cost;
-  o.remap_degenerate_directions = remap;
+  o.degeneracy.remap = remap;
   return o;
 }
 
@@ -275,4 +275,80 @@ TEST(Degeneracy, MotionPriorHoldsTheUnobservedAxisAndYieldsToTheData) {
   const auto target = sampleSurfaces2d(room2d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
   EXPECT_THROW(reg.alignToTargets(target, {reg.prepareTarget(target)}, Eigen::Isometry3d::Identity(), &bad),
                std::invalid_argument);
+}
+
+// The coupled analysis (degeneracy_coupled): a corridor curving with constant radius R has no
+// blind translation and no blind rotation — each block alone is constrained — but a turn about the
+// centre of curvature (along-arc translation R·δθ with yaw δθ) moves no wall. The coupled analysis
+// names that mixed direction; the blocks do not; on a block-diagonal H it gives the blocks' answer.
+namespace {
+
+// Walls of radius R ∓ 2 m about (0, R): the sensor at the origin, heading +x, on the centre line.
+std::vector<Segment2> curvedCorridor2d(double R_m) {
+  std::vector<Segment2> s;
+  for (double r : {R_m - 2.0, R_m + 2.0})
+    for (double a = -40.0; a < 40.0; a += 1.0) {
+      const auto at = [&](double deg) {
+        const double t = (deg - 90.0) * kDeg;
+        return Eigen::Vector2d(r * std::cos(t), R_m + r * std::sin(t));
+      };
+      s.push_back({at(a), at(a + 1.0)});
+    }
+  return s;
+}
+
+}  // namespace
+
+TEST(Degeneracy, CoupledAnalysisFindsTheTurnAboutACurvingCorridorsCentre) {
+  const double R = 40.0;
+  const auto scene = curvedCorridor2d(R);
+  const auto target = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 0.5, 0.0, 1, 25.0);
+  const auto source = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 0.5, 0.2, 2, 25.0);
+  RegistrationOptions o = options(2, Cost::PointToLine, false);
+  o.degeneracy.threshold = 0.02;
+  const auto blocks = CfearRegistration(o).align(source, target, Eigen::Isometry3d::Identity()).result;
+  o.degeneracy.coupled = true;
+  const auto coupled = CfearRegistration(o).align(source, target, Eigen::Isometry3d::Identity()).result;
+  ASSERT_TRUE(blocks.conditioning.analysed && coupled.conditioning.analysed);
+  EXPECT_FALSE(blocks.conditioning.degenerate()) << "translation " << blocks.conditioning.translation_eigenvalues.transpose()
+                                                 << " rotation " << blocks.conditioning.rotation_eigenvalues(0);
+  ASSERT_TRUE(coupled.conditioning.coupled);
+  EXPECT_EQ(coupled.conditioning.unobservable(), 1) << coupled.conditioning.coupled_eigenvalues.transpose();
+  EXPECT_LT(coupled.conditioning.minFraction(), blocks.conditioning.minFraction());
+  // The direction: δx = R·δyaw, no δy.
+  const Eigen::Matrix<double, 6, 1> w = coupled.conditioning.coupled_directions.col(0);
+  EXPECT_NEAR(w(0) / w(5), R, 0.1 * R);
+  EXPECT_LT(std::abs(w(1)), 0.05 * std::abs(w(0)));
+  // The projector removes a turn about the centre and keeps a lateral step.
+  const Eigen::Matrix<double, 6, 6> P = observableProjector(coupled.conditioning);
+  Eigen::Matrix<double, 6, 1> turn = Eigen::Matrix<double, 6, 1>::Zero();
+  turn(0) = R * 0.01;
+  turn(5) = 0.01;
+  EXPECT_LT((P * turn).norm(), 0.05 * turn.norm());
+  Eigen::Matrix<double, 6, 1> lateral = Eigen::Matrix<double, 6, 1>::Zero();
+  lateral(1) = 0.3;
+  EXPECT_NEAR((P * lateral)(1), 0.3, 0.02);
+  // The information claims (almost) nothing along the turn.
+  const double along = turn.dot(coupled.information * turn);
+  const double across = lateral.dot(coupled.information * lateral);
+  EXPECT_LT(along, 1e-3 * across * turn.squaredNorm() / lateral.squaredNorm());
+}
+
+TEST(Degeneracy, CoupledAnalysisOfABlockDiagonalInformationIsTheBlocks) {
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  H(0, 0) = 0.5;  // x barely observed
+  H(1, 1) = 50.0;
+  H(2, 2) = 50.0;
+  H(3, 3) = H(4, 4) = H(5, 5) = 50.0 * 100.0;
+  const Conditioning b = analyseConditioning(H, false, 10.0, 0.02);
+  const Conditioning c = analyseConditioning(H, false, 10.0, 0.02, true);
+  EXPECT_EQ(b.unobservable(), 1);
+  EXPECT_EQ(c.unobservable(), 1);
+  EXPECT_NEAR(c.minFraction(), b.minFraction(), 1e-12);
+  EXPECT_GT(std::abs(c.coupled_directions.col(0).normalized()(0)), 0.999);
+  const Eigen::Isometry3d T0 = pose3(1, 2, 3, 10, 0, 30);
+  const Eigen::Isometry3d T = T0 * pose3(0.7, 0.2, -0.1, 0, 0, 3);
+  const Eigen::Matrix<double, 6, 1> db = poseDelta(T0, remapToObservable(b, T0, T));
+  const Eigen::Matrix<double, 6, 1> dc = poseDelta(T0, remapToObservable(c, T0, T));
+  EXPECT_LT((db - dc).norm(), 1e-9);
 }

@@ -43,16 +43,34 @@ struct Conditioning {
   int unobservable_translation = 0;  // the first k translation eigenvectors are unobservable
   int unobservable_rotation = 0;     // the first k rotation eigenvectors are unobservable
   bool remapped = false;  // the solution was held at the initial guess along the unobservable directions
+  // Coupled analysis (optional, `coupled`): the whole information matrix, translation and rotation
+  // scaled as above, analysed at once. It also finds mixed directions that neither block shows —
+  // in a uniformly curving tunnel a turn about the centre of curvature (a translation along the
+  // arc with the matching yaw) moves no wall — while giving the block result when H is block
+  // diagonal. Its eigenvalues (ascending) are normalised like the blocks'; `coupled_directions`
+  // holds the unit-scaled eigenvectors mapped back to [δx δy δz δroll δpitch δyaw] (metres, radians),
+  // `coupled_duals` the matching rows that measure a perturbation along them (projector: I − Σ d wᵀ).
+  // Planar: only the x, y, yaw entries are used; 3 eigenvalues, the rest NaN.
+  bool coupled = false;
+  Eigen::Matrix<double, 6, 1> coupled_eigenvalues =
+      Eigen::Matrix<double, 6, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Matrix<double, 6, 6> coupled_directions = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> coupled_duals = Eigen::Matrix<double, 6, 6>::Zero();
+  int unobservable_coupled = 0;  // the first k coupled directions are unobservable
+  double translation_trace = 0.0;  // trace(H_tt): the summed correspondence weight (the normaliser)
 
   int translationDof() const { return planar ? 2 : 3; }
   int rotationDof() const { return planar ? 1 : 3; }
-  int unobservable() const { return unobservable_translation + unobservable_rotation; }
+  int unobservable() const {
+    return coupled ? unobservable_coupled : unobservable_translation + unobservable_rotation;
+  }
   bool degenerate() const { return unobservable() > 0; }
   // Directions the geometry constrains (6 or 3 minus the unobservable ones).
   int constrainedDof() const { return translationDof() + rotationDof() - unobservable(); }
   // The smallest normalised eigenvalue over both blocks (0 for a fully unconstrained direction).
   double minFraction() const {
     if (!analysed) return 0.0;
+    if (coupled) return coupled_eigenvalues(0);
     double m = translation_eigenvalues(0);
     return std::min(m, rotation_eigenvalues(0));
   }
@@ -78,7 +96,7 @@ inline double characteristicLength(const std::vector<Eigen::Vector3d>& points_m)
 
 // Analyses a point-to-plane information matrix as described at the top of this file.
 inline Conditioning analyseConditioning(const Eigen::Matrix<double, 6, 6>& information, bool planar,
-                                        double characteristic_length_m, double threshold) {
+                                        double characteristic_length_m, double threshold, bool coupled = false) {
   Conditioning c;
   c.planar = planar;
   c.threshold = threshold;
@@ -120,14 +138,47 @@ inline Conditioning analyseConditioning(const Eigen::Matrix<double, 6, 6>& infor
     }
   }
   c.analysed = true;
+  if (coupled) {
+    // δn = S δ with S = diag(√s_t, √s_t, √s_t, √s_t L, √s_t L, √s_t L): Hn = S⁻¹ H S⁻¹ has the
+    // blocks' normalisation. An orthonormal eigenvector v of Hn is the direction S⁻¹v in δ, measured
+    // by the row (S v)ᵀ; the projector removing it is I − (S⁻¹v)(S v)ᵀ.
+    c.coupled = true;
+    c.translation_trace = planar ? information.topLeftCorner<2, 2>().trace() : information.topLeftCorner<3, 3>().trace();
+    const double st = std::sqrt(c.translation_trace);
+    const double sr = st * characteristic_length_m;
+    const std::vector<int> idx = planar ? std::vector<int>{0, 1, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};
+    const int n = static_cast<int>(idx.size());
+    Eigen::MatrixXd Hn(n, n);
+    Eigen::VectorXd S(n);
+    for (int i = 0; i < n; ++i) S(i) = idx[static_cast<std::size_t>(i)] < 3 ? st : sr;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        Hn(i, j) = information(idx[static_cast<std::size_t>(i)], idx[static_cast<std::size_t>(j)]) / (S(i) * S(j));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Hn + Hn.transpose()));
+    for (int k = 0; k < n; ++k) {
+      c.coupled_eigenvalues(k) = std::max(0.0, es.eigenvalues()(k));
+      for (int i = 0; i < n; ++i) {
+        const int r = idx[static_cast<std::size_t>(i)];
+        c.coupled_directions(r, k) = es.eigenvectors()(i, k) / S(i);
+        c.coupled_duals(r, k) = es.eigenvectors()(i, k) * S(i);
+      }
+      c.unobservable_coupled += c.coupled_eigenvalues(k) < threshold ? 1 : 0;
+    }
+  }
   return c;
 }
 
-// Projector onto the observable directions, over [δx δy δz δroll δpitch δyaw] (block diagonal:
-// translation and rotation are projected separately, as they were analysed).
+// Projector onto the observable directions, over [δx δy δz δroll δpitch δyaw] (blocks: translation
+// and rotation projected separately, as they were analysed; coupled: I − Σ direction · dualᵀ, an
+// oblique projector in δ that is orthogonal in the normalised coordinates).
 inline Eigen::Matrix<double, 6, 6> observableProjector(const Conditioning& c) {
   Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Identity();
   if (!c.analysed) return P;
+  if (c.coupled) {
+    for (int k = 0; k < c.unobservable_coupled; ++k)
+      P -= c.coupled_directions.col(k) * c.coupled_duals.col(k).transpose();
+    return P;
+  }
   for (int i = 0; i < c.unobservable_translation; ++i) {
     const Eigen::Vector3d v = c.translation_eigenvectors.col(i);
     P.topLeftCorner<3, 3>() -= v * v.transpose();
@@ -139,11 +190,11 @@ inline Eigen::Matrix<double, 6, 6> observableProjector(const Conditioning& c) {
   return P;
 }
 
-// Information with the unobservable directions removed (P H P): what a loop edge may claim.
+// Information with the unobservable directions removed (Pᵀ H P): what a loop edge may claim.
 inline Eigen::Matrix<double, 6, 6> observableInformation(const Conditioning& c,
                                                          const Eigen::Matrix<double, 6, 6>& information) {
   const Eigen::Matrix<double, 6, 6> P = observableProjector(c);
-  return P * information * P;
+  return P.transpose() * information * P;
 }
 
 // The right perturbation δ with T = T0 · (δt, Exp(δθ)): δt = R0ᵀ (t − t0), δθ = Log(R0ᵀ R).
@@ -176,6 +227,7 @@ inline Eigen::Isometry3d remapToObservable(const Conditioning& c, const Eigen::I
 struct DegeneracyOptions {
   double threshold = 0.02;  // a direction with a smaller share of the constraint is unobservable
   bool remap = true;        // keep the initial guess along unobservable directions
+  bool coupled = false;     // analyse translation and rotation together (mixed directions too)
 };
 
 inline void addDegeneracyParams(ParamSchema& s) {
@@ -186,12 +238,16 @@ inline void addDegeneracyParams(ParamSchema& s) {
       .range(0.0, 1.0);
   s.add("remap_degenerate_directions", d.remap, "",
         "Keep the initial guess along unobservable directions (solution remapping); false: only report them.");
+  s.add("degeneracy_coupled", d.coupled, "",
+        "Analyse translation and rotation together (the scaled whole information matrix), which also finds mixed "
+        "directions such as a turn about a curving tunnel's centre; false: two separate blocks.");
 }
 
 inline DegeneracyOptions degeneracyOptionsFromParams(const Params& p) {
   DegeneracyOptions o;
   o.threshold = p.getDouble("degeneracy_threshold");
   o.remap = p.getBool("remap_degenerate_directions");
+  o.coupled = p.getBool("degeneracy_coupled");
   return o;
 }
 

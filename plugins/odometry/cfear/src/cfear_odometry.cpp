@@ -163,12 +163,20 @@ Mat6 CfearOdometry::covarianceFrom(const RegistrationResult& r, bool degraded) c
     // prior's: give those directions the prior's uncertainty instead of the registration's none.
     Mat6 H = r.information;
     const double sigma2 = registration_sigma_m_ * registration_sigma_m_;
-    for (int i = 0; i < r.conditioning.unobservable_translation; ++i) {
+    const Conditioning& c = r.conditioning;
+    // Coupled: a step α along direction w (dual u, uᵀw = 1) moves a typical point by α ℓ metres,
+    // ℓ = 1/√trace(H_tt) by the normalisation; the prior gives α the standard deviation σ_p / ℓ.
+    const double ell2 = c.coupled ? 1.0 / std::max(c.translation_trace, 1e-12) : 0.0;
+    for (int k = 0; c.coupled && k < c.unobservable_coupled; ++k) {
+      const Eigen::Matrix<double, 6, 1> u = c.coupled_duals.col(k);
+      H += sigma2 * ell2 / (degraded_position_sigma_m_ * degraded_position_sigma_m_) * u * u.transpose();
+    }
+    for (int i = 0; !c.coupled && i < r.conditioning.unobservable_translation; ++i) {
       Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
       v.head<3>() = r.conditioning.translation_eigenvectors.col(i);
       H += sigma2 / (degraded_position_sigma_m_ * degraded_position_sigma_m_) * v * v.transpose();
     }
-    for (int i = 0; i < r.conditioning.unobservable_rotation; ++i) {
+    for (int i = 0; !c.coupled && i < r.conditioning.unobservable_rotation; ++i) {
       Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
       v.tail<3>() = r.conditioning.rotation_eigenvectors.col(i);
       H += sigma2 / (degraded_yaw_sigma_rad_ * degraded_yaw_sigma_rad_) * v * v.transpose();

@@ -480,7 +480,8 @@ class Solver {
 
   // The conditioning of the problem at T over the given correspondences.
   Conditioning conditioning(const Eigen::Isometry3d& T, const std::vector<Correspondence>& corr) const {
-    return analyseConditioning(information(T, corr, true), planar_, characteristic_length_m_, o_.degeneracy_threshold);
+    return analyseConditioning(information(T, corr, true), planar_, characteristic_length_m_, o_.degeneracy.threshold,
+                               o_.degeneracy.coupled);
   }
 
  private:
@@ -562,7 +563,7 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
                                                 std::max(prev_compared, std::numeric_limits<double>::min())
                                           : 1.0;
     T = step.T;
-    if (options_.remap_degenerate_directions) {
+    if (options_.degeneracy.remap) {
       // Solution remapping: along what these correspondences cannot observe, keep the guess.
       const Conditioning c = solver.conditioning(T, corr);
       if (c.degenerate()) {

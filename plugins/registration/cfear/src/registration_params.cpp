@@ -57,9 +57,7 @@ RegistrationOptions registrationOptionsFromParams(const Params& p, int dof) {
   o.normalise_outer_cost = p.getBool("normalise_outer_cost");
   o.min_correspondences = p.getInt("min_correspondences");
   o.planar_fixed_axis_information = p.getDouble("planar_fixed_axis_information");
-  const DegeneracyOptions dg = degeneracyOptionsFromParams(p);
-  o.degeneracy_threshold = dg.threshold;
-  o.remap_degenerate_directions = dg.remap;
+  o.degeneracy = degeneracyOptionsFromParams(p);
   return o;
 }
 

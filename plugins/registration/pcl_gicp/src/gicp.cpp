@@ -82,7 +82,7 @@ Conditioning conditioningAt(const Eigen::Isometry3d& T, const Cloud& src, const 
     const Eigen::Matrix<double, 1, 6> Jn = n.transpose() * pointJacobian(R, m);
     H.noalias() += Jn.transpose() * Jn;
   }
-  return analyseConditioning(H, o.dof == 2, characteristicLength(means), o.degeneracy_threshold);
+  return analyseConditioning(H, o.dof == 2, characteristicLength(means), o.degeneracy.threshold, o.degeneracy.coupled);
 }
 
 }  // namespace
@@ -118,7 +118,7 @@ RegistrationResult alignGicp(const RadarCloud& source, const RadarCloud& target,
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(tgt);
   Conditioning cond = conditioningAt(T, *src, *tgt, tree, o);
-  if (o.remap_degenerate_directions && cond.degenerate()) {
+  if (o.degeneracy.remap && cond.degenerate()) {
     T = remapToObservable(cond, r.T_target_source, T);
     if (o.dof == 2) T = toPlanar(T);
     cond = conditioningAt(T, *src, *tgt, tree, o);

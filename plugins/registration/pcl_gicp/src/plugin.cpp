@@ -30,9 +30,7 @@ class PclGicpPlugin : public rslam::Registration {
     o_.covariance_neighbours = p.getInt("covariance_neighbours");
     o_.dof = p.getInt("dof");
     o_.planar_fixed_axis_information = p.getDouble("planar_fixed_axis_information");
-    const rslam::DegeneracyOptions dg = rslam::degeneracyOptionsFromParams(p);
-    o_.degeneracy_threshold = dg.threshold;
-    o_.remap_degenerate_directions = dg.remap;
+    o_.degeneracy = rslam::degeneracyOptionsFromParams(p);
   }
 
   rslam::RegistrationResult align(const rslam::AlignmentInput& source, const rslam::AlignmentInput& target,

@@ -56,12 +56,11 @@ struct RegistrationOptions {
   // Degeneracy (rslam/conditioning.hpp): the conditioning is analysed on the point-to-plane
   // Jacobians of the correspondences (target normals), whatever the cost — a p2d or p2p cost has
   // information along a flat wall that comes from where voxels cut it, not from the world. A
-  // direction whose normalised eigenvalue is below the threshold is unobservable.
-  double degeneracy_threshold = DegeneracyOptions{}.threshold;
-  // Solution remapping: after every outer iteration the estimate is moved back onto the initial
-  // guess along the unobservable directions (the guess — odometry, motion prior — is kept there
-  // instead of sliding). false: analysed and reported only.
-  bool remap_degenerate_directions = DegeneracyOptions{}.remap;
+  // direction whose normalised eigenvalue is below the threshold is unobservable. With remapping,
+  // after every outer iteration the estimate is moved back onto the initial guess along the
+  // unobservable directions (the guess — odometry, motion prior — is kept there instead of
+  // sliding); without, they are analysed and reported only.
+  DegeneracyOptions degeneracy;
 };
 
 // The registration's parameters — every RegistrationOptions field but dof, with its defaults —

@@ -20,10 +20,9 @@ struct GicpOptions {
   double planar_fixed_axis_information = 1e6;  // as in CFEAR: z, roll, pitch held fixed for dof 2
   // Conditioning (rslam/conditioning.hpp) from point-to-plane Jacobians on the target normals (PCA
   // of covariance_neighbours target points around each correspondence), as registration.cfear.
-  double degeneracy_threshold = DegeneracyOptions{}.threshold;
   // PCL's solver cannot be constrained from outside, so the remapping is applied to its result:
   // the final estimate is moved back onto the guess along the unobservable directions.
-  bool remap_degenerate_directions = DegeneracyOptions{}.remap;
+  DegeneracyOptions degeneracy;
 };
 
 // T_target_source maps source points into the target. final_cost is PCL's fitness (mean squared
