@@ -44,6 +44,7 @@ bool loadPipeline(const RunArgs& args, std::unique_ptr<PluginRegistry>& registry
     for (const auto& o : args.overrides) applyOverride(root, o);
     registry = std::make_unique<PluginRegistry>(PluginRegistry::defaultSearchPath(configPluginPaths(root, args.config)));
     spec = buildPipeline(root, args.config, *registry);
+    for (const auto& w : spec.warnings) err << "rslam: warning: " << w << "\n";
     return true;
   } catch (const ConfigError& e) {
     printProblems(e, args.config, err);

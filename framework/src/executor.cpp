@@ -15,8 +15,10 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
+#include "crash_record.hpp"
 #include "rslam/eval/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/run_folder.hpp"
@@ -29,6 +31,9 @@ namespace rslam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// "a radar_cloud message", "an imu message".
+const char* article(const char* word) { return word && word[0] && std::strchr("aeiou", word[0]) ? "an" : "a"; }
 
 // Set by the handler of SIGINT/SIGTERM/SIGHUP (only this and _exit: async-signal-safe); the source
 // loop polls it between messages, so the message in flight is finished and the run closed properly.
@@ -79,6 +84,7 @@ class LineFile {
     return fd_ >= 0;
   }
   bool isOpen() const { return fd_ >= 0; }
+  int fd() const { return fd_; }
   bool failed() const { return !error_.empty(); }
   // `text`: whole lines.
   bool write(const std::string& text) {
@@ -223,6 +229,8 @@ class Runner {
 
   template <typename F>
   void timed(std::size_t node, const char* phase, const Message* msg, F&& fn);
+  // "node 'x' (plugin y 1.0.0) failed <phase> [an imu message at t=…]".
+  std::string failure(std::size_t node, const char* phase, const Message* msg) const;
   void record(std::size_t node, std::size_t port, const Message& msg);
   void openOutputs();
   void closeOutputs(std::string status);
@@ -289,18 +297,34 @@ template <typename F>
 void Runner::timed(std::size_t node, const char* phase, const Message* msg, F&& fn) {
   const auto t0 = Clock::now();
   stack_.push_back({node, 0.0});
+  // Where a crash handler would say the run died (restored when a nested call returns).
+  CrashSite& site = crashSite();
+  const CrashSite outer = site;
+  const PipelineNode& here = spec_.nodes[node];
+  site.node = here.name.c_str();
+  site.plugin = here.plugin.c_str();
+  site.version = here.descriptor->version.c_str();
+  site.phase = phase;
+  site.has_stamp = msg != nullptr;
+  site.stamp_ns = msg ? msg->stamp_ns : 0;
+  site.message_kind = msg ? toString(msg->kind()) : nullptr;
   try {
     fn();
   } catch (const RunError&) {
     stack_.pop_back();
+    site = outer;
     throw;
   } catch (const std::exception& e) {
     stack_.pop_back();
-    const PipelineNode& pn = spec_.nodes[node];
-    std::string what = "node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") failed " + phase;
-    if (msg) what += std::string(" a ") + toString(msg->kind()) + " message at t=" + formatStamp(msg->stamp_ns);
-    throw RunError(what + ": " + e.what(), pn.name);
+    site = outer;
+    throw RunError(failure(node, phase, msg) + ": " + e.what(), spec_.nodes[node].name);
+  } catch (...) {
+    // Not a std::exception (a plugin threw an int, a string literal, ...): still this node's failure.
+    stack_.pop_back();
+    site = outer;
+    throw RunError(failure(node, phase, msg) + ": it threw something that is not a std::exception", spec_.nodes[node].name);
   }
+  site = outer;
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   const double self = elapsed - stack_.back().nested_s;
   stack_.pop_back();
@@ -310,6 +334,14 @@ void Runner::timed(std::size_t node, const char* phase, const Message* msg, F&& 
   if (!stack_.empty()) stack_.back().nested_s += elapsed;
 }
 
+std::string Runner::failure(std::size_t node, const char* phase, const Message* msg) const {
+  const PipelineNode& pn = spec_.nodes[node];
+  std::string what = "node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") failed " + phase;
+  if (msg) what += std::string(" ") + article(toString(msg->kind())) + " " + toString(msg->kind()) +
+                   " message at t=" + formatStamp(msg->stamp_ns);
+  return what;
+}
+
 void Runner::dispatch(std::size_t node, std::size_t port, Message msg) {
   const PipelineNode& pn = spec_.nodes[node];
   if (port >= pn.outputs.size())
@@ -317,7 +349,8 @@ void Runner::dispatch(std::size_t node, std::size_t port, Message msg) {
                        " but declares only " + std::to_string(pn.outputs.size()) + " outputs",
                    pn.name);
   if (msg.kind() != pn.outputs[port].kind)
-    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + ") emitted a " + toString(msg.kind()) +
+    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") emitted " +
+                       article(toString(msg.kind())) + " " + toString(msg.kind()) +
                        " message on output '" + pn.outputs[port].name + "', which is declared as " +
                        toString(pn.outputs[port].kind),
                    pn.name);
@@ -386,8 +419,13 @@ void Runner::openOutputs() {
   // Throws OutputFolderError before anything is written: a refused folder is left as it was.
   const std::string dir_text = prepareOutputFolder(options_.out_dir, options_.overwrite);
   const fs::path dir(dir_text);
-  const std::string cfg = "# resolved configuration of this run (includes and --set overrides applied)\n# source: " +
-                          spec_.config_path + "\n" + toYaml(spec_.resolved);
+  std::string cfg = "# resolved configuration of this run (includes and --set overrides applied)\n# source: " +
+                    spec_.config_path + "\n";
+  // Which library ran each plugin (also in metrics.json "plugins").
+  for (const auto& p : spec_.plugins)
+    cfg += "# plugin " + p.name + " " + p.version + " (SDK " + p.sdk_version + ") from " + p.library_path +
+           (p.library_fnv1a64.empty() ? "" : " fnv1a64 " + p.library_fnv1a64) + "\n";
+  cfg += toYaml(spec_.resolved);
   if (const std::string e = writeWholeFile(dir / "config.resolved.yaml", cfg); !e.empty()) throw RunError(e, "");
   result_.run_dir = dir_text;  // from here on the folder gets metrics.json whatever happens
   if (!log_file_.open(dir / "log.txt")) throw RunError(log_file_.describe(), "");
@@ -521,9 +559,13 @@ RunResult Runner::run() {
 
   std::string status = "failed";
   StopSignalGuard signal_guard;
+  std::optional<CrashGuard> crash_guard;
   try {
     openOutputs();
+    crash_guard.emplace(result_.run_dir.empty() ? "" : (fs::path(result_.run_dir) / "metrics.json").string(),
+                        log_file_.fd(), spec_.name);
     log("runtime", LogLevel::Debug, "pipeline '" + spec_.name + "' with " + std::to_string(n) + " nodes");
+    for (const auto& w : spec_.warnings) log("runtime", LogLevel::Warn, w);
     for (std::size_t i = 0; i < n; ++i) {
       auto& pn = spec_.nodes[i];
       contexts_.push_back(std::make_unique<RunContext>(*this, pn.name, seedFor(pn.name)));
@@ -586,7 +628,8 @@ RunResult Runner::run() {
     clearProgress();
     result_.error = e.what();
   }
-  if (!result_.ok && result_.signal == 0) log("runtime", LogLevel::Debug, "run failed: " + result_.error);
+  crash_guard.reset();  // closing the outputs is the runtime's own work again
+  if (!result_.ok && result_.signal == 0) log("runtime", LogLevel::Error, "run failed: " + result_.error);
   closeOutputs(status);
   return std::move(result_);
 }

@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <limits>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -376,6 +378,39 @@ std::vector<std::string> configPluginPaths(const ConfigNode& root, const std::st
   return out;
 }
 
+namespace {
+
+// FNV-1a over the file's bytes: enough to tell two builds of a library apart in a run record.
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = 1469598103934665603ULL;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ULL;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+// Which libraries the validated pipeline uses, and a warning for each that shadows another.
+void recordPlugins(PipelineSpec& spec, PluginRegistry& registry) {
+  for (const PluginDescriptor& d : registry.used()) {
+    spec.plugins.push_back({d.name, d.version, d.sdk_version, d.library_path, fileHash(d.library_path), d.shadowed});
+    for (const auto& other : d.shadowed)
+      spec.warnings.push_back("plugin '" + d.name + "' " + d.version + " is loaded from '" + d.library_path +
+                              "'; another library with that plugin name, '" + other +
+                              "', comes later in the search path and is not used");
+  }
+}
+
+}  // namespace
+
 PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_path, PluginRegistry& registry) {
   std::vector<std::string> problems;
   PipelineSpec spec;
@@ -658,6 +693,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
   if (problems.empty() && !has_source)
     problems.push_back(file + ": the pipeline has no source node (a plugin of role 'source' that produces data)");
   if (!problems.empty()) throw ConfigError(problems);
+  recordPlugins(spec, registry);
   return spec;
 }
 

@@ -128,6 +128,7 @@ void PluginRegistry::discover() {
         PluginDescriptor d = readInfo(lib, f.string());
         auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) { return p.name == d.name; });
         if (same != plugins_.end()) {
+          same->shadowed.push_back(f.string());
           rejected_.push_back("'" + f.string() + "': plugin '" + d.name + "' is shadowed by '" + same->library_path +
                               "' (earlier in the search path)");
           continue;
@@ -158,7 +159,10 @@ std::vector<std::string> PluginRegistry::names() {
 
 const PluginDescriptor& PluginRegistry::find(const std::string& name) {
   for (const auto& p : plugins())
-    if (p.name == name) return p;
+    if (p.name == name) {
+      used_.insert(name);
+      return p;
+    }
   std::ostringstream msg;
   msg << "unknown plugin '" << name << "';" << didYouMean(name, names());
   const auto sorted = closestFirst(name, names());
@@ -170,6 +174,13 @@ const PluginDescriptor& PluginRegistry::find(const std::string& name) {
     msg << ". " << rejected_.size() << " libraries in the search path were not loaded (for example: " << rejected_.front()
         << "); `rslam plugins list` shows all of them";
   throw PluginError(msg.str());
+}
+
+std::vector<PluginDescriptor> PluginRegistry::used() {
+  std::vector<PluginDescriptor> out;
+  for (const auto& p : plugins())
+    if (used_.count(p.name)) out.push_back(p);
+  return out;
 }
 
 std::shared_ptr<Plugin> PluginRegistry::create(const std::string& name) {

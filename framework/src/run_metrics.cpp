@@ -351,6 +351,19 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   j.key("pipeline").value(spec.name);
   j.key("config").value(spec.config_path);
   j.key("seed").value(static_cast<double>(spec.seed));
+  j.key("plugins").beginObject();  // which library ran each plugin
+  for (const auto& p : spec.plugins) {
+    j.key(p.name).beginObject();
+    j.key("version").value(p.version);
+    j.key("sdk_version").value(p.sdk_version);
+    j.key("library").value(p.library_path);
+    j.key("library_fnv1a64").value(p.library_fnv1a64);
+    j.key("shadowed").beginArray();
+    for (const auto& s : p.shadowed) j.value(s);
+    j.endArray();
+    j.endObject();
+  }
+  j.endObject();
   writeTrajectory(j, "odometry", m.odometry);
   writeTrajectory(j, "slam", m.slam);
   j.key("loops").beginObject();

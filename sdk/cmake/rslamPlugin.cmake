@@ -1,8 +1,12 @@
-# rslam_add_plugin(<target> SOURCES <src>... [LINK <lib>...] [NO_INSTALL])
+# rslam_add_plugin(<target> SOURCES <src>... [LINK <lib>...] [OUTPUT_DIR <dir>] [NO_INSTALL])
 #
 # Builds one plugin as a MODULE library with hidden visibility (only the Boost.DLL alias of its
 # PluginInfo is exported). In the rslam tree the library lands in build/lib/rslam/plugins, where
-# the CLI looks; out of tree it lands in the project's build folder: point RSLAM_PLUGIN_PATH there.
+# the CLI looks; out of tree it lands in the project's build folder (or OUTPUT_DIR): point
+# RSLAM_PLUGIN_PATH there. `cmake --install` puts it in <your prefix>/lib/rslam/plugins — the
+# prefix you install to, not rslam's — which is where an rslam installed to the same prefix looks
+# by itself; for any other prefix add that folder to RSLAM_PLUGIN_PATH. NO_INSTALL: no install rule.
+include(GNUInstallDirs)
 function(rslam_add_plugin target)
   cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIR" "SOURCES;LINK" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -28,10 +32,7 @@ function(rslam_add_plugin target)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RSLAM_PLUGIN_OUTPUT_DIR})
   endif()
   if(NOT ARG_NO_INSTALL)
-    if(DEFINED RSLAM_INSTALL_PLUGIN_DIR)
-      install(TARGETS ${target} LIBRARY DESTINATION ${RSLAM_INSTALL_PLUGIN_DIR})
-    else()
-      install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rslam/plugins)
-    endif()
+    # Relative: under CMAKE_INSTALL_PREFIX, i.e. wherever the author installs.
+    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rslam/plugins)
   endif()
 endfunction()

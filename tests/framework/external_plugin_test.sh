@@ -20,6 +20,15 @@ test -f "$work/build/rslam_range_filter.so"
 export RSLAM_PLUGIN_PATH="$work/build:$build_dir/tests/plugins"
 "$work/prefix/bin/rslam" plugins describe features.range_filter | grep -q "max_range_m (double, default 80 m"
 
+# Installed, the plugin lands in the author's prefix (not rslam's, nor /usr) ...
+cmake --install "$work/build" --prefix "$work/author" > "$work/author-install.log"
+test -f "$work/author/lib/rslam/plugins/rslam_range_filter.so"
+test ! -e "$work/prefix/lib/rslam/plugins/rslam_range_filter.so"
+test ! -e /usr/lib/rslam/plugins/rslam_range_filter.so
+# ... and the documented search path finds it there.
+RSLAM_PLUGIN_PATH="$work/author/lib/rslam/plugins" "$work/prefix/bin/rslam" plugins list |
+  grep "features.range_filter" | grep -q "$work/author/lib/rslam/plugins"
+
 cat > "$work/pipeline.yaml" <<'YAML'
 rslam: 1
 pipeline: external_example
@@ -32,3 +41,30 @@ YAML
 grep -q '"points_dropped": 360' "$work/run/metrics.json"
 grep -q '"status": "ok"' "$work/run/metrics.json"
 echo "external plugin built against the installed SDK and ran: ok"
+
+# A descriptor plugin built on its own against the installed SDK (plugins/descriptors/polar_fourier
+# uses the SDK only), installed into its own prefix, configured into loop.tbv: it runs the small
+# world and changes the loop candidates. The installed rslam has a descriptor.polar_fourier of its
+# own, so the author's library shadows it: validate and run warn, and the run records which ran.
+cmake -S "$source_dir/plugins/descriptors/polar_fourier" -B "$work/pf-build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release > "$work/pf-configure.log"
+cmake --build "$work/pf-build" -j 2 > "$work/pf-build.log"
+cmake --install "$work/pf-build" --prefix "$work/pf-author" > "$work/pf-install.log"
+pf_lib="$work/pf-author/lib/rslam/plugins/descriptor_polar_fourier.so"
+test -f "$pf_lib"
+export RSLAM_PLUGIN_PATH="$work/pf-author/lib/rslam/plugins"
+small=(--set nodes.data.params.world=small --set nodes.data.params.seed=303 --quiet)
+"$work/prefix/bin/rslam" validate "$source_dir/configs/radar4d/tbv.yaml" \
+  --set nodes.loops.params.descriptor=descriptor.polar_fourier 2> "$work/validate.err"
+grep -q "warning: plugin 'descriptor.polar_fourier' 1.0.0 is loaded from '$pf_lib'" "$work/validate.err"
+"$work/prefix/bin/rslam" run "$source_dir/configs/radar4d/tbv.yaml" "${small[@]}" --out "$work/run-sc" 2> /dev/null
+"$work/prefix/bin/rslam" run "$source_dir/configs/radar4d/tbv.yaml" "${small[@]}" \
+  --set nodes.loops.params.descriptor=descriptor.polar_fourier --out "$work/run-pf" 2> "$work/run-pf.err"
+grep -q "warning: plugin 'descriptor.polar_fourier'" "$work/run-pf.err"
+grep -q "is loaded from '$pf_lib'" "$work/run-pf/log.txt"
+grep -q '"status": "ok"' "$work/run-pf/metrics.json"
+grep -q "\"library\": \"$pf_lib\"" "$work/run-pf/metrics.json"
+grep -q "# plugin descriptor.polar_fourier 1.0.0 (SDK .*) from $pf_lib" "$work/run-pf/config.resolved.yaml"
+test "$(wc -l < "$work/run-pf/loops.csv")" -gt 1
+! cmp -s "$work/run-sc/loops.csv" "$work/run-pf/loops.csv"
+echo "out-of-tree descriptor installed into its own prefix, shadowing warned, ran in loop.tbv: ok"

@@ -4,6 +4,7 @@
 
 #include <boost/filesystem.hpp>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "rslam/framework/config.hpp"
@@ -73,6 +74,31 @@ TEST(LoopClosure, OdometryYawGateKeepsConsistentLoopsAndRejectsTheRest) {
   EXPECT_EQ(gated.metrics.loops_accepted, open.metrics.loops_accepted);
   EXPECT_EQ(strict.metrics.loops_accepted, 0u);
   EXPECT_EQ(strict.metrics.loop_candidates, open.metrics.loop_candidates);
+}
+
+// Any descriptor plugin in the loop node (issue #14): descriptor.polar_fourier replaces
+// ScanContext through the `descriptor` component, retrieval and judging run unchanged, and the
+// candidates are its own (its d_sc, its retrieval), with the same safety.
+TEST(LoopClosure, ADescriptorPluginReplacesScanContextInTheLoopNode) {
+  const RunResult sc = runSmall({});
+  const RunResult pf = runSmall({"nodes.loops.params.descriptor=descriptor.polar_fourier"});
+  ASSERT_TRUE(sc.ok && pf.ok) << sc.error << pf.error;
+  ASSERT_GT(pf.metrics.loop_candidates, 0u);
+  double differ = 0.0;
+  std::map<std::pair<std::int64_t, std::int64_t>, double> d_sc;
+  for (const auto& [node, c] : sc.loop_candidates)
+    for (const auto& [k, v] : c.features)
+      if (k == "d_sc") d_sc[{c.query_id, c.candidate_id}] = v;
+  for (const auto& [node, c] : pf.loop_candidates)
+    for (const auto& [k, v] : c.features)
+      if (k == "d_sc") {
+        auto it = d_sc.find({c.query_id, c.candidate_id});
+        if (it == d_sc.end() || std::abs(it->second - v) > 1e-6) differ += 1.0;
+      }
+  EXPECT_GT(differ, 0.5 * static_cast<double>(pf.metrics.loop_candidates))
+      << "the polar Fourier run judged ScanContext's candidates with ScanContext's distances";
+  ASSERT_TRUE(pf.metrics.dangerous_failures.has_value());
+  EXPECT_EQ(*pf.metrics.dangerous_failures, 0u);
 }
 
 TEST(Odometry, DopplerImuDriftOnTheSmallWorldStaysWithinABound) {

@@ -396,3 +396,64 @@ TEST(InterruptedSim, ACompleteSimHasNoMarkerAndAReusedFolderIsRefused) {
 }
 
 }  // namespace
+
+// Failures a plugin causes still leave a record (issue #14): something thrown that is not a
+// std::exception fails the run normally; a crash (SIGSEGV, SIGABRT) leaves metrics.json written by
+// the crash handler — status "crashed", the node, the phase, the message stamp — and the process
+// still dies of its signal. The failing node is test.thrower, loaded from the test plugin folder.
+namespace {
+
+struct CrashCase {
+  const char* failure;
+  int exit_code;   // 1000 + signal: killed by it
+  const char* status;
+  const char* signal;  // "" when none
+};
+void PrintTo(const CrashCase& c, std::ostream* os) { *os << c.failure; }
+
+class PluginFailure : public ::testing::TestWithParam<CrashCase> {};
+
+TEST_P(PluginFailure, LeavesARunFolderThatNamesTheNodePhaseAndStamp) {
+  const CrashCase k = GetParam();
+  setenv("RSLAM_PLUGIN_PATH", RSLAM_TEST_PLUGIN_DIR, 1);
+  const fs::path work = tempDir(std::string("crash-") + k.failure);
+  const fs::path config = work / "crash.yaml";
+  std::ofstream(config.string()) << "rslam: 1\npipeline: crash\nnodes:\n"
+                                    "  - { name: data, plugin: test.circle_source, params: { scans: 10 } }\n"
+                                    "  - { name: boom, plugin: test.thrower, inputs: [data.radar], params: "
+                                    "{ throw_at: 3, failure: " << k.failure << " } }\n";
+  const fs::path dir = work / "run";
+  std::string out;
+  const int code = runRslam({"run", config.string(), "--quiet", "--no-plot", "--out", dir.string()}, out);
+  unsetenv("RSLAM_PLUGIN_PATH");
+  EXPECT_EQ(code, k.exit_code) << out;
+  ASSERT_TRUE(fs::exists(dir / "metrics.json")) << out;
+  const YAML::Node m = metrics(dir);  // whole, valid JSON
+  EXPECT_EQ(m["status"].as<std::string>(), k.status) << out;
+  EXPECT_EQ(m["failed_node"].as<std::string>(), "boom");
+  const std::string error = m["error"].as<std::string>();
+  EXPECT_NE(error.find("node 'boom' (plugin test.thrower 1.0.0)"), std::string::npos) << error;
+  EXPECT_NE(error.find("while processing"), std::string::npos) << error;
+  EXPECT_NE(error.find("radar_cloud message at"), std::string::npos) << error;
+  const std::string log = readFile(dir / "log.txt");
+  EXPECT_NE(log.find("[error] runtime:"), std::string::npos) << log;
+  EXPECT_NE(log.find("node 'boom'"), std::string::npos) << log;
+  if (std::string(k.signal).empty()) {
+    EXPECT_NE(error.find("not a std::exception"), std::string::npos) << error;
+  } else {
+    EXPECT_EQ(m["signal"].as<std::string>(), k.signal);
+    EXPECT_EQ(m["phase"].as<std::string>(), "while processing");
+    // The fourth scan of test.circle_source (10 Hz from its default start_s 100 s): 100.3 s.
+    EXPECT_EQ(m["stamp_ns"].as<long long>(), 100300000000LL);
+    EXPECT_NE(out.find("crashed (" + std::string(k.signal) + ")"), std::string::npos) << out;
+    expectWholeTumLines(dir / "ground_truth.tum");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Run, PluginFailure,
+                         ::testing::Values(CrashCase{"int", 1, "failed", ""},
+                                           CrashCase{"segfault", 1000 + SIGSEGV, "crashed", "SIGSEGV"},
+                                           CrashCase{"abort", 1000 + SIGABRT, "crashed", "SIGABRT"}),
+                         [](const auto& info) { return std::string(info.param.failure); });
+
+}  // namespace

@@ -1,4 +1,5 @@
-// ScanContext descriptor, retrieval and evaluation on hand-built data with known answers.
+// ScanContext descriptor, retrieval (rslam_loop_retrieval through the SDK Descriptor interface, as
+// a loop node uses it) and evaluation on hand-built data with known answers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,13 +7,15 @@
 #include <random>
 #include <tuple>
 
+#include "rslam/loop/place_retrieval.hpp"
+#include "rslam/loop/retrieval_evaluation.hpp"
 #include "rslam/scancontext/descriptor.hpp"
-#include "rslam/scancontext/evaluation.hpp"
 #include "rslam/scancontext/params.hpp"
-#include "rslam/scancontext/retrieval.hpp"
+#include "rslam/scancontext/place_descriptor.hpp"
 #include "sc_world.hpp"
 
 namespace sc = rslam::scancontext;
+namespace lp = rslam::loop;
 using rslam::Keyframe;
 using rslam::RadarCloud;
 
@@ -329,20 +332,40 @@ TEST(ScanContextSubmap, AugmentationShiftsOriginLaterally) {
   EXPECT_EQ(sc::ScanContextDescriptor(off).computeAugmented({kf}).size(), 1u);
 }
 
+// A retrieval database as a loop node holds it: the ScanContext behind the SDK Descriptor
+// interface (ScanContextPlace), entries and queries as PlaceDescriptors with the prepared data.
+class Db {
+ public:
+  Db(const sc::ScanContextDescriptor& d, lp::RetrievalConfig rc) : place_(d.config()), r_(place_, rc) {}
+  void add(const sc::ScanContext& s, const Eigen::Vector3d& p, double travelled) { r_.add(place_.wrap(s), p, travelled); }
+  std::vector<lp::LoopCandidate> query(const sc::ScanContext& q, const Eigen::Vector3d& p, double travelled) const {
+    return r_.query(place_.wrap(q), p, travelled);
+  }
+  std::vector<lp::KeyHit> keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& p, double travelled,
+                                    std::size_t count, lp::KeyIndex index) const {
+    return r_.keySearch(key, p, travelled, count, index);
+  }
+  std::size_t eligibleCount(double travelled) const { return r_.eligibleCount(travelled); }
+
+ private:
+  sc::ScanContextPlace place_;
+  lp::PlaceRetriever r_;
+};
+
 // ---- odometry similarity and retrieval -------------------------------------------------------------
 
 TEST(ScanContextRetrieval, OdometrySimilarityFormula) {
   // 100 m travelled, 12 m apart: err = 7 m, ratio 0.07, d = 1 − exp(−0.0049 / 0.005).
-  EXPECT_NEAR(sc::odometrySimilarity({12, 0, 0}, {0, 0, 0}, 100.0, 5.0, 0.05), 1.0 - std::exp(-0.98), 1e-12);
-  EXPECT_EQ(sc::odometrySimilarity({4, 3, 0}, {0, 0, 0}, 100.0, 5.0, 0.05), 0.0);  // within slack
-  EXPECT_EQ(sc::odometrySimilarity({9, 0, 0}, {0, 0, 0}, 0.0, 5.0, 0.05), 1.0);
-  EXPECT_EQ(sc::odometrySimilarity({1, 0, 0}, {0, 0, 0}, 0.0, 5.0, 0.05), 0.0);
+  EXPECT_NEAR(lp::odometrySimilarity({12, 0, 0}, {0, 0, 0}, 100.0, 5.0, 0.05), 1.0 - std::exp(-0.98), 1e-12);
+  EXPECT_EQ(lp::odometrySimilarity({4, 3, 0}, {0, 0, 0}, 100.0, 5.0, 0.05), 0.0);  // within slack
+  EXPECT_EQ(lp::odometrySimilarity({9, 0, 0}, {0, 0, 0}, 0.0, 5.0, 0.05), 1.0);
+  EXPECT_EQ(lp::odometrySimilarity({1, 0, 0}, {0, 0, 0}, 0.0, 5.0, 0.05), 0.0);
 
   // On a constructed path: a 200 m square loop whose odometry ends 15 m from the start.
-  sc::RetrievalConfig rc;
+  lp::RetrievalConfig rc;
   rc.candidates = 10;
   rc.max_d_odom = 1.0;
-  sc::LoopRetriever retriever(sc::ScanContextDescriptor{}, rc);
+  Db retriever(sc::ScanContextDescriptor{}, rc);
   const auto desc = sc::ScanContextDescriptor{}.fromPoints(cellCloud(sc::DescriptorConfig{}, 1));
   std::vector<Eigen::Vector3d> pos;
   for (int i = 0; i <= 40; ++i) {
@@ -370,14 +393,14 @@ TEST(ScanContextRetrieval, OdometrySimilarityFormula) {
 }
 
 TEST(ScanContextRetrieval, RecentKeyframesExcludedByDistanceTravelled) {
-  for (auto index : {sc::KeyIndex::BruteForce, sc::KeyIndex::KdTree}) {
-    sc::RetrievalConfig rc;
+  for (auto index : {lp::KeyIndex::BruteForce, lp::KeyIndex::KdTree}) {
+    lp::RetrievalConfig rc;
     rc.index = index;
     rc.kd_rebuild_min = 4;
     rc.candidates = 100;
     rc.key_candidates = 100;
     rc.max_d_odom = 1.0;
-    sc::LoopRetriever r(sc::ScanContextDescriptor{}, rc);
+    Db r(sc::ScanContextDescriptor{}, rc);
     const sc::ScanContextDescriptor d;
     for (int i = 0; i <= 20; ++i) {  // 1.5 m apart, each its own appearance
       auto desc = d.fromPoints(cellCloud(d.config(), 100 + i));
@@ -393,7 +416,7 @@ TEST(ScanContextRetrieval, RecentKeyframesExcludedByDistanceTravelled) {
     for (const auto& c : res) EXPECT_LE(c.keyframe_id, 13);
     EXPECT_TRUE(r.query(q, {5, 0, 0}, 5.0).empty());
   }
-  sc::LoopRetriever r(sc::ScanContextDescriptor{}, {});
+  Db r(sc::ScanContextDescriptor{}, {});
   const auto desc = sc::ScanContextDescriptor{}.fromPoints(cellCloud(sc::DescriptorConfig{}, 1));
   r.add(desc, {0, 0, 0}, 10.0);
   EXPECT_THROW(r.add(desc, {0, 0, 0}, 9.0), std::invalid_argument);
@@ -404,13 +427,13 @@ TEST(ScanContextRetrieval, TopKOrderOnConstructedDatabase) {
   const auto base = cellCloud(d.config(), 42);
   std::mt19937 rng(5);
   std::normal_distribution<float> noise(0.0f, 1.0f);
-  sc::RetrievalConfig rc;
+  lp::RetrievalConfig rc;
   rc.candidates = 3;
   rc.key_candidates = 10;
   rc.max_d_odom = 1.0;
-  for (auto coupling : {sc::Coupling::None, sc::Coupling::Odometry}) {
+  for (auto coupling : {lp::Coupling::None, lp::Coupling::Odometry}) {
     rc.coupling = coupling;
-    sc::LoopRetriever r(d, rc);
+    Db r(d, rc);
     std::vector<sc::ScanContext> stored;
     for (int i = 0; i < 12; ++i) {
       // Entry i: the base place with intensity noise growing with i, at a growing odometry
@@ -430,24 +453,24 @@ TEST(ScanContextRetrieval, TopKOrderOnConstructedDatabase) {
     // and 10 key candidates the key stage may legitimately drop two; score exactly the ones the
     // key search would keep.
     std::vector<std::pair<double, std::int64_t>> expected;
-    const auto hits = r.keySearch(q.ring_key, now, 130.0, 10, sc::KeyIndex::BruteForce);
+    const auto hits = r.keySearch(q.ring_key, now, 130.0, 10, lp::KeyIndex::BruteForce);
     for (const auto& h : hits) {
       const auto& e = stored[h.database_index];
       const double dsc = d.compare(q, e).distance;
-      const double dodom = sc::odometrySimilarity(now, {10.0 * e.keyframe_id, 3.0 * (11 - e.keyframe_id), 0},
+      const double dodom = lp::odometrySimilarity(now, {10.0 * e.keyframe_id, 3.0 * (11 - e.keyframe_id), 0},
                                                   130.0 - 10.0 * e.keyframe_id, 5.0, 0.05);
-      expected.push_back({coupling == sc::Coupling::Odometry ? dsc + dodom : dsc, e.keyframe_id});
+      expected.push_back({coupling == lp::Coupling::Odometry ? dsc + dodom : dsc, e.keyframe_id});
     }
     std::sort(expected.begin(), expected.end());
     for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(res[k].keyframe_id, expected[k].second) << k;
     for (std::size_t k = 1; k < 3; ++k) {
-      if (coupling == sc::Coupling::Odometry) {
+      if (coupling == lp::Coupling::Odometry) {
         EXPECT_LE(res[k - 1].joint_cost, res[k].joint_cost);
       } else {
         EXPECT_LE(res[k - 1].d_sc, res[k].d_sc);
       }
     }
-    if (coupling == sc::Coupling::None) {
+    if (coupling == lp::Coupling::None) {
       EXPECT_EQ(res[0].keyframe_id, 0);  // least noise
     }
   }
@@ -456,12 +479,12 @@ TEST(ScanContextRetrieval, TopKOrderOnConstructedDatabase) {
 TEST(ScanContextRetrieval, KdTreeEqualsBruteForce) {
   // Random ring keys from world places; exactness of the KD search with the odometry coordinate.
   const sc::ScanContextDescriptor d;
-  for (auto coupling : {sc::Coupling::None, sc::Coupling::Odometry}) {
-    sc::RetrievalConfig rc;
+  for (auto coupling : {lp::Coupling::None, lp::Coupling::Odometry}) {
+    lp::RetrievalConfig rc;
     rc.coupling = coupling;
-    rc.index = sc::KeyIndex::KdTree;
+    rc.index = lp::KeyIndex::KdTree;
     rc.kd_rebuild_min = 50;
-    sc::LoopRetriever r(d, rc);
+    Db r(d, rc);
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(-1000, 1000);
     for (int i = 0; i < 700; ++i) {
@@ -473,8 +496,8 @@ TEST(ScanContextRetrieval, KdTreeEqualsBruteForce) {
       const Eigen::Vector3d pose(u(rng), u(rng), 0.0);
       const auto q = d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(0, pose, sc::testing::observe(pose, 80, 3, 8))}));
       const double travelled = 2000.0 + 7 * t;  // some entries are still excluded
-      const auto a = r.keySearch(q.ring_key, pose, travelled, 10, sc::KeyIndex::KdTree);
-      const auto b = r.keySearch(q.ring_key, pose, travelled, 10, sc::KeyIndex::BruteForce);
+      const auto a = r.keySearch(q.ring_key, pose, travelled, 10, lp::KeyIndex::KdTree);
+      const auto b = r.keySearch(q.ring_key, pose, travelled, 10, lp::KeyIndex::BruteForce);
       ASSERT_EQ(a.size(), b.size());
       for (std::size_t k = 0; k < a.size(); ++k) {
         EXPECT_EQ(a[k].database_index, b[k].database_index);
@@ -496,10 +519,10 @@ TEST(ScanContextRetrieval, CouplingResolvesAliasing) {
   std::normal_distribution<float> noise(0.0f, 3.0f);
   for (auto& v : seen_at_a.intensity) v = std::max(1.0f, v + noise(rng));
 
-  auto run = [&](sc::Coupling coupling) {
-    sc::RetrievalConfig rc;
+  auto run = [&](lp::Coupling coupling) {
+    lp::RetrievalConfig rc;
     rc.coupling = coupling;
-    sc::LoopRetriever r(d, rc);
+    Db r(d, rc);
     std::int64_t id = 0;
     auto add = [&](const sc::LevelledPoints& p, const Eigen::Vector3d& pos, double s) {
       auto desc = d.fromPoints(p);
@@ -512,8 +535,8 @@ TEST(ScanContextRetrieval, CouplingResolvesAliasing) {
     for (int i = 1; i < 40; ++i) add(cellCloud(d.config(), 2000 + i), {400 - 10.0 * i, 5, 0}, 400 + 10.0 * i);
     return r.query(d.fromPoints(place), {16, 3, 0}, 800.0);     // back at A, 16 m odometry drift
   };
-  const auto none = run(sc::Coupling::None);
-  const auto coupled = run(sc::Coupling::Odometry);
+  const auto none = run(lp::Coupling::None);
+  const auto coupled = run(lp::Coupling::Odometry);
   ASSERT_FALSE(none.empty());
   ASSERT_FALSE(coupled.empty());
   EXPECT_EQ(none.front().keyframe_id, 40);  // aliased to B
@@ -525,8 +548,8 @@ TEST(ScanContextRetrieval, CouplingResolvesAliasing) {
 TEST(ScanContextRetrieval, InitialGuessFromYaw) {
   const sc::ScanContextDescriptor d;
   const auto cloud = cellCloud(d.config(), 8);
-  sc::RetrievalConfig rc;
-  sc::LoopRetriever r(d, rc);
+  lp::RetrievalConfig rc;
+  Db r(d, rc);
   auto c = d.fromPoints(rotated(cloud, deg(-24)));  // candidate sees query points rotated by −24°
   c.keyframe_id = 5;
   r.add(c, {0, 0, 0}, 0.0);
@@ -543,11 +566,11 @@ TEST(ScanContextRetrieval, InitialGuessFromYaw) {
 
 TEST(ScanContextEvaluation, RecallAndPrecisionOnConstructedSequence) {
   // Keyframes 0..5 along a line 20 m apart, then 6..9 revisiting 0..3 (within 2 m).
-  std::vector<sc::EvalQuery> seq;
+  std::vector<lp::EvalQuery> seq;
   for (int i = 0; i < 6; ++i) seq.push_back({i, i, {20.0 * i, 0, 0}, 20.0 * i, {}});
   for (int i = 6; i < 10; ++i) seq.push_back({i, i, {20.0 * (i - 6), 2, 0}, 20.0 * i, {}});
   auto cand = [](std::int64_t id, double dsc, double joint) {
-    sc::LoopCandidate c;
+    lp::LoopCandidate c;
     c.keyframe_id = id;
     c.d_sc = dsc;
     c.joint_cost = joint;
@@ -558,7 +581,7 @@ TEST(ScanContextEvaluation, RecallAndPrecisionOnConstructedSequence) {
   seq[8].results = {cand(5, 0.30, 0.95), cand(4, 0.4, 1.0)};       // wrong
   seq[9].results = {};                                             // nothing returned
   seq[5].results = {cand(0, 0.12, 0.95)};                          // no true loop: false positive
-  const auto rep = sc::evaluateRetrieval(seq, {6.0, 10.0, 3});
+  const auto rep = lp::evaluateRetrieval(seq, {6.0, 10.0, 3});
   EXPECT_EQ(rep.queries, 10);
   EXPECT_EQ(rep.queries_with_loop, 4);
   EXPECT_EQ(rep.correct_at_1, 1);
@@ -579,15 +602,15 @@ TEST(ScanContextEvaluation, RecallAndPrecisionOnConstructedSequence) {
   EXPECT_DOUBLE_EQ(rep.pr_joint.average_precision, 0.5);
   EXPECT_GT(rep.pr_joint.max_f1, rep.pr_d_sc.max_f1);
   seq[6].results[0].keyframe_id = 99;
-  EXPECT_THROW(sc::evaluateRetrieval(seq), std::invalid_argument);
+  EXPECT_THROW(lp::evaluateRetrieval(seq), std::invalid_argument);
 }
 
 TEST(ScanContextEvaluation, EndToEndOnSimulatedLoop) {
   // A 400 m square driven twice with 1.5 m keyframes; odometry drifts 1 %. Recall@1 on the second
   // lap must be high with the TBV settings.
   const sc::ScanContextDescriptor d;
-  sc::LoopRetriever r(d, {});
-  std::vector<sc::EvalQuery> seq;
+  Db r(d, {});
+  std::vector<lp::EvalQuery> seq;
   const double side = 100.0, step = 1.5;
   std::int64_t id = 0;
   for (double s = 0.0; s < 8 * side; s += step, ++id) {
@@ -603,11 +626,11 @@ TEST(ScanContextEvaluation, EndToEndOnSimulatedLoop) {
     const Eigen::Vector3d odom(gt.x() + 0.01 * s, gt.y(), 0.0);
     auto kf = sc::testing::keyframe(id, gt, sc::testing::observe(gt, 80.0, 5));
     const auto desc = d.compute({kf});
-    sc::EvalQuery q{id, kf->stamp_ns, {gt.x(), gt.y(), 0.0}, s, r.query(desc, odom, s)};
+    lp::EvalQuery q{id, kf->stamp_ns, {gt.x(), gt.y(), 0.0}, s, r.query(desc, odom, s)};
     seq.push_back(q);
     r.add(desc, odom, s);
   }
-  const auto rep = sc::evaluateRetrieval(seq);
+  const auto rep = lp::evaluateRetrieval(seq);
   EXPECT_GT(rep.queries_with_loop, 200);
   EXPECT_GT(rep.recall_at_1, 0.9);
   EXPECT_GE(rep.recall_at_k, rep.recall_at_1);
@@ -616,18 +639,18 @@ TEST(ScanContextEvaluation, EndToEndOnSimulatedLoop) {
 TEST(ScanContextParams, SchemaDefaultsMatchConfigs) {
   rslam::ParamSchema s;
   sc::addDescriptorParams(s);
-  sc::addRetrievalParams(s);
+  lp::addRetrievalParams(s);
   rslam::Params p;
   for (const auto& spec : s.specs()) p.set(spec.key, spec.default_value);
   const auto dc = sc::descriptorConfigFromParams(p);
-  const auto rc = sc::retrievalConfigFromParams(p);
+  const auto rc = lp::retrievalConfigFromParams(p);
   EXPECT_EQ(dc.rings, 40);
   EXPECT_EQ(dc.sectors, 120);
   EXPECT_EQ(dc.encoding, sc::Encoding::SumIntensity);
   EXPECT_EQ(dc.empty_value, -1.0f);
   EXPECT_DOUBLE_EQ(dc.fov_deg, 113.0);
   EXPECT_TRUE(dc.augmentation_offsets_m.empty());
-  EXPECT_EQ(rc.coupling, sc::Coupling::Odometry);
+  EXPECT_EQ(rc.coupling, lp::Coupling::Odometry);
   EXPECT_EQ(rc.key_candidates, 10);
   EXPECT_DOUBLE_EQ(rc.max_d_odom, 0.7);
   p.set("encoding", std::string("nonsense"));

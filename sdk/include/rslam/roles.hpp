@@ -102,14 +102,26 @@ class RSLAM_API Sink : public Node {
 // ---- component roles -------------------------------------------------------------------------
 
 // A place-recognition descriptor: builds a descriptor from keyframes (a submap, newest last, in
-// the newest keyframe's base frame) and compares two of them.
+// the newest keyframe's base frame) and compares two of them. A loop node's retrieval
+// pre-filters the database by `PlaceDescriptor::key` (L2), then ranks by compare().
 class RSLAM_API Descriptor : public Plugin {
  public:
   struct Match {
-    double distance = 1.0;  // 0 = identical
-    double yaw_rad = 0.0;   // rotation that best aligns query onto candidate
+    double distance = 1.0;  // in [0, 1], 0 = identical
+    // Yaw of T_candidate_query: a point p of the query frame lies at Rz(yaw_rad)·p in the
+    // candidate frame, so a registration guess is T_query_candidate = Rz(−yaw_rad). (The original
+    // ScanContext code returns the column shift with the opposite sign: its "yaw" takes the
+    // candidate onto the query.) 0 for descriptors that do not estimate yaw.
+    double yaw_rad = 0.0;
   };
+  // The descriptor stored in the database for this submap.
   virtual PlaceDescriptor compute(const std::vector<std::shared_ptr<const Keyframe>>& submap) const = 0;
+  // The descriptors a query is made with: by default just compute(). A descriptor may return
+  // several variants (ScanContext's lateral origin augmentation, each with its
+  // lateral_offset_m); retrieval keeps, per database entry, the variant that matched best.
+  virtual std::vector<PlaceDescriptor> computeQueries(const std::vector<std::shared_ptr<const Keyframe>>& submap) const {
+    return {compute(submap)};
+  }
   virtual Match compare(const PlaceDescriptor& query, const PlaceDescriptor& candidate) const = 0;
 };
 

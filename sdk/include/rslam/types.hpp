@@ -179,8 +179,20 @@ struct LoopCandidate {
 struct PlaceDescriptor {
   std::int64_t keyframe_id = 0;
   StampNs stamp_ns = 0;
-  Eigen::MatrixXf cells;  // e.g. rings × sectors
-  Eigen::VectorXf key;    // rotation-invariant retrieval key (e.g. ring key)
+  Eigen::MatrixXf cells;  // e.g. rings × sectors (what the descriptor is, for storage and display)
+  // Compact rotation-invariant retrieval key (e.g. ScanContext's ring key): retrieval compares it
+  // by L2 distance to pre-filter before the full compare(). Empty: no pre-filter (every eligible
+  // entry is compared in full). One descriptor configuration gives one key size.
+  Eigen::VectorXf key;
+  // Query variants (Descriptor::computeQueries): the lateral shift of the origin this one was
+  // built with (ScanContext's origin augmentation), metres to the left; 0 for the database's.
+  double lateral_offset_m = 0.0;
+  // What the descriptor that computed this precomputed for its compare() (e.g. norms, a shift
+  // key), so that a retrieval does not rebuild it per candidate. Opaque to everyone else; only the
+  // Descriptor object whose address is `prepared_by` reads it. May be null: compare() then works
+  // from cells and key alone.
+  std::shared_ptr<const void> prepared;
+  const void* prepared_by = nullptr;
 };
 
 }  // namespace rslam

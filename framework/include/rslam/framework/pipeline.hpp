@@ -34,6 +34,16 @@ struct PipelineEdge {
   std::size_t input = 0;
 };
 
+// A plugin a pipeline uses (as a node or a component), recorded with the run: which library ran.
+struct UsedPlugin {
+  std::string name;
+  std::string version;
+  std::string sdk_version;
+  std::string library_path;
+  std::string library_fnv1a64;  // content hash of the library file (16 hex digits; empty if unreadable)
+  std::vector<std::string> shadowed;  // same-name libraries later in the search path, not used
+};
+
 struct PipelineSpec {
   std::string name;
   std::string config_path;
@@ -42,6 +52,8 @@ struct PipelineSpec {
   ConfigNode resolved;               // after includes and overrides
   std::vector<PipelineNode> nodes;   // in topological order (producers before consumers)
   std::vector<PipelineEdge> edges;
+  std::vector<UsedPlugin> plugins;   // every plugin used, sorted by name
+  std::vector<std::string> warnings;  // e.g. a used plugin shadows another library of that name
 };
 
 // Keys of a pipeline file and their meaning (printed by the config reference).

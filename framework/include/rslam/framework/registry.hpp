@@ -6,6 +6,7 @@
 // `rslam_plugin_info`, whose API version and struct size must match this runtime's.
 #pragma once
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct PluginDescriptor {
   std::string sdk_version;
   std::string library_path;
   ParamSchema schema;
+  // Libraries later in the search path that hold a plugin of the same name and are not used.
+  std::vector<std::string> shadowed;
 };
 
 class PluginRegistry {
@@ -45,6 +48,8 @@ class PluginRegistry {
   // Throws PluginError naming the plugin asked for, the plugins that exist (closest first) and
   // every folder searched.
   const PluginDescriptor& find(const std::string& name);
+  // Every plugin find() has returned so far (what a validated pipeline uses), sorted by name.
+  std::vector<PluginDescriptor> used();
   // Creates an instance; the library stays loaded for as long as the instance lives.
   std::shared_ptr<Plugin> create(const std::string& name);
 
@@ -58,6 +63,7 @@ class PluginRegistry {
   std::vector<std::string> search_path_;
   std::vector<PluginDescriptor> plugins_;
   std::vector<std::string> rejected_;
+  std::set<std::string> used_;
   bool discovered_ = false;
 };
 

@@ -25,6 +25,8 @@ void addDescriptorParams(ParamSchema& s) {
         "Column shifts searched around the sector-key alignment (TBV 6, original 3 = ratio 0.1 of 60).")
       .range(0, 3600);
   s.add("exhaustive", d.exhaustive, "", "Search every column shift instead (slower, immune to a wrong coarse shift).");
+  s.add("augmentation_offsets_m", std::vector<double>{}, "m",
+        "Lateral origin offsets of extra query descriptors (computeQueries) (spinning radar, TBV: [0, -2, 2, -4, 4]); empty = off.");
 }
 
 DescriptorConfig descriptorConfigFromParams(const Params& p) {
@@ -41,50 +43,9 @@ DescriptorConfig descriptorConfigFromParams(const Params& p) {
   d.fov_deg = p.getDouble("fov_deg");
   d.search_radius_sectors = p.getInt("search_radius_sectors");
   d.exhaustive = p.getBool("exhaustive");
-  if (p.has("augmentation_offsets_m")) d.augmentation_offsets_m = p.get<std::vector<double>>("augmentation_offsets_m");
+  d.augmentation_offsets_m = p.get<std::vector<double>>("augmentation_offsets_m");
   d.validate();
   return d;
-}
-
-void addRetrievalParams(ParamSchema& s) {
-  const RetrievalConfig r;
-  s.add("augmentation_offsets_m", std::vector<double>{}, "m",
-        "Lateral origin offsets of extra query descriptors (spinning radar, TBV: [0, -2, 2, -4, 4]); empty = off.");
-  s.add("coupling", "odometry", "",
-        "odometry: TBV's joint key [ring key, w·d_odom] and cost d_sc + d_odom; none: original ScanContext "
-        "(ring-key neighbours ranked by d_sc).")
-      .choices({"odometry", "none"});
-  s.add("exclusion_distance_m", r.exclusion_distance_m, "m",
-        "Keyframes become candidates once this distance has been travelled since them.")
-      .min(0.0);
-  s.add("odom_slack_m", r.odom_slack_m, "m", "Displacement from the odometry prior that costs nothing.").min(0.0);
-  s.add("odom_sigma", r.odom_sigma, "", "Drift per distance travelled that d_odom tolerates (TBV 0.05).").min(1e-9);
-  s.add("odom_key_weight", r.odom_key_weight, "", "Weight of d_odom in the retrieval key (TBV 10).").min(0.0);
-  s.add("key_candidates", r.key_candidates, "", "Retrieval-key neighbours compared with the full descriptor.")
-      .range(1, 100000);
-  s.add("candidates", r.candidates, "", "Candidates returned per query (1 or 3 in the paper).").range(1, 1000);
-  s.add("max_d_odom", r.max_d_odom, "", "Candidates with d_odom above this are dropped (1 keeps all).")
-      .range(0.0, 1.0);
-  s.add("key_index", "auto", "", "Ring-key search: auto (brute force below kd_min_size entries), kdtree, brute_force.")
-      .choices({"auto", "kdtree", "brute_force"});
-  s.add("kd_min_size", r.kd_min_size, "", "Eligible entries from which auto uses the KD-tree with coupling none (no crossover measured up to 10 000).")
-      .min(0);
-}
-
-RetrievalConfig retrievalConfigFromParams(const Params& p) {
-  RetrievalConfig r;
-  r.coupling = couplingFromString(p.getString("coupling"));
-  r.exclusion_distance_m = p.getDouble("exclusion_distance_m");
-  r.odom_slack_m = p.getDouble("odom_slack_m");
-  r.odom_sigma = p.getDouble("odom_sigma");
-  r.odom_key_weight = p.getDouble("odom_key_weight");
-  r.key_candidates = p.getInt("key_candidates");
-  r.candidates = p.getInt("candidates");
-  r.max_d_odom = p.getDouble("max_d_odom");
-  r.index = keyIndexFromString(p.getString("key_index"));
-  r.kd_min_size = p.getInt("kd_min_size");
-  r.validate();
-  return r;
 }
 
 }  // namespace rslam::scancontext

@@ -1,6 +1,7 @@
 // loop.tbv — the loop-closure node of TBV SLAM as the 4D-radar paper adapts it. For each new
-// keyframe: a ScanContext of the last `keyframes` keyframes (levelled, in the newest one's frame)
-// → retrieval of the top-k candidates by d_sc + d_odom (odometry coupling) → registration of each
+// keyframe: a place descriptor (the `descriptor` component, ScanContext by default) of the last
+// `keyframes` keyframes (levelled, in the newest one's frame) → retrieval of the top-k candidates
+// by d_sc + d_odom (odometry coupling; d_sc is the descriptor's distance) → registration of each
 // candidate onto the query from the descriptor's yaw guess → alignment-quality measures → the
 // alignment classifier's linear score d_align → the verifier's probability over
 // [d_odom, d_sc, d_align] → the best candidate above `threshold` becomes a loop constraint.
@@ -15,7 +16,7 @@
 #include <deque>
 #include <map>
 
-#include "rslam/scancontext/params.hpp"
+#include "rslam/loop/place_retrieval.hpp"
 
 namespace {
 
@@ -25,8 +26,10 @@ class TbvLoopNode : public LoopDetector {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    scancontext::addDescriptorParams(s);
-    scancontext::addRetrievalParams(s);
+    s.addComponent("descriptor", Role::Descriptor, "descriptor.scancontext",
+                   "Place descriptor of the query submap and of every database entry; its key pre-filters, its "
+                   "compare() gives d_sc and the yaw guess (e.g. {plugin: descriptor.scancontext, params: {rings: 20}}).");
+    loop::addRetrievalParams(s);
     s.add("keyframes", 1, "", "Consecutive keyframes accumulated into one descriptor (the paper: 1 or 5).").range(1, 100);
     s.addComponent("registration", Role::Registration, "registration.cfear",
                    "Registers each candidate keyframe onto the query (e.g. {plugin: registration.cfear, params: {dof: 3, "
@@ -99,12 +102,11 @@ class TbvLoopNode : public LoopDetector {
 
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
-    const auto dcfg = scancontext::descriptorConfigFromParams(p);
-    const auto rcfg = scancontext::retrievalConfigFromParams(p);
-    descriptor_ = std::make_unique<scancontext::ScanContextDescriptor>(dcfg);
-    retriever_ = std::make_unique<scancontext::LoopRetriever>(*descriptor_, rcfg);
+    const auto desc = p.getComponent("descriptor");
+    if (desc.plugin.empty()) throw std::invalid_argument("'descriptor' must name a descriptor plugin");
+    descriptor_ = ctx.create<Descriptor>(desc.plugin, Role::Descriptor, desc.params_yaml);
+    retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     submap_size_ = static_cast<std::size_t>(p.getInt("keyframes"));
-    augment_ = !dcfg.augmentation_offsets_m.empty();
     threshold_ = p.getDouble("threshold");
     require_converged_ = p.getBool("require_converged");
     require_valid_measures_ = p.getBool("require_valid_measures");
@@ -154,14 +156,15 @@ class TbvLoopNode : public LoopDetector {
       while (submap_.size() > submap_size_) submap_.pop_front();
     }
     const std::vector<std::shared_ptr<const Keyframe>> submap(submap_.begin(), submap_.end());
-    scancontext::ScanContext sc = descriptor_->compute(submap);
     const Eigen::Vector3d position = kf->T_world_base.translation();
-
-    // Origin augmentation (spinning radar, TBV): queries with the origin shifted laterally; the
-    // database keeps the unshifted descriptor.
-    const auto candidates = augment_ ? retriever_->query(descriptor_->computeAugmented(submap), position,
-                                                         kf->distance_travelled_m)
-                                     : retriever_->query(sc, position, kf->distance_travelled_m);
+    // The descriptor's query variants (ScanContext: one per origin augmentation offset); the
+    // database keeps the unshifted one, computed again only if no variant is unshifted.
+    const std::vector<PlaceDescriptor> queries = descriptor_->computeQueries(submap);
+    PlaceDescriptor stored;
+    const auto unshifted = std::find_if(queries.begin(), queries.end(),
+                                        [](const PlaceDescriptor& d) { return d.lateral_offset_m == 0.0; });
+    stored = unshifted != queries.end() ? *unshifted : descriptor_->compute(submap);
+    const auto candidates = retriever_->query(queries, position, kf->distance_travelled_m);
     ctx_->count("queries");
     std::optional<LoopConstraint> best;
     std::optional<AlignmentInput> query_input;
@@ -192,7 +195,7 @@ class TbvLoopNode : public LoopDetector {
       ctx_->count("loops_accepted");
       out.emit(0, makeMessage(kf->stamp_ns, *best));
     }
-    retriever_->add(std::move(sc), position, kf->distance_travelled_m);
+    retriever_->add(std::move(stored), position, kf->distance_travelled_m);
   }
 
  private:
@@ -340,7 +343,7 @@ class TbvLoopNode : public LoopDetector {
 
   // Registration, measures, alignment score and verification of one candidate.
   Judged judge(const Keyframe& query, const AlignmentInput& tgt, const Keyframe& candidate,
-               const scancontext::LoopCandidate& c, int rank) {
+               const loop::LoopCandidate& c, int rank) {
     ctx_->count("loop_candidates");
     Judged judged;
     LoopCandidate& r = judged.record;
@@ -484,15 +487,14 @@ class TbvLoopNode : public LoopDetector {
   }
 
   Context* ctx_ = nullptr;
-  std::unique_ptr<scancontext::ScanContextDescriptor> descriptor_;
-  std::unique_ptr<scancontext::LoopRetriever> retriever_;
+  std::shared_ptr<Descriptor> descriptor_;
+  std::unique_ptr<loop::PlaceRetriever> retriever_;
   std::shared_ptr<Registration> registration_;
   std::vector<std::shared_ptr<Quality>> qualities_;
   std::shared_ptr<Classifier> alignment_, verifier_;
   std::map<std::int64_t, std::shared_ptr<const Keyframe>> keyframes_;
   std::deque<std::shared_ptr<const Keyframe>> submap_;
   std::size_t submap_size_ = 1;
-  bool augment_ = false;
   double threshold_ = 0.9;
   bool require_converged_ = true;
   bool require_valid_measures_ = true;
@@ -512,5 +514,5 @@ class TbvLoopNode : public LoopDetector {
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.0.0",
-             "TBV loop closure: ScanContext + odometry retrieval, registration, introspective verification")
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.1.0",
+             "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")

@@ -1,15 +1,22 @@
-// Loop-candidate retrieval over a database of ScanContext descriptors, with TBV's coupling of
-// appearance and odometry (Adolfsson et al. 2023):
+// Loop-candidate retrieval over a database of place descriptors from any `Descriptor` plugin,
+// with TBV's coupling of appearance and odometry (Adolfsson et al. 2023):
 //   d_odom(q, c) = 1 − exp(−(err/traveled)² / (2σ²)),  err = max(‖t_q − t_c‖ − slack, 0),
-//   retrieval key = [ring key, w·d_odom], top `key_candidates` by L2,
-//   cost = d_sc + d_odom, best `candidates` returned.
-// coupling = None reproduces the original ScanContext (ring-key nearest neighbours, ranked by
-// d_sc alone) so that the benefit of the coupling can be measured on the same database.
+//   retrieval key = [descriptor key, w·d_odom], top `key_candidates` by L2,
+//   cost = d_desc + d_odom, best `candidates` returned.
+// d_desc is the descriptor's own distance (`Descriptor::compare`; for ScanContext TBV's d_sc).
+// coupling = None reproduces the original ScanContext retrieval (key nearest neighbours, ranked by
+// d_desc alone) so that the benefit of the coupling can be measured on the same database.
+//
+// The compact key (`PlaceDescriptor::key`, rotation invariant, e.g. ScanContext's ring key)
+// pre-filters: only the `key_candidates` nearest entries are compared in full. A descriptor
+// without a key (empty) is compared with every eligible entry.
 //
 // Recent keyframes are excluded until exclusion_distance_m has been travelled since them. The
 // database must be filled in odometry order (non-decreasing distance travelled), which makes the
 // eligible entries a prefix of the database.
 #pragma once
+#include <rslam/params.hpp>
+#include <rslam/roles.hpp>
 #include <rslam/types.hpp>
 
 #include <Eigen/Geometry>
@@ -17,9 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "rslam/scancontext/descriptor.hpp"
-
-namespace rslam::scancontext {
+namespace rslam::loop {
 
 enum class Coupling { Odometry, None };
 Coupling couplingFromString(const std::string& name);  // "odometry" | "none"
@@ -49,6 +54,10 @@ struct RetrievalConfig {
   void validate() const;  // throws std::invalid_argument
 };
 
+// The retrieval parameters of a loop node (one declaration: schema and reader together).
+void addRetrievalParams(ParamSchema& schema);
+RetrievalConfig retrievalConfigFromParams(const Params& params);
+
 // TBV's odometry similarity; 0 = consistent with odometry, → 1 = implausible.
 // traveled_m ≤ 0 gives 0 if err = 0, else 1 (no path to explain any displacement).
 double odometrySimilarity(const Eigen::Vector3d& t_now_m, const Eigen::Vector3d& t_candidate_m,
@@ -58,12 +67,12 @@ struct LoopCandidate {
   std::int64_t keyframe_id = 0;  // the candidate (database) keyframe
   StampNs stamp_ns = 0;
   std::size_t database_index = 0;
-  double d_sc = 1.0;
+  double d_sc = 1.0;        // the descriptor's distance (named after TBV's d_sc, the verifier feature)
   double d_odom = 0.0;      // computed in both couplings (reported), used for ranking only in Odometry
   double joint_cost = 2.0;  // d_sc + d_odom
   double key_distance = 0.0;  // L2 retrieval-key distance the candidate was found with
-  double yaw_rad = 0.0;     // descriptor yaw convention: yaw of T_candidate_query
-  double lateral_offset_m = 0.0;  // augmentation offset of the query descriptor that matched
+  double yaw_rad = 0.0;     // Descriptor::Match convention: yaw of T_candidate_query
+  double lateral_offset_m = 0.0;  // lateral origin offset of the query variant that matched
   // Initial guess for registration: Trans(0, offset, 0)·Rz(−yaw_rad); in the levelled frames
   // (the keyframes' roll/pitch are not included), zero translation without augmentation.
   Eigen::Isometry3d T_query_candidate = Eigen::Isometry3d::Identity();
@@ -76,19 +85,20 @@ struct KeyHit {
   double d_odom = 0.0;
 };
 
-class LoopRetriever {
+class PlaceRetriever {
  public:
-  LoopRetriever(ScanContextDescriptor descriptor, RetrievalConfig config);
-  ~LoopRetriever();
-  LoopRetriever(LoopRetriever&&) noexcept;
-  LoopRetriever& operator=(LoopRetriever&&) noexcept;
+  // `descriptor` compares query and database entries; it must outlive the retriever.
+  PlaceRetriever(const Descriptor& descriptor, RetrievalConfig config);
+  ~PlaceRetriever();
+  PlaceRetriever(PlaceRetriever&&) noexcept;
+  PlaceRetriever& operator=(PlaceRetriever&&) noexcept;
 
   const RetrievalConfig& config() const;
-  const ScanContextDescriptor& descriptor() const;
 
-  // Appends a keyframe descriptor with its odometry position and distance travelled.
-  // Throws std::invalid_argument if distance_travelled_m decreases or the size is wrong.
-  void add(ScanContext descriptor, const Eigen::Vector3d& position_m, double distance_travelled_m);
+  // Appends a keyframe descriptor with its odometry position and distance travelled. Throws
+  // std::invalid_argument if distance_travelled_m decreases or the key's size differs from the
+  // first entry's.
+  void add(PlaceDescriptor descriptor, const Eigen::Vector3d& position_m, double distance_travelled_m);
   std::size_t size() const;
   // Entries that may be returned to a query made after travelling travelled_now_m.
   std::size_t eligibleCount(double travelled_now_m) const;
@@ -97,16 +107,16 @@ class LoopRetriever {
 
   // Top candidates for a query at odometry position position_m after travelling travelled_now_m,
   // sorted by the ranking cost (joint cost, or d_sc with coupling None).
-  std::vector<LoopCandidate> query(const ScanContext& query, const Eigen::Vector3d& position_m,
+  std::vector<LoopCandidate> query(const PlaceDescriptor& query, const Eigen::Vector3d& position_m,
                                    double travelled_now_m) const;
-  // Augmented query (one descriptor per origin offset): each retrieves its own key candidates and
-  // every database entry keeps its best-scoring offset.
-  std::vector<LoopCandidate> query(const std::vector<ScanContext>& augmented_queries,
+  // Query variants (Descriptor::computeQueries, e.g. ScanContext's origin augmentation): each
+  // retrieves its own key candidates and every database entry keeps its best-scoring variant.
+  std::vector<LoopCandidate> query(const std::vector<PlaceDescriptor>& query_variants,
                                    const Eigen::Vector3d& position_m, double travelled_now_m) const;
 
   // The key search alone: the `count` nearest eligible entries by the coupling's retrieval key
   // (exact in both index modes), ascending.
-  std::vector<KeyHit> keySearch(const Eigen::VectorXf& ring_key, const Eigen::Vector3d& position_m,
+  std::vector<KeyHit> keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& position_m,
                                 double travelled_now_m, std::size_t count, KeyIndex index) const;
 
  private:
@@ -114,4 +124,4 @@ class LoopRetriever {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace rslam::scancontext
+}  // namespace rslam::loop

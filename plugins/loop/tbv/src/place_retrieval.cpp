@@ -1,4 +1,4 @@
-#include "rslam/scancontext/retrieval.hpp"
+#include "rslam/loop/place_retrieval.hpp"
 
 #include <nanoflann.hpp>
 
@@ -8,23 +8,23 @@
 #include <map>
 #include <stdexcept>
 
-namespace rslam::scancontext {
+namespace rslam::loop {
 
 Coupling couplingFromString(const std::string& name) {
   if (name == "odometry") return Coupling::Odometry;
   if (name == "none") return Coupling::None;
-  throw std::invalid_argument("scancontext: unknown coupling '" + name + "' (expected odometry or none)");
+  throw std::invalid_argument("retrieval: unknown coupling '" + name + "' (expected odometry or none)");
 }
 
 KeyIndex keyIndexFromString(const std::string& name) {
   if (name == "auto") return KeyIndex::Auto;
   if (name == "kdtree") return KeyIndex::KdTree;
   if (name == "brute_force") return KeyIndex::BruteForce;
-  throw std::invalid_argument("scancontext: unknown key_index '" + name + "' (expected auto, kdtree or brute_force)");
+  throw std::invalid_argument("retrieval: unknown key_index '" + name + "' (expected auto, kdtree or brute_force)");
 }
 
 void RetrievalConfig::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("scancontext retrieval: " + what); };
+  auto fail = [](const std::string& what) { throw std::invalid_argument("retrieval: " + what); };
   if (!(exclusion_distance_m >= 0.0)) fail("exclusion_distance_m must be >= 0");
   if (!(odom_slack_m >= 0.0)) fail("odom_slack_m must be >= 0");
   if (!(odom_sigma > 0.0)) fail("odom_sigma must be > 0");
@@ -47,7 +47,7 @@ double odometrySimilarity(const Eigen::Vector3d& t_now_m, const Eigen::Vector3d&
 
 namespace {
 
-// nanoflann dataset over the flat ring-key array; `count` fixes how many entries the tree holds.
+// nanoflann dataset over the flat key array; `count` fixes how many entries the tree holds.
 struct KeyCloud {
   const std::vector<float>* keys = nullptr;
   std::size_t dim = 0;
@@ -88,25 +88,24 @@ class TopK {
 
 }  // namespace
 
-struct LoopRetriever::Impl {
-  Impl(ScanContextDescriptor d, RetrievalConfig c) : descriptor(std::move(d)), config(std::move(c)) {
+struct PlaceRetriever::Impl {
+  Impl(const Descriptor& d, RetrievalConfig c) : descriptor(&d), config(std::move(c)) {
     config.validate();
-    dim = static_cast<std::size_t>(descriptor.config().rings);
     cloud.keys = &keys;
-    cloud.dim = dim;
   }
 
   struct Entry {
-    ScanContext descriptor;
+    PlaceDescriptor descriptor;
     Eigen::Vector3d position_m;
   };
 
-  ScanContextDescriptor descriptor;
+  const Descriptor* descriptor;
   RetrievalConfig config;
-  std::size_t dim = 0;
+  std::size_t dim = 0;  // key size, fixed by the first entry
+  bool have_dim = false;
   std::vector<Entry> entries;
   std::vector<double> travelled_m;  // non-decreasing, separate for the binary search
-  std::vector<float> keys;          // ring keys, entry-major
+  std::vector<float> keys;          // descriptor keys, entry-major
   KeyCloud cloud;
   std::unique_ptr<KdTree> tree;
 
@@ -115,7 +114,7 @@ struct LoopRetriever::Impl {
   void rebuild() {
     tree.reset();
     cloud.count = entries.size();
-    if (cloud.count == 0) return;
+    if (cloud.count == 0 || dim == 0) return;  // no key: nothing to index
     tree = std::make_unique<KdTree>(dim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   }
 
@@ -131,9 +130,9 @@ struct LoopRetriever::Impl {
                               config.odom_slack_m, config.odom_sigma);
   }
 
-  // Squared ring-key distance, abandoned (returning a value ≥ bound) once the partial sum
-  // reaches bound: most entries are rejected after a few rings.
-  double ringDistanceSq(std::size_t idx, const float* key, double bound = std::numeric_limits<double>::infinity()) const {
+  // Squared key distance, abandoned (returning a value ≥ bound) once the partial sum
+  // reaches bound: most entries are rejected after a few key entries.
+  double keyDistanceSq(std::size_t idx, const float* key, double bound = std::numeric_limits<double>::infinity()) const {
     const float* k = keys.data() + idx * dim;
     const float limit = bound < static_cast<double>(std::numeric_limits<float>::max()) ? static_cast<float>(bound)
                                                                                        : std::numeric_limits<float>::infinity();
@@ -151,11 +150,12 @@ struct LoopRetriever::Impl {
     return s;
   }
 
-  // Full retrieval-key distance: the ring part plus TBV's odometry coordinate (query has 0 there).
-  KeyHit hit(std::size_t idx, double ring_sq, const Eigen::Vector3d& position_m, double travelled_now_m) const {
+  // Full retrieval-key distance: the descriptor key part plus TBV's odometry coordinate (the query
+  // has 0 there).
+  KeyHit hit(std::size_t idx, double key_sq, const Eigen::Vector3d& position_m, double travelled_now_m) const {
     KeyHit h;
     h.database_index = idx;
-    h.key_distance_sq = ring_sq;
+    h.key_distance_sq = key_sq;
     if (config.coupling == Coupling::Odometry) {
       h.d_odom = dOdom(idx, position_m, travelled_now_m);
       const double o = config.odom_key_weight * h.d_odom;
@@ -164,17 +164,19 @@ struct LoopRetriever::Impl {
     return h;
   }
 
-  std::vector<KeyHit> search(const Eigen::VectorXf& ring_key, const Eigen::Vector3d& position_m,
+  std::vector<KeyHit> search(const Eigen::VectorXf& query_key, const Eigen::Vector3d& position_m,
                              double travelled_now_m, std::size_t count, KeyIndex index) const {
-    if (static_cast<std::size_t>(ring_key.size()) != dim)
-      throw std::invalid_argument("scancontext retrieval: ring key of size " + std::to_string(ring_key.size()) +
-                                  ", expected " + std::to_string(dim));
+    if (have_dim && static_cast<std::size_t>(query_key.size()) != dim)
+      throw std::invalid_argument("retrieval: query key of size " + std::to_string(query_key.size()) +
+                                  ", the database's keys have size " + std::to_string(dim));
     const std::size_t n_eligible = eligible(travelled_now_m);
-    const float* key = ring_key.data();
+    const float* key = query_key.data();
+    // A descriptor without a compact key: every eligible entry is compared in full.
+    if (dim == 0) count = n_eligible;
     bool use_tree = tree != nullptr && count > 0;
     if (index == KeyIndex::BruteForce) use_tree = false;
     // Auto never uses the tree with odometry coupling: the exact joint search has to expand the
-    // ring-key neighbourhood until the odometry term is bounded, which measured 5-13x slower
+    // key neighbourhood until the odometry term is bounded, which measured 5-13x slower
     // than brute force at every database size (see README.md).
     if (index == KeyIndex::Auto &&
         (config.coupling == Coupling::Odometry || n_eligible < static_cast<std::size_t>(config.kd_min_size)))
@@ -183,10 +185,10 @@ struct LoopRetriever::Impl {
     if (!use_tree) {
       TopK top(count);
       for (std::size_t i = 0; i < n_eligible; ++i) {
-        const double ring_sq = ringDistanceSq(i, key, top.worst());
-        // The odometry term only adds, so skip its exp() when the ring part alone cannot enter.
-        if (ring_sq >= top.worst()) continue;
-        top.insert(hit(i, ring_sq, position_m, travelled_now_m));
+        const double key_sq = keyDistanceSq(i, key, top.worst());
+        // The odometry term only adds, so skip its exp() when the key part alone cannot enter.
+        if (key_sq >= top.worst()) continue;
+        top.insert(hit(i, key_sq, position_m, travelled_now_m));
       }
       return std::move(top.hits());
     }
@@ -194,11 +196,11 @@ struct LoopRetriever::Impl {
     // Entries added after the last build: brute force.
     const std::size_t n_tree = indexed();
     TopK tail(count);
-    for (std::size_t i = n_tree; i < n_eligible; ++i) tail.insert(hit(i, ringDistanceSq(i, key), position_m, travelled_now_m));
+    for (std::size_t i = n_tree; i < n_eligible; ++i) tail.insert(hit(i, keyDistanceSq(i, key), position_m, travelled_now_m));
 
-    // The tree orders by the ring part only, while the retrieval key adds a non-negative odometry
-    // coordinate and some tree entries may be excluded. Ask for k ring neighbours, doubling k
-    // until the k-th ring distance is no smaller than the current count-th key distance: every
+    // The tree orders by the descriptor key only, while the retrieval key adds a non-negative odometry
+    // coordinate and some tree entries may be excluded. Ask for k key neighbours, doubling k
+    // until the k-th key distance is no smaller than the current count-th key distance: every
     // entry not returned then has a key distance at least that large, so the result is exact.
     std::size_t k = std::min(n_tree, std::max<std::size_t>(count, 16));
     std::vector<std::uint32_t> idx;
@@ -218,33 +220,38 @@ struct LoopRetriever::Impl {
   }
 };
 
-LoopRetriever::LoopRetriever(ScanContextDescriptor descriptor, RetrievalConfig config)
-    : impl_(std::make_unique<Impl>(std::move(descriptor), std::move(config))) {}
-LoopRetriever::~LoopRetriever() = default;
-LoopRetriever::LoopRetriever(LoopRetriever&&) noexcept = default;
-LoopRetriever& LoopRetriever::operator=(LoopRetriever&&) noexcept = default;
+PlaceRetriever::PlaceRetriever(const Descriptor& descriptor, RetrievalConfig config)
+    : impl_(std::make_unique<Impl>(descriptor, std::move(config))) {}
+PlaceRetriever::~PlaceRetriever() = default;
+PlaceRetriever::PlaceRetriever(PlaceRetriever&&) noexcept = default;
+PlaceRetriever& PlaceRetriever::operator=(PlaceRetriever&&) noexcept = default;
 
-const RetrievalConfig& LoopRetriever::config() const { return impl_->config; }
-const ScanContextDescriptor& LoopRetriever::descriptor() const { return impl_->descriptor; }
-std::size_t LoopRetriever::size() const { return impl_->entries.size(); }
-std::size_t LoopRetriever::eligibleCount(double travelled_now_m) const { return impl_->eligible(travelled_now_m); }
-void LoopRetriever::rebuildIndex() { impl_->rebuild(); }
+const RetrievalConfig& PlaceRetriever::config() const { return impl_->config; }
+std::size_t PlaceRetriever::size() const { return impl_->entries.size(); }
+std::size_t PlaceRetriever::eligibleCount(double travelled_now_m) const { return impl_->eligible(travelled_now_m); }
+void PlaceRetriever::rebuildIndex() { impl_->rebuild(); }
 
-void LoopRetriever::add(ScanContext d, const Eigen::Vector3d& position_m, double distance_travelled_m) {
+void PlaceRetriever::add(PlaceDescriptor d, const Eigen::Vector3d& position_m, double distance_travelled_m) {
   Impl& m = *impl_;
-  const auto& dc = m.descriptor.config();
-  if (d.cells.rows() != dc.rings || d.cells.cols() != dc.sectors || static_cast<std::size_t>(d.ring_key.size()) != m.dim)
-    throw std::invalid_argument("scancontext retrieval: descriptor grid differs from the configured one");
+  const std::size_t key_size = static_cast<std::size_t>(d.key.size());
+  if (m.have_dim && key_size != m.dim)
+    throw std::invalid_argument("retrieval: a descriptor key of size " + std::to_string(key_size) + " after keys of size " +
+                                std::to_string(m.dim) + " (one descriptor configuration per database)");
   if (!std::isfinite(distance_travelled_m) || (!m.travelled_m.empty() && distance_travelled_m < m.travelled_m.back()))
-    throw std::invalid_argument("scancontext retrieval: keyframes must be added in odometry order (distance "
+    throw std::invalid_argument("retrieval: keyframes must be added in odometry order (distance "
                                 "travelled " + std::to_string(distance_travelled_m) + " m after " +
                                 (m.travelled_m.empty() ? std::string("none") : std::to_string(m.travelled_m.back())) +
                                 " m)");
-  m.keys.insert(m.keys.end(), d.ring_key.data(), d.ring_key.data() + d.ring_key.size());
+  if (!m.have_dim) {
+    m.dim = key_size;
+    m.cloud.dim = key_size;
+    m.have_dim = true;
+  }
+  m.keys.insert(m.keys.end(), d.key.data(), d.key.data() + d.key.size());
   m.travelled_m.push_back(distance_travelled_m);
   m.entries.push_back({std::move(d), position_m});
 
-  if (m.config.index == KeyIndex::BruteForce) return;
+  if (m.config.index == KeyIndex::BruteForce || m.dim == 0) return;
   const std::size_t n = m.entries.size();
   if (m.config.index == KeyIndex::Auto &&
       (m.config.coupling == Coupling::Odometry || n < static_cast<std::size_t>(m.config.kd_min_size)))
@@ -253,29 +260,29 @@ void LoopRetriever::add(ScanContext d, const Eigen::Vector3d& position_m, double
   if (tail >= std::max<std::size_t>(static_cast<std::size_t>(m.config.kd_rebuild_min), m.indexed() / 8)) m.rebuild();
 }
 
-std::vector<KeyHit> LoopRetriever::keySearch(const Eigen::VectorXf& ring_key, const Eigen::Vector3d& position_m,
+std::vector<KeyHit> PlaceRetriever::keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& position_m,
                                              double travelled_now_m, std::size_t count, KeyIndex index) const {
-  return impl_->search(ring_key, position_m, travelled_now_m, count, index);
+  return impl_->search(key, position_m, travelled_now_m, count, index);
 }
 
-std::vector<LoopCandidate> LoopRetriever::query(const ScanContext& q, const Eigen::Vector3d& position_m,
-                                                double travelled_now_m) const {
-  return query(std::vector<ScanContext>{q}, position_m, travelled_now_m);
+std::vector<LoopCandidate> PlaceRetriever::query(const PlaceDescriptor& q, const Eigen::Vector3d& position_m,
+                                                 double travelled_now_m) const {
+  return query(std::vector<PlaceDescriptor>{q}, position_m, travelled_now_m);
 }
 
-std::vector<LoopCandidate> LoopRetriever::query(const std::vector<ScanContext>& queries, const Eigen::Vector3d& position_m,
-                                                double travelled_now_m) const {
+std::vector<LoopCandidate> PlaceRetriever::query(const std::vector<PlaceDescriptor>& queries,
+                                                 const Eigen::Vector3d& position_m, double travelled_now_m) const {
   const Impl& m = *impl_;
   const bool coupled = m.config.coupling == Coupling::Odometry;
   auto rankOf = [coupled](const LoopCandidate& c) { return coupled ? c.joint_cost : c.d_sc; };
 
   std::map<std::size_t, LoopCandidate> best;  // per database entry: its best augmentation
-  for (const ScanContext& q : queries) {
-    const auto hits = m.search(q.ring_key, position_m, travelled_now_m,
+  for (const PlaceDescriptor& q : queries) {
+    const auto hits = m.search(q.key, position_m, travelled_now_m,
                                static_cast<std::size_t>(m.config.key_candidates), m.config.index);
     for (const KeyHit& h : hits) {
       const auto& e = m.entries[h.database_index];
-      const Match match = m.descriptor.compare(q, e.descriptor);
+      const Descriptor::Match match = m.descriptor->compare(q, e.descriptor);
       LoopCandidate c;
       c.keyframe_id = e.descriptor.keyframe_id;
       c.stamp_ns = e.descriptor.stamp_ns;
@@ -305,4 +312,43 @@ std::vector<LoopCandidate> LoopRetriever::query(const std::vector<ScanContext>& 
   return out;
 }
 
-}  // namespace rslam::scancontext
+void addRetrievalParams(ParamSchema& s) {
+  const RetrievalConfig r;
+  s.add("coupling", "odometry", "",
+        "odometry: TBV's joint key [descriptor key, w·d_odom] and cost d_sc + d_odom (d_sc: the descriptor's "
+        "distance); none: original ScanContext (key neighbours ranked by d_sc).")
+      .choices({"odometry", "none"});
+  s.add("exclusion_distance_m", r.exclusion_distance_m, "m",
+        "Keyframes become candidates once this distance has been travelled since them.")
+      .min(0.0);
+  s.add("odom_slack_m", r.odom_slack_m, "m", "Displacement from the odometry prior that costs nothing.").min(0.0);
+  s.add("odom_sigma", r.odom_sigma, "", "Drift per distance travelled that d_odom tolerates (TBV 0.05).").min(1e-9);
+  s.add("odom_key_weight", r.odom_key_weight, "", "Weight of d_odom in the retrieval key (TBV 10).").min(0.0);
+  s.add("key_candidates", r.key_candidates, "", "Retrieval-key neighbours compared with the full descriptor.")
+      .range(1, 100000);
+  s.add("candidates", r.candidates, "", "Candidates returned per query (1 or 3 in the paper).").range(1, 1000);
+  s.add("max_d_odom", r.max_d_odom, "", "Candidates with d_odom above this are dropped (1 keeps all).")
+      .range(0.0, 1.0);
+  s.add("key_index", "auto", "", "Descriptor-key search: auto (brute force below kd_min_size entries), kdtree, brute_force.")
+      .choices({"auto", "kdtree", "brute_force"});
+  s.add("kd_min_size", r.kd_min_size, "", "Eligible entries from which auto uses the KD-tree with coupling none (no crossover measured up to 10 000).")
+      .min(0);
+}
+
+RetrievalConfig retrievalConfigFromParams(const Params& p) {
+  RetrievalConfig r;
+  r.coupling = couplingFromString(p.getString("coupling"));
+  r.exclusion_distance_m = p.getDouble("exclusion_distance_m");
+  r.odom_slack_m = p.getDouble("odom_slack_m");
+  r.odom_sigma = p.getDouble("odom_sigma");
+  r.odom_key_weight = p.getDouble("odom_key_weight");
+  r.key_candidates = p.getInt("key_candidates");
+  r.candidates = p.getInt("candidates");
+  r.max_d_odom = p.getDouble("max_d_odom");
+  r.index = keyIndexFromString(p.getString("key_index"));
+  r.kd_min_size = p.getInt("kd_min_size");
+  r.validate();
+  return r;
+}
+
+}  // namespace rslam::loop

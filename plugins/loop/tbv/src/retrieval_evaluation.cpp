@@ -1,11 +1,11 @@
-#include "rslam/scancontext/evaluation.hpp"
+#include "rslam/loop/retrieval_evaluation.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
-namespace rslam::scancontext {
+namespace rslam::loop {
 
 namespace {
 
@@ -92,4 +92,4 @@ EvalReport evaluateRetrieval(const std::vector<EvalQuery>& sequence, const EvalO
   return report;
 }
 
-}  // namespace rslam::scancontext
+}  // namespace rslam::loop

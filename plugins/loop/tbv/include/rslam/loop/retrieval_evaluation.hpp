@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "rslam/scancontext/retrieval.hpp"
+#include "rslam/loop/place_retrieval.hpp"
 
-namespace rslam::scancontext {
+namespace rslam::loop {
 
 struct EvalQuery {
   std::int64_t keyframe_id = 0;
@@ -62,4 +62,4 @@ struct EvalReport {
 // Every candidate keyframe id must be a keyframe of the sequence (throws std::invalid_argument).
 EvalReport evaluateRetrieval(const std::vector<EvalQuery>& sequence, const EvalOptions& options = {});
 
-}  // namespace rslam::scancontext
+}  // namespace rslam::loop
