@@ -398,6 +398,62 @@ std::string fileHash(const std::string& path) {
   return hex;
 }
 
+// A node's `params` as the run record keeps them: the keys the config set, with every path made
+// absolute and every component's parameters as validated (its paths absolute too), so that
+// `rslam run RUN/config.resolved.yaml` reads the same files from any working folder.
+ConfigNode recordedParams(const ConfigNode& raw, const Params& validated, const ParamSchema& schema) {
+  ConfigNode out;
+  out.type = ConfigNode::Type::Map;
+  const auto component = [](const ComponentRef& c) {
+    ConfigNode n;
+    n.type = ConfigNode::Type::Map;
+    n.set("plugin", scalarNode(c.plugin, true));
+    if (!c.params_yaml.empty()) n.set("params", parseYaml(c.params_yaml, "component parameters"));
+    return n;
+  };
+  for (const auto& [key, node] : raw.entries) {
+    const ParamSpec* spec = schema.find(key);
+    if (!spec || !validated.has(key)) {
+      out.set(key, node);
+      continue;
+    }
+    const ParamValue& v = validated.values().at(key);
+    if (const auto* c = std::get_if<ComponentRef>(&v)) {
+      out.set(key, c->plugin.empty() ? node : component(*c));
+    } else if (const auto* cs = std::get_if<std::vector<ComponentRef>>(&v)) {
+      ConfigNode seq;
+      seq.type = ConfigNode::Type::Sequence;
+      for (const auto& x : *cs) seq.items.push_back(component(x));
+      out.set(key, seq);
+    } else if (spec->unit == "path") {
+      out.set(key, toConfigNode(v));
+    } else {
+      out.set(key, node);  // as written (keeps the config's own spelling of numbers)
+    }
+  }
+  return out;
+}
+
+void recordResolvedParams(PipelineSpec& spec) {
+  ConfigNode* nodes = spec.resolved.find("nodes");
+  if (!nodes || !nodes->isSequence()) return;
+  for (ConfigNode& item : nodes->items) {
+    const ConfigNode* name = item.find("name");
+    ConfigNode* params = item.find("params");
+    if (!name || !name->isScalar() || !params || !params->isMap()) continue;
+    for (const PipelineNode& pn : spec.nodes)
+      if (pn.name == name->scalar && pn.descriptor) *params = recordedParams(*params, pn.params, pn.descriptor->schema);
+  }
+  if (ConfigNode* pp = spec.resolved.find("plugin_paths")) {
+    std::vector<ConfigNode> abs;
+    for (const auto& dir : configPluginPaths(spec.resolved, spec.config_path)) abs.push_back(scalarNode(
+        fs::absolute(dir).lexically_normal().string(), true));
+    pp->type = ConfigNode::Type::Sequence;
+    pp->items = std::move(abs);
+    pp->scalar.clear();
+  }
+}
+
 // Which libraries the validated pipeline uses, and a warning for each that shadows another.
 void recordPlugins(PipelineSpec& spec, PluginRegistry& registry) {
   for (const PluginDescriptor& d : registry.used()) {
@@ -694,6 +750,7 @@ PipelineSpec buildPipeline(const ConfigNode& root, const std::string& config_pat
     problems.push_back(file + ": the pipeline has no source node (a plugin of role 'source' that produces data)");
   if (!problems.empty()) throw ConfigError(problems);
   recordPlugins(spec, registry);
+  recordResolvedParams(spec);
   return spec;
 }
 

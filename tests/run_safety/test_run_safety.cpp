@@ -457,3 +457,34 @@ INSTANTIATE_TEST_SUITE_P(Run, PluginFailure,
                          [](const auto& info) { return std::string(info.param.failure); });
 
 }  // namespace
+
+// A run folder can be rerun (issue #14): config.resolved.yaml holds absolute paths (models, data,
+// plugin folders), so `rslam run RUN/config.resolved.yaml` from another working folder reads the
+// same files and reproduces the run's metrics and loop decisions exactly.
+TEST(RerunFromRunFolder, TheResolvedConfigReproducesTheRunFromAnyFolder) {
+  const fs::path first = fs::path(tempDir("rerun-a")) / "run";
+  std::string out;
+  ASSERT_EQ(runRslam(concat({"run", kTbv, "--quiet", "--no-plot", "--out", first.string(), "--set",
+                             "nodes.data.params.seed=303"},
+                            kSmall),
+                     out),
+            0)
+      << out;
+  const std::string resolved = readFile(first / "config.resolved.yaml");
+  EXPECT_NE(resolved.find("model: \"" + fs::canonical(fs::path(RSLAM_SOURCE_DIR) / "models").string()),
+            std::string::npos)
+      << "model paths are not absolute:\n" << resolved;
+  EXPECT_NE(resolved.find("# plugin loop.tbv "), std::string::npos) << resolved;
+  const fs::path elsewhere = tempDir("rerun-cwd");
+  const fs::path second = fs::path(tempDir("rerun-b")) / "run";
+  ASSERT_EQ(runRslam({"run", (first / "config.resolved.yaml").string(), "--quiet", "--no-plot", "--out", second.string()},
+                     out, elsewhere.string()),
+            0)
+      << out;
+  const YAML::Node a = metrics(first), b = metrics(second);
+  for (const char* section : {"odometry", "slam", "loops"})
+    EXPECT_EQ(YAML::Dump(a[section]), YAML::Dump(b[section])) << section;
+  EXPECT_GT(a["loops"]["accepted"].as<int>(), 0);
+  EXPECT_EQ(readFile(first / "loops.csv"), readFile(second / "loops.csv"));
+  EXPECT_EQ(readFile(first / "trajectory_slam.tum"), readFile(second / "trajectory_slam.tum"));
+}
