@@ -10,7 +10,7 @@
 
 #include "rslam/oxford/oxford_polar_source.hpp"
 #include "rslam/oxford/polar_png.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 using namespace rslam;
 using namespace rslam::oxford;

@@ -7,7 +7,7 @@
 
 #include "../../tests/cfear_odometry/synthetic_polar.hpp"
 #include "rslam/cfear/cfear_odometry.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 using namespace rslam;
 

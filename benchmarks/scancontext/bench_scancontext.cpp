@@ -12,7 +12,7 @@
 #include <map>
 #include <random>
 
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 #include "rslam/loop/place_retrieval.hpp"
 #include "rslam/scancontext/descriptor.hpp"

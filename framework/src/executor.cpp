@@ -277,8 +277,8 @@ void RunContext::count(const std::string& counter, double increment) { runner_.c
 
 std::shared_ptr<Plugin> Runner::createComponent(const std::string& owner, const std::string& plugin_name, Role role,
                                                 const std::string& params_yaml) {
-  const std::string ctx = "node '" + owner + "': component '" + plugin_name + "'";
   const PluginDescriptor& d = registry_.find(plugin_name);
+  const std::string ctx = "node '" + owner + "': component '" + plugin_name + "' " + d.version;
   if (d.role != role)
     throw ConfigError(ctx + ": expected a plugin of role '" + toString(role) + "', but it is a '" + toString(d.role) + "'");
   ConfigNode params;
@@ -345,7 +345,8 @@ std::string Runner::failure(std::size_t node, const char* phase, const Message* 
 void Runner::dispatch(std::size_t node, std::size_t port, Message msg) {
   const PipelineNode& pn = spec_.nodes[node];
   if (port >= pn.outputs.size())
-    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + ") emitted on output " + std::to_string(port) +
+    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") emitted on output " +
+                       std::to_string(port) +
                        " but declares only " + std::to_string(pn.outputs.size()) + " outputs",
                    pn.name);
   if (msg.kind() != pn.outputs[port].kind)
@@ -587,7 +588,8 @@ RunResult Runner::run() {
       captures_[best].queue.pop_front();
       const PipelineNode& src = spec_.nodes[sources_[best]];
       if (msg.stamp_ns < last_source_stamp_[best])
-        throw RunError("source '" + src.name + "' (plugin " + src.plugin + ") emitted a message at t=" +
+        throw RunError("source '" + src.name + "' (plugin " + src.plugin + " " + src.descriptor->version +
+                           ") emitted a message at t=" +
                            formatStamp(msg.stamp_ns) + " after one at t=" + formatStamp(last_source_stamp_[best]) +
                            "; sources must emit in non-decreasing stamp order",
                        src.name);

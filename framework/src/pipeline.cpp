@@ -273,7 +273,7 @@ std::string convertComponent(const ConfigNode& n, const ParamSpec& spec, const s
     return e.what();
   }
   if (d->role != spec.component_role)
-    return "plugin '" + out.plugin + "' is a " + toString(d->role) + " plugin, expected one of role '" +
+    return "plugin '" + out.plugin + "' " + d->version + " is a " + toString(d->role) + " plugin, expected one of role '" +
            toString(spec.component_role) + "'";
   const Params validated = validateParams(params, d->schema, where_prefix + ": parameter '" + spec.key + "' (" +
                                                                 out.plugin + ")",

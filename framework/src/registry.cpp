@@ -100,7 +100,8 @@ PluginDescriptor readInfo(const dll::shared_library& lib, const std::string& lib
   try {
     info.schema(d.schema);
   } catch (const std::exception& e) {
-    throw PluginError("plugin '" + d.name + "' (" + library_path + ") failed to declare its parameters: " + e.what());
+    throw PluginError("plugin '" + d.name + "' " + d.version + " (" + library_path + ") failed to declare its parameters: " +
+                      e.what());
   }
   return d;
 }
@@ -191,9 +192,9 @@ std::shared_ptr<Plugin> PluginRegistry::create(const std::string& name) {
   try {
     raw = info.create();
   } catch (const std::exception& e) {
-    throw PluginError("plugin '" + name + "' (" + d.library_path + "): its factory threw: " + e.what());
+    throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path + "): its factory threw: " + e.what());
   }
-  if (!raw) throw PluginError("plugin '" + name + "' (" + d.library_path + "): its factory returned null");
+  if (!raw) throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path + "): its factory returned null");
   // The deleter holds a reference to the library, so the code of the object's virtual functions
   // stays mapped for as long as the object exists, even if the registry goes first.
   return std::shared_ptr<Plugin>(raw, [lib](Plugin* p) { delete p; });

@@ -3,7 +3,7 @@
 // Emitter) is scaffolding; the node is the real plugin class.
 #include <gtest/gtest.h>
 
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 
 #include "rslam/logreg/logistic_regression.hpp"
 #include "rslam/logreg/logistic_regression_classifier.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 using namespace rslam;
 using namespace rslam::logreg;

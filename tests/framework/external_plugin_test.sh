@@ -16,6 +16,9 @@ cmake -S "$source_dir/sdk/examples/range_filter" -B "$work/build" -DCMAKE_PREFIX
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 cmake --build "$work/build" -j 2 > "$work/build.log"
 test -f "$work/build/rslam_range_filter.so"
+# Its unit test, built with the installed SDK's test kit (<rslam/testing.hpp>).
+test -x "$work/build/test_range_filter"
+ctest --test-dir "$work/build" --output-on-failure > "$work/unit.log" || { cat "$work/unit.log"; exit 1; }
 
 export RSLAM_PLUGIN_PATH="$work/build:$build_dir/tests/plugins"
 "$work/prefix/bin/rslam" plugins describe features.range_filter | grep -q "max_range_m (double, default 80 m"

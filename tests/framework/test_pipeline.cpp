@@ -139,7 +139,7 @@ TEST(Pipeline, ComponentParametersAreCheckedAgainstTheComponentsSchema) {
                    "'offset_x_m'?"),
             std::string::npos)
       << p;
-  EXPECT_NE(p.find("plugin 'test.circle_source' is a source plugin, expected one of role 'registration'"),
+  EXPECT_NE(p.find("plugin 'test.circle_source' 1.0.0 is a source plugin, expected one of role 'registration'"),
             std::string::npos)
       << p;
 }

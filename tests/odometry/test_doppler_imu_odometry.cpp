@@ -4,7 +4,7 @@
 // merge) is test scaffolding; the node is the real plugin class.
 #include <gtest/gtest.h>
 
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // registry and run by the real runtime: metadata, schema, ports, and a pipeline that reads a
 // folder and writes a copy of it (paths relative to the config file).
 #include <gtest/gtest.h>
-#include <rslam/testing/harness.hpp>
+#include <rslam/testing.hpp>
 
 #include <fstream>
 

@@ -2,7 +2,7 @@
 // overrides) through the shared harness: ports, stamp order, ground-truth interleaving, the time
 // window, counters, and every kind of bad input ending in an error that names the file.
 #include <gtest/gtest.h>
-#include <rslam/testing/harness.hpp>
+#include <rslam/testing.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>

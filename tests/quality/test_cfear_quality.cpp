@@ -4,7 +4,7 @@
 
 #include "quality_test_support.hpp"
 #include "rslam/quality/cfear_quality.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 using namespace rslam;
 using namespace rslam::quality;

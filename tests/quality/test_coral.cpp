@@ -5,7 +5,7 @@
 #include "quality_test_support.hpp"
 #include "rslam/quality/coral.hpp"
 #include "rslam/quality/entropy.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 
 using namespace rslam;
 using namespace rslam::quality;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rslam/framework/registry.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 #include "synthetic_surfaces.hpp"
 
 using namespace rslam;

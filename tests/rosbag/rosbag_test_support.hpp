@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rslam/rosbag/bag_reader.hpp"
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 #include "rslam/testing/scratch.hpp"
 
 namespace rslam::bagio::test {

@@ -6,7 +6,7 @@
 
 #include <boost/dll/shared_library.hpp>
 
-#include "rslam/testing/harness.hpp"
+#include <rslam/testing.hpp>
 #include "sc_world.hpp"
 
 namespace {

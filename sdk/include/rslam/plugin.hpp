@@ -28,25 +28,6 @@ struct PluginInfo {
   void (*schema)(ParamSchema& out);
 };
 
-template <typename T>
-constexpr Role roleOf() {
-  if constexpr (std::is_base_of_v<Source, T>) return Role::Source;
-  else if constexpr (std::is_base_of_v<Odometry, T>) return Role::Odometry;
-  else if constexpr (std::is_base_of_v<Features, T>) return Role::Features;
-  else if constexpr (std::is_base_of_v<LoopDetector, T>) return Role::LoopDetector;
-  else if constexpr (std::is_base_of_v<Optimizer, T>) return Role::Optimizer;
-  else if constexpr (std::is_base_of_v<Sink, T>) return Role::Sink;
-  else if constexpr (std::is_base_of_v<Descriptor, T>) return Role::Descriptor;
-  else if constexpr (std::is_base_of_v<Registration, T>) return Role::Registration;
-  else if constexpr (std::is_base_of_v<Quality, T>) return Role::Quality;
-  else if constexpr (std::is_base_of_v<Classifier, T>) return Role::Classifier;
-  else {
-    static_assert(std::is_base_of_v<Source, T>,
-                  "RSLAM_PLUGIN: the class must derive from one role interface of rslam/roles.hpp");
-    return Role::Source;
-  }
-}
-
 }  // namespace rslam
 
 // The class must be default-constructible and provide `static rslam::ParamSchema schema();`.

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "rslam/conditioning.hpp"
@@ -23,6 +24,10 @@ namespace rslam {
 class Plugin;
 
 enum class LogLevel { Debug, Info, Warn, Error };
+
+// The role of a plugin class, from its base (defined at the end of this file).
+template <typename T>
+constexpr Role roleOf();
 
 // What the runtime offers a plugin instance.
 class RSLAM_API Context {
@@ -43,6 +48,11 @@ class RSLAM_API Context {
   // Counters that end up in metrics.json under the node's name (e.g. degraded scans).
   virtual void count(const std::string& counter, double increment = 1.0) = 0;
 
+  // The role comes from T (e.g. create<Registration>("registration.cfear", "{ dof: 3 }")).
+  template <typename T>
+  std::shared_ptr<T> create(const std::string& plugin_name, const std::string& params_yaml = "") {
+    return create<T>(plugin_name, roleOf<T>(), params_yaml);
+  }
   template <typename T>
   std::shared_ptr<T> create(const std::string& plugin_name, Role expected_role, const std::string& params_yaml = "") {
     auto p = createPlugin(plugin_name, expected_role, params_yaml);
@@ -176,5 +186,25 @@ class RSLAM_API Classifier : public Plugin {
   virtual void train(const std::vector<std::vector<double>>& features, const std::vector<int>& labels) = 0;
   virtual void save(const std::string& path, const std::string& provenance) const = 0;
 };
+
+// Which role interface T derives from; a class deriving from none does not compile.
+template <typename T>
+constexpr Role roleOf() {
+  if constexpr (std::is_base_of_v<Source, T>) return Role::Source;
+  else if constexpr (std::is_base_of_v<Odometry, T>) return Role::Odometry;
+  else if constexpr (std::is_base_of_v<Features, T>) return Role::Features;
+  else if constexpr (std::is_base_of_v<LoopDetector, T>) return Role::LoopDetector;
+  else if constexpr (std::is_base_of_v<Optimizer, T>) return Role::Optimizer;
+  else if constexpr (std::is_base_of_v<Sink, T>) return Role::Sink;
+  else if constexpr (std::is_base_of_v<Descriptor, T>) return Role::Descriptor;
+  else if constexpr (std::is_base_of_v<Registration, T>) return Role::Registration;
+  else if constexpr (std::is_base_of_v<Quality, T>) return Role::Quality;
+  else if constexpr (std::is_base_of_v<Classifier, T>) return Role::Classifier;
+  else {
+    static_assert(std::is_base_of_v<Source, T>,
+                  "RSLAM_PLUGIN: the class must derive from one role interface of rslam/roles.hpp");
+    return Role::Source;
+  }
+}
 
 }  // namespace rslam

@@ -104,7 +104,7 @@ class TbvLoopNode : public LoopDetector {
     ctx_ = &ctx;
     const auto desc = p.getComponent("descriptor");
     if (desc.plugin.empty()) throw std::invalid_argument("'descriptor' must name a descriptor plugin");
-    descriptor_ = ctx.create<Descriptor>(desc.plugin, Role::Descriptor, desc.params_yaml);
+    descriptor_ = ctx.create<Descriptor>(desc.plugin, desc.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     submap_size_ = static_cast<std::size_t>(p.getInt("keyframes"));
     threshold_ = p.getDouble("threshold");
@@ -128,12 +128,12 @@ class TbvLoopNode : public LoopDetector {
                                   "of the candidate's submap)");
     const auto reg = p.getComponent("registration");
     if (reg.plugin.empty()) throw std::invalid_argument("'registration' must name a registration plugin");
-    registration_ = ctx.create<Registration>(reg.plugin, Role::Registration, reg.params_yaml);
-    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, Role::Quality, q.params_yaml));
+    registration_ = ctx.create<Registration>(reg.plugin, reg.params_yaml);
+    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
     const auto align = p.getComponent("alignment_classifier");
-    if (!align.plugin.empty()) alignment_ = ctx.create<Classifier>(align.plugin, Role::Classifier, align.params_yaml);
+    if (!align.plugin.empty()) alignment_ = ctx.create<Classifier>(align.plugin, align.params_yaml);
     const auto ver = p.getComponent("verifier");
-    if (!ver.plugin.empty()) verifier_ = ctx.create<Classifier>(ver.plugin, Role::Classifier, ver.params_yaml);
+    if (!ver.plugin.empty()) verifier_ = ctx.create<Classifier>(ver.plugin, ver.params_yaml);
     else ctx.log(LogLevel::Info, "no verifier configured: every candidate is recorded and rejected");
   }
 

@@ -37,9 +37,9 @@ class TrainAlignment : public Sink {
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
     evaluate_ = p.getString("mode") == "evaluate";
-    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, Role::Quality, q.params_yaml));
+    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
     for (const auto& c : p.getComponents("classifiers"))
-      classifiers_.push_back(ctx.create<Classifier>(c.plugin, Role::Classifier, c.params_yaml));
+      classifiers_.push_back(ctx.create<Classifier>(c.plugin, c.params_yaml));
     outs_ = p.get<std::vector<std::string>>("out");
     if (classifiers_.empty() || outs_.size() != classifiers_.size())
       throw std::invalid_argument("'out' needs one file per classifier: " + std::to_string(classifiers_.size()) +

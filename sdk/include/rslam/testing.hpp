@@ -1,6 +1,9 @@
-// Test harness for driving a plugin class directly (without the runtime): a Context that records
-// logs and counters, an Emitter that records messages per port, and a plugin's default params.
-// The algorithm under test is the real one; only the runtime's services are stood in for.
+// The plugin author's test kit (installed with the SDK; rslam's own tests use it too): drive a
+// plugin class directly, without the runtime — a Context that records logs and counters, an
+// Emitter that records messages per port, and a plugin's parameters at their schema defaults with
+// overrides. The algorithm under test is the real one; only the runtime's services are stood in
+// for. Components (context.create<...>()) are not available here: test a node that uses them
+// through the runtime (a pipeline file and `rslam run`).
 #pragma once
 #include <rslam/sdk.hpp>
 
