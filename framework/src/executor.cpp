@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "crash_record.hpp"
+#include "rslam/geometry.hpp"
 #include "rslam/eval/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/run_folder.hpp"
@@ -137,12 +138,6 @@ std::string writeWholeFile(const fs::path& path, const std::string& text, bool a
   return error;
 }
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;

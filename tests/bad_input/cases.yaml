@@ -561,7 +561,7 @@ cases:
   exit: 1
   message:
   - T_base_radar
-  - 7 values
+  - 7 numbers
 - name: set_without_equals
   args:
   - validate

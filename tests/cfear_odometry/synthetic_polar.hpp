@@ -9,12 +9,13 @@
 #include <random>
 #include <vector>
 
+#include "rslam/geometry.hpp"
 #include "rslam/types.hpp"
 
 namespace rslam::testing::polar {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kPi = 3.14159265358979323846;
+using rslam::kPi;  // rslam/geometry.hpp
 
 // The drive: 4 m/s forward; the yaw rate ramps 0 → 12°/s over 2–3 s, holds until 5 s and ramps
 // back to 0 by 6 s (a 36° turn). Integrated numerically on a 0.1 ms grid, interpolated between.

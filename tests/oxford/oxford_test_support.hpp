@@ -3,6 +3,7 @@
 // with fewer range bins so that the files stay small.
 #pragma once
 #include <gtest/gtest.h>
+#include <rslam/geometry.hpp>
 #include <rslam/types.hpp>
 
 #include <cmath>
@@ -15,7 +16,7 @@
 
 namespace rslam::oxford::test {
 
-constexpr double kPi = 3.14159265358979323846;
+using rslam::kPi;  // rslam/geometry.hpp
 constexpr StampNs kStart_ns = 1547131046353776000LL;  // an Oxford-like µs epoch stamp
 constexpr StampNs kPeriod_ns = 250000000LL;           // 4 Hz
 

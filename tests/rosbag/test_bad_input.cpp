@@ -287,10 +287,14 @@ TEST(BadInput, StartBeyondTheBagIsAnError) {
 }
 
 TEST(BadInput, ExtrinsicListsAreChecked) {
-  EXPECT_NE(errorOf([] { isometryFromList({1, 2, 3}, "T_base_radar"); }).find("expected 7 numbers"),
+  EXPECT_NE(errorOf([] { rslam::poseFromList({1, 2, 3}, "T_base_radar"); }).find("expected 7 numbers"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { isometryFromList({0, 0, 0, 0, 0, 0, 0}, "T_base_radar"); }).find("zero"), std::string::npos);
-  const Eigen::Isometry3d T = isometryFromList({0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}, "T");
+  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, 0, 0, 0, 0, 0}, "T_base_radar"); }).find("not unit (norm 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, 0, 0, 0, 0, 2}, "T_base_radar"); }).find("not unit (norm 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, NAN, 0, 0, 0, 1}, "T_base_radar"); }).find("NaN"), std::string::npos);
+  const Eigen::Isometry3d T = rslam::poseFromList({0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}, "T");
   EXPECT_TRUE(T.isApprox(huginToBaseRotation(), 1e-12));
   // x_std = y_hugin, y_std = −x_hugin
   EXPECT_TRUE((T * Eigen::Vector3d(0, 1, 0)).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));

@@ -7,6 +7,7 @@
 #include <random>
 #include <tuple>
 
+#include "rslam/geometry.hpp"
 #include "rslam/loop/place_retrieval.hpp"
 #include "rslam/loop/retrieval_evaluation.hpp"
 #include "rslam/scancontext/descriptor.hpp"
@@ -21,7 +22,7 @@ using rslam::RadarCloud;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rslam::kPi;  // rslam/geometry.hpp
 double deg(double d) { return d * kPi / 180.0; }
 
 // Small grid with round numbers: rings of 2 m, sectors of 45°.

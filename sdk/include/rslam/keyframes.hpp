@@ -2,6 +2,7 @@
 // exceeds a distance or a rotation (TBV/CFEAR: 1.5 m or 5°). One implementation so that all
 // pipelines agree on what a keyframe is.
 #pragma once
+#include "rslam/geometry.hpp"
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -9,7 +10,7 @@ namespace rslam {
 
 struct KeyframePolicy {
   double min_distance_m = 1.5;
-  double min_rotation_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  double min_rotation_rad = degToRad(5.0);
 
   bool isNewKeyframe(const Eigen::Isometry3d& T_world_last, const Eigen::Isometry3d& T_world_now) const {
     const Eigen::Isometry3d delta = T_world_last.inverse() * T_world_now;

@@ -3,6 +3,7 @@
 // the schema before any plugin code runs, fills in defaults, and `rslam plugins describe` and the
 // generated config reference print the same declarations.
 #pragma once
+#include "rslam/geometry.hpp"
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -185,7 +186,7 @@ class Params {
   ComponentRef getComponent(const std::string& key) const { return get<ComponentRef>(key); }
   std::vector<ComponentRef> getComponents(const std::string& key) const { return get<std::vector<ComponentRef>>(key); }
   // Convenience for parameters declared with unit "deg": configs use degrees, code radians.
-  double getAngleRad(const std::string& key) const { return get<double>(key) * 3.14159265358979323846 / 180.0; }
+  double getAngleRad(const std::string& key) const { return degToRad(get<double>(key)); }
 
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   const std::map<std::string, ParamValue>& values() const { return values_; }

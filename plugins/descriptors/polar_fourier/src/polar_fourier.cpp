@@ -24,7 +24,6 @@
 namespace {
 
 using namespace rslam;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 struct Options {
   int rings = 40;
@@ -88,7 +87,7 @@ class PolarFourier : public Descriptor {
     if (submap.empty() || !submap.back())
       throw std::invalid_argument("descriptor.polar_fourier: the submap needs at least one keyframe (newest last)");
     const Keyframe& newest = *submap.back();
-    const int R = o_.rings, S = o_.sectors, K = S / 2 + 1;
+    const int R = o_.rings, S = o_.sectors;
     Eigen::MatrixXf cells = Eigen::MatrixXf::Zero(R, S);
     Eigen::MatrixXf count = Eigen::MatrixXf::Zero(R, S);
     const Eigen::Isometry3d T_newest_world = newest.T_world_base.inverse();
@@ -134,14 +133,7 @@ class PolarFourier : public Descriptor {
     if (occupancy) cells = count.array().log1p().matrix();
 
     auto spec = std::make_shared<Spectrum>();
-    spec->F.resize(R, K);
-    const Eigen::MatrixXd cd = cells.cast<double>();
-    spec->F = cd * twiddle_.transpose();  // F(r, k) = Σ_j cells(r, j) e^{-2πikj/S}
-    spec->magnitude.resize(R * o_.harmonics);
-    for (int r = 0; r < R; ++r)
-      for (int k = 0; k < o_.harmonics; ++k) spec->magnitude(r * o_.harmonics + k) = static_cast<float>(std::abs(spec->F(r, k)));
-    const float n = spec->magnitude.norm();
-    if (n > 0.0f) spec->magnitude /= n;
+    spectrumOfCells(cells, *spec);
 
     PlaceDescriptor d;
     d.keyframe_id = newest.id;
@@ -194,14 +186,19 @@ class PolarFourier : public Descriptor {
       throw std::invalid_argument("descriptor.polar_fourier: a descriptor of " + std::to_string(d.cells.rows()) + "x" +
                                   std::to_string(d.cells.cols()) + " cells, configured for " +
                                   std::to_string(o_.rings) + "x" + std::to_string(o_.sectors));
-    storage.F = d.cells.cast<double>() * twiddle_.transpose();
-    storage.magnitude.resize(o_.rings * o_.harmonics);
-    for (int r = 0; r < o_.rings; ++r)
-      for (int k = 0; k < o_.harmonics; ++k)
-        storage.magnitude(r * o_.harmonics + k) = static_cast<float>(std::abs(storage.F(r, k)));
-    const float n = storage.magnitude.norm();
-    if (n > 0.0f) storage.magnitude /= n;
+    spectrumOfCells(d.cells, storage);
     return storage;
+  }
+
+  // F(r, k) = Σ_j cells(r, j) e^{-2πikj/S} for k = 0..S/2, and the unit-norm magnitudes of the
+  // first `harmonics` frequencies of every ring.
+  void spectrumOfCells(const Eigen::MatrixXf& cells, Spectrum& out) const {
+    out.F = cells.cast<double>() * twiddle_.transpose();
+    out.magnitude.resize(o_.rings * o_.harmonics);
+    for (int r = 0; r < o_.rings; ++r)
+      for (int k = 0; k < o_.harmonics; ++k) out.magnitude(r * o_.harmonics + k) = static_cast<float>(std::abs(out.F(r, k)));
+    const float n = out.magnitude.norm();
+    if (n > 0.0f) out.magnitude /= n;
   }
 
   Options o_;

@@ -1,4 +1,5 @@
 #include "rslam/scancontext/descriptor.hpp"
+#include <rslam/geometry.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,7 @@
 namespace rslam::scancontext {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+
 
 // atan2 to ~1e-5 rad (Hastings' minimax polynomial on [0, 1] plus octant folding): 0.8 mm at
 // 80 m, far below a 3° sector, and several times faster than std::atan2, which dominated the

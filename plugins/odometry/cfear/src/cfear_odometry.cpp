@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rslam/geometry.hpp"
 #include "rslam/message.hpp"
 
 namespace rslam::cfear {
@@ -10,17 +11,6 @@ namespace rslam::cfear {
 namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
-
-Eigen::Isometry3d parseTransform(const std::vector<double>& v, const std::string& key) {
-  if (v.size() != 7)
-    throw std::invalid_argument(key + " needs 7 values [x, y, z, qx, qy, qz, qw], got " + std::to_string(v.size()));
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (!(q.norm() > 1e-9)) throw std::invalid_argument(key + ": the quaternion is zero");
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = q.normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return T;
-}
 
 }  // namespace
 
@@ -131,7 +121,7 @@ void CfearOdometry::configure(const Params& p, Context& context) {
   motion_compensation_ = p.getBool("motion_compensation");
   compensation_passes_ = p.getInt("compensation_passes");
   scan_period_s_ = p.getDouble("scan_period_s");
-  T_base_radar_ = parseTransform(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
+  T_base_radar_ = poseFromList(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
   base_frame_id_ = p.getString("base_frame_id");
   registration_sigma_m_ = p.getDouble("registration_sigma_m");
   degraded_position_sigma_m_ = p.getDouble("degraded_position_sigma_m");

@@ -1,5 +1,7 @@
 #include "rslam/doppler/doppler_imu_odometry.hpp"
 
+#include <rslam/geometry.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -7,32 +9,8 @@ namespace rslam::doppler {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-
-// [x, y, z, qx, qy, qz, qw] → isometry; the quaternion must be (close to) unit so that a typo in
-// a config is an error rather than a silently rescaled rotation.
-Eigen::Isometry3d parseTransform(const std::vector<double>& v, const std::string& key) {
-  if (v.size() != 7)
-    throw std::invalid_argument(key + ": expected 7 values [x, y, z, qx, qy, qz, qw], got " +
-                                std::to_string(v.size()));
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (std::abs(q.norm() - 1.0) > 1e-3)
-    throw std::invalid_argument(key + ": the quaternion [qx, qy, qz, qw] is not unit (norm " +
-                                std::to_string(q.norm()) + ")");
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = q.normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return T;
-}
-
-// Decorrelates the per-scan RANSAC seeds of consecutive scans (splitmix64 finaliser).
-std::uint64_t mixSeed(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// Decorrelates the per-scan RANSAC seeds of consecutive scans.
+constexpr std::uint64_t mixSeed(std::uint64_t x) { return splitmix64(x); }
 
 // Roll/pitch part of R = Rz(yaw)·Ry(pitch)·Rx(roll): Rz(yaw)ᵀ·R.
 Eigen::Quaterniond levellingOf(const Eigen::Matrix3d& R_world_base) {
@@ -135,8 +113,8 @@ ParamSchema DopplerImuOdometry::schema() {
 
 void DopplerImuOdometry::configure(const Params& p, Context& context) {
   context_ = &context;
-  T_base_radar_ = parseTransform(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
-  T_base_imu_ = parseTransform(p.get<std::vector<double>>("T_base_imu"), "T_base_imu");
+  T_base_radar_ = poseFromList(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
+  T_base_imu_ = poseFromList(p.get<std::vector<double>>("T_base_imu"), "T_base_imu");
 
   ego_options_ = EgoVelocityOptions{};
   ego_options_.doppler_sign = p.getInt("doppler_sign");

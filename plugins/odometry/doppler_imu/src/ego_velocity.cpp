@@ -1,4 +1,5 @@
 #include "rslam/doppler/ego_velocity.hpp"
+#include <rslam/geometry.hpp>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -22,7 +23,6 @@ const char* toString(EgoVelocityStatus status) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSampleSize = 3;
 
 void require(bool condition, const std::string& what) {

@@ -1,4 +1,5 @@
 #include "rslam/quality/coral.hpp"
+#include <rslam/geometry.hpp>
 
 #include <Eigen/LU>
 
@@ -161,7 +162,7 @@ double entropyOf(const Eigen::Matrix<double, D, D>& cov, double epsilon_m2) {
   const Eigen::Matrix<double, D, D> c = cov + epsilon_m2 * Eigen::Matrix<double, D, D>::Identity();
   const double det = c.determinant();
   if (!(det > 0.0) || !std::isfinite(det)) return -std::numeric_limits<double>::infinity();
-  constexpr double kTwoPiE = 2.0 * 3.14159265358979323846 * 2.71828182845904523536;
+  constexpr double kTwoPiE = kTwoPi * 2.71828182845904523536;
   return 0.5 * (D * std::log(kTwoPiE) + std::log(det));
 }
 

@@ -1,4 +1,5 @@
 #include "rslam/quality/entropy.hpp"
+#include <rslam/geometry.hpp>
 
 #include <Eigen/Cholesky>
 
@@ -25,7 +26,7 @@ double gaussianEntropy(const Eigen::MatrixXd& covariance, double epsilon_m2) {
     if (!(diag(k) > 0.0)) return -std::numeric_limits<double>::infinity();
     log_det += 2.0 * std::log(diag(k));
   }
-  constexpr double kTwoPiE = 2.0 * 3.14159265358979323846 * 2.71828182845904523536;
+  constexpr double kTwoPiE = kTwoPi * 2.71828182845904523536;
   return 0.5 * (static_cast<double>(d) * std::log(kTwoPiE) + log_det);
 }
 

@@ -1,4 +1,5 @@
 #include "rslam/quality/training_samples.hpp"
+#include <rslam/geometry.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -10,7 +11,7 @@
 namespace rslam::quality {
 
 std::vector<PerturbationLevel> defaultPerturbationLevels() {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = kDegToRad;
   return {{"small", 0.5, 0.5 * kDeg}, {"medium", 1.0, 2.0 * kDeg}, {"large", 2.0, 15.0 * kDeg}};
 }
 
@@ -99,7 +100,7 @@ void writeSamplesCsv(std::ostream& out, const SampleSet& set) {
                                   " features, the header " + std::to_string(set.feature_names.size()));
     for (double v : s.features) out << v << ',';
     out << s.label << ',' << s.source_id << ',' << s.target_id << ',' << s.perturbation << ','
-        << s.perturbation_translation_m << ',' << s.perturbation_rotation_rad * 180.0 / 3.14159265358979323846 << ','
+        << s.perturbation_translation_m << ',' << radToDeg(s.perturbation_rotation_rad) << ','
         << (s.valid ? 1 : 0) << '\n';
   }
   out.precision(old_precision);

@@ -1,4 +1,5 @@
 #include "rslam/oxford/polar_png.hpp"
+#include <rslam/geometry.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -21,7 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
 std::int64_t readInt64Le(const std::uint8_t* p) {
   std::uint64_t v = 0;

@@ -56,29 +56,9 @@ CorruptPolicy parseCorruptPolicy(const std::string& text) {
   throw std::invalid_argument("on_corrupt '" + text + "' is not one of: error, stop");
 }
 
-Eigen::Isometry3d isometryFromList(const std::vector<double>& v, const std::string& what) {
-  if (v.size() != 7)
-    throw std::invalid_argument(what + ": expected 7 numbers [x, y, z, qx, qy, qz, qw], found " +
-                                std::to_string(v.size()));
-  for (double d : v)
-    if (!std::isfinite(d)) throw std::invalid_argument(what + ": contains a NaN or infinite number");
-  Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (q.norm() < 1e-9) throw std::invalid_argument(what + ": the quaternion [qx, qy, qz, qw] is zero");
-  q.normalize();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = q.toRotationMatrix();
-  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return T;
-}
-
-std::vector<double> isometryToList(const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.rotation());
-  return {T.translation().x(), T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w()};
-}
-
 Eigen::Isometry3d huginToBaseRotation() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(-0.5 * kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return T;
 }
 

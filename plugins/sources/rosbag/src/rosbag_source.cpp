@@ -94,8 +94,8 @@ void RosbagSource::configure(const Params& p, Context& context) {
   if (sign != 1 && sign != -1)
     throw std::runtime_error("source.rosbag: doppler_sign must be +1 or -1, found " + std::to_string(sign));
   o.doppler_sign = sign;
-  o.T_base_radar = isometryFromList(p.get<std::vector<double>>("T_base_radar"), "source.rosbag: T_base_radar");
-  o.T_base_imu = isometryFromList(p.get<std::vector<double>>("T_base_imu"), "source.rosbag: T_base_imu");
+  o.T_base_radar = poseFromList(p.get<std::vector<double>>("T_base_radar"), "source.rosbag: T_base_radar");
+  o.T_base_imu = poseFromList(p.get<std::vector<double>>("T_base_imu"), "source.rosbag: T_base_imu");
   o.base_frame = p.getString("base_frame");
   o.start_s = p.getDouble("start_s");
   o.duration_s = p.getDouble("duration_s");

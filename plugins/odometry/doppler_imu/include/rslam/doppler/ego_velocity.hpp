@@ -3,6 +3,7 @@
 // v_r,i = -d_i · v_s, so three non-coplanar static points determine v_s; RANSAC separates the
 // static world (inliers) from moving objects, multipath ghosts and noise.
 #pragma once
+#include <rslam/geometry.hpp>
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -27,8 +28,8 @@ struct EgoVelocityOptions {
   // Pre-filters (sensor frame). Azimuth is measured from the boresight, which lies at
   // boresight_azimuth_rad in the cloud's x-y plane (0: x forward; pi/2 for a y-forward sensor).
   double min_power_db = 10.0;
-  double max_azimuth_rad = 56.5 * 3.14159265358979323846 / 180.0;
-  double max_elevation_rad = 22.5 * 3.14159265358979323846 / 180.0;
+  double max_azimuth_rad = degToRad(56.5);
+  double max_elevation_rad = degToRad(22.5);
   double boresight_azimuth_rad = 0.0;
   double min_range_m = 1.0;
   double max_range_m = 400.0;

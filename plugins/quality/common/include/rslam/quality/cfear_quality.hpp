@@ -1,6 +1,7 @@
 // CFEAR alignment-quality measures as TBV SLAM computes them after registration: the point-to-line
 // (P2L) cost of the oriented surface points at the registered pose, with uniform weights.
 #pragma once
+#include <rslam/geometry.hpp>
 #include <rslam/params.hpp>
 #include <rslam/roles.hpp>
 #include <rslam/types.hpp>
@@ -13,7 +14,7 @@ namespace rslam::quality {
 struct CfearQualityOptions {
   double association_radius_m = 2.0;  // nearest target surface point must be closer than this
   bool use_normal_check = true;       // reject pairs whose normals disagree
-  double max_normal_angle_rad = 30.0 * 3.14159265358979323846 / 180.0;
+  double max_normal_angle_rad = degToRad(30.0);
   // Normals are flipped towards their sensor, so by default opposite normals mean the surface is
   // seen from the other side and do not match; true compares |cos| (sign-agnostic).
   bool normal_ignore_sign = false;

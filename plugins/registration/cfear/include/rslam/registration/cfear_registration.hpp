@@ -8,6 +8,7 @@
 // until the cost rises (the previous estimate is restored) or improves by less than
 // min_relative_improvement. Single-threaded, so the same input gives bit-identical output.
 #pragma once
+#include <rslam/geometry.hpp>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
@@ -38,7 +39,7 @@ struct RegistrationOptions {
   bool similarity_weights = true;
   double association_radius_m = 2.0;
   double first_association_radius_m = 4.0;  // wider on the first pass: the guess may be off
-  double max_normal_angle_rad = 30.0 * 3.14159265358979323846 / 180.0;
+  double max_normal_angle_rad = degToRad(30.0);
   int max_inner_iterations = 20;
   int outer_iterations = 8;
   double min_relative_improvement = 1e-5;

@@ -31,6 +31,7 @@
 // that does not start with the ROS1 version line `#ROSBAG V2.0` (empty, random, a ROS2 .db3) is
 // refused at once as "not a ROS1 bag", without trying to repair it.
 #pragma once
+#include <rslam/geometry.hpp>
 #include <rslam/message.hpp>
 #include <rslam/types.hpp>
 
@@ -55,8 +56,7 @@ CorruptPolicy parseCorruptPolicy(const std::string& text);
 
 // [x, y, z, qx, qy, qz, qw] → transform (the quaternion is normalised). Throws
 // std::invalid_argument naming `what` for a wrong length, non-finite or zero quaternion.
-Eigen::Isometry3d isometryFromList(const std::vector<double>& xyz_qxyzw, const std::string& what);
-std::vector<double> isometryToList(const Eigen::Isometry3d& T);
+// [x y z qx qy qz qw] lists: rslam::poseFromList / poseToList (rslam/geometry.hpp).
 
 // Mine-and-Forest Hugin radar: y points forward, so base (x forward, y left) ← Hugin is a −90°
 // rotation about z: x_std = y_hugin, y_std = −x_hugin. Translation unknown (not in /tf): zero.

@@ -3,6 +3,7 @@
 // so the two cannot disagree. Angles are stored in radians here even where the schema speaks
 // degrees (configs are written by people, code works in radians).
 #pragma once
+#include <rslam/geometry.hpp>
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -11,7 +12,7 @@
 
 namespace rslam::sim {
 
-constexpr double kPi = 3.14159265358979323846;
+using rslam::kPi;  // rslam/geometry.hpp
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kGravity_mps2 = 9.80665;
 

@@ -5,16 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <rslam/geometry.hpp>
 #include <string_view>
 
 namespace rslam::sim {
 
-inline std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+using rslam::splitmix64;  // rslam/geometry.hpp
 
 // Seed of an independent stream: one per subsystem (world, route, radar, imu, ...), so adding
 // draws to one subsystem never changes another's numbers.
