@@ -10,7 +10,7 @@ add_custom_target(rslam_test_plugins DEPENDS rslam_test_source rslam_test_odomet
   rslam_test_factory_throws rslam_test_bad_api rslam_test_no_metadata rslam_test_registration rslam_test_component_user)
 
 rslam_add_test(test_framework
-  SOURCES test_config.cpp test_registry.cpp test_pipeline.cpp test_executor.cpp test_cli.cpp
+  SOURCES test_config.cpp test_registry.cpp test_pipeline.cpp test_executor.cpp test_cli.cpp test_param_binding.cpp
   LINK rslam_framework yaml-cpp Boost::filesystem)
 add_dependencies(test_framework rslam_test_plugins rslam)
 target_compile_definitions(test_framework PRIVATE

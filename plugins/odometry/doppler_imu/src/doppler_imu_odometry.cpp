@@ -21,6 +21,78 @@ Eigen::Quaterniond levellingOf(const Eigen::Matrix3d& R_world_base) {
 
 }  // namespace
 
+// Every parameter but the two extrinsics (parsed lists) is bound once to the member it sets: the
+// default is the member's initial value (the option structs' defaults), and configure() reads
+// them all through the same binding (rslam/param_binding.hpp).
+const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
+  static const ParamBinding<DopplerImuOdometry> bound = [] {
+    ParamBinding<DopplerImuOdometry> b;
+    b.add("doppler_sign", [](auto& o) -> auto& { return o.ego_options_.doppler_sign; }, "", "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
+          "-1 for a sensor with the opposite convention.")
+        .range(-1, 1);
+    b.add("min_power_db", [](auto& o) -> auto& { return o.ego_options_.min_power_db; }, "dB", "Points with a weaker return are ignored by the ego-velocity estimator.");
+    b.addAngle("max_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.max_azimuth_rad; }, "Points farther off boresight in azimuth are ignored.").range(0.0, 180.0);
+    b.addAngle("max_elevation_deg", [](auto& o) -> auto& { return o.ego_options_.max_elevation_rad; }, "Points farther off the horizontal plane are ignored.").range(0.0, 90.0);
+    b.addAngle("boresight_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.boresight_azimuth_rad; }, "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
+          "raw Sensrad Hugin).")
+        .range(-180.0, 180.0);
+    b.add("min_range_m", [](auto& o) -> auto& { return o.ego_options_.min_range_m; }, "m", "Closer points are ignored (near-field clutter).").range(0.0, 1e4);
+    b.add("max_range_m", [](auto& o) -> auto& { return o.ego_options_.max_range_m; }, "m", "Farther points are ignored.").range(0.01, 1e5);
+    b.add("ransac_inlier_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.inlier_threshold_mps; }, "m/s", "A point is static (inlier) when its Doppler differs from the model by less than this.")
+        .range(1e-3, 100.0);
+    b.add("ransac_outlier_probability", [](auto& o) -> auto& { return o.ego_options_.outlier_probability; }, "", "Prior outlier fraction; sets the minimum RANSAC iteration count.")
+        .range(0.0, 0.99);
+    b.add("ransac_success_probability", [](auto& o) -> auto& { return o.ego_options_.success_probability; }, "", "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
+        .range(0.5, 0.999999);
+    b.add("ransac_max_iterations", [](auto& o) -> auto& { return o.ego_options_.max_iterations; }, "", "Cap on RANSAC hypotheses per scan (bounds run time).")
+        .range(1, 1e6);
+    b.add("ransac_min_inliers", [](auto& o) -> auto& { return o.ego_options_.min_inliers; }, "", "Fewer inliers than this mark the scan degraded (no consensus).")
+        .range(3, 1e9);
+    b.add("ransac_min_inlier_fraction", [](auto& o) -> auto& { return o.ego_options_.min_inlier_fraction; }, "", "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
+        .range(0.0, 1.0);
+    b.add("motion_prior", [](auto& o) -> auto& { return o.motion_prior_; }, "", "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
+          "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
+          "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
+    b.add("motion_prior_gate_mps", [](auto& o) -> auto& { return o.motion_prior_gate_mps_; }, "m/s", "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
+        .range(1e-3, 100.0);
+    b.add("motion_prior_max_accel_mps2", [](auto& o) -> auto& { return o.motion_prior_max_accel_mps2_; }, "m/s^2", "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
+        .range(0.0, 1000.0);
+    b.add("zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; }, "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
+        .range(0.0, 100.0);
+    b.add("min_velocity_sigma_mps", [](auto& o) -> auto& { return o.ego_options_.min_sigma_mps; }, "m/s", "Floor of the Doppler residual standard deviation used for the velocity covariance.")
+        .range(1e-6, 100.0);
+    b.addChoice("orientation_source", [](auto& o) -> auto& { return o.orientation_options_.source; },
+                  std::vector<std::pair<std::string, OrientationSource>>{
+                    {"auto", OrientationSource::Auto}, {"ahrs", OrientationSource::Ahrs}, {"gyro", OrientationSource::Gyro}},
+                  "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
+          "ahrs or gyro force one.");
+    b.add("max_imu_gap_s", [](auto& o) -> auto& { return o.orientation_options_.max_gap_s; }, "s", "IMU samples further apart than this around a scan count as missing: the orientation is held.")
+        .range(1e-4, 100.0);
+    b.add("levelling_samples", [](auto& o) -> auto& { return o.orientation_options_.levelling_samples; }, "", "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
+        .range(1, 1e9);
+    b.add("zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "", "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
+    b.add("compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "", "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
+          "ego-velocity.");
+    b.add("keyframe_distance_m", [](auto& o) -> auto& { return o.keyframe_policy_.min_distance_m; }, "m", "A new keyframe when the motion since the last exceeds this distance.")
+        .range(0.0, 1e6);
+    b.addAngle("keyframe_rotation_deg", [](auto& o) -> auto& { return o.keyframe_policy_.min_rotation_rad; }, "... or this rotation.").range(0.0, 180.0);
+    b.addAngle("rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
+               "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
+        .range(0.0, 100.0);
+    b.add("degraded_velocity_sigma_mps", [](auto& o) -> auto& { return o.degraded_velocity_sigma_mps_; }, "m/s", "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
+        .range(1e-3, 1e3);
+    b.add("base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "", "frame_id of the emitted inlier clouds (base frame).");
+    b.add("surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "", "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
+    b.add("surface_radius_m", [](auto& o) -> auto& { return o.surface_options_.radius_m; }, "m", "Surface point neighbourhood radius r.").range(0.01, 1000.0);
+    b.add("surface_voxel_factor", [](auto& o) -> auto& { return o.surface_options_.voxel_factor; }, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
+    b.add("surface_min_points", [](auto& o) -> auto& { return o.surface_options_.min_points; }, "", "Neighbourhoods with fewer inliers give no surface point.").range(3, 1e6);
+    b.add("surface_intensity_weighting", [](auto& o) -> auto& { return o.surface_options_.intensity_weighting; }, "", "Weight points by max(power - surface_intensity_min, 0); false for uniform weights.");
+    b.add("surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB", "Power that gets zero weight in the surface points.");
+    return b;
+  }();
+  return bound;
+}
+
 ParamSchema DopplerImuOdometry::schema() {
   ParamSchema s;
   const std::vector<double> identity{0, 0, 0, 0, 0, 0, 1};
@@ -30,84 +102,7 @@ ParamSchema DopplerImuOdometry::schema() {
   s.add("T_base_imu", identity, "m, quaternion",
         "IMU pose in the base frame [x, y, z, qx, qy, qz, qw] (Mine-and-Forest: rotated 90 deg "
         "clockwise about z); converts the IMU orientation and rates to the base frame.");
-  s.add("doppler_sign", 1, "",
-        "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
-        "-1 for a sensor with the opposite convention.")
-      .range(-1, 1);
-  s.add("min_power_db", 10.0, "dB", "Points with a weaker return are ignored by the ego-velocity estimator.");
-  s.add("max_azimuth_deg", 56.5, "deg", "Points farther off boresight in azimuth are ignored.").range(0.0, 180.0);
-  s.add("max_elevation_deg", 22.5, "deg", "Points farther off the horizontal plane are ignored.").range(0.0, 90.0);
-  s.add("boresight_azimuth_deg", 0.0, "deg",
-        "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
-        "raw Sensrad Hugin).")
-      .range(-180.0, 180.0);
-  s.add("min_range_m", 1.0, "m", "Closer points are ignored (near-field clutter).").range(0.0, 1e4);
-  s.add("max_range_m", 400.0, "m", "Farther points are ignored.").range(0.01, 1e5);
-  s.add("ransac_inlier_threshold_mps", 0.5, "m/s",
-        "A point is static (inlier) when its Doppler differs from the model by less than this.")
-      .range(1e-3, 100.0);
-  s.add("ransac_outlier_probability", 0.05, "",
-        "Prior outlier fraction; sets the minimum RANSAC iteration count.")
-      .range(0.0, 0.99);
-  s.add("ransac_success_probability", 0.995, "",
-        "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
-      .range(0.5, 0.999999);
-  s.add("ransac_max_iterations", 100, "", "Cap on RANSAC hypotheses per scan (bounds run time).")
-      .range(1, 1e6);
-  s.add("ransac_min_inliers", 5, "", "Fewer inliers than this mark the scan degraded (no consensus).")
-      .range(3, 1e9);
-  s.add("ransac_min_inlier_fraction", 0.2, "",
-        "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
-      .range(0.0, 1.0);
-  s.add("motion_prior", true, "",
-        "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
-        "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
-        "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
-  s.add("motion_prior_gate_mps", 0.2, "m/s",
-        "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
-      .range(1e-3, 100.0);
-  s.add("motion_prior_max_accel_mps2", 2.0, "m/s^2",
-        "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
-      .range(0.0, 1000.0);
-  s.add("zero_velocity_threshold_mps", 0.05, "m/s",
-        "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
-      .range(0.0, 100.0);
-  s.add("min_velocity_sigma_mps", 0.01, "m/s",
-        "Floor of the Doppler residual standard deviation used for the velocity covariance.")
-      .range(1e-6, 100.0);
-  s.add("orientation_source", "auto", "",
-        "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
-        "ahrs or gyro force one.")
-      .choices({"auto", "ahrs", "gyro"});
-  s.add("max_imu_gap_s", 0.1, "s",
-        "IMU samples further apart than this around a scan count as missing: the orientation is held.")
-      .range(1e-4, 100.0);
-  s.add("levelling_samples", 20, "",
-        "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
-      .range(1, 1e9);
-  s.add("zero_initial_yaw", true, "",
-        "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
-  s.add("compensate_lever_arm", true, "",
-        "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
-        "ego-velocity.");
-  s.add("keyframe_distance_m", 1.5, "m", "A new keyframe when the motion since the last exceeds this distance.")
-      .range(0.0, 1e6);
-  s.add("keyframe_rotation_deg", 5.0, "deg", "... or this rotation.").range(0.0, 180.0);
-  s.add("rotation_sigma_deg_per_sqrt_s", 0.1, "deg/sqrt(s)",
-        "Orientation random walk used for the rotation part of the pose and keyframe covariances.")
-      .range(0.0, 100.0);
-  s.add("degraded_velocity_sigma_mps", 1.0, "m/s",
-        "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
-      .range(1e-3, 1e3);
-  s.add("base_frame_id", "base_link", "", "frame_id of the emitted inlier clouds (base frame).");
-  s.add("surface_points", true, "",
-        "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
-  s.add("surface_radius_m", 3.0, "m", "Surface point neighbourhood radius r.").range(0.01, 1000.0);
-  s.add("surface_voxel_factor", 1.0, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
-  s.add("surface_min_points", 6, "", "Neighbourhoods with fewer inliers give no surface point.").range(3, 1e6);
-  s.add("surface_intensity_weighting", true, "",
-        "Weight points by max(power - surface_intensity_min, 0); false for uniform weights.");
-  s.add("surface_intensity_min", 0.0, "dB", "Power that gets zero weight in the surface points.");
+  binding().declare(s, DopplerImuOdometry{});
   return s;
 }
 
@@ -115,52 +110,13 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
   context_ = &context;
   T_base_radar_ = poseFromList(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
   T_base_imu_ = poseFromList(p.get<std::vector<double>>("T_base_imu"), "T_base_imu");
-
   ego_options_ = EgoVelocityOptions{};
-  ego_options_.doppler_sign = p.getInt("doppler_sign");
-  ego_options_.min_power_db = p.getDouble("min_power_db");
-  ego_options_.max_azimuth_rad = p.getAngleRad("max_azimuth_deg");
-  ego_options_.max_elevation_rad = p.getAngleRad("max_elevation_deg");
-  ego_options_.boresight_azimuth_rad = p.getAngleRad("boresight_azimuth_deg");
-  ego_options_.min_range_m = p.getDouble("min_range_m");
-  ego_options_.max_range_m = p.getDouble("max_range_m");
-  ego_options_.inlier_threshold_mps = p.getDouble("ransac_inlier_threshold_mps");
-  ego_options_.outlier_probability = p.getDouble("ransac_outlier_probability");
-  ego_options_.success_probability = p.getDouble("ransac_success_probability");
-  ego_options_.max_iterations = p.getInt("ransac_max_iterations");
-  ego_options_.min_inliers = p.getInt("ransac_min_inliers");
-  ego_options_.min_inlier_fraction = p.getDouble("ransac_min_inlier_fraction");
-  ego_options_.zero_velocity_threshold_mps = p.getDouble("zero_velocity_threshold_mps");
-  motion_prior_ = p.getBool("motion_prior");
-  motion_prior_gate_mps_ = p.getDouble("motion_prior_gate_mps");
-  motion_prior_max_accel_mps2_ = p.getDouble("motion_prior_max_accel_mps2");
-  ego_options_.min_sigma_mps = p.getDouble("min_velocity_sigma_mps");
-  estimator_ = EgoVelocityEstimator(ego_options_);  // validates: e.g. doppler_sign 0, min >= max range
-
-  const std::string source = p.getString("orientation_source");
   orientation_options_ = OrientationTrackerOptions{};
-  orientation_options_.source = source == "ahrs"   ? OrientationSource::Ahrs
-                                : source == "gyro" ? OrientationSource::Gyro
-                                                   : OrientationSource::Auto;
-  orientation_options_.max_gap_s = p.getDouble("max_imu_gap_s");
-  orientation_options_.levelling_samples = p.getInt("levelling_samples");
-  orientation_options_.zero_initial_yaw = p.getBool("zero_initial_yaw");
+  surface_options_ = surface::SurfacePointOptions{};
+  binding().readInto(p, *this);
+  estimator_ = EgoVelocityEstimator(ego_options_);  // validates: e.g. doppler_sign 0, min >= max range
   orientation_options_.q_base_imu = Eigen::Quaterniond(T_base_imu_.linear());
   max_imu_gap_ns_ = secondsToNs(orientation_options_.max_gap_s);
-
-  compensate_lever_arm_ = p.getBool("compensate_lever_arm");
-  keyframe_policy_.min_distance_m = p.getDouble("keyframe_distance_m");
-  keyframe_policy_.min_rotation_rad = p.getAngleRad("keyframe_rotation_deg");
-  rotation_sigma_rad_per_sqrt_s_ = p.getAngleRad("rotation_sigma_deg_per_sqrt_s");
-  degraded_velocity_sigma_mps_ = p.getDouble("degraded_velocity_sigma_mps");
-  base_frame_id_ = p.getString("base_frame_id");
-  surface_points_enabled_ = p.getBool("surface_points");
-  surface_options_ = surface::SurfacePointOptions{};
-  surface_options_.radius_m = p.getDouble("surface_radius_m");
-  surface_options_.voxel_factor = p.getDouble("surface_voxel_factor");
-  surface_options_.min_points = p.getInt("surface_min_points");
-  surface_options_.intensity_weighting = p.getBool("surface_intensity_weighting");
-  surface_options_.intensity_min = p.getDouble("surface_intensity_min");
   surface::validate(surface_options_);
 
   // A configure() call starts a fresh run.

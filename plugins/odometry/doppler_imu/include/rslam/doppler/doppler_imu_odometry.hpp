@@ -15,6 +15,7 @@
 #include "rslam/doppler/ego_velocity.hpp"
 #include "rslam/doppler/orientation_tracker.hpp"
 #include "rslam/keyframes.hpp"
+#include "rslam/param_binding.hpp"
 #include "rslam/roles.hpp"
 #include "rslam/surface_points/surface_points.hpp"
 
@@ -41,8 +42,11 @@ class DopplerImuOdometry : public Odometry {
   void processScan(const PendingScan& scan, Emitter& out);
   std::shared_ptr<RadarCloud> inlierCloudInBase(const RadarCloud& cloud, const EgoVelocityResult& ego) const;
 
+  // The parameters bound to the members below (one declaration each; doppler_imu_odometry.cpp).
+  static const ParamBinding<DopplerImuOdometry>& binding();
+
   Context* context_ = nullptr;
-  // Configuration (from the schema).
+  // Configuration (from the schema; the initial values are the parameters' defaults).
   EgoVelocityOptions ego_options_;
   EgoVelocityEstimator estimator_;
   OrientationTrackerOptions orientation_options_;
@@ -50,9 +54,9 @@ class DopplerImuOdometry : public Odometry {
   Eigen::Isometry3d T_base_imu_ = Eigen::Isometry3d::Identity();
   KeyframePolicy keyframe_policy_;
   bool compensate_lever_arm_ = true;
-  double rotation_sigma_rad_per_sqrt_s_ = 0.0;
+  double rotation_sigma_rad_per_sqrt_s_ = degToRad(0.1);
   double degraded_velocity_sigma_mps_ = 1.0;
-  std::string base_frame_id_;
+  std::string base_frame_id_ = "base_link";
   bool surface_points_enabled_ = true;
   surface::SurfacePointOptions surface_options_;
   StampNs max_imu_gap_ns_ = 0;
