@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "rslam/geometry.hpp"
+#include "rslam/keyframe_params.hpp"
 #include "rslam/message.hpp"
+#include "rslam/surface_points/surface_params.hpp"
 
 namespace rslam::cfear {
 
@@ -51,83 +53,83 @@ void compensateMotion(RadarCloud& cloud, const std::vector<float>& time_offset_s
   }
 }
 
+// Every parameter but the extrinsic (a parsed list) and the registration's (shared with
+// registration.cfear, rslam/registration/cfear_registration.hpp) is bound once to the member it
+// sets; the default is the member's initial value.
+const ParamBinding<CfearOdometry>& CfearOdometry::binding() {
+  static const ParamBinding<CfearOdometry> bound = [] {
+    ParamBinding<CfearOdometry> b;
+    // k-strongest
+    b.add("k", [](auto& o) -> auto& { return o.kstrongest_.k; }, "", "Strongest bins kept per azimuth (CFEAR-3: 40).")
+        .range(1, 100000);
+    b.add("z_min", [](auto& o) -> auto& { return o.kstrongest_.z_min; }, "", "Least bin power kept, in the image's unit.");
+    b.add("min_distance_m", [](auto& o) -> auto& { return o.kstrongest_.min_distance_m; }, "m",
+          "Bins closer than this are dropped.")
+        .min(0.0);
+    b.add("max_distance_m", [](auto& o) -> auto& { return o.kstrongest_.max_distance_m; }, "m",
+          "Bins farther than this are dropped (0: no limit).")
+        .min(0.0);
+    surface::bindSurfaceParams(b, [](auto& o) -> auto& { return o.surface_; });
+    // odometry
+    b.add("window_keyframes", [](auto& o) -> auto& { return o.window_keyframes_; }, "",
+          "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).")
+        .range(1, 1000);
+    bindKeyframeParams(b, [](auto& o) -> auto& { return o.keyframe_policy_; });
+    b.add("motion_compensation", [](auto& o) -> auto& { return o.motion_compensation_; }, "",
+          "Move every azimuth to the scan stamp with the velocity estimate (a scan takes ~0.25 s).");
+    b.add("compensation_passes", [](auto& o) -> auto& { return o.compensation_passes_; }, "",
+          "Registrations per scan: 1 = CFEAR (compensate with the previous velocity); 2 = re-compensate with the "
+          "velocity the first registration implies and register again (stable through turns).")
+        .range(1, 5);
+    b.add("scan_period_s", [](auto& o) -> auto& { return o.scan_period_s_; }, "s",
+          "Revolution time, used for the azimuth capture times when rows carry no stamps and for the first "
+          "prediction.")
+        .min(1e-4);
+    b.add("base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
+          "frame_id of the emitted clouds (base frame).");
+    b.add("registration_sigma_m", [](auto& o) -> auto& { return o.registration_sigma_m_; }, "m",
+          "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
+        .min(1e-9);
+    b.add("motion_prior_position_sigma_m", [](auto& o) -> auto& { return o.prior_position_sigma_m_; }, "m",
+          "Standard deviation of the constant-velocity prediction's position per scan, used as a prior inside the "
+          "registration (weighed against data residuals of noise registration_sigma_m); 0: no prior (CFEAR).")
+        .min(0.0);
+    b.addAngle("motion_prior_yaw_sigma_deg", [](auto& o) -> auto& { return o.prior_yaw_sigma_rad_; },
+               "... and of its yaw per scan; 0: no prior on yaw. Both 0: the registration alone decides (CFEAR).")
+        .range(0.0, 180.0);
+    b.add("degraded_position_sigma_m", [](auto& o) -> auto& { return o.degraded_position_sigma_m_; }, "m",
+          "Position standard deviation reported for a degraded scan.")
+        .min(0.0);
+    b.addAngle("degraded_yaw_sigma_deg", [](auto& o) -> auto& { return o.degraded_yaw_sigma_rad_; },
+               "Yaw standard deviation reported for a degraded scan.")
+        .min(0.0);
+    return b;
+  }();
+  return bound;
+}
+
 ParamSchema CfearOdometry::schema() {
   ParamSchema s;
-  // k-strongest
-  s.add("k", 12, "", "Strongest bins kept per azimuth (CFEAR-3: 40).").range(1, 100000);
-  s.add("z_min", 60.0, "", "Least bin power kept, in the image's unit.");
-  s.add("min_distance_m", 2.5, "m", "Bins closer than this are dropped.").min(0.0);
-  s.add("max_distance_m", 0.0, "m", "Bins farther than this are dropped (0: no limit).").min(0.0);
-  // surface points
-  s.add("surface_radius_m", 3.0, "m", "Surface point neighbourhood radius r (CFEAR-3: 3 m).").range(0.01, 1000.0);
-  s.add("surface_voxel_factor", 1.0, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
-  s.add("surface_min_points", 6, "", "Neighbourhoods with fewer points give no surface point.").range(3, 1000000);
-  s.add("surface_intensity_weighting", true, "", "Weight points by max(power - z_min, 0); false: uniform.");
+  binding().declare(s, CfearOdometry{});
   // registration (the parameters of registration.cfear; dof is 2 here)
   cfear::addRegistrationParams(s);
-  // odometry
-  s.add("window_keyframes", 4, "", "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).").range(1, 1000);
-  s.add("keyframe_distance_m", 1.5, "m", "A new keyframe when the motion since the last exceeds this distance.")
-      .min(0.0);
-  s.add("keyframe_rotation_deg", 5.0, "deg", "... or this rotation.").range(0.0, 180.0);
-  s.add("motion_compensation", true, "",
-        "Move every azimuth to the scan stamp with the velocity estimate (a scan takes ~0.25 s).");
-  s.add("compensation_passes", 2, "",
-        "Registrations per scan: 1 = CFEAR (compensate with the previous velocity); 2 = re-compensate with the "
-        "velocity the first registration implies and register again (stable through turns).")
-      .range(1, 5);
-  s.add("scan_period_s", 0.25, "s",
-        "Revolution time, used for the azimuth capture times when rows carry no stamps and for the first prediction.")
-      .min(1e-4);
   s.add("T_base_radar", std::vector<double>{0, 0, 0, 0, 0, 0, 1}, "m, quaternion",
         "Radar pose in the base frame [x, y, z, qx, qy, qz, qw] (planar use: yaw and x, y only matter).");
-  s.add("base_frame_id", "base_link", "", "frame_id of the emitted clouds (base frame).");
-  s.add("registration_sigma_m", 0.1, "m",
-        "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
-      .min(1e-9);
-  s.add("motion_prior_position_sigma_m", 0.0, "m",
-        "Standard deviation of the constant-velocity prediction's position per scan, used as a prior inside the "
-        "registration (weighed against data residuals of noise registration_sigma_m); 0: no prior (CFEAR).")
-      .min(0.0);
-  s.add("motion_prior_yaw_sigma_deg", 0.0, "deg",
-        "... and of its yaw per scan; 0: no prior on yaw. Both 0: the registration alone decides (CFEAR).")
-      .range(0.0, 180.0);
-  s.add("degraded_position_sigma_m", 1.0, "m", "Position standard deviation reported for a degraded scan.").min(0.0);
-  s.add("degraded_yaw_sigma_deg", 5.0, "deg", "Yaw standard deviation reported for a degraded scan.").min(0.0);
   return s;
 }
 
 void CfearOdometry::configure(const Params& p, Context& context) {
   context_ = &context;
-  kstrongest_.k = p.getInt("k");
-  kstrongest_.z_min = p.getDouble("z_min");
-  kstrongest_.min_distance_m = p.getDouble("min_distance_m");
-  kstrongest_.max_distance_m = p.getDouble("max_distance_m");
+  kstrongest_ = features::KStrongestOptions{};
+  surface_ = surface::SurfacePointOptions{};
+  binding().readInto(p, *this);
   features::validate(kstrongest_);
-
-  surface_.radius_m = p.getDouble("surface_radius_m");
-  surface_.voxel_factor = p.getDouble("surface_voxel_factor");
-  surface_.min_points = p.getInt("surface_min_points");
-  surface_.intensity_weighting = p.getBool("surface_intensity_weighting");
   surface_.intensity_min = kstrongest_.z_min;  // CFEAR: weights max(I − z_min, 0)
   surface::validate(surface_);
 
   const RegistrationOptions o = cfear::registrationOptionsFromParams(p, 2);
   registration_ = std::make_unique<CfearRegistration>(o);
-
-  window_keyframes_ = static_cast<std::size_t>(p.getInt("window_keyframes"));
-  keyframe_policy_.min_distance_m = p.getDouble("keyframe_distance_m");
-  keyframe_policy_.min_rotation_rad = p.getAngleRad("keyframe_rotation_deg");
-  motion_compensation_ = p.getBool("motion_compensation");
-  compensation_passes_ = p.getInt("compensation_passes");
-  scan_period_s_ = p.getDouble("scan_period_s");
   T_base_radar_ = poseFromList(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
-  base_frame_id_ = p.getString("base_frame_id");
-  registration_sigma_m_ = p.getDouble("registration_sigma_m");
-  degraded_position_sigma_m_ = p.getDouble("degraded_position_sigma_m");
-  degraded_yaw_sigma_rad_ = p.getAngleRad("degraded_yaw_sigma_deg");
-  prior_position_sigma_m_ = p.getDouble("motion_prior_position_sigma_m");
-  prior_yaw_sigma_rad_ = p.getAngleRad("motion_prior_yaw_sigma_deg");
 }
 
 std::vector<PortSpec> CfearOdometry::inputs() const {
@@ -342,7 +344,7 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
       w.pending = kf;
     }
     window_.push_back(std::move(w));
-    while (window_.size() > window_keyframes_) {
+    while (window_.size() > static_cast<std::size_t>(window_keyframes_)) {
       if (window_.front().pending) {  // leaving the window uncompensated: emit as it is
         out.emit(kKeyframeOut, makeMessage(window_.front().pending->stamp_ns,
                                            std::shared_ptr<const Keyframe>(window_.front().pending)));

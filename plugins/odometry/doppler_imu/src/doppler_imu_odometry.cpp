@@ -1,6 +1,8 @@
 #include "rslam/doppler/doppler_imu_odometry.hpp"
 
 #include <rslam/geometry.hpp>
+#include <rslam/keyframe_params.hpp>
+#include <rslam/surface_points/surface_params.hpp>
 
 #include <cmath>
 #include <stdexcept>
@@ -73,9 +75,7 @@ const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
     b.add("zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "", "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
     b.add("compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "", "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
           "ego-velocity.");
-    b.add("keyframe_distance_m", [](auto& o) -> auto& { return o.keyframe_policy_.min_distance_m; }, "m", "A new keyframe when the motion since the last exceeds this distance.")
-        .range(0.0, 1e6);
-    b.addAngle("keyframe_rotation_deg", [](auto& o) -> auto& { return o.keyframe_policy_.min_rotation_rad; }, "... or this rotation.").range(0.0, 180.0);
+    bindKeyframeParams(b, [](auto& o) -> auto& { return o.keyframe_policy_; });
     b.addAngle("rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
                "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
         .range(0.0, 100.0);
@@ -83,10 +83,7 @@ const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
         .range(1e-3, 1e3);
     b.add("base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "", "frame_id of the emitted inlier clouds (base frame).");
     b.add("surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "", "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
-    b.add("surface_radius_m", [](auto& o) -> auto& { return o.surface_options_.radius_m; }, "m", "Surface point neighbourhood radius r.").range(0.01, 1000.0);
-    b.add("surface_voxel_factor", [](auto& o) -> auto& { return o.surface_options_.voxel_factor; }, "", "Surface point grid: voxel size r/f.").range(0.1, 100.0);
-    b.add("surface_min_points", [](auto& o) -> auto& { return o.surface_options_.min_points; }, "", "Neighbourhoods with fewer inliers give no surface point.").range(3, 1e6);
-    b.add("surface_intensity_weighting", [](auto& o) -> auto& { return o.surface_options_.intensity_weighting; }, "", "Weight points by max(power - surface_intensity_min, 0); false for uniform weights.");
+    surface::bindSurfaceParams(b, [](auto& o) -> auto& { return o.surface_options_; });
     b.add("surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB", "Power that gets zero weight in the surface points.");
     return b;
   }();

@@ -14,6 +14,7 @@
 
 #include "rslam/features/kstrongest.hpp"
 #include "rslam/keyframes.hpp"
+#include "rslam/param_binding.hpp"
 #include "rslam/registration/cfear_registration.hpp"
 #include "rslam/roles.hpp"
 #include "rslam/surface_points/surface_points.hpp"
@@ -75,21 +76,24 @@ class CfearOdometry : public Odometry {
   void compensatePendingKeyframes(Emitter& out);
   Eigen::Matrix<double, 6, 6> covarianceFrom(const RegistrationResult& r, bool degraded) const;
 
+  // The parameters bound to the members below (one declaration each; cfear_odometry.cpp).
+  static const ParamBinding<CfearOdometry>& binding();
+
   Context* context_ = nullptr;
-  // Configuration.
+  // Configuration (from the schema; the initial values are the parameters' defaults).
   features::KStrongestOptions kstrongest_;
   surface::SurfacePointOptions surface_;
   std::unique_ptr<CfearRegistration> registration_;
   KeyframePolicy keyframe_policy_;
-  std::size_t window_keyframes_ = 4;
+  int window_keyframes_ = 4;
   bool motion_compensation_ = true;
   int compensation_passes_ = 2;
   double scan_period_s_ = 0.25;
   Eigen::Isometry3d T_base_radar_ = Eigen::Isometry3d::Identity();
-  std::string base_frame_id_;
+  std::string base_frame_id_ = "base_link";
   double registration_sigma_m_ = 0.1;
   double degraded_position_sigma_m_ = 1.0;
-  double degraded_yaw_sigma_rad_ = 0.1;
+  double degraded_yaw_sigma_rad_ = degToRad(5.0);
   double prior_position_sigma_m_ = 0.0;  // 0: no motion prior inside the registration
   double prior_yaw_sigma_rad_ = 0.0;
 
