@@ -19,5 +19,12 @@ nodes:
       # No false candidate of the training run (seed 101) scored above 0.941: the larger of that,
       # rounded up, and the paper's 0.9 (the rule of configs/radar4d/tbv_mine.yaml).
       threshold: 0.95
+      # The odometry's conditioning rule for the loop registration too, and a loop whose
+      # registration cannot observe the tunnel's axis rests on the odometry along it: accepted only
+      # within 50 m of path (a loop's 4 m tolerance over the odometry's 5–8 % drift on training
+      # seeds 101–105). On seeds 102–105 every dangerous failure (19) was such a loop, 280–810 m
+      # apart; every loop with min_fraction ≥ 0.05 was within 2 m (docs/results.md, issue #12).
+      registration: { params: { degeneracy_threshold: 0.05 } }
+      degenerate_max_travelled_m: 50
       alignment_classifier: { params: { model: ../../models/spinning/mine/alignment_cfear.yaml } }
       verifier: { params: { model: ../../models/spinning/mine/loop_verifier.yaml } }

@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
   train->add_option("--samples", train_args.samples_csv, "alignment: also write the samples as CSV");
   train->add_option("--run-dir", train_args.run_dir, "Run folder of the data run (default beside --out)");
   train->add_option("--node", train_args.node, "loops: the loop node whose verifier is trained (default: the first)");
+  train->add_option("--seeds", train_args.seeds,
+                    "loops: collect on each of these seeds (the source node's seed) and train on all candidates, "
+                    "e.g. --seeds 101,102,103; run folders <run-dir>/seed-<S>")
+      ->delimiter(',');
   train->add_flag("--quiet", train_args.quiet, "No progress bar");
 
   try {

@@ -6,7 +6,8 @@
 //               labelled from ground truth by the TBV rule (true within 6 m; a true candidate is
 //               kept only when its registration lands within 4 m (across an axis the registration
 //               reported unobservable, if any) and 2.5° of the true relative
-//               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved.
+//               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved. With
+//               --seeds the collection runs once per seed (the source's seed) and all are pooled.
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <iomanip>
@@ -78,6 +79,7 @@ std::string provenanceOf(const TrainArgs& a) {
   std::ostringstream os;
   os << "rslam train " << a.kind << " " << a.config;
   for (const auto& o : a.overrides) os << " --set " << o;
+  for (std::size_t i = 0; i < a.seeds.size(); ++i) os << (i ? "," : " --seeds ") << a.seeds[i];
   return os.str();
 }
 
@@ -156,6 +158,56 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   return 0;
 }
 
+// Loop candidates labelled by the TBV rule, pooled over the collection runs.
+struct LabelledCandidates {
+  std::vector<std::vector<double>> x;
+  std::vector<int> y;
+  std::size_t dropped_bad_registration = 0, no_truth = 0;
+};
+
+// Labels the candidates node `loop` recorded in run `r` (true within 6 m of ground truth; a true
+// candidate whose registration landed > 4 m / 2.5° off is dropped) and appends them to `out`.
+void labelCandidates(const RunResult& r, const std::string& loop, const std::vector<std::string>& features,
+                     LabelledCandidates& out) {
+  std::vector<StampedPose> gt = r.ground_truth;
+  std::sort(gt.begin(), gt.end(), [](const auto& x, const auto& y) { return x.stamp_ns < y.stamp_ns; });
+  std::vector<StampNs> stamps;
+  for (const auto& [node, c] : r.loop_candidates) stamps.insert(stamps.end(), {c.query_stamp_ns, c.candidate_stamp_ns});
+  const auto truth = gtPosesAt(gt, stamps);
+  for (const auto& [node, c] : r.loop_candidates) {
+    if (node != loop) continue;  // another loop node's candidates (it kept its own verifier)
+    const auto q = truth.find(c.query_stamp_ns), k = truth.find(c.candidate_stamp_ns);
+    if (q == truth.end() || k == truth.end()) {
+      ++out.no_truth;
+      continue;
+    }
+    const Eigen::Isometry3d T_true = q->second.inverse() * k->second;
+    const bool near = T_true.translation().norm() < 6.0;
+    if (near) {
+      const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;
+      const double rot_deg = Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI;
+      // Along an axis the registration reported unobservable (a tunnel's) it kept its guess and
+      // claims nothing: judge the translation error only across it.
+      Eigen::Vector3d e = E.translation();
+      const Eigen::Vector3d axis(featureOr(c, "reg_unobservable_axis_x"), featureOr(c, "reg_unobservable_axis_y"),
+                                 featureOr(c, "reg_unobservable_axis_z"));
+      if (axis.norm() > 0.5) e -= e.dot(axis.normalized()) * axis.normalized();
+      if (e.norm() > 4.0 || rot_deg > 2.5) {
+        ++out.dropped_bad_registration;
+        continue;
+      }
+    }
+    std::vector<double> row;
+    for (const auto& f : features) {
+      auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
+      if (it == c.features.end()) throw std::runtime_error("candidate feature '" + f + "' was not recorded by node '" + node + "'");
+      row.push_back(it->second);
+    }
+    out.x.push_back(row);
+    out.y.push_back(near ? 1 : 0);
+  }
+}
+
 int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
   PipelineSpec probe = buildPipeline(root, a.config, registry);
@@ -173,58 +225,50 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
       throw ConfigError(a.config + ": --node " + a.node + ": no loop node of that name; loop nodes: " + have);
     }
   }
-  applyOverride(root, "nodes." + loop + ".params.verifier=none");
-  PipelineSpec spec = buildPipeline(root, a.config, registry);
-  const RunOptions options = runOptionsFor(a);
-  const RunResult r = runPipeline(spec, registry, options);
-  if (!r.ok) {
-    err << "rslam: collection run failed: " << r.error << "\n";
-    return r.signal ? 128 + r.signal : r.output_folder_error ? 2 : 1;
-  }
-  if (r.ground_truth.empty()) {
-    err << "rslam: train loops needs ground truth, and the run had none\n";
-    return 2;
-  }
-  std::vector<StampedPose> gt = r.ground_truth;
-  std::sort(gt.begin(), gt.end(), [](const auto& x, const auto& y) { return x.stamp_ns < y.stamp_ns; });
-  std::vector<std::vector<double>> x;
-  std::vector<int> y;
-  std::size_t dropped_bad_registration = 0, no_truth = 0;
-  std::vector<StampNs> stamps;
-  for (const auto& [node, c] : r.loop_candidates) stamps.insert(stamps.end(), {c.query_stamp_ns, c.candidate_stamp_ns});
-  const auto truth = gtPosesAt(gt, stamps);
-  for (const auto& [node, c] : r.loop_candidates) {
-    if (node != loop) continue;  // another loop node's candidates (it kept its own verifier)
-    const auto q = truth.find(c.query_stamp_ns), k = truth.find(c.candidate_stamp_ns);
-    if (q == truth.end() || k == truth.end()) {
-      ++no_truth;
-      continue;
-    }
-    const Eigen::Isometry3d T_true = q->second.inverse() * k->second;
-    const bool near = T_true.translation().norm() < 6.0;
-    if (near) {
-      const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;
-      const double rot_deg = Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI;
-      // Along an axis the registration reported unobservable (a tunnel's) it kept its guess and
-      // claims nothing: judge the translation error only across it.
-      Eigen::Vector3d e = E.translation();
-      const Eigen::Vector3d axis(featureOr(c, "reg_unobservable_axis_x"), featureOr(c, "reg_unobservable_axis_y"),
-                                 featureOr(c, "reg_unobservable_axis_z"));
-      if (axis.norm() > 0.5) e -= e.dot(axis.normalized()) * axis.normalized();
-      if (e.norm() > 4.0 || rot_deg > 2.5) {
-        ++dropped_bad_registration;
-        continue;
+  // --seeds: the source node must take a seed (the simulator does; a recording does not).
+  std::string source;
+  if (!a.seeds.empty()) {
+    for (const auto& n : probe.nodes)
+      if (n.descriptor->role == Role::Source && n.descriptor->schema.find("seed")) {
+        source = n.name;
+        break;
       }
+    if (source.empty()) {
+      std::string have;
+      for (const auto& n : probe.nodes)
+        if (n.descriptor->role == Role::Source) have += (have.empty() ? "" : ", ") + n.name + " (" + n.descriptor->name + ")";
+      throw ConfigError(a.config + ": --seeds needs a source node with a 'seed' parameter; source nodes: " +
+                        (have.empty() ? "none" : have));
     }
-    std::vector<double> row;
-    for (const auto& f : a.features) {
-      auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
-      if (it == c.features.end()) throw std::runtime_error("candidate feature '" + f + "' was not recorded by node '" + node + "'");
-      row.push_back(it->second);
-    }
-    x.push_back(row);
-    y.push_back(near ? 1 : 0);
   }
+  applyOverride(root, "nodes." + loop + ".params.verifier=none");
+  LabelledCandidates data;
+  std::vector<std::string> run_dirs;
+  const RunOptions base = runOptionsFor(a);
+  const std::vector<std::uint64_t> seeds = a.seeds.empty() ? std::vector<std::uint64_t>{0} : a.seeds;
+  for (const std::uint64_t seed : seeds) {
+    ConfigNode seeded = root;
+    RunOptions options = base;
+    if (!a.seeds.empty()) {
+      applyOverride(seeded, "nodes." + source + ".params.seed=" + std::to_string(seed));
+      options.out_dir = (fs::path(base.out_dir) / ("seed-" + std::to_string(seed))).string();
+    }
+    PipelineSpec spec = buildPipeline(seeded, a.config, registry);
+    const RunResult r = runPipeline(spec, registry, options);
+    const std::string which = a.seeds.empty() ? "" : " (seed " + std::to_string(seed) + ")";
+    if (!r.ok) {
+      err << "rslam: collection run" << which << " failed: " << r.error << "\n";
+      return r.signal ? 128 + r.signal : r.output_folder_error ? 2 : 1;
+    }
+    if (r.ground_truth.empty()) {
+      err << "rslam: train loops needs ground truth, and the run" << which << " had none\n";
+      return 2;
+    }
+    labelCandidates(r, loop, a.features, data);
+    run_dirs.push_back(r.run_dir);
+  }
+  const auto& x = data.x;
+  const auto& y = data.y;
   const auto positives = static_cast<std::size_t>(std::count(y.begin(), y.end(), 1));
   if (positives == 0 || positives == y.size()) {
     err << "rslam: train loops: " << y.size() << " labelled candidates with " << positives
@@ -239,7 +283,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   auto plugin = registry.create(a.classifier);
   auto classifier = std::dynamic_pointer_cast<Classifier>(plugin);
   if (!classifier) throw PluginError("'" + a.classifier + "' is not a classifier");
-  CommandContext ctx(r.run_dir);
+  CommandContext ctx(run_dirs.front());
   classifier->configure(validated, ctx);
   classifier->train(x, y);
   std::vector<double> scores;
@@ -258,10 +302,11 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " + std::to_string(positives) +
                               " true; training AUROC " + std::to_string(auroc) + ")");
   out << "trained " << a.classifier << " " << yamlList(a.features) << " on " << x.size() << " candidates (" << positives
-      << " true loops; " << dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
-      << no_truth << " without ground truth); training AUROC " << auroc
+      << " true loops; " << data.dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
+      << data.no_truth << " without ground truth" << (a.seeds.size() > 1 ? "; " + std::to_string(a.seeds.size()) + " seeds" : "")
+      << "); training AUROC " << auroc
       << "\nno false candidate of the training data above probability " << max_negative_p << "\nmodel " << a.out << "\nrun folder "
-      << r.run_dir << "\n";
+      << (run_dirs.size() > 1 ? fs::path(base.out_dir).string() : run_dirs.front()) << "\n";
   return 0;
 }
 

@@ -76,6 +76,45 @@ TEST(LoopClosure, OdometryYawGateKeepsConsistentLoopsAndRejectsTheRest) {
   EXPECT_EQ(strict.metrics.loop_candidates, open.metrics.loop_candidates);
 }
 
+// The degenerate-loop gate (issue #12): a loop whose registration could not observe a
+// translation direction rests on the odometry along it, and is rejected beyond
+// degenerate_max_travelled_m of path; every other decision is left as it was. A high
+// registration degeneracy threshold makes many of the forest's candidates "degenerate" so that
+// the gate has something to reject.
+TEST(LoopClosure, DegenerateLoopGateRejectsOnlyLoopsThatRestOnTheOdometry) {
+  const std::string flag_many = "nodes.loops.params.registration.params.degeneracy_threshold=0.3";
+  const RunResult open = runSmall({flag_many});
+  const RunResult gated = runSmall({flag_many, "nodes.loops.params.degenerate_max_travelled_m=1e-6"});
+  ASSERT_TRUE(open.ok && gated.ok) << open.error << gated.error;
+  auto feature = [](const LoopCandidate& c, const std::string& name) {
+    for (const auto& [k, v] : c.features)
+      if (k == name) return v;
+    return -1.0;
+  };
+  std::map<std::pair<std::int64_t, std::int64_t>, bool> accepted_open;
+  std::size_t degenerate_accepted_open = 0;
+  for (const auto& [node, c] : open.loop_candidates) {
+    accepted_open[{c.query_id, c.candidate_id}] = c.accepted;
+    degenerate_accepted_open += c.accepted && feature(c, "reg_unobservable") > 0.0;
+  }
+  ASSERT_GT(degenerate_accepted_open, 0u) << "no accepted degenerate loop to gate: the test checks nothing";
+  ASSERT_EQ(gated.loop_candidates.size(), open.loop_candidates.size());
+  std::size_t degenerate = 0;
+  for (const auto& [node, c] : gated.loop_candidates) {
+    const auto it = accepted_open.find({c.query_id, c.candidate_id});
+    ASSERT_NE(it, accepted_open.end());
+    if (feature(c, "reg_unobservable") > 0.0) {
+      ++degenerate;
+      EXPECT_FALSE(c.accepted) << c.query_id << " -> " << c.candidate_id;
+    } else {
+      EXPECT_EQ(c.accepted, it->second) << c.query_id << " -> " << c.candidate_id;
+    }
+  }
+  EXPECT_GT(degenerate, 0u);
+  EXPECT_EQ(gated.metrics.loops_accepted + degenerate_accepted_open, open.metrics.loops_accepted);
+  EXPECT_GE(gated.counters.at("loops").at("candidates_degenerate_beyond_odometry"), double(degenerate_accepted_open));
+}
+
 // Any descriptor plugin in the loop node (issue #14): descriptor.polar_fourier replaces
 // ScanContext through the `descriptor` component, retrieval and judging run unchanged, and the
 // candidates are its own (its d_sc, its retrieval), with the same safety.

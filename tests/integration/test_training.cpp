@@ -5,6 +5,8 @@
 
 #include <boost/filesystem.hpp>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 namespace {
 namespace fs = boost::filesystem;
@@ -56,4 +58,50 @@ TEST(Training, LoopVerifierIsLearnedFromGroundTruthLabelledCandidates) {
   EXPECT_EQ(model["features"][0].as<std::string>(), "d_odom");
   EXPECT_GT(model["training"]["positives"].as<int>(), 0);
   EXPECT_GT(model["training"]["negatives"].as<int>(), 0);
+}
+
+namespace {
+std::size_t csvRows(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n > 0 ? n - 1 : 0;  // header
+}
+}  // namespace
+
+// --seeds: one collection run per seed (its own run folder, the source's seed set), candidates
+// pooled into one model whose provenance names the seeds.
+TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
+  const std::string dir = tmp("train-loops-seeds");
+  const int rc = rslamCli("train loops " + kSrc + "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
+                              "--seeds 13,14 --out " + dir + "/verifier.yaml --run-dir " + dir + "/runs",
+                          dir + ".log");
+  ASSERT_EQ(rc, 0);
+  const YAML::Node model = YAML::LoadFile(dir + "/verifier.yaml");
+  EXPECT_NE(model["training"]["origin"].as<std::string>().find("--seeds 13,14"), std::string::npos);
+  std::size_t rows[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string run = dir + "/runs/seed-" + std::to_string(13 + k);
+    const YAML::Node resolved = YAML::LoadFile(run + "/config.resolved.yaml");
+    EXPECT_EQ(resolved["nodes"][0]["params"]["seed"].as<int>(), 13 + k);
+    rows[k] = csvRows(run + "/loops.csv");
+    EXPECT_GT(rows[k], 0u);
+  }
+  // Every sample is a labelled candidate of one of the two runs, and both runs contributed.
+  const auto samples = model["training"]["samples"].as<std::size_t>();
+  EXPECT_LE(samples, rows[0] + rows[1]);
+  EXPECT_GT(samples, std::max(rows[0], rows[1]));
+}
+
+TEST(Training, SeedsNeedASourceThatTakesASeed) {
+  const std::string dir = tmp("train-loops-noseed");
+  const std::string log = dir + ".log";
+  const int rc = rslamCli("train loops " + kSrc + "/configs/real/ti_mmwave_tbv.yaml --quiet --seeds 1,2 --out " + dir +
+                              "/verifier.yaml",
+                          log);
+  EXPECT_NE(rc, 0);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("--seeds needs a source node with a 'seed' parameter"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir + "/verifier.yaml"));
 }

@@ -68,6 +68,9 @@ struct TrainArgs {
   std::string samples_csv;
   std::string run_dir;
   std::string node;  // loops: the loop node to train (default: the first loop node)
+  // loops: one collection run per seed (the source node's `seed` set to each), candidates pooled;
+  // empty = one run with the config's seed.
+  std::vector<std::uint64_t> seeds;
   bool quiet = false;
 };
 

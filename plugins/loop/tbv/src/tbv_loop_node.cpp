@@ -54,6 +54,13 @@ class TbvLoopNode : public LoopDetector {
     s.add("yaw_drift_deg_per_100m", 2.0, "deg/100m",
           "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
         .min(0.0);
+    s.add("degenerate_max_travelled_m", 0.0, "m",
+          "0 = off. Otherwise a candidate whose registration reported a translation direction unobservable (a "
+          "tunnel's axis) is rejected when query and candidate are more than this far apart along the path: along "
+          "that direction only the odometry says where the two keyframes are, and it drifts with distance travelled. "
+          "Choose it as the error a loop may have divided by the odometry's drift (4 m / 7 % ≈ 50 m). Counted as "
+          "candidates_degenerate_beyond_odometry.")
+        .min(0.0);
     s.add("submap_distance_m", 0.0, "m",
           "0: descriptors and registration use `keyframes` keyframes. > 0: they use every keyframe of the last this "
           "many metres travelled (a forward-looking radar's submap then reaches behind the vehicle, which is what an "
@@ -112,6 +119,7 @@ class TbvLoopNode : public LoopDetector {
     require_valid_measures_ = p.getBool("require_valid_measures");
     max_yaw_disagreement_deg_ = p.getDouble("max_yaw_disagreement_deg");
     yaw_drift_deg_per_100m_ = p.getDouble("yaw_drift_deg_per_100m");
+    degenerate_max_travelled_m_ = p.getDouble("degenerate_max_travelled_m");
     submap_distance_m_ = p.getDouble("submap_distance_m");
     submap_voxel_m_ = p.getDouble("submap_voxel_m");
     const std::string direction = p.getString("direction");
@@ -404,8 +412,13 @@ class TbvLoopNode : public LoopDetector {
         max_yaw_disagreement_deg_ <= 0.0 ||
         yaw_disagreement_deg <= max_yaw_disagreement_deg_ + yaw_drift_deg_per_100m_ * travelled_m / 100.0;
     if (!odometry_consistent) ctx_->count("candidates_inconsistent_with_odometry");
+    // A registration that could not observe a translation direction rests on the odometry along it:
+    // trusted only as far as the odometry is, over the path between the two keyframes.
+    const bool within_odometry_reach = degenerate_max_travelled_m_ <= 0.0 || !cond.analysed ||
+                                       cond.unobservable_translation == 0 || travelled_m <= degenerate_max_travelled_m_;
+    if (!within_odometry_reach) ctx_->count("candidates_degenerate_beyond_odometry");
     r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
-                 (measures_valid || !require_valid_measures_) && odometry_consistent;
+                 (measures_valid || !require_valid_measures_) && odometry_consistent && within_odometry_reach;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (cond.degenerate()) ctx_->count("candidates_degenerate");
     // The loop's relative pose: the registration's, and along what it could not observe the
@@ -499,6 +512,7 @@ class TbvLoopNode : public LoopDetector {
   bool require_converged_ = true;
   bool require_valid_measures_ = true;
   double max_yaw_disagreement_deg_ = 0.0;
+  double degenerate_max_travelled_m_ = 0.0;
   double yaw_drift_deg_per_100m_ = 2.0;
   double submap_distance_m_ = 0.0;
   double submap_voxel_m_ = 1.0;
