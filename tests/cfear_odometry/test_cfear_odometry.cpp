@@ -196,6 +196,81 @@ TEST(CfearOdometry, TwistIntegrationRoundTrips) {
 
 namespace {
 
+// The optional gyro (imu input): the yaw increment between two stamps is the integral of the
+// piecewise-linear base-frame yaw rate, exact for a ramp; the IMU's mounting turns the rate; a
+// gap longer than max_imu_gap_s gives nothing.
+namespace {
+ImuSample gyroSample(StampNs t_ns, const Eigen::Vector3d& gyro_radps) {
+  ImuSample s;
+  s.stamp_ns = t_ns;
+  s.gyro_radps = gyro_radps;
+  return s;
+}
+}  // namespace
+
+TEST(CfearOdometry, GyroYawIsTheIntegralOfTheRate) {
+  TestContext ctx;
+  RecordingEmitter out;
+  CfearOdometry odom;
+  // IMU upside down (180° about x): its z rate is minus the base's.
+  odom.configure(defaults({{"T_base_imu", std::vector<double>{0, 0, 0, 1, 0, 0, 0}}, {"max_imu_gap_s", 0.05}}), ctx);
+  const double a = 0.2, b = 0.05;  // base yaw rate a + b t [rad/s]
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(t), gyroSample(secondsToNs(t), {0, 0, -(a + b * t)})), out);
+  }
+  const auto integral = [&](double t0, double t1) { return a * (t1 - t0) + 0.5 * b * (t1 * t1 - t0 * t0); };
+  const auto yaw = odom.gyroYawBetween(secondsToNs(0.333), secondsToNs(1.777));
+  ASSERT_TRUE(yaw.has_value());
+  EXPECT_NEAR(*yaw, integral(0.333, 1.777), 1e-12);
+  // Held flat for up to max_imu_gap_s past the last sample, nothing beyond.
+  const auto tail = odom.gyroYawBetween(secondsToNs(1.99), secondsToNs(2.03));
+  ASSERT_TRUE(tail.has_value());
+  EXPECT_NEAR(*tail, integral(1.99, 2.0) + (a + b * 2.0) * 0.03, 1e-12);
+  EXPECT_FALSE(odom.gyroYawBetween(secondsToNs(1.9), secondsToNs(2.1)).has_value());
+  // A gap in the samples: nothing across it.
+  odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(2.5), gyroSample(secondsToNs(2.5), {0, 0, 0})), out);
+  EXPECT_FALSE(odom.gyroYawBetween(secondsToNs(1.9), secondsToNs(2.5)).has_value());
+  // Out-of-order and non-finite samples are dropped and counted, not integrated.
+  odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(2.4), gyroSample(secondsToNs(2.4), {0, 0, 9})), out);
+  odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(2.6), gyroSample(secondsToNs(2.6), {0, 0, NAN})), out);
+  EXPECT_EQ(ctx.counter("imu_samples_dropped"), 2.0);
+}
+
+// The synthetic drive's true yaw rate as gyro: the prediction's yaw through the 36° turn is the
+// gyro's, and with a yaw prior the registration follows the measured heading; every scan after
+// the first had a gyro yaw.
+TEST(CfearOdometry, GyroAidedOdometryTracksTheTurn) {
+  const Truth& gt = truth();
+  auto runWithGyro = [&](double yaw_sigma_deg) {
+    auto run = std::make_unique<::Run>();
+    CfearOdometry odom;
+    odom.configure(defaults({{"motion_prior_yaw_sigma_deg", yaw_sigma_deg}}), run->ctx);
+    RecordingEmitter out;
+    const double dt = 0.005;
+    double t_imu = 0.0;
+    for (const auto& scan : sequence()) {
+      for (; t_imu <= nsToSeconds(scan.stamp_ns) + 1e-9; t_imu += dt) {
+        const double rate = gt.yawRate(t_imu);
+        odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(t_imu), gyroSample(secondsToNs(t_imu), {0, 0, rate})), out);
+      }
+      odom.process(CfearOdometry::kScanIn, makeMessage(scan.stamp_ns, scan), out);
+    }
+    for (const auto& m : out.by_port[CfearOdometry::kPoseOut]) run->poses.push_back(*m.get<PoseEstimate>());
+    return run;
+  };
+  const auto plain = runOdometry();
+  const auto gyro = runWithGyro(0.05);
+  ASSERT_EQ(gyro->poses.size(), sequence().size());
+  EXPECT_EQ(gyro->ctx.counter("scans_with_gyro"), static_cast<double>(sequence().size() - 1));
+  EXPECT_EQ(gyro->ctx.counter("scans_without_gyro"), 0.0);
+  const Errors a = errorsOf(plain->poses), b = errorsOf(gyro->poses);
+  std::printf("max yaw error without gyro %.3f deg, with %.3f deg; max translation %.3f / %.3f m\n", a.max_yaw_deg,
+              b.max_yaw_deg, a.max_translation_m, b.max_translation_m);
+  EXPECT_LT(b.max_yaw_deg, a.max_yaw_deg);
+  EXPECT_LT(b.max_translation_m, 0.4);
+}
+
 TEST(CfearOdometryPlugin, LoadsWithPortsAndSchema) {
   PluginRegistry reg({RSLAM_PLUGIN_DIR});
   const auto& d = reg.find("odometry.cfear");

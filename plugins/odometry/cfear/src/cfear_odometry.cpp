@@ -1,5 +1,6 @@
 #include "rslam/cfear/cfear_odometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -103,6 +104,10 @@ const ParamBinding<CfearOdometry>& CfearOdometry::binding() {
     b.addAngle("degraded_yaw_sigma_deg", [](auto& o) -> auto& { return o.degraded_yaw_sigma_rad_; },
                "Yaw standard deviation reported for a degraded scan.")
         .min(0.0);
+    b.add("max_imu_gap_s", [](auto& o) -> auto& { return o.max_imu_gap_s_; }, "s",
+          "imu input connected: gyro samples further apart than this (or this far from a scan stamp) give no gyro "
+          "yaw; that scan's prediction falls back to the constant velocity (counted as scans_without_gyro).")
+        .range(1e-4, 100.0);
     return b;
   }();
   return bound;
@@ -115,6 +120,9 @@ ParamSchema CfearOdometry::schema() {
   cfear::addRegistrationParams(s);
   s.add("T_base_radar", std::vector<double>{0, 0, 0, 0, 0, 0, 1}, "m, quaternion",
         "Radar pose in the base frame [x, y, z, qx, qy, qz, qw] (planar use: yaw and x, y only matter).");
+  s.add("T_base_imu", std::vector<double>{0, 0, 0, 0, 0, 0, 1}, "m, quaternion",
+        "imu input connected: IMU pose in the base frame [x, y, z, qx, qy, qz, qw]; its rotation turns the gyro "
+        "into the base frame (the yaw rate is the base z component).");
   return s;
 }
 
@@ -130,10 +138,13 @@ void CfearOdometry::configure(const Params& p, Context& context) {
   const RegistrationOptions o = cfear::registrationOptionsFromParams(p, 2);
   registration_ = std::make_unique<CfearRegistration>(o);
   T_base_radar_ = poseFromList(p.get<std::vector<double>>("T_base_radar"), "T_base_radar");
+  R_base_imu_ = poseFromList(p.get<std::vector<double>>("T_base_imu"), "T_base_imu").linear();
 }
 
 std::vector<PortSpec> CfearOdometry::inputs() const {
-  return {{"scan", DataKind::PolarScan, "spinning-radar polar image (per-row azimuths and stamps)"}};
+  return {{"scan", DataKind::PolarScan, "spinning-radar polar image (per-row azimuths and stamps)"},
+          {"imu", DataKind::Imu, "optional gyro: the prediction's yaw between scans (see motion_prior_yaw_sigma_deg)",
+           true}};
 }
 
 std::vector<PortSpec> CfearOdometry::outputs() const {
@@ -142,11 +153,50 @@ std::vector<PortSpec> CfearOdometry::outputs() const {
           {"inliers", DataKind::RadarCloud, "the compensated k-strongest cloud of every scan (base frame)"}};
 }
 
-void CfearOdometry::process(std::size_t, const Message& msg, Emitter& out) {
+void CfearOdometry::process(std::size_t input_port, const Message& msg, Emitter& out) {
+  if (input_port == kImuIn) {
+    const auto* sample = msg.get<ImuSample>();
+    if (!sample) throw std::invalid_argument("odometry.cfear: expected an imu message on input 'imu'");
+    imu_seen_ = true;
+    if (!sample->gyro_radps.allFinite() || (!gyro_.empty() && sample->stamp_ns <= gyro_.back().stamp_ns)) {
+      context_->count("imu_samples_dropped");  // non-finite, repeated or out of order
+      return;
+    }
+    gyro_.push_back({sample->stamp_ns, (R_base_imu_ * sample->gyro_radps).z()});
+    // Keep what the next prediction needs: from the last scan stamp (minus the gap) on.
+    const StampNs keep_from = last_stamp_ns_ - secondsToNs(max_imu_gap_s_);
+    while (gyro_.size() > 2 && gyro_[1].stamp_ns <= keep_from) gyro_.pop_front();
+    return;
+  }
   const auto* scan = msg.get<PolarScan>();
   if (!scan) throw std::invalid_argument("odometry.cfear: expected a polar_scan message");
   if (!registration_) throw std::logic_error("odometry.cfear: process() before configure()");
   processScan(*scan, out);
+}
+
+std::optional<double> CfearOdometry::gyroYawBetween(StampNs t0_ns, StampNs t1_ns) const {
+  if (gyro_.empty() || t1_ns < t0_ns) return std::nullopt;
+  const StampNs gap_ns = secondsToNs(max_imu_gap_s_);
+  if (gyro_.front().stamp_ns - t0_ns > gap_ns || t1_ns - gyro_.back().stamp_ns > gap_ns) return std::nullopt;
+  auto rateAt = [](const GyroSample& a, const GyroSample& b, StampNs t) {
+    const double f = static_cast<double>(t - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns);
+    return a.yaw_rate_radps + f * (b.yaw_rate_radps - a.yaw_rate_radps);
+  };
+  double yaw_rad = 0.0;
+  // Flat ends: before the first sample and after the last one.
+  if (gyro_.front().stamp_ns > t0_ns)
+    yaw_rad += gyro_.front().yaw_rate_radps * nsToSeconds(std::min(gyro_.front().stamp_ns, t1_ns) - t0_ns);
+  if (gyro_.back().stamp_ns < t1_ns)
+    yaw_rad += gyro_.back().yaw_rate_radps * nsToSeconds(t1_ns - std::max(gyro_.back().stamp_ns, t0_ns));
+  for (std::size_t i = 0; i + 1 < gyro_.size(); ++i) {
+    const GyroSample& a = gyro_[i];
+    const GyroSample& b = gyro_[i + 1];
+    const StampNs lo = std::max(a.stamp_ns, t0_ns), hi = std::min(b.stamp_ns, t1_ns);
+    if (hi <= lo) continue;
+    if (b.stamp_ns - a.stamp_ns > gap_ns) return std::nullopt;
+    yaw_rad += 0.5 * (rateAt(a, b, lo) + rateAt(a, b, hi)) * nsToSeconds(hi - lo);  // exact for a linear rate
+  }
+  return yaw_rad;
 }
 
 Mat6 CfearOdometry::covarianceFrom(const RegistrationResult& r, bool degraded) const {
@@ -260,7 +310,17 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
   RegistrationResult reg;
   bool degraded = false;
   if (have_pose_) {
-    Eigen::Isometry3d guess = T_world_last_ * integrateTwist(twist_, dt_s);
+    // The prediction: constant velocity, with the gyro's yaw when the imu input is connected.
+    PlanarTwist predicted = twist_;
+    if (imu_seen_ && dt_s > 0.0) {
+      if (const std::optional<double> yaw_rad = gyroYawBetween(last_stamp_ns_, scan.stamp_ns)) {
+        predicted.yaw_rate_radps = *yaw_rad / dt_s;
+        context_->count("scans_with_gyro");
+      } else {
+        context_->count("scans_without_gyro");
+      }
+    }
+    Eigen::Isometry3d guess = T_world_last_ * integrateTwist(predicted, dt_s);
     // The prediction as a prior inside every pass (not the pass's guess): the second pass starts
     // from the first's result but is still pulled towards what the motion model expects.
     MotionPrior prior;

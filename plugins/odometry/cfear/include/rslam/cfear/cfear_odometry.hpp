@@ -6,10 +6,15 @@
 //   1.5 m or 5° (rslam::KeyframePolicy).
 // The pose of a scan is the base pose at the scan's stamp (its first azimuth, the PolarScan
 // convention); every point is compensated to that instant.
+// Optional gyro aid (not in CFEAR): with the `imu` input connected the prediction's yaw between
+// two scans is the integrated gyro's instead of the constant velocity's, and
+// motion_prior_yaw_sigma_deg then weighs that measured yaw inside the registration — the
+// heading through the gentle bends of a tunnel, where the walls barely constrain it.
 #pragma once
 #include <Eigen/Geometry>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "rslam/features/kstrongest.hpp"
@@ -38,7 +43,7 @@ void compensateMotion(RadarCloud& cloud_base, const std::vector<float>& time_off
 
 class CfearOdometry : public Odometry {
  public:
-  enum InputPort : std::size_t { kScanIn = 0 };
+  enum InputPort : std::size_t { kScanIn = 0, kImuIn = 1 };
   enum OutputPort : std::size_t { kPoseOut = 0, kKeyframeOut = 1, kInliersOut = 2 };
 
   static ParamSchema schema();
@@ -51,6 +56,11 @@ class CfearOdometry : public Odometry {
 
   // The velocity estimate used for the next scan's prediction and compensation.
   const PlanarTwist& twist() const { return twist_; }
+
+  // The gyro's yaw increment (base frame, rad) from t0 to t1: the piecewise-linear yaw rate of
+  // the samples received, held flat beyond the first and last sample for at most max_imu_gap_s;
+  // nothing when a gap between samples (or at either end) is longer than that.
+  std::optional<double> gyroYawBetween(StampNs t0_ns, StampNs t1_ns) const;
 
  private:
   // A scan's compensated cloud and its surface points (base frame).
@@ -96,6 +106,8 @@ class CfearOdometry : public Odometry {
   double degraded_yaw_sigma_rad_ = degToRad(5.0);
   double prior_position_sigma_m_ = 0.0;  // 0: no motion prior inside the registration
   double prior_yaw_sigma_rad_ = 0.0;
+  double max_imu_gap_s_ = 0.1;
+  Eigen::Matrix3d R_base_imu_ = Eigen::Matrix3d::Identity();
 
   // State.
   bool have_pose_ = false;
@@ -107,6 +119,12 @@ class CfearOdometry : public Odometry {
   std::deque<WindowKeyframe> window_;
   std::int64_t next_keyframe_id_ = 0;
   Eigen::Isometry3d T_world_last_keyframe_ = Eigen::Isometry3d::Identity();
+  struct GyroSample {
+    StampNs stamp_ns = 0;
+    double yaw_rate_radps = 0.0;  // base frame
+  };
+  std::deque<GyroSample> gyro_;  // since shortly before the last scan
+  bool imu_seen_ = false;
 };
 
 }  // namespace rslam::cfear
