@@ -55,10 +55,10 @@ Errors errorsOf(const std::vector<PoseEstimate>& poses) {
   for (const auto& p : poses) {
     const Eigen::Isometry3d gt = gt_path.pose(nsToSeconds(p.stamp_ns));
     const double dt = (gt.translation() - p.T_world_base.translation()).norm();
-    const double dyaw = std::abs(std::remainder(Pose2::fromIsometry3(gt).yaw_rad -
-                                                    Pose2::fromIsometry3(p.T_world_base).yaw_rad,
-                                                2.0 * kPi)) /
-                        kDeg;
+    const double dyaw =
+        std::abs(std::remainder(Pose2::fromIsometry3(gt).yaw_rad - Pose2::fromIsometry3(p.T_world_base).yaw_rad,
+                                2.0 * kPi)) /
+        kDeg;
     e.max_translation_m = std::max(e.max_translation_m, dt);
     e.max_yaw_deg = std::max(e.max_yaw_deg, dyaw);
     e.final_translation_m = dt;
@@ -129,8 +129,7 @@ TEST(CfearOdometry, OtherCostsAndWindowsTrackToo) {
   // must still track (measured 0.97 m / 3.0° and ~0.3 m / ~1°).
   for (const auto& c : {Case{"p2d", 4, 2, 0.4, 1.3}, Case{"p2p", 4, 2, 0.45, 1.3}, Case{"p2l", 1, 2, 1.5, 4.0},
                         Case{"p2l", 4, 1, 0.6, 2.0}}) {
-    const auto run =
-        runOdometry({{"cost", c.cost}, {"window_keyframes", c.window}, {"compensation_passes", c.passes}});
+    const auto run = runOdometry({{"cost", c.cost}, {"window_keyframes", c.window}, {"compensation_passes", c.passes}});
     const Errors e = errorsOf(run->poses);
     std::printf("%s window %lld passes %lld: max error %.3f m / %.3f deg\n", c.cost.c_str(),
                 static_cast<long long>(c.window), static_cast<long long>(c.passes), e.max_translation_m, e.max_yaw_deg);
@@ -217,7 +216,8 @@ TEST(CfearOdometry, GyroYawIsTheIntegralOfTheRate) {
   const double a = 0.2, b = 0.05;  // base yaw rate a + b t [rad/s]
   for (int i = 0; i <= 200; ++i) {
     const double t = 0.01 * i;
-    odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(t), gyroSample(secondsToNs(t), {0, 0, -(a + b * t)})), out);
+    odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(t), gyroSample(secondsToNs(t), {0, 0, -(a + b * t)})),
+                 out);
   }
   const auto integral = [&](double t0, double t1) { return a * (t1 - t0) + 0.5 * b * (t1 * t1 - t0 * t0); };
   const auto yaw = odom.gyroYawBetween(secondsToNs(0.333), secondsToNs(1.777));
@@ -252,7 +252,8 @@ TEST(CfearOdometry, GyroAidedOdometryTracksTheTurn) {
     for (const auto& scan : sequence()) {
       for (; t_imu <= nsToSeconds(scan.stamp_ns) + 1e-9; t_imu += dt) {
         const double rate = gt.yawRate(t_imu);
-        odom.process(CfearOdometry::kImuIn, makeMessage(secondsToNs(t_imu), gyroSample(secondsToNs(t_imu), {0, 0, rate})), out);
+        odom.process(CfearOdometry::kImuIn,
+                     makeMessage(secondsToNs(t_imu), gyroSample(secondsToNs(t_imu), {0, 0, rate})), out);
       }
       odom.process(CfearOdometry::kScanIn, makeMessage(scan.stamp_ns, scan), out);
     }
@@ -280,8 +281,12 @@ TEST(CfearOdometryPlugin, LoadsWithPortsAndSchema) {
     EXPECT_NE(d.schema.find(key), nullptr) << key;
   auto node = std::dynamic_pointer_cast<Odometry>(reg.create("odometry.cfear"));
   ASSERT_TRUE(node);
-  ASSERT_EQ(node->inputs().size(), 1u);
+  // The polar scan, and the optional gyro (a pipeline without an IMU leaves it unconnected).
+  ASSERT_EQ(node->inputs().size(), 2u);
   EXPECT_EQ(node->inputs()[0].kind, DataKind::PolarScan);
+  EXPECT_FALSE(node->inputs()[0].optional);
+  EXPECT_EQ(node->inputs()[1].kind, DataKind::Imu);
+  EXPECT_TRUE(node->inputs()[1].optional);
   const auto outs = node->outputs();
   ASSERT_EQ(outs.size(), 3u);
   EXPECT_EQ(outs[0].kind, DataKind::Pose);

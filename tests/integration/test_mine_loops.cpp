@@ -5,7 +5,8 @@
 // either direction. Issue #12 also asks for at least one accepted opposite-direction loop here;
 // with the thresholds set on seed 101 this run closes none (docs/results.md), so the test pins
 // what holds — opposite-direction opportunities exist and nothing false is accepted there — and
-// the miss is reported, not hidden by another seed.
+// the miss is reported, not hidden by another seed. The spinning pipeline on the same route does
+// close opposite-direction loops (second test).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -20,11 +21,13 @@ using namespace rslam;
 TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
   const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
   ConfigNode root = loadConfigFile(config);
-  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"}) applyOverride(root, o);
+  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"})
+    applyOverride(root, o);
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
   PipelineSpec spec = buildPipeline(root, config, registry);
   RunOptions options;
-  options.out_dir = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%")).string();
+  options.out_dir =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%")).string();
   options.quiet = true;
   const RunResult r = runPipeline(spec, registry, options);
   ASSERT_TRUE(r.ok) << r.error;
@@ -46,5 +49,40 @@ TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
   EXPECT_EQ(same["accepted_false"].as<int>(), 0);
   // The registration reported tunnel candidates degenerate (not every candidate is a junction).
   EXPECT_GT(j["counters"]["loops"]["candidates_degenerate"].as<double>(), 0.0);
+  boost::filesystem::remove_all(r.run_dir);
+}
+
+// The same short mine (route scaled to 30 %, seed 303) with the spinning pipeline,
+// configs/spinning/tbv_mine.yaml (mine models trained on seed 101, the degenerate-loop gate set on
+// seeds 101–105). A 360° radar sees the same walls from both directions: this is where the
+// issue's "at least one accepted opposite-direction loop" is met (measured: 10 loops, 25 of 131
+// opposite-direction opportunities closed, none false; docs/results.md).
+TEST(MineLoops, SpinningShortMineClosesOppositeDirectionLoopsWithoutDangerousFailures) {
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/spinning/tbv_mine.yaml";
+  ConfigNode root = loadConfigFile(config);
+  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"})
+    applyOverride(root, o);
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
+  PipelineSpec spec = buildPipeline(root, config, registry);
+  RunOptions options;
+  options.out_dir =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-spinning-mine-%%%%")).string();
+  options.quiet = true;
+  const RunResult r = runPipeline(spec, registry, options);
+  ASSERT_TRUE(r.ok) << r.error;
+  const RunMetrics& m = r.metrics;
+  EXPECT_GT(m.loops_accepted, 0u);
+  ASSERT_TRUE(m.dangerous_failures.has_value());
+  EXPECT_EQ(*m.dangerous_failures, 0u);
+  ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
+  EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
+  const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
+  const YAML::Node opposite = j["loops"]["by_direction"]["opposite"];
+  ASSERT_TRUE(opposite.IsMap());
+  EXPECT_GE(opposite["accepted_true"].as<int>(), 1);
+  EXPECT_EQ(opposite["accepted_false"].as<int>(), 0);
+  EXPECT_EQ(j["loops"]["by_direction"]["same"]["accepted_false"].as<int>(), 0);
+  // The gate did reject tunnel loops that rest on the odometry.
+  EXPECT_GT(j["counters"]["loops"]["candidates_degenerate_beyond_odometry"].as<double>(), 0.0);
   boost::filesystem::remove_all(r.run_dir);
 }
