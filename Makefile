@@ -17,7 +17,7 @@ SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks
   LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-.PHONY: deps configure build demo test clean fuzz test-sanitize
+.PHONY: deps configure build demo test clean fuzz test-sanitize check-format
 
 deps:
 	bash scripts/install-deps.sh
@@ -33,6 +33,10 @@ demo: build
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 900
+
+# Every tracked C++ file as .clang-format says (clang-format-14); scripts/check-format.sh --fix applies it.
+check-format: deps
+	bash scripts/check-format.sh
 
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -62,8 +62,7 @@ void readAll(const std::string& path, rslam::bagio::BagReaderOptions options) {
       if (!reader.next()) break;
     (void)reader.progress();
     (void)rslam::bagio::describeTopics(reader.topics());
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
 }
 
 }  // namespace

@@ -54,7 +54,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rslam::RadarCloud cloud = rslam::bagio::decodeCloud(view, options, &stats);
     // Every point is either decoded or counted as dropped.
     if (cloud.size() + stats.nonfinite_dropped != static_cast<std::size_t>(view.width) * view.height) __builtin_trap();
-  } catch (const std::runtime_error&) {
-  }
+  } catch (const std::runtime_error&) {}
   return 0;
 }

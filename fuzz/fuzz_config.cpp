@@ -35,13 +35,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       rslam::ConfigNode copy = root;
       rslam::applyOverride(copy, text.substr(0, eol));
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
   }
   static rslam::PluginRegistry registry(std::vector<std::string>{});
   try {
     (void)rslam::buildPipeline(root, "fuzz.yaml", registry);
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   return 0;
 }

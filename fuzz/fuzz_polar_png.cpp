@@ -16,8 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::string& path = rslam::fuzz::writeScratch(".png", data, size);
     (void)rslam::oxford::readPolarPng(path, format);
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   if (size < 2) return 0;
   // Raw image: byte 0 picks the width (small, so that several rows fit), byte 1 the encoder size
   // (as a power of two up to 2^16: the range validate() accepts) and the direction.
@@ -30,7 +29,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto decoded = rslam::oxford::decodePolarImage(pixels, rows, width, 1000, format, "fuzz");
     // What the decoder returns must encode again: the writer sink re-encodes scans.
     (void)rslam::oxford::encodePolarImage(decoded.scan, format);
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   return 0;
 }

@@ -39,24 +39,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       if (back.size() != 1 || back[0].stamp_ns != p.stamp_ns) fail("TUM round trip changed the stamp: '" + line + "'");
     }
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   try {
     std::istringstream in(text);
     (void)rslam::eval::readKitti(in, "fuzz.kitti");
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   try {
     std::istringstream in(text);
     (void)rslam::eval::readDatasetCsv(in, "fuzz.csv");
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   const std::string first = text.substr(0, text.find_first_of(" \t\n"));
   try {
     const rslam::StampNs ns = rslam::eval::parseStampSeconds(first);
     const std::string printed = rslam::eval::formatStampSeconds(ns);
     if (rslam::eval::parseStampSeconds(printed) != ns) fail("stamp round trip: '" + first + "' -> '" + printed + "'");
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

@@ -49,7 +49,8 @@ void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
 
 // The fuzz_cloud_codec input format (see that file): header, fields, data.
 void writeCloudSeed(const fs::path& path, const bagio::EncodedCloud& enc, bool ti, bool transform) {
-  static const std::vector<std::string> kNames = {"x", "y", "z", "doppler", "power", "range", "intensity", "velocity", "rgb", ""};
+  static const std::vector<std::string> kNames = {"x",     "y",         "z",        "doppler", "power",
+                                                  "range", "intensity", "velocity", "rgb",     ""};
   std::vector<std::uint8_t> out;
   put32(out, 1);
   put32(out, enc.width);
@@ -109,8 +110,10 @@ int main(int argc, char** argv) {
 
   // Clouds in both layouts, with and without the transform.
   const RadarCloud cloud = makeCloud(5, 4);
-  writeCloudSeed(root / "fuzz_cloud_codec" / "hugin.bin", bagio::encodeCloud(cloud, bagio::CloudLayout::huginMineAndForest()), false, false);
-  writeCloudSeed(root / "fuzz_cloud_codec" / "ti.bin", bagio::encodeCloud(cloud, bagio::CloudLayout::tiMmwave()), true, true);
+  writeCloudSeed(root / "fuzz_cloud_codec" / "hugin.bin",
+                 bagio::encodeCloud(cloud, bagio::CloudLayout::huginMineAndForest()), false, false);
+  writeCloudSeed(root / "fuzz_cloud_codec" / "ti.bin", bagio::encodeCloud(cloud, bagio::CloudLayout::tiMmwave()), true,
+                 true);
 
   // Polar PNGs: a small scan, and one with an invalid row.
   {
@@ -127,7 +130,8 @@ int main(int argc, char** argv) {
     oxford::writePolarPng((root / "fuzz_polar_png" / "scan.png").string(), scan, format, 9);
     std::vector<std::uint8_t> pixels = oxford::encodePolarImage(scan, format);
     pixels[10] = 0;  // first row's valid flag
-    oxford::writeGrayPng((root / "fuzz_polar_png" / "invalid_row.png").string(), pixels, scan.rows(), 11 + scan.bins, 9);
+    oxford::writeGrayPng((root / "fuzz_polar_png" / "invalid_row.png").string(), pixels, scan.rows(), 11 + scan.bins,
+                         9);
     // The raw-image half of the target: byte 0 = width - 1, byte 1 = log2(encoder_size) = 13 (8192).
     std::vector<std::uint8_t> raw = {static_cast<std::uint8_t>(11 + scan.bins - 1), 13};
     pixels = oxford::encodePolarImage(scan, format);
@@ -153,7 +157,8 @@ int main(int argc, char** argv) {
     eval::writeTum((root / "fuzz_trajectory" / "traj.tum").string(), poses);
     eval::writeKitti((root / "fuzz_trajectory" / "traj.kitti").string(), poses);
     writeText(root / "fuzz_trajectory" / "gt.csv",
-              "sec,nsec,x,y,z,qx,qy,qz,qw\n1547131046,353776000,0,0,0,0,0,0,1\n1547131046,603776000,1.0,0.1,0,0,0,0.025,0.9997\n");
+              "sec,nsec,x,y,z,qx,qy,qz,qw\n1547131046,353776000,0,0,0,0,0,0,1\n1547131046,603776000,1.0,0.1,0,0,0,0."
+              "025,0.9997\n");
     writeText(root / "fuzz_trajectory" / "stamps.tum", "# comment\n-1.5e3 0 0 0 0 0 0 1\n0.0000000005 1 2 3 0 0 0 1\n");
   }
   std::printf("make_seeds: corpora in %s\n", root.string().c_str());

@@ -12,6 +12,7 @@ PACKAGES=(
   libament-index-cpp-dev python3-rosbag
   python3-matplotlib
   clang-14 libclang-rt-14-dev  # make fuzz: libFuzzer + ASan/UBSan runtimes (fuzz/)
+  clang-format-14  # make check-format (scripts/check-format.sh, .clang-format)
 )
 
 missing=()

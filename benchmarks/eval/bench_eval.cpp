@@ -20,12 +20,13 @@ void makeSequence(int n, std::vector<StampedPose>& gt, std::vector<StampedPose>&
     g.stamp_ns = 1'600'000'000'000'000'000 + static_cast<rslam::StampNs>(i) * 100'000'000;
     const double yaw_rad = s_m / 150.0;
     g.T_world_base.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    g.T_world_base.translation() = Eigen::Vector3d(150.0 * std::sin(yaw_rad) + 0.1 * s_m, 150.0 * (1 - std::cos(yaw_rad)),
-                                                   3.0 * std::sin(s_m / 200.0));
+    g.T_world_base.translation() = Eigen::Vector3d(150.0 * std::sin(yaw_rad) + 0.1 * s_m,
+                                                   150.0 * (1 - std::cos(yaw_rad)), 3.0 * std::sin(s_m / 200.0));
     gt.push_back(g);
     StampedPose e = g;
     e.stamp_ns += 3'000'000;
-    e.T_world_base.linear() = Eigen::AngleAxisd(1e-5 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix() * g.T_world_base.linear();
+    e.T_world_base.linear() =
+        Eigen::AngleAxisd(1e-5 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix() * g.T_world_base.linear();
     e.T_world_base.translation() *= 1.002;
     est.push_back(e);
   }

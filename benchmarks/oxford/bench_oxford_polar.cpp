@@ -55,8 +55,6 @@ const std::filesystem::path& dataset() {
   return dir;
 }
 
-
-
 void BM_ReadPolarPng(benchmark::State& state) {
   const FolderListing l = listDataset(dataset().string());
   std::size_t k = 0, bytes = 0;
@@ -82,8 +80,7 @@ void BM_SourceStream(benchmark::State& state) {
     rslam::testing::TestContext ctx("data");
     src.configure(p, ctx);
     rslam::testing::CountingEmitter out;
-    while (src.next(out)) {
-    }
+    while (src.next(out)) {}
     scans += src.scans().size();
   }
   state.counters["scans/s"] = benchmark::Counter(static_cast<double>(scans), benchmark::Counter::kIsRate);

@@ -13,8 +13,6 @@ using namespace rslam;
 
 namespace {
 
-
-
 void BM_CfearOdometrySequence(benchmark::State& state) {
   const auto& scans = testing::polar::sequence();
   std::vector<Message> messages;

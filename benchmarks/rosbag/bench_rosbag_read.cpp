@@ -56,7 +56,8 @@ void BM_ReadHuginLayoutBag(benchmark::State& state) {
       c.stamp_ns = 1000000000LL + k * 100000000LL;
       for (int i = 0; i < 8000; ++i) {
         const float a = 0.001f * static_cast<float>(i * 7 + k);
-        c.push_back(Eigen::Vector3f(30.0f * std::cos(a), 30.0f * std::sin(a), 0.5f), 0.1f * static_cast<float>(i % 20), 50.0f);
+        c.push_back(Eigen::Vector3f(30.0f * std::cos(a), 30.0f * std::sin(a), 0.5f), 0.1f * static_cast<float>(i % 20),
+                    50.0f);
       }
       writer.write(c);
       for (int j = 0; j < 40; ++j) {

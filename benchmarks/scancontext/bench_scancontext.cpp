@@ -81,7 +81,8 @@ lp::PlaceRetriever& retriever(std::size_t n, lp::Coupling coupling) {
   auto r = std::make_unique<lp::PlaceRetriever>(place(), rc);
   const auto& ds = descriptors(n);
   const Drive& dr = drive(10000);
-  for (std::size_t i = 0; i < n; ++i) r->add(place().wrap(ds[i]), {dr.pose[i].x() * 1.01, dr.pose[i].y(), 0.0}, dr.travelled_m[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    r->add(place().wrap(ds[i]), {dr.pose[i].x() * 1.01, dr.pose[i].y(), 0.0}, dr.travelled_m[i]);
   r->rebuildIndex();
   return *cache.emplace(key, std::move(r)).first->second;
 }
@@ -102,7 +103,8 @@ std::vector<Query> queries(std::size_t n_db) {
     const std::size_t i = pick(rng);
     Eigen::Vector3d pose = dr.pose[i] + Eigen::Vector3d(0.3, 0.4, 0.2);
     auto kf = t::keyframe(0, pose, t::observe(pose, 80.0, 11));
-    out.push_back({place().wrap(d.compute({kf})), {pose.x() * 1.01 + 3.0, pose.y(), 0.0}, dr.travelled_m[n_db - 1] + 50.0});
+    out.push_back(
+        {place().wrap(d.compute({kf})), {pose.x() * 1.01 + 3.0, pose.y(), 0.0}, dr.travelled_m[n_db - 1] + 50.0});
   }
   return out;
 }

@@ -64,7 +64,9 @@ void BM_RayCast(benchmark::State& state) {
     for (int j = 0; j < rc.elevation_rays; ++j) {
       const double az = rc.azimuth_fov_rad * ((i + 0.5) / rc.azimuth_rays - 0.5);
       const double el = rc.elevation_fov_rad * ((j + 0.5) / rc.elevation_rays - 0.5);
-      dirs.push_back((T.linear() * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el))).cast<float>());
+      dirs.push_back(
+          (T.linear() * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)))
+              .cast<float>());
     }
   std::vector<RayHit> hits;
   caster.updateMovers(100.0);

@@ -73,15 +73,20 @@ int main(int argc, char** argv) {
   bench->add_flag("--no-plot", bench_no_plot, "Do not draw the suite figures (out/figures)");
 
   rslam::SimArgs sim_args;
-  auto* sim = app.add_subcommand("sim", "Write a simulated sequence as a ROS1 bag (Mine-and-Forest layout) + ground truth");
-  sim->add_option("world", sim_args.world, "forest | mine | small")->required()->check(CLI::IsMember({"forest", "mine", "small"}));
+  auto* sim =
+      app.add_subcommand("sim", "Write a simulated sequence as a ROS1 bag (Mine-and-Forest layout) + ground truth");
+  sim->add_option("world", sim_args.world, "forest | mine | small")
+      ->required()
+      ->check(CLI::IsMember({"forest", "mine", "small"}));
   sim->add_option("--out", sim_args.out_dir, "Output folder")->required();
   // Checked here, not by the generated sim.yaml, so that the error names what the user typed.
   sim->add_option("--seed", sim_args.seed, "Simulator seed (default 1; -1: derived from the run seed)")
       ->check(CLI::Range(std::int64_t{-1}, std::numeric_limits<std::int64_t>::max()));
-  sim->add_option("--set", sim_args.overrides, "Simulator parameter: key=value (see rslam plugins describe source.sim)");
-  sim->add_flag("--spinning", sim_args.spinning,
-                "Also simulate the spinning radar and write OUT/oxford (Oxford Radar RobotCar polar PNGs + ground truth)");
+  sim->add_option("--set", sim_args.overrides,
+                  "Simulator parameter: key=value (see rslam plugins describe source.sim)");
+  sim->add_flag(
+      "--spinning", sim_args.spinning,
+      "Also simulate the spinning radar and write OUT/oxford (Oxford Radar RobotCar polar PNGs + ground truth)");
   sim->add_flag("--overwrite", sim_args.overwrite,
                 "Delete the contents of an existing sim folder first (only one holding sim.yaml); without it a "
                 "non-empty --out is refused");
@@ -89,12 +94,17 @@ int main(int argc, char** argv) {
 
   rslam::TrainArgs train_args;
   auto* train = app.add_subcommand("train", "Train the alignment classifier or the loop verifier from a run");
-  train->add_option("kind", train_args.kind, "alignment | loops")->required()->check(CLI::IsMember({"alignment", "loops"}));
-  train->add_option("config", train_args.config, "Pipeline YAML (alignment: with odometry; loops: with a loop node)")->required();
+  train->add_option("kind", train_args.kind, "alignment | loops")
+      ->required()
+      ->check(CLI::IsMember({"alignment", "loops"}));
+  train->add_option("config", train_args.config, "Pipeline YAML (alignment: with odometry; loops: with a loop node)")
+      ->required();
   train->add_option("--out", train_args.out, "Model file to write (with --evaluate: the JSON report)")->required();
   train->add_option("--set", train_args.overrides, "Override a config value: path=value (repeatable)");
-  train->add_option("--features", train_args.features,
-                    "Feature names (alignment default: C_f C_o C_a; loops default: d_odom d_sc d_align)")->delimiter(',');
+  train
+      ->add_option("--features", train_args.features,
+                   "Feature names (alignment default: C_f C_o C_a; loops default: d_odom d_sc d_align)")
+      ->delimiter(',');
   std::vector<std::string> feature_sets;
   train->add_option("--feature-set", feature_sets,
                     "alignment: NAME=f1,f2,... (repeatable): one classifier per set; --out/--evaluate are folders");
@@ -104,9 +114,10 @@ int main(int argc, char** argv) {
   train->add_option("--samples", train_args.samples_csv, "alignment: also write the samples as CSV");
   train->add_option("--run-dir", train_args.run_dir, "Run folder of the data run (default beside --out)");
   train->add_option("--node", train_args.node, "loops: the loop node whose verifier is trained (default: the first)");
-  train->add_option("--seeds", train_args.seeds,
-                    "loops: collect on each of these seeds (the source node's seed) and train on all candidates, "
-                    "e.g. --seeds 101,102,103; run folders <run-dir>/seed-<S>")
+  train
+      ->add_option("--seeds", train_args.seeds,
+                   "loops: collect on each of these seeds (the source node's seed) and train on all candidates, "
+                   "e.g. --seeds 101,102,103; run folders <run-dir>/seed-<S>")
       ->delimiter(',');
   train->add_flag("--quiet", train_args.quiet, "No progress bar");
 

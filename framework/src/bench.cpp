@@ -53,7 +53,8 @@ std::vector<std::string> stringList(const ConfigNode* n, const std::string& what
   for (const auto& i : n->items) {
     if (!i.isScalar() || i.scalar.find('=') == std::string::npos)
       problems.push_back(i.loc.str() + ": " + what + " entries must be 'path=value'");
-    else out.push_back(i.scalar);
+    else
+      out.push_back(i.scalar);
   }
   return out;
 }
@@ -101,34 +102,31 @@ std::optional<double> number(const YAML::Node& n) {
   }
 }
 
-}  // namespace
+// A suite file: its pipelines and sequences (every job is one of each).
+struct Suite {
+  std::string name;
+  std::vector<SuitePipeline> pipelines;
+  std::vector<SuiteSequence> sequences;
+};
 
-int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
-  std::vector<std::string> problems;
-  ConfigNode root;
-  try {
-    root = loadConfigFile(args.suite);
-  } catch (const ConfigError& e) {
-    err << "rslam: " << e.what() << "\n";
-    return 2;
-  }
+// Reads the suite file's keys into `suite`; what is wrong goes to `problems`.
+void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& suite,
+               std::vector<std::string>& problems) {
   static const std::vector<std::string> keys = {"rslam_suite", "name", "description", "pipelines", "sequences"};
   for (const auto& [k, v] : root.entries)
     if (std::find(keys.begin(), keys.end(), k) == keys.end())
-      problems.push_back(v.loc.str() + ": unknown suite key '" + k + "';" + didYouMean(k, keys) + " valid keys: " +
-                         joinQuoted(keys));
+      problems.push_back(v.loc.str() + ": unknown suite key '" + k + "';" + didYouMean(k, keys) +
+                         " valid keys: " + joinQuoted(keys));
   const ConfigNode* version = root.find("rslam_suite");
   if (!version || !version->isScalar() || version->scalar != "1")
-    problems.push_back(args.suite + ": a suite file starts with 'rslam_suite: 1'");
-  const std::string suite_name = root.find("name") && root.find("name")->isScalar() ? root.find("name")->scalar
-                                                                                    : fs::path(args.suite).stem().string();
-  const fs::path suite_dir = fs::path(args.suite).parent_path();
-  std::vector<SuitePipeline> pipelines;
-  std::vector<SuiteSequence> sequences;
+    problems.push_back(suite_path + ": a suite file starts with 'rslam_suite: 1'");
+  suite.name = root.find("name") && root.find("name")->isScalar() ? root.find("name")->scalar
+                                                                  : fs::path(suite_path).stem().string();
+  const fs::path suite_dir = fs::path(suite_path).parent_path();
   auto entries = [&](const char* key, auto&& add) {
     const ConfigNode* list = root.find(key);
     if (!list || !list->isSequence() || list->items.empty()) {
-      problems.push_back(args.suite + ": '" + key + "' must be a non-empty list");
+      problems.push_back(suite_path + ": '" + key + "' must be a non-empty list");
       return;
     }
     for (const auto& item : list->items) {
@@ -154,7 +152,7 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     for (const auto& [k, v] : item.entries)
       if (k != "name" && k != "config" && k != "set")
         problems.push_back(v.loc.str() + ": unknown key '" + k + "' in a pipeline (valid: name, config, set)");
-    pipelines.push_back(p);
+    suite.pipelines.push_back(p);
   });
   entries("sequences", [&](const ConfigNode& item) {
     SuiteSequence s;
@@ -163,21 +161,18 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     for (const auto& [k, v] : item.entries)
       if (k != "name" && k != "set")
         problems.push_back(v.loc.str() + ": unknown key '" + k + "' in a sequence (valid: name, set)");
-    sequences.push_back(s);
+    suite.sequences.push_back(s);
   });
-  if (!problems.empty()) {
-    err << "rslam: " << args.suite << ": " << problems.size() << " problem(s):\n";
-    for (const auto& p : problems) err << "  - " << p << "\n";
-    return 2;
-  }
+}
 
+// One job per pipeline × sequence, in suite order; a job whose folder holds a finished run is
+// cached. The job list is also written as shell commands: what a cluster scheduler would run.
+std::vector<Job> planJobs(const Suite& suite, const std::string& out_dir) {
   boost::system::error_code ec;
   const std::string self = boost::dll::program_location(ec).string();
-  const std::string out_dir = args.out_dir.empty() ? "runs/bench-" + safeName(suite_name) : args.out_dir;
-  fs::create_directories(out_dir + "/jobs");
   std::vector<Job> jobs;
-  for (const auto& p : pipelines)
-    for (const auto& s : sequences) {
+  for (const auto& p : suite.pipelines)
+    for (const auto& s : suite.sequences) {
       Job j;
       j.pipeline = p.name;
       j.sequence = s.name;
@@ -189,7 +184,6 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
       jobs.push_back(j);
     }
 
-  // The job list as shell commands: what a cluster scheduler would run.
   {
     std::ofstream cmds(out_dir + "/jobs.txt");
     for (const auto& j : jobs) {
@@ -198,12 +192,16 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     }
   }
 
-  const int parallel = std::max(1, args.jobs);
+  return jobs;
+}
+
+// Runs the jobs that are not cached, `parallel` at a time, each as a child `rslam run`.
+void runJobs(std::vector<Job>& jobs, int parallel, bool quiet, std::ostream& out) {
   std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0;
   const std::size_t total = jobs.size();
   auto report = [&](const Job& j) {
-    if (!args.quiet)
+    if (!quiet)
       out << "[" << ++done << "/" << total << "] " << j.pipeline << " × " << j.sequence << ": " << j.status
           << (j.status == "cached" ? " (finished earlier, skipped)" : "")
           << (j.wall_s > 0 ? " in " + std::to_string(static_cast<int>(j.wall_s)) + " s" : "") << "\n"
@@ -240,8 +238,13 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     running.erase(it);
     report(j);
   }
+}
 
-  // The comparison table.
+// The comparison table (results.md, results.csv) from every job's metrics.json; returns how many
+// jobs failed.
+int writeTable(const std::vector<Job>& jobs, const Suite& suite, const BenchArgs& args, const std::string& out_dir,
+               std::ostream& out) {
+  int failed = 0;
   struct Column {
     const char* header;
     std::function<std::optional<double>(const YAML::Node&)> get;
@@ -269,7 +272,7 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
       {"x real time", [](const YAML::Node& m) { return number(m["timing"]["realtime_factor"]); }, 1},
   };
   std::ostringstream md, csv;
-  md << "# " << suite_name << "\n\nGenerated by `rslam bench " << args.suite << "`. One row per pipeline × sequence; "
+  md << "# " << suite.name << "\n\nGenerated by `rslam bench " << args.suite << "`. One row per pipeline × sequence; "
      << "ATE after SE(3) alignment; KITTI drift over 100–800 m segments (empty: path too short or no ground truth).\n\n"
      << "| pipeline | sequence | status";
   csv << "pipeline,sequence,status";
@@ -281,7 +284,6 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   for (std::size_t k = 0; k < columns.size(); ++k) md << " | ---";
   md << " |\n";
   csv << "\n";
-  int failed = 0;
   for (const auto& j : jobs) {
     const bool ok = j.status == "ok" || j.status == "cached";
     failed += ok ? 0 : 1;
@@ -289,8 +291,7 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     if (ok) {
       try {
         m = YAML::LoadFile(j.dir + "/metrics.json");
-      } catch (...) {
-      }
+      } catch (...) {}
     }
     md << "| " << j.pipeline << " | " << j.sequence << " | " << (ok ? "ok" : "FAILED (see " + j.dir + "/job.log)");
     csv << j.pipeline << "," << j.sequence << "," << (ok ? "ok" : "failed");
@@ -307,6 +308,32 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   std::ofstream(out_dir + "/results.md") << md.str();
   std::ofstream(out_dir + "/results.csv") << csv.str();
   if (!args.quiet) out << "\n" << md.str() << "\ntable: " << out_dir << "/results.md, " << out_dir << "/results.csv\n";
+  return failed;
+}
+
+}  // namespace
+
+int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> problems;
+  ConfigNode root;
+  try {
+    root = loadConfigFile(args.suite);
+  } catch (const ConfigError& e) {
+    err << "rslam: " << e.what() << "\n";
+    return 2;
+  }
+  Suite suite;
+  readSuite(root, args.suite, suite, problems);
+  if (!problems.empty()) {
+    err << "rslam: " << args.suite << ": " << problems.size() << " problem(s):\n";
+    for (const auto& p : problems) err << "  - " << p << "\n";
+    return 2;
+  }
+  const std::string out_dir = args.out_dir.empty() ? "runs/bench-" + safeName(suite.name) : args.out_dir;
+  fs::create_directories(out_dir + "/jobs");
+  std::vector<Job> jobs = planJobs(suite, out_dir);
+  runJobs(jobs, std::max(1, args.jobs), args.quiet, out);
+  const int failed = writeTable(jobs, suite, args, out_dir, out);
   if (args.plot) {
     const bool drawn = runPlotScript("plot_suite.py", out_dir, out_dir + "/figures.log");
     if (!args.quiet)

@@ -42,7 +42,8 @@ bool loadPipeline(const RunArgs& args, std::unique_ptr<PluginRegistry>& registry
   try {
     ConfigNode root = loadConfigFile(args.config);
     for (const auto& o : args.overrides) applyOverride(root, o);
-    registry = std::make_unique<PluginRegistry>(PluginRegistry::defaultSearchPath(configPluginPaths(root, args.config)));
+    registry =
+        std::make_unique<PluginRegistry>(PluginRegistry::defaultSearchPath(configPluginPaths(root, args.config)));
     spec = buildPipeline(root, args.config, *registry);
     for (const auto& w : spec.warnings) err << "rslam: warning: " << w << "\n";
     return true;
@@ -92,7 +93,11 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const RunMetrics& m = r.metrics;
-  out << "pipeline   " << spec.name << (r.ok ? "" : r.signal ? "  (INTERRUPTED)" : "  (FAILED)") << "\n"
+  out << "pipeline   " << spec.name
+      << (r.ok       ? ""
+          : r.signal ? "  (INTERRUPTED)"
+                     : "  (FAILED)")
+      << "\n"
       << "data       " << r.scans << " scans, " << std::fixed << std::setprecision(1) << r.data_duration_s << " s"
       << (m.distance_m ? ", " + fmt(m.distance_m, 1, " m") : "") << "\n"
       << "time       " << std::setprecision(2) << r.total_s << " s"
@@ -101,8 +106,10 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
     if (!t.poses) return;
     out << label << t.poses << " poses";
     if (t.ate_m) out << ", ATE " << fmt(t.ate_m, 3, " m") << " (" << t.alignment << ")";
-    if (t.t_rel_pct) out << ", t_rel " << fmt(t.t_rel_pct, 2, " %") << ", r_rel " << fmt(t.r_rel_deg_per_100m, 3, " deg/100m");
-    else if (!t.note.empty()) out << ", " << t.note;
+    if (t.t_rel_pct)
+      out << ", t_rel " << fmt(t.t_rel_pct, 2, " %") << ", r_rel " << fmt(t.r_rel_deg_per_100m, 3, " deg/100m");
+    else if (!t.note.empty())
+      out << ", " << t.note;
     out << "\n";
   };
   traj("odometry   ", m.odometry);
@@ -110,8 +117,10 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
   if (m.loops_accepted || m.loop_candidates)
     out << "loops      " << m.loop_candidates << " candidates, " << m.loops_accepted << " accepted\n";
   if (args.plot && !r.run_dir.empty() && r.write_errors.empty()) {
-    if (runPlotScript("plot_run.py", r.run_dir, r.run_dir + "/log.txt")) out << "figure     " << r.run_dir << "/trajectory.png\n";
-    else out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
+    if (runPlotScript("plot_run.py", r.run_dir, r.run_dir + "/log.txt"))
+      out << "figure     " << r.run_dir << "/trajectory.png\n";
+    else
+      out << "figure     not drawn (python3-matplotlib missing? see " << r.run_dir << "/log.txt)\n";
   }
   out << "run folder " << (r.run_dir.empty() ? "none (nothing was written)" : r.run_dir) << "\n";
   if (r.ok) return 0;
@@ -120,8 +129,9 @@ int commandRun(const RunArgs& args, std::ostream& out, std::ostream& err) {
     for (const auto& e : r.write_errors)
       if (e != r.error) err << "rslam: also " << e << "\n";
   };
-  const std::string metrics = r.metrics_written ? "metrics.json says status \"" + std::string(r.signal ? "interrupted" : "failed") + "\""
-                                                : "no metrics.json was written";
+  const std::string metrics =
+      r.metrics_written ? "metrics.json says status \"" + std::string(r.signal ? "interrupted" : "failed") + "\""
+                        : "no metrics.json was written";
   if (r.signal) {
     err << "rslam: run interrupted by " << r.signal_name << " after " << r.scans << " scans"
         << (r.error != "interrupted by " + r.signal_name ? ": " + r.error : "") << "\n";
@@ -146,7 +156,8 @@ int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out,
     bool first = true;
     for (const auto& e : spec.edges) {
       if (spec.nodes[e.consumer].name != n.name) continue;
-      out << (first ? " <- " : ", ") << spec.nodes[e.producer].name << "." << spec.nodes[e.producer].outputs[e.output].name;
+      out << (first ? " <- " : ", ") << spec.nodes[e.producer].name << "."
+          << spec.nodes[e.producer].outputs[e.output].name;
       first = false;
     }
     out << "\n";
@@ -161,7 +172,8 @@ int commandPluginsList(const std::vector<std::string>& extra_paths, std::ostream
   std::size_t w = 6;
   for (const auto& p : plugins) w = std::max(w, p.name.size());
   out << std::left << std::setw(static_cast<int>(w) + 2) << "NAME" << std::setw(14) << "ROLE" << std::setw(10)
-      << "VERSION" << "LIBRARY\n";
+      << "VERSION"
+      << "LIBRARY\n";
   for (const auto& p : plugins)
     out << std::left << std::setw(static_cast<int>(w) + 2) << p.name << std::setw(14) << toString(p.role)
         << std::setw(10) << p.version << p.library_path << "\n";
@@ -178,9 +190,12 @@ int commandPluginsList(const std::vector<std::string>& extra_paths, std::ostream
 namespace {
 std::string rangeText(const ParamSpec& s) {
   std::string r;
-  if (s.min && s.max) r = "[" + formatParamValue(*s.min) + ", " + formatParamValue(*s.max) + "]";
-  else if (s.min) r = ">= " + formatParamValue(*s.min);
-  else if (s.max) r = "<= " + formatParamValue(*s.max);
+  if (s.min && s.max)
+    r = "[" + formatParamValue(*s.min) + ", " + formatParamValue(*s.max) + "]";
+  else if (s.min)
+    r = ">= " + formatParamValue(*s.min);
+  else if (s.max)
+    r = "<= " + formatParamValue(*s.max);
   if (!s.choices.empty()) {
     for (const auto& c : s.choices) r += (r.empty() ? "" : " | ") + c;
   }
@@ -213,8 +228,8 @@ void describePlugin(PluginRegistry& registry, const PluginDescriptor& d, std::os
           << (p.optional ? ", optional" : "") << (p.description.empty() ? "" : ": " + p.description) << "\n";
   };
   if (markdown) {
-    out << "## `" << d.name << "`\n\n" << d.description << "\n\nRole: " << toString(d.role) << " · version " << d.version
-        << "\n";
+    out << "## `" << d.name << "`\n\n"
+        << d.description << "\n\nRole: " << toString(d.role) << " · version " << d.version << "\n";
     ports("Inputs", inputs);
     ports("Outputs", outputs);
     out << "\n| key | type | default | unit | range | description |\n| --- | --- | --- | --- | --- | --- |\n";
@@ -253,8 +268,8 @@ int commandPluginsDescribe(const std::string& name, const std::vector<std::strin
   }
 }
 
-int commandPluginsReference(const std::string& out_path, const std::vector<std::string>& extra_paths,
-                            std::ostream& out, std::ostream& err) {
+int commandPluginsReference(const std::string& out_path, const std::vector<std::string>& extra_paths, std::ostream& out,
+                            std::ostream& err) {
   PluginRegistry registry(searchPath(extra_paths));
   std::ostringstream md;
   md << "# Config reference\n\n"

@@ -39,10 +39,14 @@ std::vector<std::string> ConfigNode::keys() const {
 }
 const char* ConfigNode::typeName() const {
   switch (type) {
-    case Type::Null: return "nothing";
-    case Type::Scalar: return "a scalar";
-    case Type::Sequence: return "a list";
-    case Type::Map: return "a map";
+    case Type::Null:
+      return "nothing";
+    case Type::Scalar:
+      return "a scalar";
+    case Type::Sequence:
+      return "a list";
+    case Type::Map:
+      return "a map";
   }
   return "?";
 }
@@ -93,8 +97,8 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin, LoadBudget& b
         const std::string key = kv.first.Scalar();
         if (!seen.insert(key).second) {
           const auto m = kv.first.Mark();
-          throw ConfigError(origin + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
-                            ": key '" + key + "' appears twice in the same map");
+          throw ConfigError(origin + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": key '" +
+                            key + "' appears twice in the same map");
         }
         n.entries.emplace_back(key, convert(kv.second, origin, budget, depth + 1));
       }
@@ -119,9 +123,8 @@ void expandEnvironment(ConfigNode& n) {
       if (close == std::string::npos) break;
       const std::string name = rest.substr(start + 2, close - start - 2);
       const bool valid = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
-                         std::all_of(name.begin(), name.end(), [](char c) {
-                           return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                         });
+                         std::all_of(name.begin(), name.end(),
+                                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
       if (!valid) {  // not a variable reference: keep the text and look further on
         out += rest.substr(0, start + 2);
         rest = rest.substr(start + 2);
@@ -176,8 +179,8 @@ std::string readCapped(const fs::path& path, const std::string& where, LoadBudge
                                 "include counts each time it is read)";
       throw ConfigError("config file '" + path.string() + "'" + where +
                         (before == 0 ? " is larger than " + limit
-                                     : " takes the configuration past " + limit + ": " +
-                                           std::to_string(before) + " bytes were read before it") +
+                                     : " takes the configuration past " + limit + ": " + std::to_string(before) +
+                                           " bytes were read before it") +
                         "; a pipeline file is YAML of a few KiB");
     }
     budget.bytes += got;
@@ -205,7 +208,8 @@ ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack, 
   const std::string text = readCapped(path, where, budget);
   ConfigNode root = parseYamlWithBudget(text, path.string(), budget);
   if (root.isNull())
-    throw ConfigError(path.string() + where + (text.empty() ? ": the file is empty" : ": the file holds no YAML value") +
+    throw ConfigError(path.string() + where +
+                      (text.empty() ? ": the file is empty" : ": the file holds no YAML value") +
                       " (expected a map with keys rslam, pipeline, nodes, ...)");
   if (!root.isMap())
     throw ConfigError(root.loc.str() + ": a pipeline file must be a map (keys rslam, pipeline, nodes, ...), found " +
@@ -215,7 +219,8 @@ ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack, 
   const ConfigNode* inc = root.find("include");
   if (!inc) return root;
   std::vector<const ConfigNode*> files;
-  if (inc->isScalar()) files.push_back(inc);
+  if (inc->isScalar())
+    files.push_back(inc);
   else if (inc->isSequence())
     for (const auto& i : inc->items) files.push_back(&i);
   else
@@ -231,14 +236,15 @@ ConfigNode loadRecursive(const fs::path& path, std::vector<std::string>& stack, 
     fs::path p(f->scalar);
     if (p.is_relative()) p = path.parent_path() / p;
     if (!fs::exists(p, ec))
-      throw ConfigError(f->loc.str() + ": included file '" + f->scalar + "' not found (looked for '" + p.string() + "')");
+      throw ConfigError(f->loc.str() + ": included file '" + f->scalar + "' not found (looked for '" + p.string() +
+                        "')");
     mergeInto(merged, loadRecursive(p, stack, budget));
   }
   stack.pop_back();
   ConfigNode own = root;
-  own.entries.erase(std::remove_if(own.entries.begin(), own.entries.end(),
-                                   [](const auto& e) { return e.first == "include"; }),
-                    own.entries.end());
+  own.entries.erase(
+      std::remove_if(own.entries.begin(), own.entries.end(), [](const auto& e) { return e.first == "include"; }),
+      own.entries.end());
   mergeInto(merged, own);
   return merged;
 }
@@ -262,16 +268,20 @@ void mergeInto(ConfigNode& base, const ConfigNode& overlay, bool is_nodes_list) 
       const std::string name = nodeName(node);
       auto it = std::find_if(base.items.begin(), base.items.end(),
                              [&](const ConfigNode& b) { return !name.empty() && nodeName(b) == name; });
-      if (it != base.items.end()) mergeInto(*it, node);
-      else base.items.push_back(node);
+      if (it != base.items.end())
+        mergeInto(*it, node);
+      else
+        base.items.push_back(node);
     }
     return;
   }
   if (base.isMap() && overlay.isMap()) {
     for (const auto& [key, value] : overlay.entries) {
       ConfigNode* existing = base.find(key);
-      if (existing) mergeInto(*existing, value, key == "nodes");
-      else base.entries.emplace_back(key, value);
+      if (existing)
+        mergeInto(*existing, value, key == "nodes");
+      else
+        base.entries.emplace_back(key, value);
     }
     return;
   }
@@ -282,9 +292,9 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   // Messages quote the override; a 100 000-character one is shown by its start and length.
   const std::string origin =
-      "--set " + (assignment.size() <= 120 ? assignment
-                                           : assignment.substr(0, 80) + "... (" + std::to_string(assignment.size()) +
-                                                 " characters)");
+      "--set " + (assignment.size() <= 120
+                      ? assignment
+                      : assignment.substr(0, 80) + "... (" + std::to_string(assignment.size()) + " characters)");
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(origin + ": expected path=value, e.g. --set nodes.odom.params.keyframe_distance_m=2.0");
   const std::string path = assignment.substr(0, eq);
@@ -347,10 +357,14 @@ void applyOverride(ConfigNode& root, const std::string& assignment) {
 namespace {
 void emit(YAML::Emitter& out, const ConfigNode& n) {
   switch (n.type) {
-    case ConfigNode::Type::Null: out << YAML::Null; break;
+    case ConfigNode::Type::Null:
+      out << YAML::Null;
+      break;
     case ConfigNode::Type::Scalar:
-      if (n.quoted) out << YAML::DoubleQuoted << n.scalar;
-      else out << n.scalar;
+      if (n.quoted)
+        out << YAML::DoubleQuoted << n.scalar;
+      else
+        out << n.scalar;
       break;
     case ConfigNode::Type::Sequence: {
       bool flat = !n.items.empty();

@@ -63,12 +63,18 @@ struct Buf {
 
 const char* signalText(int sig) {
   switch (sig) {
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGILL: return "SIGILL";
-    case SIGABRT: return "SIGABRT";
-    default: return "signal";
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGILL:
+      return "SIGILL";
+    case SIGABRT:
+      return "SIGABRT";
+    default:
+      return "signal";
   }
 }
 
@@ -137,12 +143,15 @@ extern "C" void onCrashSignal(int sig, siginfo_t* info, void*) {
     j.raw(",\n  \"phase\": ");
     j.json(g_site.phase ? g_site.phase : "");
     j.raw(",\n  \"stamp_ns\": ");
-    if (g_site.has_stamp) j.integer(g_site.stamp_ns);
-    else j.raw("null");
+    if (g_site.has_stamp)
+      j.integer(g_site.stamp_ns);
+    else
+      j.raw("null");
     j.raw(",\n  \"pipeline\": ");
     j.json(g_prepared.pipeline);
-    j.raw(",\n  \"note\": \"written by the crash handler: the trajectory files hold what was streamed before the "
-          "crash; no metrics were computed\"\n}\n");
+    j.raw(
+        ",\n  \"note\": \"written by the crash handler: the trajectory files hold what was streamed before the "
+        "crash; no metrics were computed\"\n}\n");
     const int fd = ::open(g_prepared.metrics_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd >= 0) {
       writeAll(fd, j.data, j.n);
@@ -181,7 +190,8 @@ CrashGuard::CrashGuard(const std::string& metrics_path, int log_fd, const std::s
 
 CrashGuard::~CrashGuard() {
   for (std::size_t i = 0; i < kCrashSignals.size(); ++i) sigaction(kCrashSignals[i], &g_prepared.old[i], nullptr);
-  if (!(g_prepared.old_stack.ss_flags & SS_DISABLE) && g_prepared.old_stack.ss_sp) sigaltstack(&g_prepared.old_stack, nullptr);
+  if (!(g_prepared.old_stack.ss_flags & SS_DISABLE) && g_prepared.old_stack.ss_sp)
+    sigaltstack(&g_prepared.old_stack, nullptr);
   else {
     stack_t off{};
     off.ss_flags = SS_DISABLE;

@@ -12,10 +12,10 @@
 namespace rslam {
 
 struct CrashSite {
-  const char* node = nullptr;    // NUL-terminated, alive for the run (the pipeline's strings)
+  const char* node = nullptr;  // NUL-terminated, alive for the run (the pipeline's strings)
   const char* plugin = nullptr;
   const char* version = nullptr;
-  const char* phase = nullptr;   // "while configuring", "while processing", "while finishing", ...
+  const char* phase = nullptr;  // "while configuring", "while processing", "while finishing", ...
   const char* message_kind = nullptr;
   std::int64_t stamp_ns = 0;
   bool has_stamp = false;

@@ -19,6 +19,8 @@
 #include <sstream>
 
 #include "crash_record.hpp"
+#include "line_file.hpp"
+#include "run_recorder.hpp"
 #include "rslam/geometry.hpp"
 #include "rslam/eval/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
@@ -30,6 +32,10 @@ namespace fs = boost::filesystem;
 
 namespace rslam {
 namespace {
+
+using detail::LineFile;
+using detail::RunRecorder;
+using detail::writeWholeFile;
 
 using Clock = std::chrono::steady_clock;
 
@@ -68,76 +74,6 @@ class StopSignalGuard {
   std::array<struct sigaction, 3> old_{};
 };
 
-// A file written with one write(2) per line. After a failed write (a full disk) it is cut back to
-// its last complete line, so a reader never sees half a pose, and the error is kept to report.
-class LineFile {
- public:
-  LineFile() = default;
-  LineFile(const LineFile&) = delete;
-  LineFile& operator=(const LineFile&) = delete;
-  ~LineFile() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  bool open(const fs::path& path) {
-    path_ = path;
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) error_ = std::strerror(errno);
-    return fd_ >= 0;
-  }
-  bool isOpen() const { return fd_ >= 0; }
-  int fd() const { return fd_; }
-  bool failed() const { return !error_.empty(); }
-  // `text`: whole lines.
-  bool write(const std::string& text) {
-    if (fd_ < 0 || failed()) return false;
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        error_ = n < 0 ? std::strerror(errno) : "the system wrote nothing";
-        if (::ftruncate(fd_, size_) != 0) {
-          // Nothing more to do: the error above is what gets reported.
-        }
-        return false;
-      }
-      done += static_cast<std::size_t>(n);
-    }
-    size_ += static_cast<off_t>(done);
-    return true;
-  }
-  // With `durable`, fsync first: for a file whose presence says the run is complete.
-  bool close(bool durable = false) {
-    if (fd_ < 0) return !failed();
-    if (durable && !failed() && ::fsync(fd_) != 0) error_ = std::strerror(errno);
-    if (::close(fd_) != 0 && !failed()) error_ = std::strerror(errno);
-    fd_ = -1;
-    return !failed();
-  }
-  std::string describe() const { return "cannot write '" + path_.string() + "': " + error_; }
-  const std::string& reason() const { return error_; }
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-  off_t size_ = 0;
-  std::string error_;
-};
-
-// Writes a whole file; returns "" or the error naming the file. A file that could not be written in
-// full is removed, and with `atomic` it appears only complete (written beside, then renamed).
-std::string writeWholeFile(const fs::path& path, const std::string& text, bool atomic = false) {
-  const fs::path target = atomic ? fs::path(path.string() + ".partial") : path;
-  LineFile f;
-  std::string error;
-  // The error names the file the user looks for (metrics.json, not metrics.json.partial).
-  if (!f.open(target) || !f.write(text) || !f.close(atomic)) error = "cannot write '" + path.string() + "': " + f.reason();
-  if (error.empty() && atomic && std::rename(target.c_str(), path.c_str()) != 0)
-    error = "cannot rename '" + target.string() + "' to '" + path.string() + "': " + std::strerror(errno);
-  if (!error.empty()) ::unlink(target.c_str());
-  return error;
-}
-
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
@@ -154,7 +90,8 @@ class Runner;
 
 class RunContext : public Context {
  public:
-  RunContext(Runner& runner, std::string node_name, std::uint64_t seed) : runner_(runner), name_(std::move(node_name)), seed_(seed) {}
+  RunContext(Runner& runner, std::string node_name, std::uint64_t seed)
+      : runner_(runner), name_(std::move(node_name)), seed_(seed) {}
   std::uint64_t seed() const override { return seed_; }
   const std::string& nodeName() const override { return name_; }
   void log(LogLevel level, const std::string& message) override;
@@ -198,7 +135,9 @@ class Runner {
     return (fs::path(spec_.config_dir) / path).lexically_normal().string();
   }
   const std::string& runDir() const { return result_.run_dir; }
-  void count(const std::string& node, const std::string& counter, double inc) { result_.counters[node][counter] += inc; }
+  void count(const std::string& node, const std::string& counter, double inc) {
+    result_.counters[node][counter] += inc;
+  }
   std::shared_ptr<Plugin> createComponent(const std::string& owner, const std::string& plugin_name, Role role,
                                           const std::string& params_yaml);
   std::uint64_t seedFor(const std::string& name) const { return splitmix64(spec_.seed ^ fnv1a(name)); }
@@ -226,7 +165,6 @@ class Runner {
   void timed(std::size_t node, const char* phase, const Message* msg, F&& fn);
   // "node 'x' (plugin y 1.0.0) failed <phase> [an imu message at t=…]".
   std::string failure(std::size_t node, const char* phase, const Message* msg) const;
-  void record(std::size_t node, std::size_t port, const Message& msg);
   void openOutputs();
   void closeOutputs(std::string status);
   void writeFailed(const std::string& what);
@@ -251,11 +189,10 @@ class Runner {
   std::vector<CaptureEmitter> captures_;  // per source
   std::vector<StampNs> last_source_stamp_;
   std::vector<Frame> stack_;
-  std::size_t odometry_node_ = SIZE_MAX;
-  std::map<StampNs, StampedPose> slam_by_stamp_;
+  RunRecorder recorder_{result_};
   StampNs first_stamp_ = 0, last_stamp_ = 0;
   bool have_stamp_ = false;
-  LineFile log_file_, odom_file_, gt_file_;
+  LineFile log_file_;
   bool log_failed_ = false;
   bool show_progress_ = false, progress_shown_ = false;
   Clock::time_point start_, last_progress_;
@@ -275,7 +212,8 @@ std::shared_ptr<Plugin> Runner::createComponent(const std::string& owner, const 
   const PluginDescriptor& d = registry_.find(plugin_name);
   const std::string ctx = "node '" + owner + "': component '" + plugin_name + "' " + d.version;
   if (d.role != role)
-    throw ConfigError(ctx + ": expected a plugin of role '" + toString(role) + "', but it is a '" + toString(d.role) + "'");
+    throw ConfigError(ctx + ": expected a plugin of role '" + toString(role) + "', but it is a '" + toString(d.role) +
+                      "'");
   ConfigNode params;
   if (!params_yaml.empty()) params = parseYaml(params_yaml, ctx + " parameters");
   std::vector<std::string> problems;
@@ -317,7 +255,8 @@ void Runner::timed(std::size_t node, const char* phase, const Message* msg, F&& 
     // Not a std::exception (a plugin threw an int, a string literal, ...): still this node's failure.
     stack_.pop_back();
     site = outer;
-    throw RunError(failure(node, phase, msg) + ": it threw something that is not a std::exception", spec_.nodes[node].name);
+    throw RunError(failure(node, phase, msg) + ": it threw something that is not a std::exception",
+                   spec_.nodes[node].name);
   }
   site = outer;
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -332,82 +271,29 @@ void Runner::timed(std::size_t node, const char* phase, const Message* msg, F&& 
 std::string Runner::failure(std::size_t node, const char* phase, const Message* msg) const {
   const PipelineNode& pn = spec_.nodes[node];
   std::string what = "node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") failed " + phase;
-  if (msg) what += std::string(" ") + article(toString(msg->kind())) + " " + toString(msg->kind()) +
-                   " message at t=" + formatStamp(msg->stamp_ns);
+  if (msg)
+    what += std::string(" ") + article(toString(msg->kind())) + " " + toString(msg->kind()) +
+            " message at t=" + formatStamp(msg->stamp_ns);
   return what;
 }
 
 void Runner::dispatch(std::size_t node, std::size_t port, Message msg) {
   const PipelineNode& pn = spec_.nodes[node];
   if (port >= pn.outputs.size())
-    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") emitted on output " +
-                       std::to_string(port) +
-                       " but declares only " + std::to_string(pn.outputs.size()) + " outputs",
+    throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version +
+                       ") emitted on output " + std::to_string(port) + " but declares only " +
+                       std::to_string(pn.outputs.size()) + " outputs",
                    pn.name);
   if (msg.kind() != pn.outputs[port].kind)
     throw RunError("node '" + pn.name + "' (plugin " + pn.plugin + " " + pn.descriptor->version + ") emitted " +
-                       article(toString(msg.kind())) + " " + toString(msg.kind()) +
-                       " message on output '" + pn.outputs[port].name + "', which is declared as " +
-                       toString(pn.outputs[port].kind),
+                       article(toString(msg.kind())) + " " + toString(msg.kind()) + " message on output '" +
+                       pn.outputs[port].name + "', which is declared as " + toString(pn.outputs[port].kind),
                    pn.name);
   ++result_.messages;
-  record(node, port, msg);
+  recorder_.observe(node, spec_.nodes[node].descriptor->role, spec_.nodes[node].name, msg);
   for (const auto& [consumer, input] : subscribers_[node][port])
-    timed(consumer, "while processing", &msg, [&] { spec_.nodes[consumer].node->process(input, msg, emitters_[consumer]); });
-}
-
-void Runner::record(std::size_t node, std::size_t port, const Message& msg) {
-  const PipelineNode& pn = spec_.nodes[node];
-  const Role role = pn.descriptor->role;
-  switch (msg.kind()) {
-    case DataKind::RadarCloud:
-    case DataKind::PolarScan:
-      if (role == Role::Source) ++result_.scans;
-      break;
-    case DataKind::GroundTruth:
-      if (role == Role::Source) {
-        const auto* gt = msg.get<GroundTruthPose>();
-        result_.ground_truth.push_back(*gt);
-        if (gt_file_.isOpen() && !gt_file_.write(eval::formatTumLine(*gt) + "\n"))
-          throw RunError(gt_file_.describe(), "");
-      }
-      break;
-    case DataKind::Pose: {
-      const auto* p = msg.get<PoseEstimate>();
-      StampedPose sp{p->stamp_ns, p->T_world_base};
-      if (role == Role::Odometry && node == odometry_node_) {
-        result_.odometry.push_back(sp);
-        if (odom_file_.isOpen() && !odom_file_.write(eval::formatTumLine(sp) + "\n"))
-          throw RunError(odom_file_.describe(), "");
-      } else if (role == Role::Optimizer) {
-        slam_by_stamp_[sp.stamp_ns] = sp;
-      }
-      break;
-    }
-    case DataKind::Keyframe:
-      if (node == odometry_node_) {
-        Keyframe kf = *msg.get<Keyframe>();
-        if (kf.cloud && !kf.cloud->empty()) {
-          // Every n-th point, at most ~400: enough to measure scan overlap, small to keep.
-          auto& pts = result_.keyframe_points[kf.id];
-          const std::size_t step = std::max<std::size_t>(1, kf.cloud->size() / 400);
-          for (std::size_t i = 0; i < kf.cloud->size(); i += step) pts.push_back(kf.cloud->xyz_m[i].cast<double>());
-        }
-        kf.cloud.reset();  // metadata only: the run keeps no clouds alive
-        kf.surface_points.clear();
-        result_.keyframes.push_back(std::move(kf));
-      }
-      break;
-    case DataKind::Loop:
-      result_.loops.push_back(*msg.get<LoopConstraint>());
-      break;
-    case DataKind::LoopCandidate:
-      result_.loop_candidates.emplace_back(pn.name, *msg.get<LoopCandidate>());
-      break;
-    default:
-      break;
-  }
-  (void)port;
+    timed(consumer, "while processing", &msg,
+          [&] { spec_.nodes[consumer].node->process(input, msg, emitters_[consumer]); });
 }
 
 void Runner::openOutputs() {
@@ -415,8 +301,9 @@ void Runner::openOutputs() {
   // Throws OutputFolderError before anything is written: a refused folder is left as it was.
   const std::string dir_text = prepareOutputFolder(options_.out_dir, options_.overwrite);
   const fs::path dir(dir_text);
-  std::string cfg = "# resolved configuration of this run (includes and --set overrides applied)\n# source: " +
-                    spec_.config_path + "\n";
+  std::string cfg =
+      "# resolved configuration of this run (includes and --set overrides applied)\n# source: " + spec_.config_path +
+      "\n";
   // Which library ran each plugin (also in metrics.json "plugins").
   for (const auto& p : spec_.plugins)
     cfg += "# plugin " + p.name + " " + p.version + " (SDK " + p.sdk_version + ") from " + p.library_path +
@@ -425,12 +312,7 @@ void Runner::openOutputs() {
   if (const std::string e = writeWholeFile(dir / "config.resolved.yaml", cfg); !e.empty()) throw RunError(e, "");
   result_.run_dir = dir_text;  // from here on the folder gets metrics.json whatever happens
   if (!log_file_.open(dir / "log.txt")) throw RunError(log_file_.describe(), "");
-  if (!odom_file_.open(dir / "trajectory_odom.tum") ||
-      !odom_file_.write("# timestamp tx ty tz qx qy qz qw  (odometry, world <- base)\n"))
-    throw RunError(odom_file_.describe(), "");
-  if (!gt_file_.open(dir / "ground_truth.tum") ||
-      !gt_file_.write("# timestamp tx ty tz qx qy qz qw  (ground truth, world <- base)\n"))
-    throw RunError(gt_file_.describe(), "");
+  recorder_.openFiles(dir);
 }
 
 void Runner::writeFailed(const std::string& what) {
@@ -441,8 +323,7 @@ void Runner::writeFailed(const std::string& what) {
 void Runner::closeOutputs(std::string status) {
   result_.total_s = std::chrono::duration<double>(Clock::now() - start_).count();
   result_.data_duration_s = have_stamp_ ? nsToSeconds(last_stamp_ - first_stamp_) : 0.0;
-  result_.slam.clear();
-  for (const auto& [stamp, pose] : slam_by_stamp_) result_.slam.push_back(pose);
+  recorder_.collectSlam();
   try {
     result_.metrics = computeRunMetrics(result_);
   } catch (const std::exception& e) {
@@ -472,8 +353,7 @@ void Runner::closeOutputs(std::string status) {
   } catch (const std::exception& e) {
     log("runtime", LogLevel::Error, std::string("writing loops.csv failed: ") + e.what());
   }
-  for (auto* f : {&odom_file_, &gt_file_})
-    if (f->isOpen() && !f->close()) writeFailed(f->describe());
+  for (const auto& e : recorder_.closeFiles()) writeFailed(e);
   auto downgrade = [&] {
     if (status == "interrupted" || status == "failed") return;
     status = "failed";
@@ -508,7 +388,8 @@ bool Runner::refill(std::size_t s) {
   auto* src = static_cast<Source*>(spec_.nodes[node].node);
   bool more = true;
   // A well-behaved source emits one message per call; tolerate zero (skip) by asking again.
-  while (cap.queue.empty() && more && g_stop_signal == 0) timed(node, "while producing", nullptr, [&] { more = src->next(cap); });
+  while (cap.queue.empty() && more && g_stop_signal == 0)
+    timed(node, "while producing", nullptr, [&] { more = src->next(cap); });
   return !cap.queue.empty();
 }
 
@@ -528,8 +409,9 @@ void Runner::updateProgress(bool force) {
   if (frac >= 0.0) {
     const int width = 30;
     const int filled = static_cast<int>(std::round(std::min(1.0, frac) * width));
-    os << "[" << std::string(static_cast<std::size_t>(filled), '=') << std::string(static_cast<std::size_t>(width - filled), ' ')
-       << "] " << std::fixed << std::setprecision(1) << frac * 100.0 << "% ";
+    os << "[" << std::string(static_cast<std::size_t>(filled), '=')
+       << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << std::fixed << std::setprecision(1)
+       << frac * 100.0 << "% ";
   }
   os << std::fixed << std::setprecision(1) << result_.scans << " scans, "
      << (elapsed > 0 ? static_cast<double>(result_.scans) / elapsed : 0.0) << " scans/s";
@@ -549,8 +431,12 @@ RunResult Runner::run() {
     emitters_[i].runner = this;
     emitters_[i].node = i;
     if (spec_.nodes[i].descriptor->role == Role::Source) sources_.push_back(i);
-    if (spec_.nodes[i].descriptor->role == Role::Odometry && odometry_node_ == SIZE_MAX) odometry_node_ = i;
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (spec_.nodes[i].descriptor->role == Role::Odometry) {
+      recorder_.setOdometryNode(i);  // the first odometry node
+      break;
+    }
   for (const auto& e : spec_.edges) subscribers_[e.producer][e.output].emplace_back(e.consumer, e.input);
 
   std::string status = "failed";
@@ -584,9 +470,8 @@ RunResult Runner::run() {
       const PipelineNode& src = spec_.nodes[sources_[best]];
       if (msg.stamp_ns < last_source_stamp_[best])
         throw RunError("source '" + src.name + "' (plugin " + src.plugin + " " + src.descriptor->version +
-                           ") emitted a message at t=" +
-                           formatStamp(msg.stamp_ns) + " after one at t=" + formatStamp(last_source_stamp_[best]) +
-                           "; sources must emit in non-decreasing stamp order",
+                           ") emitted a message at t=" + formatStamp(msg.stamp_ns) + " after one at t=" +
+                           formatStamp(last_source_stamp_[best]) + "; sources must emit in non-decreasing stamp order",
                        src.name);
       last_source_stamp_[best] = msg.stamp_ns;
       if (!have_stamp_) first_stamp_ = msg.stamp_ns, have_stamp_ = true;
@@ -604,7 +489,8 @@ RunResult Runner::run() {
           "interrupted by " + result_.signal_name + " after " + std::to_string(result_.scans) +
               " scans; finishing the nodes and writing the run folder (a second signal quits at once)");
     }
-    for (std::size_t i = 0; i < n; ++i) timed(i, "while finishing", nullptr, [&] { spec_.nodes[i].node->finish(emitters_[i]); });
+    for (std::size_t i = 0; i < n; ++i)
+      timed(i, "while finishing", nullptr, [&] { spec_.nodes[i].node->finish(emitters_[i]); });
     updateProgress(true);
     clearProgress();
     if (result_.signal != 0) {

@@ -100,8 +100,8 @@ PluginDescriptor readInfo(const dll::shared_library& lib, const std::string& lib
   try {
     info.schema(d.schema);
   } catch (const std::exception& e) {
-    throw PluginError("plugin '" + d.name + "' " + d.version + " (" + library_path + ") failed to declare its parameters: " +
-                      e.what());
+    throw PluginError("plugin '" + d.name + "' " + d.version + " (" + library_path +
+                      ") failed to declare its parameters: " + e.what());
   }
   return d;
 }
@@ -172,7 +172,8 @@ const PluginDescriptor& PluginRegistry::find(const std::string& name) {
   if (search_path_.empty()) msg << "(no folders)";
   msg << " (set RSLAM_PLUGIN_PATH or the config's plugin_paths to add folders)";
   if (!rejected_.empty())
-    msg << ". " << rejected_.size() << " libraries in the search path were not loaded (for example: " << rejected_.front()
+    msg << ". " << rejected_.size()
+        << " libraries in the search path were not loaded (for example: " << rejected_.front()
         << "); `rslam plugins list` shows all of them";
   throw PluginError(msg.str());
 }
@@ -192,9 +193,11 @@ std::shared_ptr<Plugin> PluginRegistry::create(const std::string& name) {
   try {
     raw = info.create();
   } catch (const std::exception& e) {
-    throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path + "): its factory threw: " + e.what());
+    throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path +
+                      "): its factory threw: " + e.what());
   }
-  if (!raw) throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path + "): its factory returned null");
+  if (!raw)
+    throw PluginError("plugin '" + name + "' " + d.version + " (" + d.library_path + "): its factory returned null");
   // The deleter holds a reference to the library, so the code of the object's virtual functions
   // stays mapped for as long as the object exists, even if the registry goes first.
   return std::shared_ptr<Plugin>(raw, [lib](Plugin* p) { delete p; });

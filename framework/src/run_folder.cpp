@@ -51,8 +51,7 @@ std::string prepareOutputFolder(const std::string& dir, bool overwrite, const Ou
     throw OutputFolderError("the " + rules.what + " '" + abs.string() + "' exists and is not a folder");
   if (!fs::exists(st)) {
     fs::create_directories(abs, ec);
-    if (ec)
-      throw OutputFolderError("cannot create the " + rules.what + " '" + abs.string() + "': " + ec.message());
+    if (ec) throw OutputFolderError("cannot create the " + rules.what + " '" + abs.string() + "': " + ec.message());
     return fs::canonical(abs).string();
   }
   const fs::path real = fs::canonical(abs, ec);
@@ -94,10 +93,14 @@ std::string prepareOutputFolder(const std::string& dir, bool overwrite, const Ou
 
 std::string signalName(int signal) {
   switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal);
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "signal " + std::to_string(signal);
   }
 }
 

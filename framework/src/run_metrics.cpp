@@ -65,7 +65,6 @@ std::optional<Eigen::Vector3d> gtPositionAt(const std::vector<StampedPose>& gt, 
   return std::nullopt;
 }
 
-
 std::vector<StampedPose> sortedGroundTruth(const RunResult& r) {
   std::vector<StampedPose> gt = r.ground_truth;
   std::sort(gt.begin(), gt.end(), [](const auto& a, const auto& b) { return a.stamp_ns < b.stamp_ns; });
@@ -102,7 +101,7 @@ double yawDeg(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), 
 
 LoopDirection directionOf(const Eigen::Isometry3d& T_query_candidate_gt) {
   return std::abs(yawDeg(T_query_candidate_gt)) > kOppositeDirectionYawDeg ? LoopDirection::Opposite
-                                                                            : LoopDirection::Same;
+                                                                           : LoopDirection::Same;
 }
 
 // Direction of a pair from ground truth at the two stamps; empty when either is not covered.
@@ -150,8 +149,10 @@ RunMetrics computeRunMetrics(const RunResult& r) {
   const std::vector<StampedPose> gt = sortedGroundTruth(r);
   m.odometry = trajectoryMetrics(r.odometry, gt);
   m.slam = trajectoryMetrics(r.slam, gt);
-  if (!gt.empty()) m.distance_m = pathLength(gt);
-  else if (!r.odometry.empty()) m.distance_m = pathLength(r.odometry);
+  if (!gt.empty())
+    m.distance_m = pathLength(gt);
+  else if (!r.odometry.empty())
+    m.distance_m = pathLength(r.odometry);
   if (r.total_s > 0 && r.data_duration_s > 0) m.realtime_factor = r.data_duration_s / r.total_s;
 
   m.loops_accepted = r.loops.size();
@@ -215,7 +216,8 @@ RunMetrics computeRunMetrics(const RunResult& r) {
       }
     }
     m.loop_opportunities = opportunities;
-    if (opportunities > 0) m.loop_recall = static_cast<double>(found_queries.size()) / static_cast<double>(opportunities);
+    if (opportunities > 0)
+      m.loop_recall = static_cast<double>(found_queries.size()) / static_cast<double>(opportunities);
   }
   if (!gt.empty() && !r.loops.empty()) {
     std::map<std::int64_t, StampNs> kf_stamp;
@@ -370,8 +372,10 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   j.key("candidates").value(static_cast<double>(m.loop_candidates));
   j.key("accepted").value(static_cast<double>(m.loops_accepted));
   auto optCount = [&](const char* k, const std::optional<std::size_t>& v) {
-    if (v) j.key(k).value(static_cast<double>(*v));
-    else j.key(k).value(std::optional<double>());
+    if (v)
+      j.key(k).value(static_cast<double>(*v));
+    else
+      j.key(k).value(std::optional<double>());
   };
   optCount("true_positive", m.loops_true_positive);
   optCount("false_positive", m.loops_false_positive);
@@ -383,27 +387,33 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   optCount("safe_failures_true_rejected", m.safe_failures_true_rejected);
   optCount("successes", m.successes);
   j.key("truth_rule")
-      .value("ground-truth distance < 6 m; an opposite-direction pair (|ground-truth relative yaw| > 90 deg) is "
-             "also true when the overlap rule says true");
+      .value(
+          "ground-truth distance < 6 m; an opposite-direction pair (|ground-truth relative yaw| > 90 deg) is "
+          "also true when the overlap rule says true");
   j.key("overlap_rule").beginObject();
   optCount("true_positive", m.overlap_true_positive);
   optCount("false_positive", m.overlap_false_positive);
   optCount("dangerous_failures", m.overlap_dangerous_failures);
   j.key("precision").value(m.overlap_precision);
-  j.key("definition").value("true loop when >= 30 % of the query keyframe's points have a candidate point within 1 m "
-                            "under the ground-truth relative pose");
+  j.key("definition")
+      .value(
+          "true loop when >= 30 % of the query keyframe's points have a candidate point within 1 m "
+          "under the ground-truth relative pose");
   j.endObject();
   j.key("recall_rule")
-      .value("accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
-             "along the path within 6 m in ground truth");
+      .value(
+          "accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
+          "along the path within 6 m in ground truth");
   {
     const LoopDirectionMetrics dm = computeLoopDirectionMetrics(r);
     j.key("by_direction").beginObject();
     for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
       const LoopDirectionStats& s = dm.of(d);
       auto count = [&](const char* k, std::size_t v) {
-        if (dm.available) j.key(k).value(static_cast<double>(v));
-        else j.key(k).value(std::optional<double>());
+        if (dm.available)
+          j.key(k).value(static_cast<double>(v));
+        else
+          j.key(k).value(std::optional<double>());
       };
       j.key(toString(d)).beginObject();
       count("candidates", s.candidates);
@@ -414,10 +424,12 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
       j.endObject();
     }
     j.key("definition")
-        .value("direction: opposite when |ground-truth relative yaw| > 90 deg, else same; truth: the overlap rule; "
-               "opportunity: a keyframe with an earlier keyframe >= 10 m + the largest point range back along the path (a revisit, not the same pass), of that direction, "
-               "overlapping under the overlap rule; recall: opportunity keyframes with an accepted true loop of "
-               "that direction / opportunities");
+        .value(
+            "direction: opposite when |ground-truth relative yaw| > 90 deg, else same; truth: the overlap rule; "
+            "opportunity: a keyframe with an earlier keyframe >= 10 m + the largest point range back along the path (a "
+            "revisit, not the same pass), of that direction, "
+            "overlapping under the overlap rule; recall: opportunity keyframes with an accepted true loop of "
+            "that direction / opportunities");
     j.endObject();
   }
   j.endObject();
@@ -459,7 +471,8 @@ std::string loopsCsv(const RunResult& r) {
   std::vector<std::string> feature_names;
   for (const auto& [node, c] : r.loop_candidates)
     for (const auto& [name, value] : c.features)
-      if (std::find(feature_names.begin(), feature_names.end(), name) == feature_names.end()) feature_names.push_back(name);
+      if (std::find(feature_names.begin(), feature_names.end(), name) == feature_names.end())
+        feature_names.push_back(name);
   std::ostringstream os;
   os << "node,query_id,candidate_id,query_stamp_s,candidate_stamp_s,rank";
   for (const auto& f : feature_names) os << "," << f;

@@ -49,7 +49,8 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
         << "  - name: data\n    plugin: source.sim\n    params: { world: " << args.world << ", seed: " << args.seed
         << ", hugin_frame: true, imu_mount_rpy_deg: [0, 0, -90]" << (args.spinning ? ", spinning: true" : "") << " }\n"
         << "  - name: bag\n    plugin: sink.rosbag_writer\n    inputs: [data.radar, data.imu, data.ground_truth]\n"
-        << "    params: { path: \"" << bag << "\", ground_truth_csv: \"" << (dir / "ground_truth.csv").string() << "\" }\n";
+        << "    params: { path: \"" << bag << "\", ground_truth_csv: \"" << (dir / "ground_truth.csv").string()
+        << "\" }\n";
       if (args.spinning)
         f << "  - name: oxford\n    plugin: sink.oxford_polar_writer\n    inputs: [data.polar, data.ground_truth]\n"
           << "    params: { folder: \"" << oxford << "\" }\n";
@@ -83,13 +84,12 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
       m.close();
       if (clean_interrupt) {
         err << "rslam: sim interrupted by " << r.signal_name << " after " << r.data_duration_s << " s: " << bag
-            << " is a valid, indexed bag of what was generated, with its ground truth; marked incomplete by "
-            << marker << (m ? "" : " (which could not be written: " + std::string(std::strerror(errno)) + ")")
-            << "\n";
+            << " is a valid, indexed bag of what was generated, with its ground truth; marked incomplete by " << marker
+            << (m ? "" : " (which could not be written: " + std::string(std::strerror(errno)) + ")") << "\n";
         return 128 + r.signal;
       }
-      err << "rslam: sim failed: " << r.error << "\nrslam: the partial output in " << dir.string()
-          << " is marked by " << marker << "\n";
+      err << "rslam: sim failed: " << r.error << "\nrslam: the partial output in " << dir.string() << " is marked by "
+          << marker << "\n";
       return r.output_folder_error ? 2 : 1;
     }
     if (copy_ec)
@@ -102,19 +102,21 @@ int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
       return c == n->second.end() ? 0.0 : c->second;
     };
     out << "simulated " << args.world << " (seed " << args.seed << "): " << counter("bag", "radar_messages")
-        << " radar scans, " << (args.spinning ? std::to_string(static_cast<long long>(counter("oxford", "scans"))) +
-                                                    " spinning-radar scans, "
-                                              : std::string())
+        << " radar scans, "
+        << (args.spinning
+                ? std::to_string(static_cast<long long>(counter("oxford", "scans"))) + " spinning-radar scans, "
+                : std::string())
         << r.data_duration_s << " s\nbag          " << bag << "\nground truth " << (dir / "ground_truth.tum").string()
-        << ", " << (dir / "ground_truth.csv").string() << "\nread it with source.rosbag; at the simulator's default mounts (radar_mount_xyz_m, "
+        << ", " << (dir / "ground_truth.csv").string()
+        << "\nread it with source.rosbag; at the simulator's default mounts (radar_mount_xyz_m, "
         << "imu_mount_xyz_m) with Hugin axes and the IMU turned -90 deg:\n"
         << "  T_base_radar: [0.35, 0, 0.75, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
         << "  T_base_imu:   [0.25, 0, 0.6, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
         << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n";
     if (args.spinning)
       out << "oxford       " << oxford << " (radar/*.png, radar.timestamps, gt/radar_odometry.csv; read it with "
-          << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder=" << oxford
-          << ")\n";
+          << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder="
+          << oxford << ")\n";
     return 0;
   } catch (const ConfigError& e) {
     err << "rslam: sim:\n";

@@ -130,9 +130,10 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
     const auto& [name, features] = sets[k];
     const std::string model = many ? (fs::absolute(a.evaluate_model) / ("alignment_" + name + ".yaml")).string()
                                    : fs::absolute(a.evaluate_model).string();
-    const std::string file = many ? (fs::absolute(a.out) / ((evaluate ? "roc_" : "alignment_") + name +
-                                                            (evaluate ? ".json" : ".yaml"))).string()
-                                  : fs::absolute(a.out).string();
+    const std::string file =
+        many ? (fs::absolute(a.out) / ((evaluate ? "roc_" : "alignment_") + name + (evaluate ? ".json" : ".yaml")))
+                   .string()
+             : fs::absolute(a.out).string();
     classifiers << (k ? ", " : "") << "{plugin: " << a.classifier << ", params: {features: " << yamlList(features)
                 << (evaluate ? ", model: \"" + model + "\"" : "") << "}}";
     outs << (k ? ", " : "") << "\"" << file << "\"";
@@ -200,12 +201,38 @@ void labelCandidates(const RunResult& r, const std::string& loop, const std::vec
     std::vector<double> row;
     for (const auto& f : features) {
       auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
-      if (it == c.features.end()) throw std::runtime_error("candidate feature '" + f + "' was not recorded by node '" + node + "'");
+      if (it == c.features.end())
+        throw std::runtime_error("candidate feature '" + f + "' was not recorded by node '" + node + "'");
       row.push_back(it->second);
     }
     out.x.push_back(row);
     out.y.push_back(near ? 1 : 0);
   }
+}
+
+// The source node whose `seed` --seeds sets (the simulator has one; a recording does not).
+std::string seededSource(const PipelineSpec& probe, const std::string& config) {
+  std::string have;
+  for (const auto& n : probe.nodes) {
+    if (n.descriptor->role != Role::Source) continue;
+    if (n.descriptor->schema.find("seed")) return n.name;
+    have += (have.empty() ? "" : ", ") + n.name + " (" + n.descriptor->name + ")";
+  }
+  throw ConfigError(config + ": --seeds needs a source node with a 'seed' parameter; source nodes: " +
+                    (have.empty() ? "none" : have));
+}
+
+// The classifier plugin a.classifier over a.features, configured, untrained.
+std::shared_ptr<Classifier> makeClassifier(const TrainArgs& a, PluginRegistry& registry, Context& ctx) {
+  const PluginDescriptor& d = registry.find(a.classifier);
+  std::vector<std::string> problems;
+  const ConfigNode params = parseYaml("{features: " + yamlList(a.features) + "}", "rslam train loops");
+  Params validated = validateParams(&params, d.schema, "classifier " + a.classifier, problems, registry);
+  if (!problems.empty()) throw ConfigError(problems);
+  auto classifier = std::dynamic_pointer_cast<Classifier>(registry.create(a.classifier));
+  if (!classifier) throw PluginError("'" + a.classifier + "' is not a classifier");
+  classifier->configure(validated, ctx);
+  return classifier;
 }
 
 int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
@@ -225,22 +252,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
       throw ConfigError(a.config + ": --node " + a.node + ": no loop node of that name; loop nodes: " + have);
     }
   }
-  // --seeds: the source node must take a seed (the simulator does; a recording does not).
-  std::string source;
-  if (!a.seeds.empty()) {
-    for (const auto& n : probe.nodes)
-      if (n.descriptor->role == Role::Source && n.descriptor->schema.find("seed")) {
-        source = n.name;
-        break;
-      }
-    if (source.empty()) {
-      std::string have;
-      for (const auto& n : probe.nodes)
-        if (n.descriptor->role == Role::Source) have += (have.empty() ? "" : ", ") + n.name + " (" + n.descriptor->name + ")";
-      throw ConfigError(a.config + ": --seeds needs a source node with a 'seed' parameter; source nodes: " +
-                        (have.empty() ? "none" : have));
-    }
-  }
+  const std::string source = a.seeds.empty() ? "" : seededSource(probe, a.config);
   applyOverride(root, "nodes." + loop + ".params.verifier=none");
   LabelledCandidates data;
   std::vector<std::string> run_dirs;
@@ -275,16 +287,8 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
         << " true loops: both classes are needed (use a longer run or another sequence)\n";
     return 1;
   }
-  const PluginDescriptor& d = registry.find(a.classifier);
-  std::vector<std::string> problems;
-  const ConfigNode params = parseYaml("{features: " + yamlList(a.features) + "}", "rslam train loops");
-  Params validated = validateParams(&params, d.schema, "classifier " + a.classifier, problems, registry);
-  if (!problems.empty()) throw ConfigError(problems);
-  auto plugin = registry.create(a.classifier);
-  auto classifier = std::dynamic_pointer_cast<Classifier>(plugin);
-  if (!classifier) throw PluginError("'" + a.classifier + "' is not a classifier");
   CommandContext ctx(run_dirs.front());
-  classifier->configure(validated, ctx);
+  const std::shared_ptr<Classifier> classifier = makeClassifier(a, registry, ctx);
   classifier->train(x, y);
   std::vector<double> scores;
   std::vector<bool> pos;
@@ -299,14 +303,14 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   double max_negative_p = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (y[i] == 0) max_negative_p = std::max(max_negative_p, classifier->probability(x[i]));
-  classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " + std::to_string(positives) +
-                              " true; training AUROC " + std::to_string(auroc) + ")");
+  classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " +
+                              std::to_string(positives) + " true; training AUROC " + std::to_string(auroc) + ")");
   out << "trained " << a.classifier << " " << yamlList(a.features) << " on " << x.size() << " candidates (" << positives
       << " true loops; " << data.dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
-      << data.no_truth << " without ground truth" << (a.seeds.size() > 1 ? "; " + std::to_string(a.seeds.size()) + " seeds" : "")
-      << "); training AUROC " << auroc
-      << "\nno false candidate of the training data above probability " << max_negative_p << "\nmodel " << a.out << "\nrun folder "
-      << (run_dirs.size() > 1 ? fs::path(base.out_dir).string() : run_dirs.front()) << "\n";
+      << data.no_truth << " without ground truth"
+      << (a.seeds.size() > 1 ? "; " + std::to_string(a.seeds.size()) + " seeds" : "") << "); training AUROC " << auroc
+      << "\nno false candidate of the training data above probability " << max_negative_p << "\nmodel " << a.out
+      << "\nrun folder " << (run_dirs.size() > 1 ? fs::path(base.out_dir).string() : run_dirs.front()) << "\n";
   return 0;
 }
 
@@ -316,7 +320,8 @@ int commandTrain(const TrainArgs& args, std::ostream& out, std::ostream& err) {
   try {
     ConfigNode root = loadConfigFile(args.config);
     for (const auto& o : args.overrides) applyOverride(root, o);
-    if (!args.out.empty() && !fs::path(args.out).parent_path().empty()) fs::create_directories(fs::path(args.out).parent_path());
+    if (!args.out.empty() && !fs::path(args.out).parent_path().empty())
+      fs::create_directories(fs::path(args.out).parent_path());
     if (args.kind == "alignment") return trainAlignment(args, root, out, err);
     if (args.kind == "loops") return trainLoops(args, root, out, err);
     err << "rslam: train: unknown kind '" << args.kind << "' (alignment or loops)\n";

@@ -138,8 +138,9 @@ void overlappingFields(const std::string& path) {
   Scene s;
   s.scan = [](BagWriter& w, int k, RadarCloud&) {
     if (k < 2) return true;
-    writeRawScan(w, k, {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 8, 1}, {"intensity", 12, 7, 1}, {"velocity", 16, 7, 1}},
-                 1, 5, 20);
+    writeRawScan(w, k,
+                 {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 8, 1}, {"intensity", 12, 7, 1}, {"velocity", 16, 7, 1}}, 1,
+                 5, 20);
     return false;
   };
   writeScene(path, s);
@@ -150,8 +151,9 @@ void heightZero(const std::string& path) {
   Scene s;
   s.scan = [](BagWriter& w, int k, RadarCloud&) {
     if (k < 2) return true;
-    writeRawScan(w, k, {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"intensity", 12, 7, 1}, {"velocity", 16, 7, 1}},
-                 0, 4, 20);
+    writeRawScan(w, k,
+                 {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"intensity", 12, 7, 1}, {"velocity", 16, 7, 1}}, 0,
+                 4, 20);
     return false;
   };
   writeScene(path, s);
@@ -240,7 +242,7 @@ void radarOutOfOrder(const std::string& path) {
 namespace ox = rslam::oxford;
 
 constexpr std::int64_t kOxfordT0_ns = 1'547'131'046'353'776'000LL;  // an Oxford µs epoch stamp
-constexpr std::int64_t kOxfordPeriod_ns = 250'000'000LL;           // 4 Hz
+constexpr std::int64_t kOxfordPeriod_ns = 250'000'000LL;            // 4 Hz
 constexpr int kRows = 400, kBins = 50, kWidth = ox::kRowMetadataBytes + kBins;
 
 // Scan k: 400 rows on the encoder grid, power a ring of returns at bins 20–25.
@@ -258,7 +260,8 @@ rslam::PolarScan polarScan(int k, const ox::PolarFormat& f) {
 }
 
 // Writes n scans as a dataset folder, then rewrites each scan's image after `edit`.
-void oxfordFolder(const std::string& folder, int n, const std::function<void(int k, std::vector<std::uint8_t>&)>& edit) {
+void oxfordFolder(const std::string& folder, int n,
+                  const std::function<void(int k, std::vector<std::uint8_t>&)>& edit) {
   const ox::PolarFormat f;
   ox::FolderWriter w(folder, f);
   for (int k = 0; k < n; ++k) w.write(polarScan(k, f));
@@ -306,8 +309,8 @@ std::map<std::string, Kind> kinds() {
   add("imu_gap", "rosbag", "bag: no IMU from 1.0 s to 2.5 s", imuGap);
   add("radar_out_of_order", "rosbag", "bag: radar header stamps late, too late, duplicate", radarOutOfOrder);
 #else
-  for (const char* name : {"scene", "overlapping_fields", "height_zero", "nan_imu", "nan_orientation", "triggers_out_of_order",
-                           "nan_points_empty_scan", "imu_gap", "radar_out_of_order"})
+  for (const char* name : {"scene", "overlapping_fields", "height_zero", "nan_imu", "nan_orientation",
+                           "triggers_out_of_order", "nan_points_empty_scan", "imu_gap", "radar_out_of_order"})
     add(name, "rosbag", "", nullptr);
 #endif
 #if RSLAM_BAD_INPUT_HAVE_OXFORD

@@ -33,8 +33,8 @@ struct MakeStep {
   std::string repeat;  // or write `prefix + repeat × count + suffix`
   long count = 0;
   std::string prefix, suffix;
-  long truncate = -1;     // then cut to this many bytes
-  long flip_every = 0;    // then invert one byte every N bytes (from offset flip_from)
+  long truncate = -1;   // then cut to this many bytes
+  long flip_every = 0;  // then invert one byte every N bytes (from offset flip_from)
   long flip_from = 0;
   long random_bytes = -1;  // or write this many pseudo-random bytes
   unsigned seed = 1;
@@ -208,8 +208,8 @@ TEST_P(Catalogue, FailsCleanly) {
 #else
   const std::string limit = "ulimit -v 4000000 && ";
 #endif
-  std::string cmd = "cd " + quote(dir.string()) + " && " + limit + "timeout " + std::to_string(c.timeout_s) + " " +
-                    quote(RSLAM_CLI);
+  std::string cmd =
+      "cd " + quote(dir.string()) + " && " + limit + "timeout " + std::to_string(c.timeout_s) + " " + quote(RSLAM_CLI);
   for (const auto& a : c.args) cmd += " " + quote(expand(a));
   cmd += " < /dev/null 2>&1";
   std::string text;
@@ -224,7 +224,8 @@ TEST_P(Catalogue, FailsCleanly) {
   SCOPED_TRACE("command: " + cmd + "\noutput:\n" + text.substr(0, 4000));
   EXPECT_EQ(code, c.exit_code) << "exit code (124: timed out; 134/139: crashed)";
   for (const auto& m : c.message) EXPECT_NE(text.find(expand(m)), std::string::npos) << "message lacks: " << m;
-  for (const auto& m : c.absent) EXPECT_EQ(text.find(expand(m)), std::string::npos) << "message must not contain: " << m;
+  for (const auto& m : c.absent)
+    EXPECT_EQ(text.find(expand(m)), std::string::npos) << "message must not contain: " << m;
   // Whatever the case: no crash report, no sanitizer report, no uncaught exception.
   for (const char* bad : {"Segmentation fault", "terminate called", "Aborted", "AddressSanitizer", "runtime error:"})
     EXPECT_EQ(text.find(bad), std::string::npos) << bad;

@@ -100,8 +100,7 @@ struct Radar {
 };
 
 // One revolution starting at t_s: row r is captured at t_s + r/rows·period from the pose then.
-inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, double t_s,
-                 std::uint32_t seed) {
+inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, double t_s, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> noise(0.0f, 45.0f), jitter(0.0f, 15.0f);
   PolarScan scan;

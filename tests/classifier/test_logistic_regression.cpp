@@ -77,7 +77,8 @@ TEST(LogisticRegression, RecoversKnownCoefficients) {
   EXPECT_LT(rep.iterations, 30);
   const Eigen::VectorXd c = m.coefficients();
   // Standard errors at n = 1e5 are ~1 % of these values; 5 % is a comfortable bound.
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(c(j), beta[static_cast<std::size_t>(j)], 0.05 * std::abs(beta[static_cast<std::size_t>(j)])) << j;
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(c(j), beta[static_cast<std::size_t>(j)], 0.05 * std::abs(beta[static_cast<std::size_t>(j)])) << j;
   EXPECT_NEAR(m.intercept(), b, 0.25);
 
   // Class balancing reweights a correctly specified model: the slopes stay, the intercept moves
@@ -87,7 +88,8 @@ TEST(LogisticRegression, RecoversKnownCoefficients) {
   opt.balance_classes = true;
   const auto mb = LogisticRegressionModel::train(kNames, d.X, d.y, opt);
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(mb.coefficients()(j), c(j), 0.05 * std::abs(c(j))) << j;
-  EXPECT_NEAR(mb.intercept() - m.intercept(), std::log(static_cast<double>(d.y.size() - pos) / static_cast<double>(pos)), 0.1);
+  EXPECT_NEAR(mb.intercept() - m.intercept(),
+              std::log(static_cast<double>(d.y.size() - pos) / static_cast<double>(pos)), 0.1);
 
   // The default small L2 barely changes a well-posed fit.
   const auto mr = LogisticRegressionModel::train(kNames, d.X, d.y, TrainingOptions{});
@@ -271,8 +273,9 @@ TEST(LogisticRegressionClassifier, PluginTrainsSavesAndLoads) {
   for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(loaded.score(d.X[i]), c.score(d.X[i]));
 
   LogisticRegressionClassifier wrong;
-  EXPECT_THROW(wrong.configure(paramsFrom(schema, {{"model", std::string("plugin.yaml")},
-                                                  {"features", std::vector<std::string>{"d_odom", "d_sc", "d_align"}}}),
-                               ctx),
-               std::runtime_error);
+  EXPECT_THROW(
+      wrong.configure(paramsFrom(schema, {{"model", std::string("plugin.yaml")},
+                                          {"features", std::vector<std::string>{"d_odom", "d_sc", "d_align"}}}),
+                      ctx),
+      std::runtime_error);
 }

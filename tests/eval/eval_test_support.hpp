@@ -31,8 +31,9 @@ inline std::string scratchPath(const std::string& name) { return writeScratchFil
 
 inline Eigen::Isometry3d pose(double x, double y, double z, double yaw_rad = 0.0, double roll_rad = 0.0) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  T.linear() =
+      (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
 }
@@ -42,8 +43,9 @@ inline std::vector<StampedPose> wigglyPath(int n, StampNs t0_ns = 1'600'000'000'
   std::vector<StampedPose> poses;
   for (int i = 0; i < n; ++i) {
     const double s = 0.1 * i;
-    poses.push_back({t0_ns + static_cast<StampNs>(i) * 100'000'000,
-                     pose(10.0 * std::sin(0.3 * s) + s, 5.0 * std::cos(0.2 * s), 0.5 * std::sin(s), 0.4 * s, 0.05 * std::sin(s))});
+    poses.push_back(
+        {t0_ns + static_cast<StampNs>(i) * 100'000'000,
+         pose(10.0 * std::sin(0.3 * s) + s, 5.0 * std::cos(0.2 * s), 0.5 * std::sin(s), 0.4 * s, 0.05 * std::sin(s))});
   }
   return poses;
 }
@@ -97,7 +99,10 @@ class JsonReader {
       v.type = Json::Type::Object;
       ++i_;
       skipSpace();
-      if (i_ < s_.size() && s_[i_] == '}') { ++i_; return v; }
+      if (i_ < s_.size() && s_[i_] == '}') {
+        ++i_;
+        return v;
+      }
       while (true) {
         skipSpace();
         if (i_ >= s_.size() || s_[i_] != '"') fail("expected a key");
@@ -107,8 +112,14 @@ class JsonReader {
         if (v.object.count(key)) fail("duplicate key " + key);
         v.object[key] = value();
         skipSpace();
-        if (i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
-        if (i_ < s_.size() && s_[i_] == '}') { ++i_; return v; }
+        if (i_ < s_.size() && s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        if (i_ < s_.size() && s_[i_] == '}') {
+          ++i_;
+          return v;
+        }
         fail("expected ',' or '}'");
       }
     }
@@ -116,29 +127,61 @@ class JsonReader {
       v.type = Json::Type::Array;
       ++i_;
       skipSpace();
-      if (i_ < s_.size() && s_[i_] == ']') { ++i_; return v; }
+      if (i_ < s_.size() && s_[i_] == ']') {
+        ++i_;
+        return v;
+      }
       while (true) {
         v.array.push_back(value());
         skipSpace();
-        if (i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
-        if (i_ < s_.size() && s_[i_] == ']') { ++i_; return v; }
+        if (i_ < s_.size() && s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        if (i_ < s_.size() && s_[i_] == ']') {
+          ++i_;
+          return v;
+        }
         fail("expected ',' or ']'");
       }
     }
-    if (c == '"') { v.type = Json::Type::String; v.string = stringBody(); return v; }
+    if (c == '"') {
+      v.type = Json::Type::String;
+      v.string = stringBody();
+      return v;
+    }
     if (consume("null")) return v;
-    if (consume("true")) { v.type = Json::Type::Bool; v.boolean = true; return v; }
-    if (consume("false")) { v.type = Json::Type::Bool; return v; }
+    if (consume("true")) {
+      v.type = Json::Type::Bool;
+      v.boolean = true;
+      return v;
+    }
+    if (consume("false")) {
+      v.type = Json::Type::Bool;
+      return v;
+    }
     return number();
   }
   Json number() {
     // JSON grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
     const std::size_t start = i_;
-    const auto digits = [&] { std::size_t n = 0; while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) { ++i_; ++n; } return n; };
+    const auto digits = [&] {
+      std::size_t n = 0;
+      while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) {
+        ++i_;
+        ++n;
+      }
+      return n;
+    };
     if (i_ < s_.size() && s_[i_] == '-') ++i_;
-    if (i_ < s_.size() && s_[i_] == '0') ++i_;
-    else if (digits() == 0) fail("expected a value");
-    if (i_ < s_.size() && s_[i_] == '.') { ++i_; if (digits() == 0) fail("digits after '.'"); }
+    if (i_ < s_.size() && s_[i_] == '0')
+      ++i_;
+    else if (digits() == 0)
+      fail("expected a value");
+    if (i_ < s_.size() && s_[i_] == '.') {
+      ++i_;
+      if (digits() == 0) fail("digits after '.'");
+    }
     if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
       ++i_;
       if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
@@ -157,18 +200,37 @@ class JsonReader {
       const char c = s_[i_++];
       if (c == '"') return out;
       if (static_cast<unsigned char>(c) < 0x20) fail("raw control character in a string");
-      if (c != '\\') { out.push_back(c); continue; }
+      if (c != '\\') {
+        out.push_back(c);
+        continue;
+      }
       if (i_ >= s_.size()) fail("unterminated escape");
       const char e = s_[i_++];
       switch (e) {
-        case '"': out.push_back('"'); break;
-        case '\\': out.push_back('\\'); break;
-        case '/': out.push_back('/'); break;
-        case 'b': out.push_back('\b'); break;
-        case 'f': out.push_back('\f'); break;
-        case 'n': out.push_back('\n'); break;
-        case 'r': out.push_back('\r'); break;
-        case 't': out.push_back('\t'); break;
+        case '"':
+          out.push_back('"');
+          break;
+        case '\\':
+          out.push_back('\\');
+          break;
+        case '/':
+          out.push_back('/');
+          break;
+        case 'b':
+          out.push_back('\b');
+          break;
+        case 'f':
+          out.push_back('\f');
+          break;
+        case 'n':
+          out.push_back('\n');
+          break;
+        case 'r':
+          out.push_back('\r');
+          break;
+        case 't':
+          out.push_back('\t');
+          break;
         case 'u': {
           if (i_ + 4 > s_.size()) fail("short \\u escape");
           const unsigned long code = std::stoul(s_.substr(i_, 4), nullptr, 16);
@@ -177,7 +239,8 @@ class JsonReader {
           out.push_back(static_cast<char>(code));
           break;
         }
-        default: fail("bad escape");
+        default:
+          fail("bad escape");
       }
     }
   }

@@ -14,7 +14,8 @@ std::vector<PosePair> pairsOf(const std::vector<StampedPose>& gt, const std::vec
   return associateByIndex(gt, est).pairs;
 }
 
-std::vector<StampedPose> transformed(const std::vector<StampedPose>& poses, const Eigen::Isometry3d& T, double scale = 1.0) {
+std::vector<StampedPose> transformed(const std::vector<StampedPose>& poses, const Eigen::Isometry3d& T,
+                                     double scale = 1.0) {
   std::vector<StampedPose> out = poses;
   for (auto& p : out) {
     p.T_world_base.translation() = scale * (T.linear() * p.T_world_base.translation()) + T.translation();
@@ -56,8 +57,9 @@ TEST(Ate, ConstantOffsetVanishesAfterSe3AlignmentAndIsReportedExactlyWithout) {
 TEST(Alignment, Se3RecoversAKnownRigidTransformAndSim3AlsoTheScale) {
   const auto gt = wigglyPath(300);
   Eigen::Isometry3d T_est_gt = Eigen::Isometry3d::Identity();
-  T_est_gt.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()))
-                          .toRotationMatrix();
+  T_est_gt.linear() =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   T_est_gt.translation() = Eigen::Vector3d(5, -1, 2);
 
   const auto rigid = computeAte(pairsOf(gt, transformed(gt, T_est_gt)), Alignment::SE3);
@@ -118,11 +120,11 @@ TEST(Association, NearestMatchesWithinToleranceAndCountsTheDropped) {
   const StampNs ms = 1'000'000;
   std::vector<StampedPose> gt, est;
   for (int i = 0; i < 10; ++i) gt.push_back({i * 100 * ms, pose(i, 0, 0)});
-  est.push_back({3 * ms, pose(0, 0, 0)});           // 3 ms after gt 0: kept
+  est.push_back({3 * ms, pose(0, 0, 0)});              // 3 ms after gt 0: kept
   est.push_back({100 * ms - 10 * ms, pose(1, 0, 0)});  // exactly 10 ms before gt 1: kept (inclusive)
-  est.push_back({250 * ms, pose(2, 0, 0)});         // 50 ms from gt 2 and 3: dropped
-  est.push_back({999 * ms, pose(9, 0, 0)});         // 99 ms after the last gt: dropped
-  est.push_back({-5 * ms, pose(0, 0, 0)});          // before gt 0, but gt 0 has a closer claimant
+  est.push_back({250 * ms, pose(2, 0, 0)});            // 50 ms from gt 2 and 3: dropped
+  est.push_back({999 * ms, pose(9, 0, 0)});            // 99 ms after the last gt: dropped
+  est.push_back({-5 * ms, pose(0, 0, 0)});             // before gt 0, but gt 0 has a closer claimant
   const auto result = associate(gt, est);
   ASSERT_EQ(result.pairs.size(), 2u);
   EXPECT_EQ(result.dropped, 3u);
@@ -143,8 +145,8 @@ TEST(Association, NearestIsOneToOneAndOrderIndependent) {
 }
 
 TEST(Association, InterpolationIsLinearInPositionAndSlerpInRotationWithinTheSpan) {
-  std::vector<StampedPose> gt = {{0, pose(0, 0, 0, 0.0)}, {1'000'000'000, pose(10, 0, 2, 1.0)},
-                                 {5'000'000'000, pose(20, 0, 0, 1.0)}};
+  std::vector<StampedPose> gt = {
+      {0, pose(0, 0, 0, 0.0)}, {1'000'000'000, pose(10, 0, 2, 1.0)}, {5'000'000'000, pose(20, 0, 0, 1.0)}};
   std::vector<StampedPose> est = {{250'000'000, pose(0, 0, 0)},     // inside the first gap
                                   {1'000'000'000, pose(0, 0, 0)},   // exactly on a gt pose
                                   {3'000'000'000, pose(0, 0, 0)},   // inside a 4 s gap: dropped

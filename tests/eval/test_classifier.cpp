@@ -131,8 +131,8 @@ TEST(LoopOutcome, ClassesFollowTruthAndDecision) {
 }
 
 TEST(LoopOutcome, CountsAddUpPerClass) {
-  const auto counts = countLoopOutcomes({true, true, false, false, false, true},
-                                        {true, false, true, false, true, true});
+  const auto counts =
+      countLoopOutcomes({true, true, false, false, false, true}, {true, false, true, false, true, true});
   EXPECT_EQ(counts.success, 2u);
   EXPECT_EQ(counts.safe_failure_true_rejected, 1u);
   EXPECT_EQ(counts.dangerous_failure, 2u);
@@ -161,11 +161,10 @@ TEST(LoopGroundTruth, DistanceRuleAcceptsPosesWithinSixMetres) {
 
 TEST(LoopGroundTruth, OverlapIsTheFractionOfQueryPointsNearTheMatchCloud) {
   const std::vector<Eigen::Vector3d> match = {{0, 0, 0}, {10, 0, 0}, {-3.2, 7.9, 1}};
-  const std::vector<Eigen::Vector3d> query = {
-      {0.4, 0.4, 0.4},   // 0.69 m from (0,0,0): within 0.75 m
-      {10.5, 0.5, 0.0},  // 0.71 m from (10,0,0), across a cell boundary
-      {-3.0, 8.4, 1.2},  // 0.57 m from the third
-      {5, 5, 5}};        // far from everything
+  const std::vector<Eigen::Vector3d> query = {{0.4, 0.4, 0.4},   // 0.69 m from (0,0,0): within 0.75 m
+                                              {10.5, 0.5, 0.0},  // 0.71 m from (10,0,0), across a cell boundary
+                                              {-3.0, 8.4, 1.2},  // 0.57 m from the third
+                                              {5, 5, 5}};        // far from everything
   EXPECT_DOUBLE_EQ(overlapFraction(query, match, 0.75), 0.75);
   EXPECT_DOUBLE_EQ(overlapFraction(query, match, 0.6), 0.25);
   EXPECT_DOUBLE_EQ(overlapFraction({}, match, 1.0), 0.0);

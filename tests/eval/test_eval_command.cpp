@@ -13,12 +13,12 @@
 namespace rslam::eval {
 namespace {
 
-using ::testing::HasSubstr;
 using test::Json;
 using test::JsonReader;
 using test::pose;
 using test::scratchPath;
 using test::writeScratchFile;
+using ::testing::HasSubstr;
 
 struct Outcome {
   int code;
@@ -45,8 +45,8 @@ Files writeRun(int frames, double offset_m) {
   std::vector<StampedPose> est;
   for (int i = 0; i < frames; ++i) {
     const StampNs t_ns = t0_ns + static_cast<StampNs>(i) * 100'000'000;
-    csv += std::to_string(t_ns / 1'000'000'000) + "," + std::to_string(t_ns % 1'000'000'000) + "," +
-           std::to_string(i) + ",0,0,0,0,0,1\n";
+    csv += std::to_string(t_ns / 1'000'000'000) + "," + std::to_string(t_ns % 1'000'000'000) + "," + std::to_string(i) +
+           ",0,0,0,0,0,1\n";
     est.push_back({t_ns + 2'000'000, pose(i, offset_m, 0)});
   }
   Files f{writeScratchFile("gt.csv", csv), scratchPath("est.tum")};

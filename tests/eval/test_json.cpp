@@ -24,9 +24,19 @@ TEST(JsonWriter, NestedDocumentParsesBackWithTheSameValues) {
         .field("ok", true)
         .field("missing", nullptr)
         .field("lengths_m", std::vector<double>{100, 200.5})
-        .key("empty_object").beginObject().endObject()
-        .key("empty_array").beginArray().endArray()
-        .key("nested").beginArray().beginObject().field("x", 1.5).endObject().value("s").endArray()
+        .key("empty_object")
+        .beginObject()
+        .endObject()
+        .key("empty_array")
+        .beginArray()
+        .endArray()
+        .key("nested")
+        .beginArray()
+        .beginObject()
+        .field("x", 1.5)
+        .endObject()
+        .value("s")
+        .endArray()
         .endObject();
     const Json j = JsonReader::parse(w.str());
     EXPECT_EQ(j["name"].string, "ate");
@@ -70,8 +80,8 @@ TEST(JsonWriter, NanAndInfinityBecomeNull) {
 }
 
 TEST(JsonWriter, DoublesKeepFullPrecision) {
-  for (const double v : {0.1, 1.0 / 3.0, 1e-300, 6.02214076e23, -123456.78901234567, 5e-324,
-                         std::numeric_limits<double>::max()}) {
+  for (const double v :
+       {0.1, 1.0 / 3.0, 1e-300, 6.02214076e23, -123456.78901234567, 5e-324, std::numeric_limits<double>::max()}) {
     JsonWriter w;
     w.value(v);
     EXPECT_EQ(JsonReader::parse(w.str()).number, v) << w.str();

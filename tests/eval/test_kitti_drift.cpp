@@ -9,8 +9,8 @@
 namespace rslam::eval {
 namespace {
 
-using ::testing::HasSubstr;
 using test::pose;
+using ::testing::HasSubstr;
 
 constexpr double kRadToDeg = 180.0 / EIGEN_PI;
 
@@ -57,7 +57,8 @@ TEST(KittiDrift, StraightPathWithAHeadingErrorGivesTheHandComputedTranslationDri
   // segment of d frames ends d·(cos θ, sin θ) instead of (d, 0): ‖t_E‖ = 2 d sin(θ/2), no
   // rotation error. With d = L + 1 and the nominal length L as divisor:
   const double theta_rad = 0.02;
-  const auto pairs = straightRun(1001, [&](int i) { return pose(i * std::cos(theta_rad), i * std::sin(theta_rad), 0); });
+  const auto pairs =
+      straightRun(1001, [&](int i) { return pose(i * std::cos(theta_rad), i * std::sin(theta_rad), 0); });
   const auto drift = computeKittiDrift(pairs);
   double sum = 0.0;
   for (int length_m = 100; length_m <= 800; length_m += 100) {

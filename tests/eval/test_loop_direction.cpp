@@ -43,9 +43,8 @@ struct Scenario {
     struct Spec {
       double x, yaw, travelled, wall_x0, wall_x1;
     };
-    const std::vector<Spec> specs = {{0, 0, 0, 10, 30},      {100, 0, 100, 105, 115}, {200, 0, 200, 205, 220},
-                                     {1, 0, 400, 10, 30},    {120, M_PI, 500, 105, 115},
-                                     {201, M_PI, 600, 180, 195}};
+    const std::vector<Spec> specs = {{0, 0, 0, 10, 30},   {100, 0, 100, 105, 115},    {200, 0, 200, 205, 220},
+                                     {1, 0, 400, 10, 30}, {120, M_PI, 500, 105, 115}, {201, M_PI, 600, 180, 195}};
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const Spec& s = specs[i];
       const Eigen::Isometry3d T = pose(s.x, 0, 0, s.yaw);
@@ -119,7 +118,7 @@ TEST(LoopDirection, OpportunitiesAndCountsByDirection) {
   EXPECT_EQ(m.same.candidates, 2u);  // A, D
   EXPECT_EQ(m.same.accepted_true, 1u);
   EXPECT_EQ(m.same.accepted_false, 0u);
-  EXPECT_EQ(m.opposite.candidates, 2u);  // B, C
+  EXPECT_EQ(m.opposite.candidates, 2u);      // B, C
   EXPECT_EQ(m.opposite.accepted_true, 1u);   // B
   EXPECT_EQ(m.opposite.accepted_false, 1u);  // C: co-located, disjoint views
   ASSERT_TRUE(m.same.recall.has_value());

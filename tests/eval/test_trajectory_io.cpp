@@ -11,11 +11,11 @@
 namespace rslam::eval {
 namespace {
 
-using ::testing::AllOf;
-using ::testing::HasSubstr;
 using test::pose;
 using test::scratchPath;
 using test::writeScratchFile;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
 
 // Runs f, expects std::runtime_error, returns its message.
 template <typename F>
@@ -122,7 +122,9 @@ TEST(Kitti, ReadingGivesIndexStampsOrTheGivenStamps) {
 
   const auto stamped = readKitti(path, {100, 200});
   EXPECT_EQ(stamped[1].stamp_ns, 200);
-  EXPECT_THAT(errorOf([&] { readKitti(path, {1, 2, 3}); }),
+  EXPECT_THAT(errorOf([&] {
+                readKitti(path, {1, 2, 3});
+              }),
               AllOf(HasSubstr(path), HasSubstr("expected 3 poses"), HasSubstr("found 2")));
 }
 
@@ -215,8 +217,7 @@ TEST(TrajectoryErrors, WrongColumnCountNamesFileLineExpectedAndFound) {
 
 TEST(TrajectoryErrors, NanRowNamesFileLineAndColumn) {
   const auto tum = writeScratchFile("nan.tum", "1.0 1 2 3 0 0 0 1\n2.0 1 nan 3 0 0 0 1\n");
-  EXPECT_THAT(errorOf([&] { readTum(tum); }),
-              AllOf(HasSubstr(tum + ":2:"), HasSubstr("'ty'"), HasSubstr("found NaN")));
+  EXPECT_THAT(errorOf([&] { readTum(tum); }), AllOf(HasSubstr(tum + ":2:"), HasSubstr("'ty'"), HasSubstr("found NaN")));
   const auto csv = writeScratchFile("nan.csv", "1,0,1,2,3,0,0,0,1\n2,0,1,2,3,NaN,0,0,1\n");
   EXPECT_THAT(errorOf([&] { readDatasetCsv(csv); }),
               AllOf(HasSubstr(csv + ":2:"), HasSubstr("'qx'"), HasSubstr("found NaN")));
@@ -228,8 +229,9 @@ TEST(TrajectoryErrors, ZeroQuaternionAndBadNumbersAreRejected) {
   const auto zero_q = writeScratchFile("zero_q.tum", "1.0 1 2 3 0 0 0 0\n");
   EXPECT_THAT(errorOf([&] { readTum(zero_q); }), AllOf(HasSubstr(zero_q + ":1:"), HasSubstr("non-zero quaternion")));
   const auto bad_number = writeScratchFile("word.tum", "1.0 1 2 three 0 0 0 1\n");
-  EXPECT_THAT(errorOf([&] { readTum(bad_number); }),
-              AllOf(HasSubstr(bad_number + ":1:"), HasSubstr("expected a number in column 'tz'"), HasSubstr("\"three\"")));
+  EXPECT_THAT(
+      errorOf([&] { readTum(bad_number); }),
+      AllOf(HasSubstr(bad_number + ":1:"), HasSubstr("expected a number in column 'tz'"), HasSubstr("\"three\"")));
   const auto bad_stamp = writeScratchFile("stamp.tum", "1.0.0 1 2 3 0 0 0 1\n");
   EXPECT_THAT(errorOf([&] { readTum(bad_stamp); }),
               AllOf(HasSubstr(bad_stamp + ":1:"), HasSubstr("'timestamp'"), HasSubstr("\"1.0.0\"")));

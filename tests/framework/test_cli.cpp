@@ -84,7 +84,8 @@ TEST(Cli, PluginsListShowsRolesAndTheSearchPath) {
 }
 
 TEST(Cli, PluginsDescribePrintsTheSchema) {
-  const Output o = rslamCli(std::string("plugins --plugin-path ") + RSLAM_TEST_PLUGIN_DIR + " describe test.circle_source");
+  const Output o =
+      rslamCli(std::string("plugins --plugin-path ") + RSLAM_TEST_PLUGIN_DIR + " describe test.circle_source");
   EXPECT_EQ(o.code, 0) << o.text;
   EXPECT_NE(o.text.find("rate_hz (double, default 10 Hz, [0.1, 1000])"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("radar (radar_cloud)"), std::string::npos) << o.text;
@@ -121,7 +122,8 @@ TEST(Cli, BenchRunsA2x2MatrixInParallelAndResumes) {
   EXPECT_EQ(second.code, 0) << second.text;
   EXPECT_EQ(std::count(second.text.begin(), second.text.end(), '\n') > 0, true);
   std::size_t skipped = 0;
-  for (std::size_t p = second.text.find("skipped"); p != std::string::npos; p = second.text.find("skipped", p + 1)) ++skipped;
+  for (std::size_t p = second.text.find("skipped"); p != std::string::npos; p = second.text.find("skipped", p + 1))
+    ++skipped;
   EXPECT_EQ(skipped, 4u) << second.text;
 }
 

@@ -60,9 +60,9 @@ TEST(Config, IncludeMergesNodesByNameAndOverridesParams) {
   const ConfigNode* nodes = root.find("nodes");
   ASSERT_EQ(nodes->items.size(), 2u);
   const ConfigNode& data = nodes->items[0];
-  EXPECT_EQ(data.find("plugin")->scalar, "test.circle_source");             // from the fragment
-  EXPECT_EQ(data.find("params")->find("scans")->scalar, "30");               // overridden
-  EXPECT_EQ(data.find("params")->find("radius_m")->scalar, "10.0");          // kept
+  EXPECT_EQ(data.find("plugin")->scalar, "test.circle_source");      // from the fragment
+  EXPECT_EQ(data.find("params")->find("scans")->scalar, "30");       // overridden
+  EXPECT_EQ(data.find("params")->find("radius_m")->scalar, "10.0");  // kept
   EXPECT_NE(data.find("params")->find("radius_m")->loc.file.find("fragment_source.yaml"), std::string::npos);
 }
 

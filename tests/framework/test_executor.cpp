@@ -31,7 +31,8 @@ RunOutcome runFixture(const std::string& fixture, const std::vector<std::string>
 TEST(Executor, RunWritesASelfDescribingRunFolder) {
   const RunOutcome r = runFixture("good.yaml");
   ASSERT_TRUE(r.result.ok) << r.result.error;
-  for (const char* f : {"config.resolved.yaml", "trajectory_odom.tum", "ground_truth.tum", "loops.csv", "metrics.json", "log.txt"})
+  for (const char* f :
+       {"config.resolved.yaml", "trajectory_odom.tum", "ground_truth.tum", "loops.csv", "metrics.json", "log.txt"})
     EXPECT_TRUE(boost::filesystem::exists(r.dir + "/" + f)) << f;
   EXPECT_EQ(test::countLines(test::readFile(r.dir + "/trajectory_odom.tum")), 60);
   EXPECT_EQ(test::countLines(test::readFile(r.dir + "/ground_truth.tum")), 60);
@@ -85,9 +86,10 @@ TEST(Executor, FailingPluginStopsTheRunNamingNodeAndPluginAndKeepsWhatWasWritten
 TEST(Executor, PluginThatThrowsInConfigureIsReported) {
   test::setTestEnvironment();
   const std::string dir = test::tempDir("cfg");
-  std::ofstream(dir + "/p.yaml") << "rslam: 1\nplugin_paths: [" << RSLAM_TEST_PLUGIN_DIR
-                                 << "]\nnodes:\n  - {name: d, plugin: test.circle_source}\n"
-                                    "  - {name: t, plugin: test.thrower, inputs: [d.radar], params: {throw_in_configure: true}}\n";
+  std::ofstream(dir + "/p.yaml")
+      << "rslam: 1\nplugin_paths: [" << RSLAM_TEST_PLUGIN_DIR
+      << "]\nnodes:\n  - {name: d, plugin: test.circle_source}\n"
+         "  - {name: t, plugin: test.thrower, inputs: [d.radar], params: {throw_in_configure: true}}\n";
   ConfigNode root = loadConfigFile(dir + "/p.yaml");
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, dir + "/p.yaml")));
   PipelineSpec spec = buildPipeline(root, dir + "/p.yaml", registry);

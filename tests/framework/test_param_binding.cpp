@@ -21,13 +21,22 @@ struct Options {
 
 rslam::ParamBinding<Options> binding() {
   rslam::ParamBinding<Options> b;
-  b.add("max_range_m", [](auto& o) -> auto& { return o.max_range_m; }, "m", "Farther points are ignored.").range(0.1, 500.0);
-  b.addAngle("fov_deg", [](auto& o) -> auto& { return o.fov_rad; }, "Field of view.").range(0.0, 360.0);
-  b.add("enabled", [](auto& o) -> auto& { return o.enabled; }, "", "On or off.");
-  b.add("frame", [](auto& o) -> auto& { return o.frame; }, "", "frame_id.");
-  b.addChoice("mode", [](auto& o) -> auto& { return o.mode; },
-              std::vector<std::pair<std::string, Mode>>{{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "How.");
-  b.add("count", [](auto& o) -> auto& { return o.inner.count; }, "", "Nested member.").min(1);
+  b.add(
+       "max_range_m", [](auto& o) -> auto& { return o.max_range_m; }, "m", "Farther points are ignored.")
+      .range(0.1, 500.0);
+  b.addAngle(
+       "fov_deg", [](auto& o) -> auto& { return o.fov_rad; }, "Field of view.")
+      .range(0.0, 360.0);
+  b.add(
+      "enabled", [](auto& o) -> auto& { return o.enabled; }, "", "On or off.");
+  b.add(
+      "frame", [](auto& o) -> auto& { return o.frame; }, "", "frame_id.");
+  b.addChoice(
+      "mode", [](auto& o) -> auto& { return o.mode; },
+      std::vector<std::pair<std::string, Mode>>{{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "How.");
+  b.add(
+       "count", [](auto& o) -> auto& { return o.inner.count; }, "", "Nested member.")
+      .min(1);
   return b;
 }
 

@@ -35,8 +35,8 @@ TEST(Pipeline, GoodConfigValidatesWithTypedEdgesInTopologicalOrder) {
   EXPECT_EQ(spec.nodes[0].name, "data");
   EXPECT_EQ(spec.seed, 7u);
   ASSERT_EQ(spec.edges.size(), 2u);
-  EXPECT_EQ(spec.nodes[1].params.getInt("fail_at_scan"), -1);             // default filled in
-  EXPECT_DOUBLE_EQ(spec.nodes[0].params.getDouble("radius_m"), 15.0);      // configured
+  EXPECT_EQ(spec.nodes[1].params.getInt("fail_at_scan"), -1);          // default filled in
+  EXPECT_DOUBLE_EQ(spec.nodes[0].params.getDouble("radius_m"), 15.0);  // configured
 }
 
 TEST(Pipeline, TypoedParameterGetsDidYouMeanWithFileLineAndNode) {
@@ -148,7 +148,8 @@ TEST(Pipeline, PathParametersResolveAgainstTheFileThatWroteThem) {
   test::setTestEnvironment();
   const std::string dir = test::tempDir("paths");
   boost::filesystem::create_directories(dir + "/fragments/data");
-  std::ofstream(dir + "/fragments/bag.yaml") << "nodes:\n  - {name: data, plugin: source.rosbag, params: {path: data/x.bag}}\n";
+  std::ofstream(dir + "/fragments/bag.yaml")
+      << "nodes:\n  - {name: data, plugin: source.rosbag, params: {path: data/x.bag}}\n";
   std::ofstream(dir + "/main.yaml") << "rslam: 1\ninclude: fragments/bag.yaml\n";
   ConfigNode root = loadConfigFile(dir + "/main.yaml");
   PluginRegistry registry(PluginRegistry::defaultSearchPath());

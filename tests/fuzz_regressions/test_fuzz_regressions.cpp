@@ -56,7 +56,8 @@ TEST(FuzzRegression, PolarRowStampOverflowIsAnError) {
 
 // fuzz_oxford_text: gt/radar_odometry.csv with a 17-digit source stamp (µs) that overflows in ns.
 TEST(FuzzRegression, OdometryCsvStampOverflowIsAnError) {
-  const auto path = std::filesystem::temp_directory_path() / ("rslam_fuzz_regression_" + std::to_string(getpid()) + ".csv");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("rslam_fuzz_regression_" + std::to_string(getpid()) + ".csv");
   {
     std::ofstream out(path);
     out << "source_radar_timestamp,destination_radar_timestamp,x,y,z,roll,pitch,yaw\n"
@@ -96,7 +97,8 @@ TEST(FuzzRegression, BagHeaderFieldLongerThanHeaderIsAnError) {
   bag += header;
   put32(4027);
   bag += std::string(4027, ' ');
-  const auto path = std::filesystem::temp_directory_path() / ("rslam_fuzz_regression_" + std::to_string(getpid()) + ".bag");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("rslam_fuzz_regression_" + std::to_string(getpid()) + ".bag");
   {
     std::ofstream out(path, std::ios::binary);
     out << bag;

@@ -24,7 +24,8 @@ RunResult runSmall(const std::vector<std::string>& extra) {
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, kConfig)));
   PipelineSpec spec = buildPipeline(root, kConfig, registry);
   RunOptions options;
-  options.out_dir = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%")).string();
+  options.out_dir =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%")).string();
   options.quiet = true;
   return runPipeline(spec, registry, options);
 }

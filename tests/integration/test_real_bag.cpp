@@ -31,7 +31,8 @@ RunResult runConfig(const std::string& config, const std::string& out_dir) {
 
 TEST(RealTiBag, DopplerImuOdometryGivesAPlausibleHandCarriedTrajectory) {
   if (!boost::filesystem::exists(kBag)) GTEST_SKIP() << "real bag not found at " << kBag << " (no ../shared here)";
-  const std::string out = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
+  const std::string out =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
   const RunResult r = runConfig(kConfig, out);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.scans, 412u);
@@ -58,7 +59,8 @@ TEST(RealTiBag, DopplerImuOdometryGivesAPlausibleHandCarriedTrajectory) {
   EXPECT_EQ(m["counters"]["data"]["imu_samples"].as<int>(), 8270);
   EXPECT_TRUE(m["odometry"]["ate_m"].IsNull());  // no ground truth: not computed, not zero
   // Most scans are usable: degraded scans (too few inliers) are a minority.
-  const double degraded = m["counters"]["odom"]["degraded_scans"] ? m["counters"]["odom"]["degraded_scans"].as<double>() : 0.0;
+  const double degraded =
+      m["counters"]["odom"]["degraded_scans"] ? m["counters"]["odom"]["degraded_scans"].as<double>() : 0.0;
   EXPECT_LT(degraded, 0.25 * 412);
 }
 
@@ -68,7 +70,8 @@ TEST(RealTiBag, DopplerImuOdometryGivesAPlausibleHandCarriedTrajectory) {
 TEST(RealTiBag, LoopClosureRunsAndRejectsLoopsThatContradictTheOdometry) {
   if (!boost::filesystem::exists(kBag)) GTEST_SKIP() << "real bag not found at " << kBag << " (no ../shared here)";
   const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/real/ti_mmwave_tbv.yaml";
-  const std::string out = (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
+  const std::string out =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
   const RunResult r = runConfig(config, out);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.scans, 412u);

@@ -36,15 +36,18 @@ TEST(SimBag, BagRoundTripGivesTheSameOdometryAsTheInMemoryStream) {
   ASSERT_TRUE(fs::exists(dir + "/small.bag"));
   ASSERT_TRUE(fs::exists(dir + "/ground_truth.csv"));
   const std::string odom = "  - {name: odom, plugin: odometry.doppler_imu, inputs: [data.radar, data.imu]}\n";
-  const RunResult direct = runText(dir, "direct.yaml",
-                                   "rslam: 1\nnodes:\n  - {name: data, plugin: source.sim, params: {world: small, seed: 5, "
-                                   "duration_s: 15}}\n" + odom);
-  const RunResult bag = runText(
-      dir, "bag.yaml",
-      "rslam: 1\nnodes:\n  - name: data\n    plugin: source.rosbag\n    params:\n      path: small.bag\n"
-      "      ground_truth: ground_truth.csv\n"
-      "      T_base_radar: [0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
-      "      T_base_imu: [0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476]\n" + odom);
+  const RunResult direct =
+      runText(dir, "direct.yaml",
+              "rslam: 1\nnodes:\n  - {name: data, plugin: source.sim, params: {world: small, seed: 5, "
+              "duration_s: 15}}\n" +
+                  odom);
+  const RunResult bag =
+      runText(dir, "bag.yaml",
+              "rslam: 1\nnodes:\n  - name: data\n    plugin: source.rosbag\n    params:\n      path: small.bag\n"
+              "      ground_truth: ground_truth.csv\n"
+              "      T_base_radar: [0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
+              "      T_base_imu: [0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476]\n" +
+                  odom);
   ASSERT_TRUE(direct.ok) << direct.error;
   ASSERT_TRUE(bag.ok) << bag.error;
   EXPECT_EQ(direct.scans, bag.scans);

@@ -22,9 +22,10 @@ const std::string kSrc = RSLAM_SOURCE_DIR;
 
 TEST(Training, AlignmentClassifiersAreTrainedAndEvaluatedOnAHeldOutSeed) {
   const std::string dir = tmp("train-align");
-  const std::string common = " --quiet --quality quality.cfear,quality.coral --feature-set cfear=C_f,C_o,C_a "
-                             "--feature-set coral=H_j,H_s,H_o --set nodes.data.params.world=small "
-                             "--set nodes.data.params.duration_s=40";
+  const std::string common =
+      " --quiet --quality quality.cfear,quality.coral --feature-set cfear=C_f,C_o,C_a "
+      "--feature-set coral=H_j,H_s,H_o --set nodes.data.params.world=small "
+      "--set nodes.data.params.duration_s=40";
   ASSERT_EQ(rslamCli("train alignment " + kSrc + "/configs/radar4d/odometry.yaml" + common +
                          " --set nodes.data.params.seed=11 --out " + dir + "/models --samples " + dir + "/samples.csv",
                      dir + ".train.log"),
@@ -49,8 +50,10 @@ TEST(Training, AlignmentClassifiersAreTrainedAndEvaluatedOnAHeldOutSeed) {
 
 TEST(Training, LoopVerifierIsLearnedFromGroundTruthLabelledCandidates) {
   const std::string dir = tmp("train-loops");
-  const int rc = rslamCli("train loops " + kSrc + "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
-                              "--set nodes.data.params.seed=13 --out " + dir + "/verifier.yaml",
+  const int rc = rslamCli("train loops " + kSrc +
+                              "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
+                              "--set nodes.data.params.seed=13 --out " +
+                              dir + "/verifier.yaml",
                           dir + ".log");
   ASSERT_EQ(rc, 0);
   const YAML::Node model = YAML::LoadFile(dir + "/verifier.yaml");
@@ -73,8 +76,10 @@ std::size_t csvRows(const std::string& path) {
 // pooled into one model whose provenance names the seeds.
 TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
   const std::string dir = tmp("train-loops-seeds");
-  const int rc = rslamCli("train loops " + kSrc + "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
-                              "--seeds 13,14 --out " + dir + "/verifier.yaml --run-dir " + dir + "/runs",
+  const int rc = rslamCli("train loops " + kSrc +
+                              "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
+                              "--seeds 13,14 --out " +
+                              dir + "/verifier.yaml --run-dir " + dir + "/runs",
                           dir + ".log");
   ASSERT_EQ(rc, 0);
   const YAML::Node model = YAML::LoadFile(dir + "/verifier.yaml");
@@ -96,9 +101,9 @@ TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
 TEST(Training, SeedsNeedASourceThatTakesASeed) {
   const std::string dir = tmp("train-loops-noseed");
   const std::string log = dir + ".log";
-  const int rc = rslamCli("train loops " + kSrc + "/configs/real/ti_mmwave_tbv.yaml --quiet --seeds 1,2 --out " + dir +
-                              "/verifier.yaml",
-                          log);
+  const int rc = rslamCli(
+      "train loops " + kSrc + "/configs/real/ti_mmwave_tbv.yaml --quiet --seeds 1,2 --out " + dir + "/verifier.yaml",
+      log);
   EXPECT_NE(rc, 0);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

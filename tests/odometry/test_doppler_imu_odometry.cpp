@@ -69,8 +69,8 @@ RadarCloud makeScan(const Truth& truth, const Rig& rig, double t, std::mt19937_6
   const Eigen::Vector3d v_base(truth.speed_mps, 0, 0), w_base(0, 0, truth.yawRate(t));
   const Eigen::Vector3d v_sensor =
       rig.T_base_radar.linear().transpose() * (v_base + w_base.cross(rig.T_base_radar.translation()));
-  std::uniform_real_distribution<double> az(-50 * kDeg, 50 * kDeg), el(-20 * kDeg, 20 * kDeg), range(2, 60),
-      u01(0, 1), wild(-10, 10);
+  std::uniform_real_distribution<double> az(-50 * kDeg, 50 * kDeg), el(-20 * kDeg, 20 * kDeg), range(2, 60), u01(0, 1),
+      wild(-10, 10);
   std::normal_distribution<double> noise(0.0, 0.02);
   RadarCloud c;
   c.stamp_ns = secondsToNs(t);
@@ -138,7 +138,8 @@ void drive(const Scenario& sc, const Params& params, DriveRun& run) {
     const double t = 0.005 * k;
     if (t > sc.duration_s + 0.05) break;
     if (t < sc.imu_start_s || (t >= sc.imu_gap_begin_s && t < sc.imu_gap_end_s)) continue;
-    msgs.emplace_back(DopplerImuOdometry::kImuIn, makeMessage(secondsToNs(t), makeImu(truth, rig, t, sc.imu_orientation)));
+    msgs.emplace_back(DopplerImuOdometry::kImuIn,
+                      makeMessage(secondsToNs(t), makeImu(truth, rig, t, sc.imu_orientation)));
   }
   std::stable_sort(msgs.begin(), msgs.end(),
                    [](const auto& a, const auto& b) { return a.second.stamp_ns < b.second.stamp_ns; });
@@ -304,8 +305,7 @@ TEST(DopplerImuOdometry, DegradedScanHoldsVelocity) {
   EXPECT_LT(maxPositionError(ps, run.scan_times_s), 0.05);
   // Degraded scans give neither an inlier cloud nor a keyframe.
   EXPECT_EQ(run.out.by_port[DopplerImuOdometry::kInliersOut].size(), ps.size() - 1);
-  for (const auto& m : run.out.by_port[DopplerImuOdometry::kKeyframeOut])
-    EXPECT_NE(m.stamp_ns, ps[20].stamp_ns);
+  for (const auto& m : run.out.by_port[DopplerImuOdometry::kKeyframeOut]) EXPECT_NE(m.stamp_ns, ps[20].stamp_ns);
 }
 
 TEST(DopplerImuOdometry, ScansBeforeAnyImu) {
@@ -369,7 +369,8 @@ TEST(DopplerImuOdometry, OppositeDopplerConvention) {
     msgs.emplace_back(DopplerImuOdometry::kRadarIn, makeMessage(secondsToNs(t), std::move(c)));
   }
   for (int k = 0; 0.005 * k <= sc.duration_s + 0.05; ++k)
-    msgs.emplace_back(DopplerImuOdometry::kImuIn, makeMessage(secondsToNs(0.005 * k), makeImu(truth, rig, 0.005 * k, true)));
+    msgs.emplace_back(DopplerImuOdometry::kImuIn,
+                      makeMessage(secondsToNs(0.005 * k), makeImu(truth, rig, 0.005 * k, true)));
   std::stable_sort(msgs.begin(), msgs.end(),
                    [](const auto& a, const auto& b) { return a.second.stamp_ns < b.second.stamp_ns; });
   for (const auto& [port, msg] : msgs) node.process(port, msg, out);

@@ -110,13 +110,13 @@ TEST(EgoVelocity, TooFewPoints) {
   RadarCloud c;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < 20; ++i) {
-    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), -1.f, 5.f);           // weak
-    c.push_back(Eigen::Vector3f(-10.f, 1.f, 0.f), -1.f, 20.f);         // behind
-    c.push_back(Eigen::Vector3f(0.5f, 0.f, 0.f), -1.f, 20.f);          // closer than 1 m
-    c.push_back(Eigen::Vector3f(nan, 0.f, 0.f), -1.f, 20.f);           // NaN point
-    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), nan, 20.f);           // NaN Doppler
-    c.push_back(Eigen::Vector3f(10.f, 0.f, 10.f), -1.f, 20.f);         // 45° elevation
-    c.push_back(Eigen::Vector3f(10.f, 20.f, 0.f), -1.f, nan);          // NaN power, 63° azimuth
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), -1.f, 5.f);    // weak
+    c.push_back(Eigen::Vector3f(-10.f, 1.f, 0.f), -1.f, 20.f);  // behind
+    c.push_back(Eigen::Vector3f(0.5f, 0.f, 0.f), -1.f, 20.f);   // closer than 1 m
+    c.push_back(Eigen::Vector3f(nan, 0.f, 0.f), -1.f, 20.f);    // NaN point
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 0.f), nan, 20.f);    // NaN Doppler
+    c.push_back(Eigen::Vector3f(10.f, 0.f, 10.f), -1.f, 20.f);  // 45° elevation
+    c.push_back(Eigen::Vector3f(10.f, 20.f, 0.f), -1.f, nan);   // NaN power, 63° azimuth
   }
   r = estimateEgoVelocity(c, EgoVelocityOptions{});
   EXPECT_EQ(r.status, EgoVelocityStatus::TooFewPoints);

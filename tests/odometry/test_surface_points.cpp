@@ -134,7 +134,7 @@ TEST(SurfacePoints, InvalidOptionsThrow) {
   SurfacePointOptions o;
   o.radius_m = 0.0;
   EXPECT_THROW(computeSurfacePoints3d({}, {}, Eigen::Vector3d::Zero(), o), std::invalid_argument);
-  EXPECT_THROW(computeSurfacePoints3d({Eigen::Vector3d::Zero()}, {1.0, 2.0}, Eigen::Vector3d::Zero(),
-                                      SurfacePointOptions{}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      computeSurfacePoints3d({Eigen::Vector3d::Zero()}, {1.0, 2.0}, Eigen::Vector3d::Zero(), SurfacePointOptions{}),
+      std::invalid_argument);
 }

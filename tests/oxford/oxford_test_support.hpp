@@ -16,7 +16,7 @@
 
 namespace rslam::oxford::test {
 
-using rslam::kPi;  // rslam/geometry.hpp
+using rslam::kPi;                                     // rslam/geometry.hpp
 constexpr StampNs kStart_ns = 1547131046353776000LL;  // an Oxford-like µs epoch stamp
 constexpr StampNs kPeriod_ns = 250000000LL;           // 4 Hz
 
@@ -49,7 +49,8 @@ inline PolarScan syntheticScan(int k, int rows = 400, int bins = 200, bool on_gr
 inline Eigen::Isometry3d truePose(int k) {
   const double t = 0.25 * k;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(0.3 * t, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.02 * std::sin(t), Eigen::Vector3d::UnitY()) *
+  T.linear() = (Eigen::AngleAxisd(0.3 * t, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(0.02 * std::sin(t), Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(0.01 * std::cos(2 * t), Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   T.translation() = Eigen::Vector3d(5.0 * std::sin(0.3 * t), 5.0 * (1.0 - std::cos(0.3 * t)), 0.1 * std::sin(t));

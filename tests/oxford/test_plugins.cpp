@@ -39,8 +39,7 @@ TEST(OxfordPlugins, SourceLoadsThroughTheRegistryAndStreams) {
   rslam::testing::TestContext ctx;
   source->configure(p, ctx);
   rslam::testing::RecordingEmitter out;
-  while (source->next(out)) {
-  }
+  while (source->next(out)) {}
   EXPECT_EQ(out.by_port[0].size(), 5u);
   EXPECT_EQ(out.by_port[1].size(), 5u);
   EXPECT_EQ(ctx.counter("scans"), 5.0);
@@ -81,8 +80,10 @@ TEST(OxfordPlugins, APipelineReadsAFolderAndWritesAnIdenticalCopy) {
     EXPECT_EQ(sa.azimuth_rad, sb.azimuth_rad);
     EXPECT_EQ(sa.azimuth_stamp_ns, sb.azimuth_stamp_ns);
   }
-  const auto ga = readRadarOdometryCsv((dir / "data" / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
-  const auto gb = readRadarOdometryCsv((dir / "copy" / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
+  const auto ga =
+      readRadarOdometryCsv((dir / "data" / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
+  const auto gb =
+      readRadarOdometryCsv((dir / "copy" / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
   ASSERT_EQ(ga.size(), gb.size());
   for (std::size_t k = 0; k < ga.size(); ++k) EXPECT_LT(poseError(ga[k].T_world_base, gb[k].T_world_base), 1e-12);
 }

@@ -252,7 +252,7 @@ TEST(FolderWriter, WritesTheDatasetLayoutWithGroundTruthAtTheScanStamps) {
   }
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(w.write(syntheticScan(k, 16, 8)));
   EXPECT_FALSE(w.write(syntheticScan(3, 16, 8)));  // same µs stamp: not written
-  std::reverse(gt.begin(), gt.end());               // any order
+  std::reverse(gt.begin(), gt.end());              // any order
   const auto s = w.finish(gt);
   EXPECT_EQ(s.scans, 4u);
   EXPECT_EQ(s.ground_truth_poses, 3u);
@@ -262,7 +262,8 @@ TEST(FolderWriter, WritesTheDatasetLayoutWithGroundTruthAtTheScanStamps) {
   const auto ts = readTimestampsFile((dir / "radar.timestamps").string());
   ASSERT_EQ(ts.size(), 4u);
   EXPECT_EQ(ts[1].stamp_us, toMicroseconds(kStart_ns + kPeriod_ns));
-  const auto back = readRadarOdometryCsv((dir / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
+  const auto back =
+      readRadarOdometryCsv((dir / "gt" / "radar_odometry.csv").string(), GroundTruthAxes::ForwardRightDown);
   ASSERT_EQ(back.size(), 3u);
   EXPECT_NEAR(back[2].T_world_base.translation().x(), 0.5, 1e-12);  // 0.25 s → 0.25 m per scan
   EXPECT_TRUE(std::filesystem::exists(dir / "gt" / "ground_truth.tum"));

@@ -22,7 +22,8 @@ TEST(OxfordSimEndToEnd, SimSpinningWritesAFolderThatTheOxfordConfigRunsOn) {
   const fs::path dir = fs::path(::testing::TempDir()) / "rslam_oxford_sim_e2e";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string sim = "sim small --out " + (dir / "sim").string() + " --spinning --seed 3 --quiet --set duration_s=30";
+  const std::string sim =
+      "sim small --out " + (dir / "sim").string() + " --spinning --seed 3 --quiet --set duration_s=30";
   ASSERT_EQ(rslamCli(sim, (dir / "sim.log").string()), 0) << "rslam " << sim << "; see " << (dir / "sim.log");
   const fs::path oxford = dir / "sim" / "oxford";
   EXPECT_TRUE(fs::exists(dir / "sim" / "small.bag"));  // the bag output is unchanged
@@ -33,8 +34,9 @@ TEST(OxfordSimEndToEnd, SimSpinningWritesAFolderThatTheOxfordConfigRunsOn) {
   for (const auto& e : fs::directory_iterator(oxford / "radar")) pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, 120u);  // 30 s at 4 Hz
 
-  const std::string run = "run " + std::string(RSLAM_SOURCE_DIR) + "/configs/spinning/oxford.yaml --set nodes.data.params.folder=" +
-                          oxford.string() + " --out " + (dir / "run").string() + " --quiet --no-plot";
+  const std::string run = "run " + std::string(RSLAM_SOURCE_DIR) +
+                          "/configs/spinning/oxford.yaml --set nodes.data.params.folder=" + oxford.string() +
+                          " --out " + (dir / "run").string() + " --quiet --no-plot";
   ASSERT_EQ(rslamCli(run, (dir / "run.log").string()), 0) << "rslam " << run << "; see " << (dir / "run.log");
   const YAML::Node m = YAML::LoadFile((dir / "run" / "metrics.json").string());
   EXPECT_EQ(m["status"].as<std::string>(), "ok");

@@ -81,8 +81,9 @@ std::string errorOf(const Params& p) {
 
 TEST(OxfordSource, SchemaDeclaresEveryParameterAndThePorts) {
   const ParamSchema s = OxfordPolarSource::schema();
-  for (const char* key : {"folder", "range_resolution_m", "encoder_size", "counter_clockwise", "start_s", "end_s",
-                          "max_scans", "max_invalid_row_fraction", "ground_truth", "read_ground_truth", "ground_truth_axes"}) {
+  for (const char* key :
+       {"folder", "range_resolution_m", "encoder_size", "counter_clockwise", "start_s", "end_s", "max_scans",
+        "max_invalid_row_fraction", "ground_truth", "read_ground_truth", "ground_truth_axes"}) {
     const ParamSpec* p = s.find(key);
     ASSERT_NE(p, nullptr) << key;
     EXPECT_FALSE(p->description.empty()) << key;
@@ -194,8 +195,8 @@ TEST(OxfordSource, CounterClockwiseFlipsTheAzimuths) {
   const PolarScan& sa = *a.messages[0].second.get<PolarScan>();
   const PolarScan& sb = *b.messages[0].second.get<PolarScan>();
   for (int r = 1; r < 400; r += 37)
-    EXPECT_NEAR(angleDiff(sa.azimuth_rad[static_cast<std::size_t>(r)], -sb.azimuth_rad[static_cast<std::size_t>(r)]), 0.0,
-                1e-12);
+    EXPECT_NEAR(angleDiff(sa.azimuth_rad[static_cast<std::size_t>(r)], -sb.azimuth_rad[static_cast<std::size_t>(r)]),
+                0.0, 1e-12);
 }
 
 // ---- bad input ------------------------------------------------------------------------------
@@ -248,8 +249,7 @@ TEST(OxfordSourceBadInput, WrongWidthNamesTheFileAndBothWidths) {
   OrderedEmitter out;
   std::string msg;
   try {
-    while (src.next(out)) {
-    }
+    while (src.next(out)) {}
   } catch (const std::runtime_error& e) {
     msg = e.what();
   }
@@ -271,7 +271,8 @@ TEST(OxfordSourceBadInput, ImagesTooNarrowNotPngOrNotGrayscaleAreErrorsNamingThe
   std::ofstream(png, std::ios::trunc) << "\x89PNG\r\n\x1a\n truncated";
   EXPECT_NE(errorOf(paramsFor(dir)).find("'" + png + "': PNG decoding failed"), std::string::npos);
   cv::imwrite(png, cv::Mat(4, 20, CV_8UC3, cv::Scalar(1, 2, 3)));
-  EXPECT_NE(errorOf(paramsFor(dir)).find("expected an 8-bit grayscale PNG (Oxford polar layout), found 3 channel(s) of 8-bit"),
+  EXPECT_NE(errorOf(paramsFor(dir))
+                .find("expected an 8-bit grayscale PNG (Oxford polar layout), found 3 channel(s) of 8-bit"),
             std::string::npos)
       << errorOf(paramsFor(dir));
   cv::imwrite(png, cv::Mat(4, 20, CV_16UC1, cv::Scalar(300)));
@@ -304,7 +305,7 @@ TEST(OxfordSourceBadInput, InvalidRowsAreDroppedAndCountedAndAllInvalidScansSkip
   EXPECT_EQ(s1->power.size(), 395u * 50u);
   const PolarScan ref = syntheticScan(1, 400, 50);
   EXPECT_EQ(s1->azimuth_stamp_ns[10], ref.azimuth_stamp_ns[15]);  // the rows after the gap moved up
-  EXPECT_EQ(r.ground_truth, 3u);  // ground truth of the skipped scan still in order
+  EXPECT_EQ(r.ground_truth, 3u);                                  // ground truth of the skipped scan still in order
 }
 
 TEST(OxfordSourceBadInput, EncoderBeyondAFullTurnNamesTheFileAndRow) {
@@ -392,7 +393,8 @@ TEST(OxfordSourceBadInput, UnsortedAndDuplicateStampsAreSortedAndDroppedAndCount
   EXPECT_EQ(ctx.counter("dropped_flagged_invalid"), 1.0);
   EXPECT_EQ(ctx.counter("listed_but_missing"), 1.0);
   bool warned = false;
-  for (const auto& l : ctx.logs) warned = warned || l.find("radar.timestamps is not in increasing order") != std::string::npos;
+  for (const auto& l : ctx.logs)
+    warned = warned || l.find("radar.timestamps is not in increasing order") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

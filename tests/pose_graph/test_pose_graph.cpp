@@ -77,8 +77,8 @@ TEST(PoseGraph, LoopConstraintRecoversANoisySquareLoop) {
   const auto s = pose_graph::optimize(g, o);
   ASSERT_TRUE(s.usable) << s.message;
   const double after = positionRmse(g, truth);
-  EXPECT_GT(before, 1.0);            // the heading bias makes the odometry drift by metres
-  EXPECT_LT(after, 0.25 * before);   // one true loop removes most of it
+  EXPECT_GT(before, 1.0);           // the heading bias makes the odometry drift by metres
+  EXPECT_LT(after, 0.25 * before);  // one true loop removes most of it
   EXPECT_LT(s.final_cost, s.initial_cost);
 }
 

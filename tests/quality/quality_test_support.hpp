@@ -23,8 +23,8 @@ struct Segment {
 // A room-like world: an outer 40 × 24 m box, slanted inner walls (so no direction is
 // unobservable) and a few posts. Heights 0–3 m.
 inline std::vector<Segment> worldWalls() {
-  return {{{-20, -12}, {20, -12}}, {{20, -12}, {20, 12}},  {{20, 12}, {-20, 12}},  {{-20, 12}, {-20, -12}},
-          {{-8, -6}, {0, 2}},      {{4, -10}, {10, -3}},   {{6, 5}, {14, 9}},      {{-15, 4}, {-9, 9}}};
+  return {{{-20, -12}, {20, -12}}, {{20, -12}, {20, 12}}, {{20, 12}, {-20, 12}}, {{-20, 12}, {-20, -12}},
+          {{-8, -6}, {0, 2}},      {{4, -10}, {10, -3}},  {{6, 5}, {14, 9}},     {{-15, 4}, {-9, 9}}};
 }
 inline std::vector<Eigen::Vector2d> worldPosts() {
   return {{-4, -8}, {2, 6}, {12, -7}, {-12, -2}, {8, 0}, {-2, 9}, {15, 2}, {-17, 7}};
@@ -79,8 +79,9 @@ inline std::vector<SurfacePoint> surfacePoints(const RadarCloud& cloud, double v
   std::map<std::tuple<int, int, int>, std::pair<Eigen::Vector3d, int>> voxels;
   for (const auto& pf : cloud.xyz_m) {
     const Eigen::Vector3d p = pf.cast<double>();
-    auto key = std::make_tuple(static_cast<int>(std::floor(p.x() / voxel_m)), static_cast<int>(std::floor(p.y() / voxel_m)),
-                               static_cast<int>(std::floor(p.z() / voxel_m)));
+    auto key =
+        std::make_tuple(static_cast<int>(std::floor(p.x() / voxel_m)), static_cast<int>(std::floor(p.y() / voxel_m)),
+                        static_cast<int>(std::floor(p.z() / voxel_m)));
     // Eigen vectors are not zero-initialised: insert an explicit zero sum.
     auto& v = voxels.try_emplace(key, Eigen::Vector3d::Zero(), 0).first->second;
     v.first += p;

@@ -41,10 +41,10 @@ TEST(CfearQuality, HandMadeCorrespondences) {
   EXPECT_EQ(q.measureNames(), (std::vector<std::string>{"C_f", "C_o", "C_a"}));
   AlignmentInput src, tgt;
   tgt.surface_points = {sp({0, 0, 0}, {1, 0, 0}), sp({10, 0, 0}, {0, 1, 0}), sp({20, 0, 0}, {0, 1, 0})};
-  src.surface_points = {sp({0.1, 0.5, 0}, {1, 0, 0}),     // r = 0.1 along the target normal
-                        sp({11.0, 0, 0}, {0, 1, 0}),      // in-plane offset: r = 0
-                        sp({20, 1.0, 0}, {0, 1, 0}),      // r = 1.0: Huber linear part
-                        sp({40, 0, 0}, {1, 0, 0})};       // nothing within 2 m
+  src.surface_points = {sp({0.1, 0.5, 0}, {1, 0, 0}),  // r = 0.1 along the target normal
+                        sp({11.0, 0, 0}, {0, 1, 0}),   // in-plane offset: r = 0
+                        sp({20, 1.0, 0}, {0, 1, 0}),   // r = 1.0: Huber linear part
+                        sp({40, 0, 0}, {1, 0, 0})};    // nothing within 2 m
   auto m = q.evaluate(src, tgt, Eigen::Isometry3d::Identity());
   EXPECT_TRUE(m.valid);
   EXPECT_DOUBLE_EQ(m.values.at("C_o"), 3.0);
@@ -66,8 +66,9 @@ TEST(CfearQuality, HandMadeCorrespondences) {
   AlignmentInput flipped;
   flipped.surface_points = {sp({0.2, 0, 0}, {-1, 0, 0})};
   EXPECT_EQ(q.evaluate(flipped, one, Eigen::Isometry3d::Identity()).values.at("C_o"), 0.0);
-  EXPECT_EQ(configured({{"normal_ignore_sign", true}}).evaluate(flipped, one, Eigen::Isometry3d::Identity()).values.at("C_o"),
-            1.0);
+  EXPECT_EQ(
+      configured({{"normal_ignore_sign", true}}).evaluate(flipped, one, Eigen::Isometry3d::Identity()).values.at("C_o"),
+      1.0);
 }
 
 TEST(CfearQuality, MeasuresMoveTheRightWayWithMisalignment) {
@@ -77,7 +78,8 @@ TEST(CfearQuality, MeasuresMoveTheRightWayWithMisalignment) {
   const CfearQuality q = configured();
   std::vector<double> cf, co;
   for (double shift_m : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0}) {
-    const auto m = q.evaluate(pair.source, pair.target, pair.T_target_source * planarPose(shift_m, -shift_m, 0.02 * shift_m));
+    const auto m =
+        q.evaluate(pair.source, pair.target, pair.T_target_source * planarPose(shift_m, -shift_m, 0.02 * shift_m));
     EXPECT_TRUE(std::isfinite(m.values.at("C_f")));
     cf.push_back(m.values.at("C_f"));
     co.push_back(m.values.at("C_o"));
@@ -99,7 +101,8 @@ TEST(CfearQuality, DegenerateInputIsInvalidAndFinite) {
   const CfearQuality q = configured();
   AlignmentInput empty, one;
   one.surface_points = {sp({0, 0, 0}, {1, 0, 0})};
-  for (const auto& [s, t] : {std::pair<AlignmentInput*, AlignmentInput*>{&empty, &one}, {&one, &empty}, {&empty, &empty}}) {
+  for (const auto& [s, t] :
+       {std::pair<AlignmentInput*, AlignmentInput*>{&empty, &one}, {&one, &empty}, {&empty, &empty}}) {
     const auto m = q.evaluate(*s, *t, Eigen::Isometry3d::Identity());
     EXPECT_FALSE(m.valid);
     EXPECT_EQ(m.values.at("C_f"), 0.0);

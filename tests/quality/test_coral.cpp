@@ -165,8 +165,10 @@ QualityMeasures bruteForceCoral(const RadarCloud& source, const RadarCloud& targ
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if ((pts[k] - pts[i]).squaredNorm() >= o.radius_m * o.radius_m) continue;
       joint.push_back(pts[k]);
-      if (from_target[k] == from_target[i]) own.push_back(pts[k]);
-      else ++other;
+      if (from_target[k] == from_target[i])
+        own.push_back(pts[k]);
+      else
+        ++other;
     }
     if (static_cast<int>(own.size()) < o.min_points || other < o.min_other_neighbours) continue;
     auto toMatrix = [&](const std::vector<Eigen::VectorXd>& v) {
@@ -179,7 +181,8 @@ QualityMeasures bruteForceCoral(const RadarCloud& source, const RadarCloud& targ
     ++valid;
   }
   QualityMeasures m;
-  m.values = {{"H_j", valid ? hj / valid : 0.0}, {"H_s", valid ? hs / valid : 0.0},
+  m.values = {{"H_j", valid ? hj / valid : 0.0},
+              {"H_s", valid ? hs / valid : 0.0},
               {"H_o", static_cast<double>(valid) / static_cast<double>(pts.size())}};
   return m;
 }
@@ -197,8 +200,10 @@ TEST(Coral, MatchesBruteForceDefinition) {
         CoralOptions o;
         o.dimension = dim;
         o.radius_m = radius;
-        const auto fast = evaluateCoral(pair.source.cloud.get(), target.get(), pair.T_target_source * planarPose(0.2, 0.1, 0.01), o);
-        const auto ref = bruteForceCoral(*pair.source.cloud, *target, pair.T_target_source * planarPose(0.2, 0.1, 0.01), o);
+        const auto fast =
+            evaluateCoral(pair.source.cloud.get(), target.get(), pair.T_target_source * planarPose(0.2, 0.1, 0.01), o);
+        const auto ref =
+            bruteForceCoral(*pair.source.cloud, *target, pair.T_target_source * planarPose(0.2, 0.1, 0.01), o);
         for (const auto& name : coralMeasureNames())
           EXPECT_NEAR(fast.values.at(name), ref.values.at(name), 1e-9) << name << " dim " << dim << " r " << radius;
       }

@@ -96,8 +96,9 @@ TEST(TrainingSamples, CsvHasHeaderAndOneRowPerSample) {
   std::istringstream is(os.str());
   std::string header;
   std::getline(is, header);
-  EXPECT_EQ(header, "tx,ty,yaw,label,source_id,target_id,perturbation,perturbation_translation_m,"
-                    "perturbation_rotation_deg,valid");
+  EXPECT_EQ(header,
+            "tx,ty,yaw,label,source_id,target_id,perturbation,perturbation_translation_m,"
+            "perturbation_rotation_deg,valid");
   std::size_t rows = 0;
   std::string line, last;
   while (std::getline(is, line)) {
@@ -124,8 +125,7 @@ TEST(TrainingSamples, RealMeasuresSeparateAlignedFromLargePerturbation) {
     in.surface_points = rslam::quality::testing::surfacePoints(*in.cloud);
     kfs.push_back({k, T, in});
   }
-  const auto set = generateAlignmentSamples(
-      kfs, {std::make_shared<CoralQuality>(), std::make_shared<CfearQuality>()});
+  const auto set = generateAlignmentSamples(kfs, {std::make_shared<CoralQuality>(), std::make_shared<CfearQuality>()});
   ASSERT_EQ(set.feature_names, (std::vector<std::string>{"H_j", "H_s", "H_o", "C_f", "C_o", "C_a"}));
   ASSERT_EQ(set.samples.size(), 26u);
   for (std::size_t p = 0; p < 2; ++p) {

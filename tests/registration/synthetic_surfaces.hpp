@@ -49,8 +49,8 @@ inline std::vector<Segment2> streetScene2d() {
 // σ_along² along and σ_across² across, z = 0.
 inline std::vector<SurfacePoint> sampleSurfaces2d(const std::vector<Segment2>& segments,
                                                   const Eigen::Isometry3d& T_world_sensor, double spacing_m,
-                                                  double along_offset_m, std::uint32_t seed,
-                                                  double max_range_m = 1e9, double along_jitter_m = 0.0) {
+                                                  double along_offset_m, std::uint32_t seed, double max_range_m = 1e9,
+                                                  double along_jitter_m = 0.0) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> count(8, 40);
   std::uniform_real_distribution<double> jitter(-along_jitter_m, along_jitter_m);
@@ -90,22 +90,23 @@ struct Plane3 {
 inline std::vector<Plane3> streetScene3d() {
   std::vector<Plane3> p;
   auto add = [&](Eigen::Vector3d o, Eigen::Vector3d u, Eigen::Vector3d v) { p.push_back({o, u, v}); };
-  add({-20, -14, -1.5}, {42, 0, 0}, {0, 30, 0});                   // ground
-  add({-20, -14, -1.5}, {42, 0, 0}, {0, 0, 8});                    // wall y=-14
-  add({22, -14, -1.5}, {0, 26, 4}, {0, 0, 8});                     // skewed wall
-  add({-20, 16, -1.5}, {0, -30, 0}, {0, 0, 6});                    // wall x=-20
-  add({-6, 2, -1.5}, {8, 3, 0}, {0, 0, 5});                        // oblique front
-  add({4, -8, -1.5}, {6, 0, 2.0}, {0, 5, 0});                      // ramp
-  add({-12, -8, -1.5}, {3, 0, 0}, {0, 0, 3});                      // box faces
+  add({-20, -14, -1.5}, {42, 0, 0}, {0, 30, 0});  // ground
+  add({-20, -14, -1.5}, {42, 0, 0}, {0, 0, 8});   // wall y=-14
+  add({22, -14, -1.5}, {0, 26, 4}, {0, 0, 8});    // skewed wall
+  add({-20, 16, -1.5}, {0, -30, 0}, {0, 0, 6});   // wall x=-20
+  add({-6, 2, -1.5}, {8, 3, 0}, {0, 0, 5});       // oblique front
+  add({4, -8, -1.5}, {6, 0, 2.0}, {0, 5, 0});     // ramp
+  add({-12, -8, -1.5}, {3, 0, 0}, {0, 0, 3});     // box faces
   add({-9, -8, -1.5}, {0, 3, 0}, {0, 0, 3});
-  add({-12, -5, 1.5}, {3, 0, 0}, {0, -3, 0});                      // box top
+  add({-12, -5, 1.5}, {3, 0, 0}, {0, -3, 0});  // box top
   add({10, 6, -1.5}, {0, 4, 0}, {0, 0, 2.5});
   add({10, 6, -1.5}, {-4, 0, 0}, {0, 0, 2.5});
   return p;
 }
 
-inline std::vector<SurfacePoint> sampleSurfaces3d(const std::vector<Plane3>& planes, const Eigen::Isometry3d& T_world_sensor,
-                                                  double spacing_m, double offset_m, std::uint32_t seed) {
+inline std::vector<SurfacePoint> sampleSurfaces3d(const std::vector<Plane3>& planes,
+                                                  const Eigen::Isometry3d& T_world_sensor, double spacing_m,
+                                                  double offset_m, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> count(8, 40);
   const Eigen::Isometry3d T_sensor_world = T_world_sensor.inverse();

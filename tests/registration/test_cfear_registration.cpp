@@ -108,13 +108,11 @@ TEST_P(Cost2d, RecoversKnownTransformFromPerturbedStart) {
   EXPECT_GT(minEigenvalue(Hp), 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCosts, Cost2d,
-                         ::testing::Values(Cost::PointToPoint, Cost::PointToLine, Cost::PointToDistribution),
-                         [](const auto& info) {
-                           return std::string(info.param == Cost::PointToPoint  ? "p2p"
-                                              : info.param == Cost::PointToLine ? "p2l"
-                                                                                : "p2d");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllCosts, Cost2d, ::testing::Values(Cost::PointToPoint, Cost::PointToLine, Cost::PointToDistribution),
+    [](const auto& info) {
+      return std::string(info.param == Cost::PointToPoint ? "p2p" : info.param == Cost::PointToLine ? "p2l" : "p2d");
+    });
 
 class Cost3d : public ::testing::TestWithParam<Cost> {};
 
@@ -132,13 +130,11 @@ TEST_P(Cost3d, RecoversKnownSixDofTransform) {
   EXPECT_GT(minEigenvalue(H), 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCosts, Cost3d,
-                         ::testing::Values(Cost::PointToPoint, Cost::PointToLine, Cost::PointToDistribution),
-                         [](const auto& info) {
-                           return std::string(info.param == Cost::PointToPoint  ? "p2p"
-                                              : info.param == Cost::PointToLine ? "p2l"
-                                                                                : "p2d");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllCosts, Cost3d, ::testing::Values(Cost::PointToPoint, Cost::PointToLine, Cost::PointToDistribution),
+    [](const auto& info) {
+      return std::string(info.param == Cost::PointToPoint ? "p2p" : info.param == Cost::PointToLine ? "p2l" : "p2d");
+    });
 
 // Both views sample the lines at random spots (±0.4 m): no cost is exact any more, all must
 // still land close (p2p and p2d average the along-line disagreement out).
@@ -180,9 +176,9 @@ TEST(CfearRegistration, NoCorrespondencesReturnsGuessNotConverged) {
       EXPECT_TRUE(allFinite(r.result));
       EXPECT_EQ(r.stop_reason, "no_correspondences");
       // Empty sets on either side.
-      for (const auto& [src, tgt] : {std::pair{std::vector<SurfacePoint>{}, p.target},
-                                     std::pair{p.source, std::vector<SurfacePoint>{}},
-                                     std::pair{std::vector<SurfacePoint>{}, std::vector<SurfacePoint>{}}}) {
+      for (const auto& [src, tgt] :
+           {std::pair{std::vector<SurfacePoint>{}, p.target}, std::pair{p.source, std::vector<SurfacePoint>{}},
+            std::pair{std::vector<SurfacePoint>{}, std::vector<SurfacePoint>{}}}) {
         const auto e = reg.align(src, tgt, kTrue2d);
         EXPECT_FALSE(e.result.converged);
         EXPECT_EQ(e.result.correspondences, 0);

@@ -22,7 +22,9 @@ namespace {
 std::vector<Segment2> corridor2d() { return {{{-30, -2}, {30, -2}}, {{-30, 2}, {30, 2}}}; }
 
 // A closed 20 m × 14 m room.
-std::vector<Segment2> room2d() { return {{{-10, -7}, {10, -7}}, {{10, -7}, {10, 7}}, {{10, 7}, {-10, 7}}, {{-10, 7}, {-10, -7}}}; }
+std::vector<Segment2> room2d() {
+  return {{{-10, -7}, {10, -7}}, {{10, -7}, {10, 7}}, {{10, 7}, {-10, 7}}, {{-10, 7}, {-10, -7}}};
+}
 
 // A 4 m × 4 m tunnel 60 m long: floor, roof and both walls.
 std::vector<Plane3> tunnel3d() {
@@ -50,7 +52,9 @@ RegistrationOptions options(int dof, Cost cost, bool remap = true) {
 std::string costName(Cost c) { return c == Cost::PointToPoint ? "p2p" : c == Cost::PointToLine ? "p2l" : "p2d"; }
 
 // The component of T_a⁻¹·T_b along the world x axis (the corridor's), in metres.
-double alongAxis(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return b.translation().x() - a.translation().x(); }
+double alongAxis(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return b.translation().x() - a.translation().x();
+}
 
 const Eigen::Isometry3d kTrue2d = pose2(1.0, 0.3, 2.0);
 const Eigen::Isometry3d kTrue3d = pose3(1.0, 0.3, 0.1, 1.0, -1.0, 2.0);
@@ -120,7 +124,8 @@ TEST_P(Corridor, RoomReportsNothingUnobservableAndRecoversTheTruth) {
     const auto scene = room2d();
     const auto target = sampleSurfaces2d(scene, Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
     const auto source = sampleSurfaces2d(scene, kTrue2d, 1.0, GetParam() == Cost::PointToLine ? 0.35 : 0.0, 2);
-    const auto r = CfearRegistration(options(2, GetParam())).align(source, target, kTrue2d * pose2(0.3, 0.15, 1.0)).result;
+    const auto r =
+        CfearRegistration(options(2, GetParam())).align(source, target, kTrue2d * pose2(0.3, 0.15, 1.0)).result;
     ASSERT_TRUE(r.converged);
     EXPECT_TRUE(r.conditioning.analysed);
     EXPECT_FALSE(r.conditioning.degenerate());
@@ -132,7 +137,9 @@ TEST_P(Corridor, RoomReportsNothingUnobservableAndRecoversTheTruth) {
     const auto scene = room3d();
     const auto target = sampleSurfaces3d(scene, Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
     const auto source = sampleSurfaces3d(scene, kTrue3d, 1.0, GetParam() == Cost::PointToLine ? 0.35 : 0.0, 2);
-    const auto r = CfearRegistration(options(3, GetParam())).align(source, target, kTrue3d * pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0)).result;
+    const auto r = CfearRegistration(options(3, GetParam()))
+                       .align(source, target, kTrue3d * pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0))
+                       .result;
     ASSERT_TRUE(r.converged);
     EXPECT_TRUE(r.conditioning.analysed);
     EXPECT_FALSE(r.conditioning.degenerate()) << r.conditioning.translation_eigenvalues.transpose() << " / "
@@ -240,8 +247,8 @@ TEST(Degeneracy, MotionPriorHoldsTheUnobservedAxisAndYieldsToTheData) {
     const Eigen::Isometry3d guess = truth * (planar ? kOffset2d : kOffset3d);
     const auto corridor_target = planar ? sampleSurfaces2d(corridor2d(), Eigen::Isometry3d::Identity(), 1.5, 0.0, 1)
                                         : sampleSurfaces3d(tunnel3d(), Eigen::Isometry3d::Identity(), 1.5, 0.0, 1);
-    const auto corridor_source = planar ? sampleSurfaces2d(corridor2d(), truth, 1.5, 0.0, 2)
-                                        : sampleSurfaces3d(tunnel3d(), truth, 1.5, 0.0, 2);
+    const auto corridor_source =
+        planar ? sampleSurfaces2d(corridor2d(), truth, 1.5, 0.0, 2) : sampleSurfaces3d(tunnel3d(), truth, 1.5, 0.0, 2);
     MotionPrior prior;
     prior.T_common_source = guess;
     // Strong along the prior's x (≈ the axis: σ_prior = σ_data / 100), nothing elsewhere.
@@ -259,9 +266,10 @@ TEST(Degeneracy, MotionPriorHoldsTheUnobservedAxisAndYieldsToTheData) {
 
     const auto room_target = planar ? sampleSurfaces2d(room2d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1)
                                     : sampleSurfaces3d(room3d(), Eigen::Isometry3d::Identity(), 1.0, 0.0, 1);
-    const auto room_source = planar ? sampleSurfaces2d(room2d(), truth, 1.0, 0.0, 2)
-                                    : sampleSurfaces3d(room3d(), truth, 1.0, 0.0, 2);
-    const Eigen::Isometry3d room_guess = truth * (planar ? pose2(0.3, 0.15, 1.0) : pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0));
+    const auto room_source =
+        planar ? sampleSurfaces2d(room2d(), truth, 1.0, 0.0, 2) : sampleSurfaces3d(room3d(), truth, 1.0, 0.0, 2);
+    const Eigen::Isometry3d room_guess =
+        truth * (planar ? pose2(0.3, 0.15, 1.0) : pose3(0.3, 0.15, 0.1, 0.5, 0.5, 1.0));
     prior.T_common_source = room_guess;
     prior.sqrt_information.diagonal() << 0.3, 0.3, 0.3, 1.0 / (5.0 * kDeg), 1.0 / (5.0 * kDeg), 1.0 / (5.0 * kDeg);
     const auto room = reg.alignToTargets(room_source, {reg.prepareTarget(room_target)}, room_guess, &prior).result;
@@ -310,8 +318,9 @@ TEST(Degeneracy, CoupledAnalysisFindsTheTurnAboutACurvingCorridorsCentre) {
   o.degeneracy.coupled = true;
   const auto coupled = CfearRegistration(o).align(source, target, Eigen::Isometry3d::Identity()).result;
   ASSERT_TRUE(blocks.conditioning.analysed && coupled.conditioning.analysed);
-  EXPECT_FALSE(blocks.conditioning.degenerate()) << "translation " << blocks.conditioning.translation_eigenvalues.transpose()
-                                                 << " rotation " << blocks.conditioning.rotation_eigenvalues(0);
+  EXPECT_FALSE(blocks.conditioning.degenerate())
+      << "translation " << blocks.conditioning.translation_eigenvalues.transpose() << " rotation "
+      << blocks.conditioning.rotation_eigenvalues(0);
   ASSERT_TRUE(coupled.conditioning.coupled);
   EXPECT_EQ(coupled.conditioning.unobservable(), 1) << coupled.conditioning.coupled_eigenvalues.transpose();
   EXPECT_LT(coupled.conditioning.minFraction(), blocks.conditioning.minFraction());

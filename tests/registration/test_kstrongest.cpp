@@ -9,8 +9,8 @@
 #include "rslam/features/kstrongest.hpp"
 
 using namespace rslam;
-using rslam::features::KStrongestOptions;
 using rslam::features::kStrongest;
+using rslam::features::KStrongestOptions;
 
 namespace {
 
@@ -76,9 +76,9 @@ TEST(KStrongest, FewerThanKAboveZminKeepsOnlyThose) {
   s.bins = 40;
   s.azimuth_rad = {0.0, M_PI / 2};
   s.power.assign(80, 10.0f);
-  s.power[3] = 200.0f;   // row 0, bin 3: 1.75 m < 2.5 m → dropped despite its power
-  s.power[10] = 61.0f;   // row 0, bin 10: 5.25 m
-  s.power[20] = 59.0f;   // below z_min
+  s.power[3] = 200.0f;      // row 0, bin 3: 1.75 m < 2.5 m → dropped despite its power
+  s.power[10] = 61.0f;      // row 0, bin 10: 5.25 m
+  s.power[20] = 59.0f;      // below z_min
   s.power[40 + 7] = 60.0f;  // row 1, bin 7: 3.75 m, exactly z_min → kept
   const RadarCloud c = kStrongest(s, KStrongestOptions{});
   ASSERT_EQ(c.size(), 2u);

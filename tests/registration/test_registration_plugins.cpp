@@ -64,8 +64,8 @@ TEST(RegistrationPlugins, PclGicpNeedsCloudsAndAligns) {
     return std::shared_ptr<const RadarCloud>(c);
   };
   const Eigen::Isometry3d T_true = pose3(0.2, 0.1, 0.0, 0.0, 0.0, 2.0);
-  const auto r = gicp->align(AlignmentInput{{}, cloudAt(T_true)}, AlignmentInput{{}, cloudAt(Eigen::Isometry3d::Identity())},
-                             Eigen::Isometry3d::Identity());
+  const auto r = gicp->align(AlignmentInput{{}, cloudAt(T_true)},
+                             AlignmentInput{{}, cloudAt(Eigen::Isometry3d::Identity())}, Eigen::Isometry3d::Identity());
   EXPECT_TRUE(r.converged);
   EXPECT_LT(translationError(r.T_target_source, T_true), 0.05);
   EXPECT_GT(r.correspondences, 0);

@@ -18,11 +18,11 @@ namespace rslam::bagio::test {
 
 inline std::string tiBagPath() { return std::string(RSLAM_SHARED_DIR) + "/data/real/ti_mmwave_rospkg_demo.bag"; }
 
-#define RSLAM_REQUIRE_TI_BAG()                                                                  \
-  do {                                                                                          \
-    if (!std::filesystem::exists(::rslam::bagio::test::tiBagPath()))                            \
-      GTEST_SKIP() << "real bag " << ::rslam::bagio::test::tiBagPath()                           \
-                   << " is absent (shared/ lives beside the repository); skipping";             \
+#define RSLAM_REQUIRE_TI_BAG()                                                      \
+  do {                                                                              \
+    if (!std::filesystem::exists(::rslam::bagio::test::tiBagPath()))                \
+      GTEST_SKIP() << "real bag " << ::rslam::bagio::test::tiBagPath()              \
+                   << " is absent (shared/ lives beside the repository); skipping"; \
   } while (0)
 
 // The options that read the TI bag: its topics and field names, and trigger stamps because its

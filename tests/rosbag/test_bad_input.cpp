@@ -188,7 +188,8 @@ TEST(BadInput, NotABagFailsAtOpenSayingWhy) {
   const std::string text = (dir / "text.bag").string();
   std::ofstream(text) << "hello\n";
   std::string e = errorOf([&] { BagReader(text, o); });
-  EXPECT_NE(e.find("'" + text + "' (6 bytes) is not a ROS1 bag: it does not start with the ROS1 bag version line "
+  EXPECT_NE(e.find("'" + text +
+                   "' (6 bytes) is not a ROS1 bag: it does not start with the ROS1 bag version line "
                    "'#ROSBAG V2.0' (its first bytes: 'hello\\x0A')"),
             std::string::npos)
       << e;
@@ -287,13 +288,22 @@ TEST(BadInput, StartBeyondTheBagIsAnError) {
 }
 
 TEST(BadInput, ExtrinsicListsAreChecked) {
-  EXPECT_NE(errorOf([] { rslam::poseFromList({1, 2, 3}, "T_base_radar"); }).find("expected 7 numbers"),
+  EXPECT_NE(errorOf([] {
+              rslam::poseFromList({1, 2, 3}, "T_base_radar");
+            }).find("expected 7 numbers"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, 0, 0, 0, 0, 0}, "T_base_radar"); }).find("not unit (norm 0"),
+  EXPECT_NE(errorOf([] {
+              rslam::poseFromList({0, 0, 0, 0, 0, 0, 0}, "T_base_radar");
+            }).find("not unit (norm 0"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, 0, 0, 0, 0, 2}, "T_base_radar"); }).find("not unit (norm 2"),
+  EXPECT_NE(errorOf([] {
+              rslam::poseFromList({0, 0, 0, 0, 0, 0, 2}, "T_base_radar");
+            }).find("not unit (norm 2"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { rslam::poseFromList({0, 0, NAN, 0, 0, 0, 1}, "T_base_radar"); }).find("NaN"), std::string::npos);
+  EXPECT_NE(errorOf([] {
+              rslam::poseFromList({0, 0, NAN, 0, 0, 0, 1}, "T_base_radar");
+            }).find("NaN"),
+            std::string::npos);
   const Eigen::Isometry3d T = rslam::poseFromList({0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}, "T");
   EXPECT_TRUE(T.isApprox(huginToBaseRotation(), 1e-12));
   // x_std = y_hugin, y_std = −x_hugin
@@ -403,8 +413,10 @@ std::string imuBag(const std::string& name, int first_bad, int bad, bool nan_ori
     s.accel_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);
     s.orientation = Eigen::Quaterniond::Identity();
     if (k >= first_bad && k < first_bad + bad) {
-      if (nan_orientation) s.orientation = Eigen::Quaterniond(nan, nan, nan, nan);
-      else s.gyro_radps = Eigen::Vector3d(nan, nan, nan);
+      if (nan_orientation)
+        s.orientation = Eigen::Quaterniond(nan, nan, nan, nan);
+      else
+        s.gyro_radps = Eigen::Vector3d(nan, nan, nan);
     }
     w.write(s);
     if (k % 10 == 0) {

@@ -164,10 +164,11 @@ TEST(SourcePlugin, ResolvesTheBagPathAgainstTheConfigFolderAndReadsHuginDefaults
   }
   RosbagSource src;
   TestContext ctx("data", dir.string());
-  src.configure(paramsFrom(RosbagSource::schema(),
-                           {{"path", std::string("forest.bag")},
-                            {"T_base_radar", std::vector<double>{0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}}}),
-                ctx);
+  src.configure(
+      paramsFrom(RosbagSource::schema(),
+                 {{"path", std::string("forest.bag")},
+                  {"T_base_radar", std::vector<double>{0, 0, 0, 0, 0, -0.7071067811865476, 0.7071067811865476}}}),
+      ctx);
   RecordingEmitter out;
   runAll(src, out);
   ASSERT_EQ(out.emitted.size(), 2u);

@@ -34,7 +34,8 @@ ImuSample makeImu(StampNs stamp_ns, bool with_orientation) {
   s.stamp_ns = stamp_ns;
   s.gyro_radps = Eigen::Vector3d(0.01, -0.02, 0.3 + 1e-9 * static_cast<double>(stamp_ns % 1000));
   s.accel_mps2 = Eigen::Vector3d(0.1, 0.2, 9.81);
-  if (with_orientation) s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  if (with_orientation)
+    s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
   return s;
 }
 
@@ -237,8 +238,8 @@ TEST(WriteRead, IntegerAndDoubleFieldsAreConvertedAndExtraFloatsKeptByName) {
 TEST(Decode, BigEndianPaddedRowsAreReadByName) {
   // Two rows of one point each, point_step 16 with padding, row_step 20, big-endian, fields in
   // an unusual order: the decoder must use names, steps and byte order, never assume a layout.
-  std::vector<FieldDesc> fields{{"power", 0, 7, 1}, {"z", 4, 7, 1}, {"doppler", 8, 7, 1},
-                                {"y", 12, 3, 1},    {"x", 14, 2, 1}};
+  std::vector<FieldDesc> fields{
+      {"power", 0, 7, 1}, {"z", 4, 7, 1}, {"doppler", 8, 7, 1}, {"y", 12, 3, 1}, {"x", 14, 2, 1}};
   std::vector<std::uint8_t> data(40, 0xAB);
   auto putBE = [&](std::size_t at, const void* v, std::size_t n) {
     const auto* b = static_cast<const std::uint8_t*>(v);

@@ -72,8 +72,7 @@ struct Child {
   // Exit code; 1000 + n when killed by signal n (rslam must never die of the signals it handles).
   int wait() {
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     pid = -1;
     if (WIFEXITED(status)) return WEXITSTATUS(status);
     return WIFSIGNALED(status) ? 1000 + WTERMSIG(status) : -1;
@@ -168,8 +167,7 @@ class Signals : public ::testing::TestWithParam<SignalCase> {};
 TEST_P(Signals, StopTheInputFinishTheNodesAndCloseTheRunFolder) {
   const SignalCase s = GetParam();
   const fs::path dir = fs::path(tempDir("signal")) / "run";
-  Child c(concat({"run", kOdometry, "--quiet", "--no-plot", "--out", dir.string()}, kSmall),
-          dir.string() + ".log");
+  Child c(concat({"run", kOdometry, "--quiet", "--no-plot", "--out", dir.string()}, kSmall), dir.string() + ".log");
   ASSERT_TRUE(waitForLines(c, dir / "trajectory_odom.tum", 30)) << c.output();
   ASSERT_EQ(::kill(c.pid, s.signal), 0);
   const int code = c.wait();
@@ -269,9 +267,9 @@ TEST_F(FullDisk, ASimOnAFullDiskFailsAndIsMarked) {
 
 TEST(ReusedRunFolder, ASecondRunIsRefusedAndOverwriteLeavesNoStaleFile) {
   const fs::path dir = fs::path(tempDir("reuse")) / "run";
-  const std::vector<std::string> run =
-      concat({"run", kOdometry, "--quiet", "--no-plot", "--out", dir.string(), "--set", "nodes.data.params.duration_s=5"},
-             kSmall);
+  const std::vector<std::string> run = concat(
+      {"run", kOdometry, "--quiet", "--no-plot", "--out", dir.string(), "--set", "nodes.data.params.duration_s=5"},
+      kSmall);
   std::string out;
   ASSERT_EQ(runRslam(run, out), 0) << out;
   const std::string first_metrics = readFile(dir / "metrics.json");
@@ -405,7 +403,7 @@ namespace {
 
 struct CrashCase {
   const char* failure;
-  int exit_code;   // 1000 + signal: killed by it
+  int exit_code;  // 1000 + signal: killed by it
   const char* status;
   const char* signal;  // "" when none
 };
@@ -421,7 +419,8 @@ TEST_P(PluginFailure, LeavesARunFolderThatNamesTheNodePhaseAndStamp) {
   std::ofstream(config.string()) << "rslam: 1\npipeline: crash\nnodes:\n"
                                     "  - { name: data, plugin: test.circle_source, params: { scans: 10 } }\n"
                                     "  - { name: boom, plugin: test.thrower, inputs: [data.radar], params: "
-                                    "{ throw_at: 3, failure: " << k.failure << " } }\n";
+                                    "{ throw_at: 3, failure: "
+                                 << k.failure << " } }\n";
   const fs::path dir = work / "run";
   std::string out;
   const int code = runRslam({"run", config.string(), "--quiet", "--no-plot", "--out", dir.string()}, out);
@@ -473,13 +472,15 @@ TEST(RerunFromRunFolder, TheResolvedConfigReproducesTheRunFromAnyFolder) {
   const std::string resolved = readFile(first / "config.resolved.yaml");
   EXPECT_NE(resolved.find("model: \"" + fs::canonical(fs::path(RSLAM_SOURCE_DIR) / "models").string()),
             std::string::npos)
-      << "model paths are not absolute:\n" << resolved;
+      << "model paths are not absolute:\n"
+      << resolved;
   EXPECT_NE(resolved.find("# plugin loop.tbv "), std::string::npos) << resolved;
   const fs::path elsewhere = tempDir("rerun-cwd");
   const fs::path second = fs::path(tempDir("rerun-b")) / "run";
-  ASSERT_EQ(runRslam({"run", (first / "config.resolved.yaml").string(), "--quiet", "--no-plot", "--out", second.string()},
-                     out, elsewhere.string()),
-            0)
+  ASSERT_EQ(
+      runRslam({"run", (first / "config.resolved.yaml").string(), "--quiet", "--no-plot", "--out", second.string()},
+               out, elsewhere.string()),
+      0)
       << out;
   const YAML::Node a = metrics(first), b = metrics(second);
   for (const char* section : {"odometry", "slam", "loops"})

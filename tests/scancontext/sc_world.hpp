@@ -26,13 +26,15 @@ inline std::shared_ptr<RadarCloud> observe(const Eigen::Vector3d& pose_xy_yaw, d
   auto cloud = std::make_shared<RadarCloud>();
   const double cx = pose_xy_yaw.x(), cy = pose_xy_yaw.y();
   const double c = std::cos(pose_xy_yaw.z()), s = std::sin(pose_xy_yaw.z());
-  const int i0 = static_cast<int>(std::floor((cx - range_m) / cell_m)), i1 = static_cast<int>(std::floor((cx + range_m) / cell_m));
-  const int j0 = static_cast<int>(std::floor((cy - range_m) / cell_m)), j1 = static_cast<int>(std::floor((cy + range_m) / cell_m));
+  const int i0 = static_cast<int>(std::floor((cx - range_m) / cell_m)),
+            i1 = static_cast<int>(std::floor((cx + range_m) / cell_m));
+  const int j0 = static_cast<int>(std::floor((cy - range_m) / cell_m)),
+            j1 = static_cast<int>(std::floor((cy + range_m) / cell_m));
   cloud->reserve(static_cast<std::size_t>((i1 - i0 + 1) * (j1 - j0 + 1)));
   for (int i = i0; i <= i1; ++i)
     for (int j = j0; j <= j1; ++j) {
-      std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32 |
-                                       static_cast<std::uint32_t>(j)));
+      std::uint64_t h = mix(
+          seed ^ mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32 | static_cast<std::uint32_t>(j)));
       const int count = static_cast<int>(h % 4);  // 0..3 landmarks per cell
       for (int k = 0; k < count; ++k) {
         h = mix(h);

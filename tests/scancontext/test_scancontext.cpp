@@ -96,8 +96,8 @@ TEST(ScanContextEncoding, SumIntensityCells) {
   const sc::ScanContextDescriptor d(smallGrid(sc::Encoding::SumIntensity));
   // (1, 0.5) and (1.5, 0.2): ring 0, sector 0; (−3, 2.9): r 4.17 → ring 2, az 136° → sector 3;
   // (0, −5): ring 2, az 270° → sector 6; (9, 0) is beyond 8 m.
-  const auto s = d.fromPoints(points({{1, 0.5f, 0}, {1.5f, 0.2f, 1}, {-3, 2.9f, 0}, {0.3f, -5, 0}, {9, 0, 0}},
-                                     {500, 300, 250, 1000, 77}));
+  const auto s = d.fromPoints(
+      points({{1, 0.5f, 0}, {1.5f, 0.2f, 1}, {-3, 2.9f, 0}, {0.3f, -5, 0}, {9, 0, 0}}, {500, 300, 250, 1000, 77}));
   EXPECT_NEAR(s.cells(0, 0), 0.8f, 1e-6);
   EXPECT_NEAR(s.cells(2, 3), 0.25f, 1e-6);
   EXPECT_NEAR(s.cells(2, 6), 1.0f, 1e-6);
@@ -148,7 +148,8 @@ TEST(ScanContextEncoding, FovOnlySectorSpan) {
   c.fov_deg = 90.0;  // sectors of 22.5° from −45°
   const sc::ScanContextDescriptor d(c);
   auto at = [](double r, double a_deg) {
-    return Eigen::Vector3f(static_cast<float>(r * std::cos(deg(a_deg))), static_cast<float>(r * std::sin(deg(a_deg))), 0);
+    return Eigen::Vector3f(static_cast<float>(r * std::cos(deg(a_deg))), static_cast<float>(r * std::sin(deg(a_deg))),
+                           0);
   };
   const auto s = d.fromPoints(points({at(1, -40), at(3, 30), at(3, 60), at(3, 180)}, {5, 6, 7, 8}));
   EXPECT_FLOAT_EQ(s.cells(0, 0), 5.0f);
@@ -326,7 +327,8 @@ TEST(ScanContextSubmap, AugmentationShiftsOriginLaterally) {
   EXPECT_DOUBLE_EQ(aug[1].lateral_offset_m, 2.0);
   // The +2 m descriptor is what a robot 2 m to the left (same heading) would see, but limited to
   // the points the original robot had (its 80 m disc): compare on the shared points only.
-  const auto shifted = d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(2, {0, 2, 0}, sc::testing::observe({0, 2, 0}))}));
+  const auto shifted =
+      d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(2, {0, 2, 0}, sc::testing::observe({0, 2, 0}))}));
   EXPECT_LT(d.compare(aug[1], shifted).distance, 0.1);
   EXPECT_LT(d.compare(aug[1], shifted).distance, d.compare(aug[0], shifted).distance);
   sc::DescriptorConfig off;
@@ -338,7 +340,9 @@ TEST(ScanContextSubmap, AugmentationShiftsOriginLaterally) {
 class Db {
  public:
   Db(const sc::ScanContextDescriptor& d, lp::RetrievalConfig rc) : place_(d.config()), r_(place_, rc) {}
-  void add(const sc::ScanContext& s, const Eigen::Vector3d& p, double travelled) { r_.add(place_.wrap(s), p, travelled); }
+  void add(const sc::ScanContext& s, const Eigen::Vector3d& p, double travelled) {
+    r_.add(place_.wrap(s), p, travelled);
+  }
   std::vector<lp::LoopCandidate> query(const sc::ScanContext& q, const Eigen::Vector3d& p, double travelled) const {
     return r_.query(place_.wrap(q), p, travelled);
   }
@@ -371,7 +375,7 @@ TEST(ScanContextRetrieval, OdometrySimilarityFormula) {
   std::vector<Eigen::Vector3d> pos;
   for (int i = 0; i <= 40; ++i) {
     const double s = 5.0 * i;  // travelled
-    Eigen::Vector3d p = s <= 50 ? Eigen::Vector3d(s, 0, 0)
+    Eigen::Vector3d p = s <= 50    ? Eigen::Vector3d(s, 0, 0)
                         : s <= 100 ? Eigen::Vector3d(50, s - 50, 0)
                         : s <= 150 ? Eigen::Vector3d(150 - s, 50, 0)
                                    : Eigen::Vector3d(0, 200 - s, 0);
@@ -490,12 +494,14 @@ TEST(ScanContextRetrieval, KdTreeEqualsBruteForce) {
     std::uniform_real_distribution<double> u(-1000, 1000);
     for (int i = 0; i < 700; ++i) {
       const Eigen::Vector3d pose(u(rng), u(rng), 0.0);
-      auto desc = d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(i, pose, sc::testing::observe(pose, 80, 3, 8))}));
+      auto desc =
+          d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(i, pose, sc::testing::observe(pose, 80, 3, 8))}));
       r.add(desc, pose, 3.0 * i);
     }
     for (int t = 0; t < 20; ++t) {
       const Eigen::Vector3d pose(u(rng), u(rng), 0.0);
-      const auto q = d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(0, pose, sc::testing::observe(pose, 80, 3, 8))}));
+      const auto q =
+          d.fromPoints(sc::accumulateSubmap({sc::testing::keyframe(0, pose, sc::testing::observe(pose, 80, 3, 8))}));
       const double travelled = 2000.0 + 7 * t;  // some entries are still excluded
       const auto a = r.keySearch(q.ring_key, pose, travelled, 10, lp::KeyIndex::KdTree);
       const auto b = r.keySearch(q.ring_key, pose, travelled, 10, lp::KeyIndex::BruteForce);
@@ -530,19 +536,19 @@ TEST(ScanContextRetrieval, CouplingResolvesAliasing) {
       desc.keyframe_id = id++;
       r.add(desc, pos, s);
     };
-    add(seen_at_a, {0, 0, 0}, 0.0);                             // id 0: A
+    add(seen_at_a, {0, 0, 0}, 0.0);  // id 0: A
     for (int i = 1; i < 40; ++i) add(cellCloud(d.config(), 1000 + i), {10.0 * i, 0, 0}, 10.0 * i);
-    add(place, {400, 0, 0}, 400.0);                             // id 40: B
+    add(place, {400, 0, 0}, 400.0);  // id 40: B
     for (int i = 1; i < 40; ++i) add(cellCloud(d.config(), 2000 + i), {400 - 10.0 * i, 5, 0}, 400 + 10.0 * i);
-    return r.query(d.fromPoints(place), {16, 3, 0}, 800.0);     // back at A, 16 m odometry drift
+    return r.query(d.fromPoints(place), {16, 3, 0}, 800.0);  // back at A, 16 m odometry drift
   };
   const auto none = run(lp::Coupling::None);
   const auto coupled = run(lp::Coupling::Odometry);
   ASSERT_FALSE(none.empty());
   ASSERT_FALSE(coupled.empty());
-  EXPECT_EQ(none.front().keyframe_id, 40);  // aliased to B
-  EXPECT_EQ(coupled.front().keyframe_id, 0);  // the right place
-  EXPECT_LT(coupled.front().d_odom, 0.05);  // 16.3 m off after 800 m: 0.04
+  EXPECT_EQ(none.front().keyframe_id, 40);                 // aliased to B
+  EXPECT_EQ(coupled.front().keyframe_id, 0);               // the right place
+  EXPECT_LT(coupled.front().d_odom, 0.05);                 // 16.3 m off after 800 m: 0.04
   for (const auto& c : coupled) EXPECT_LE(c.d_odom, 0.7);  // B (d_odom ≈ 1) is dropped
 }
 
@@ -577,11 +583,11 @@ TEST(ScanContextEvaluation, RecallAndPrecisionOnConstructedSequence) {
     c.joint_cost = joint;
     return c;
   };
-  seq[6].results = {cand(0, 0.10, 0.10), cand(3, 0.3, 0.9)};       // right at 1
-  seq[7].results = {cand(4, 0.15, 0.40), cand(1, 0.20, 0.22)};     // wrong at 1, right at 2
-  seq[8].results = {cand(5, 0.30, 0.95), cand(4, 0.4, 1.0)};       // wrong
-  seq[9].results = {};                                             // nothing returned
-  seq[5].results = {cand(0, 0.12, 0.95)};                          // no true loop: false positive
+  seq[6].results = {cand(0, 0.10, 0.10), cand(3, 0.3, 0.9)};    // right at 1
+  seq[7].results = {cand(4, 0.15, 0.40), cand(1, 0.20, 0.22)};  // wrong at 1, right at 2
+  seq[8].results = {cand(5, 0.30, 0.95), cand(4, 0.4, 1.0)};    // wrong
+  seq[9].results = {};                                          // nothing returned
+  seq[5].results = {cand(0, 0.12, 0.95)};                       // no true loop: false positive
   const auto rep = lp::evaluateRetrieval(seq, {6.0, 10.0, 3});
   EXPECT_EQ(rep.queries, 10);
   EXPECT_EQ(rep.queries_with_loop, 4);
@@ -619,7 +625,7 @@ TEST(ScanContextEvaluation, EndToEndOnSimulatedLoop) {
     const int leg = static_cast<int>(u / side);
     const double t = u - leg * side;
     const double yaw = leg * kPi / 2;
-    Eigen::Vector3d gt = leg == 0 ? Eigen::Vector3d(t, 0, yaw)
+    Eigen::Vector3d gt = leg == 0   ? Eigen::Vector3d(t, 0, yaw)
                          : leg == 1 ? Eigen::Vector3d(side, t, yaw)
                          : leg == 2 ? Eigen::Vector3d(side - t, side, yaw)
                                     : Eigen::Vector3d(0, side - t, yaw);

@@ -58,5 +58,5 @@ TEST(ScanContextPlugin, LoadsConfiguresAndMatches) {
   const auto m = descriptor->compare(q, c);
   EXPECT_LT(m.distance, 0.2);
   EXPECT_NEAR(m.yaw_rad, -0.6, 3.0 * 3.14159265358979 / 180.0);  // yaw of T_candidate_query
-  plugin.reset();  // before the library unloads
+  plugin.reset();                                                // before the library unloads
 }

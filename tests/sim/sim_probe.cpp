@@ -30,10 +30,14 @@ int main(int argc, char** argv) {
     const auto eq = kv.find('=');
     const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
     const auto& cur = p.values().at(k);
-    if (std::holds_alternative<double>(cur)) p.set(k, std::stod(v));
-    else if (std::holds_alternative<std::int64_t>(cur)) p.set(k, static_cast<std::int64_t>(std::stoll(v)));
-    else if (std::holds_alternative<bool>(cur)) p.set(k, v == "true" || v == "1");
-    else p.set(k, v);
+    if (std::holds_alternative<double>(cur))
+      p.set(k, std::stod(v));
+    else if (std::holds_alternative<std::int64_t>(cur))
+      p.set(k, static_cast<std::int64_t>(std::stoll(v)));
+    else if (std::holds_alternative<bool>(cur))
+      p.set(k, v == "true" || v == "1");
+    else
+      p.set(k, v);
   }
   const auto t0 = std::chrono::steady_clock::now();
   Simulator sim(simConfigFromParams(p, 0));
@@ -77,7 +81,8 @@ int main(int argc, char** argv) {
               label_count[1] / total, label_count[2] / total, label_count[3] / total);
   for (auto& [l, v] : residual) {
     std::sort(v.begin(), v.end());
-    std::printf("  |doppler - static prediction| label %d: median %.3f p90 %.3f m/s\n", l, v[v.size() / 2], v[v.size() * 9 / 10]);
+    std::printf("  |doppler - static prediction| label %d: median %.3f p90 %.3f m/s\n", l, v[v.size() / 2],
+                v[v.size() * 9 / 10]);
   }
   for (auto& [m, v] : power) std::printf("  power %-10s n=%7zu median %.1f dB\n", m.c_str(), v.size(), median(v));
   return 0;

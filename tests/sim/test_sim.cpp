@@ -20,7 +20,8 @@ using namespace rslam::sim;
 
 namespace {
 
-SimConfig configFor(const std::string& world, std::int64_t seed, std::map<std::string, rslam::ParamValue> overrides = {}) {
+SimConfig configFor(const std::string& world, std::int64_t seed,
+                    std::map<std::string, rslam::ParamValue> overrides = {}) {
   rslam::Params p = simDefaultParams();
   p.set("world", world);
   p.set("seed", seed);
@@ -135,7 +136,8 @@ TEST(SimRadar, ForestPointsPerScanInBand) {
     const auto c = sim.radarScan(k, &truth);
     c.checkConsistent();
     counts.push_back(static_cast<double>(c.size()));
-    const auto bad = std::count_if(truth.labels.begin(), truth.labels.end(), [](PointLabel l) { return l != PointLabel::Static; });
+    const auto bad =
+        std::count_if(truth.labels.begin(), truth.labels.end(), [](PointLabel l) { return l != PointLabel::Static; });
     outliers.push_back(static_cast<double>(bad) / static_cast<double>(c.size()));
     // Field of view and range.
     for (std::size_t i = 0; i < c.size(); i += 97) {
@@ -191,7 +193,8 @@ TEST(SimRadar, StaticDopplerMatchesSensorVelocity) {
       const Eigen::Vector3d v_true = truth.velocity_sensor_mps;
       ASSERT_GT(v_true.norm(), 0.5) << "scan " << k << " is not moving";
       // Within the noise (0.1 m/s per point over thousands of points) plus the 0.5 % scale error.
-      EXPECT_LT((v - (1.0 + sim.config().radar.doppler_scale_error) * v_true).norm(), 0.03) << v.transpose() << " vs " << v_true.transpose();
+      EXPECT_LT((v - (1.0 + sim.config().radar.doppler_scale_error) * v_true).norm(), 0.03)
+          << v.transpose() << " vs " << v_true.transpose();
       EXPECT_NEAR(v.norm() / v_true.norm(), 1.005, 0.01);
       ++checked;
     }
@@ -209,8 +212,14 @@ TEST(SimRadar, OutliersAreInconsistentAndMoversCarryVelocity) {
     for (std::size_t i = 0; i < c.size(); ++i) {
       const double pred = -c.xyz_m[i].cast<double>().normalized().dot(truth.velocity_sensor_mps);
       const double r = std::abs(c.doppler_mps[i] - pred);
-      if (truth.labels[i] == PointLabel::Ghost) { ghost_res += r; ++ng; }
-      if (truth.labels[i] == PointLabel::Static) { static_res += r; ++ns; }
+      if (truth.labels[i] == PointLabel::Ghost) {
+        ghost_res += r;
+        ++ng;
+      }
+      if (truth.labels[i] == PointLabel::Static) {
+        static_res += r;
+        ++ns;
+      }
     }
   }
   ASSERT_GT(ng, 100);
@@ -265,14 +274,17 @@ TEST(SimImu, StandstillAndAhrs) {
     final_yaw_err = yawOf(E);
   }
   EXPECT_LT(max_tilt_err / kDegToRad, 2.5);  // ~0.5 deg sigma
-  EXPECT_GT(std::abs(final_yaw_err), 1e-4);   // drifts (unreferenced heading)
+  EXPECT_GT(std::abs(final_yaw_err), 1e-4);  // drifts (unreferenced heading)
   EXPECT_LT(std::abs(final_yaw_err) / kDegToRad, 30.0);
 }
 
 TEST(SimMine, OppositeAndSameDirectionRevisits) {
   Simulator& sim = shared("mine");
   const auto& tr = sim.trajectory();
-  struct P { double t, s, yaw; Eigen::Vector3d p; };
+  struct P {
+    double t, s, yaw;
+    Eigen::Vector3d p;
+  };
   std::vector<P> poses;
   for (double t = 0; t < tr.duration_s(); t += 2.0) {
     const auto T = tr.pose(t);
@@ -299,8 +311,8 @@ TEST(SimMine, OppositeAndSameDirectionRevisits) {
 
 TEST(SimInvariance, RotatedWorldGivesSameScans) {
   const std::map<std::string, rslam::ParamValue> quiet = {
-      {"radar_range_noise_m", 0.0}, {"radar_azimuth_noise_deg", 0.0}, {"radar_elevation_noise_deg", 0.0},
-      {"radar_doppler_noise_mps", 0.0}, {"radar_power_noise_db", 0.0}, {"radar_clutter_fraction", 0.0}};
+      {"radar_range_noise_m", 0.0},     {"radar_azimuth_noise_deg", 0.0}, {"radar_elevation_noise_deg", 0.0},
+      {"radar_doppler_noise_mps", 0.0}, {"radar_power_noise_db", 0.0},    {"radar_clutter_fraction", 0.0}};
   auto with = [&](double yaw_deg, bool noise_free) {
     auto o = noise_free ? quiet : std::map<std::string, rslam::ParamValue>{};
     o["world_yaw_deg"] = yaw_deg;
@@ -323,7 +335,10 @@ TEST(SimInvariance, RotatedWorldGivesSameScans) {
         std::size_t bj = 0;
         for (std::size_t j = 0; j < cb.size(); ++j) {
           const double d = (ca.xyz_m[i] - cb.xyz_m[j]).squaredNorm();
-          if (d < best) { best = d; bj = j; }
+          if (d < best) {
+            best = d;
+            bj = j;
+          }
         }
         nn.push_back(std::sqrt(best));
         ddop.push_back(std::abs(ca.doppler_mps[i] - cb.doppler_mps[bj]));
@@ -354,8 +369,12 @@ TEST(SimStream, OrderedPortsAndProgress) {
     last = m.stamp_ns;
     ++count[port];
     switch (port) {
-      case kPortRadar: EXPECT_EQ(m.kind(), rslam::DataKind::RadarCloud); break;
-      case kPortImu: EXPECT_EQ(m.kind(), rslam::DataKind::Imu); break;
+      case kPortRadar:
+        EXPECT_EQ(m.kind(), rslam::DataKind::RadarCloud);
+        break;
+      case kPortImu:
+        EXPECT_EQ(m.kind(), rslam::DataKind::Imu);
+        break;
       case kPortGroundTruth:
         EXPECT_EQ(m.kind(), rslam::DataKind::GroundTruth);
         EXPECT_TRUE(gt_stamps.insert(m.stamp_ns).second) << "duplicate ground truth stamp";
@@ -380,7 +399,8 @@ TEST(SimStream, OrderedPortsAndProgress) {
         EXPECT_GT(strong, 200u);  // most azimuths see something
         break;
       }
-      default: ADD_FAILURE() << "unknown port";
+      default:
+        ADD_FAILURE() << "unknown port";
     }
     EXPECT_GE(sim.progress(), last_progress);
     last_progress = sim.progress();
@@ -398,12 +418,20 @@ TEST(SimSchema, EveryParameterDocumentedAndDefaultsValid) {
   for (const auto& s : schema.specs()) {
     EXPECT_FALSE(s.description.empty()) << s.key;
     if (const auto* d = std::get_if<double>(&s.default_value)) {
-      if (s.min) { EXPECT_GE(*d, *s.min) << s.key; }
-      if (s.max) { EXPECT_LE(*d, *s.max) << s.key; }
+      if (s.min) {
+        EXPECT_GE(*d, *s.min) << s.key;
+      }
+      if (s.max) {
+        EXPECT_LE(*d, *s.max) << s.key;
+      }
     }
     if (const auto* i = std::get_if<std::int64_t>(&s.default_value)) {
-      if (s.min) { EXPECT_GE(static_cast<double>(*i), *s.min) << s.key; }
-      if (s.max) { EXPECT_LE(static_cast<double>(*i), *s.max) << s.key; }
+      if (s.min) {
+        EXPECT_GE(static_cast<double>(*i), *s.min) << s.key;
+      }
+      if (s.max) {
+        EXPECT_LE(static_cast<double>(*i), *s.max) << s.key;
+      }
     }
   }
   // `seed` at its default derives from the run seed; otherwise the parameter wins.

@@ -18,7 +18,9 @@ class FakeContext : public rslam::Context {
   void log(rslam::LogLevel, const std::string& m) override { logs.push_back(m); }
   std::string resolvePath(const std::string& p) const override { return p; }
   std::string runDirectory() const override { return ""; }
-  std::shared_ptr<rslam::Plugin> createPlugin(const std::string&, rslam::Role, const std::string&) override { return nullptr; }
+  std::shared_ptr<rslam::Plugin> createPlugin(const std::string&, rslam::Role, const std::string&) override {
+    return nullptr;
+  }
   void count(const std::string&, double) override {}
   std::vector<std::string> logs;
 

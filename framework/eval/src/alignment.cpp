@@ -12,9 +12,8 @@ namespace {
 // Umeyama (1991): the rotation R, translation t and (optionally) scale c minimising
 // Σ ‖y_i − (c R x_i + t)‖² for D-dimensional points (columns of X, Y).
 template <int D>
-void umeyama(const Eigen::Matrix<double, D, Eigen::Dynamic>& X,
-             const Eigen::Matrix<double, D, Eigen::Dynamic>& Y, bool with_scale,
-             Eigen::Matrix<double, D, D>& R, Eigen::Matrix<double, D, 1>& t, double& scale) {
+void umeyama(const Eigen::Matrix<double, D, Eigen::Dynamic>& X, const Eigen::Matrix<double, D, Eigen::Dynamic>& Y,
+             bool with_scale, Eigen::Matrix<double, D, D>& R, Eigen::Matrix<double, D, 1>& t, double& scale) {
   using MatD = Eigen::Matrix<double, D, D>;
   const double n = static_cast<double>(X.cols());
   const Eigen::Matrix<double, D, 1> mean_x = X.rowwise().mean();
@@ -41,10 +40,14 @@ void umeyama(const Eigen::Matrix<double, D, Eigen::Dynamic>& X,
 
 std::string toString(Alignment alignment) {
   switch (alignment) {
-    case Alignment::None: return "none";
-    case Alignment::SE3: return "se3";
-    case Alignment::SE2: return "se2";
-    case Alignment::Sim3: return "sim3";
+    case Alignment::None:
+      return "none";
+    case Alignment::SE3:
+      return "se3";
+    case Alignment::SE2:
+      return "se2";
+    case Alignment::Sim3:
+      return "sim3";
   }
   return "unknown";
 }
@@ -59,14 +62,12 @@ Alignment parseAlignment(const std::string& name) {
 }
 
 AlignmentResult alignPositions(const std::vector<Eigen::Vector3d>& est_positions,
-                               const std::vector<Eigen::Vector3d>& gt_positions,
-                               Alignment alignment) {
+                               const std::vector<Eigen::Vector3d>& gt_positions, Alignment alignment) {
   if (est_positions.size() != gt_positions.size())
     throw std::invalid_argument("alignment: expected as many estimate as ground-truth positions (" +
                                 std::to_string(gt_positions.size()) + "), found " +
                                 std::to_string(est_positions.size()));
-  if (est_positions.empty())
-    throw std::invalid_argument("alignment: expected at least one position pair, found none");
+  if (est_positions.empty()) throw std::invalid_argument("alignment: expected at least one position pair, found none");
   AlignmentResult result;
   result.method = alignment;
   const auto n = static_cast<Eigen::Index>(est_positions.size());
@@ -100,8 +101,7 @@ AlignmentResult alignPositions(const std::vector<Eigen::Vector3d>& est_positions
 }
 
 AteResult computeAte(const std::vector<PosePair>& pairs, Alignment alignment) {
-  if (pairs.empty())
-    throw std::invalid_argument("ATE: expected at least one associated pose pair, found none");
+  if (pairs.empty()) throw std::invalid_argument("ATE: expected at least one associated pose pair, found none");
   std::vector<Eigen::Vector3d> est, gt;
   est.reserve(pairs.size());
   gt.reserve(pairs.size());

@@ -9,9 +9,8 @@ namespace {
 
 std::vector<StampedPose> sortedByStamp(const std::vector<StampedPose>& poses) {
   std::vector<StampedPose> sorted = poses;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const StampedPose& a, const StampedPose& b) {
-    return a.stamp_ns < b.stamp_ns;
-  });
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
   return sorted;
 }
 
@@ -23,20 +22,17 @@ StampNs absDiff(StampNs a, StampNs b) {
   return static_cast<StampNs>(std::min(d, kMax));
 }
 
-AssociationResult associateNearest(const std::vector<StampedPose>& gt,
-                                   const std::vector<StampedPose>& est, StampNs max_dt_ns) {
+AssociationResult associateNearest(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                                   StampNs max_dt_ns) {
   // For each estimate pose its nearest ground-truth index; then, per ground-truth pose, only the
   // closest claimant keeps it, so no ground-truth pose is counted twice.
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::vector<std::size_t> nearest(est.size(), kNone);
   std::vector<std::size_t> owner(gt.size(), kNone);
-  const auto dtTo = [&](std::size_t e, std::size_t g) {
-    return absDiff(est[e].stamp_ns, gt[g].stamp_ns);
-  };
+  const auto dtTo = [&](std::size_t e, std::size_t g) { return absDiff(est[e].stamp_ns, gt[g].stamp_ns); };
   for (std::size_t e = 0; e < est.size(); ++e) {
-    const auto it = std::lower_bound(
-        gt.begin(), gt.end(), est[e].stamp_ns,
-        [](const StampedPose& p, StampNs t) { return p.stamp_ns < t; });
+    const auto it = std::lower_bound(gt.begin(), gt.end(), est[e].stamp_ns,
+                                     [](const StampedPose& p, StampNs t) { return p.stamp_ns < t; });
     std::size_t best = kNone;
     if (it != gt.end()) best = static_cast<std::size_t>(it - gt.begin());
     if (it != gt.begin()) {
@@ -70,14 +66,13 @@ Eigen::Isometry3d interpolatePose(const StampedPose& a, const StampedPose& b, St
   return T;
 }
 
-AssociationResult associateInterpolated(const std::vector<StampedPose>& gt,
-                                        const std::vector<StampedPose>& est, StampNs max_gap_ns) {
+AssociationResult associateInterpolated(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                                        StampNs max_gap_ns) {
   AssociationResult result;
   for (const auto& e : est) {
     // First ground-truth pose at or after the estimate stamp.
-    const auto after = std::lower_bound(
-        gt.begin(), gt.end(), e.stamp_ns,
-        [](const StampedPose& p, StampNs t) { return p.stamp_ns < t; });
+    const auto after = std::lower_bound(gt.begin(), gt.end(), e.stamp_ns,
+                                        [](const StampedPose& p, StampNs t) { return p.stamp_ns < t; });
     if (after != gt.end() && after->stamp_ns == e.stamp_ns) {
       result.pairs.push_back({e.stamp_ns, after->T_world_base, e.T_world_base});
       continue;
@@ -98,17 +93,14 @@ AssociationResult associateInterpolated(const std::vector<StampedPose>& gt,
 
 }  // namespace
 
-AssociationResult associate(const std::vector<StampedPose>& ground_truth,
-                            const std::vector<StampedPose>& estimate,
+AssociationResult associate(const std::vector<StampedPose>& ground_truth, const std::vector<StampedPose>& estimate,
                             const AssociationOptions& options) {
   if (options.max_dt_ns < 0 || options.max_gap_ns < 0)
     throw std::invalid_argument("associate: expected non-negative max_dt_ns and max_gap_ns, found " +
-                                std::to_string(options.max_dt_ns) + " and " +
-                                std::to_string(options.max_gap_ns));
+                                std::to_string(options.max_dt_ns) + " and " + std::to_string(options.max_gap_ns));
   const auto gt = sortedByStamp(ground_truth);
   const auto est = sortedByStamp(estimate);
-  if (options.method == AssociationMethod::Interpolate)
-    return associateInterpolated(gt, est, options.max_gap_ns);
+  if (options.method == AssociationMethod::Interpolate) return associateInterpolated(gt, est, options.max_gap_ns);
   return associateNearest(gt, est, options.max_dt_ns);
 }
 
@@ -116,8 +108,7 @@ AssociationResult associateByIndex(const std::vector<StampedPose>& ground_truth,
                                    const std::vector<StampedPose>& estimate) {
   if (ground_truth.size() != estimate.size())
     throw std::invalid_argument("associateByIndex: expected as many estimate poses as ground-truth poses (" +
-                                std::to_string(ground_truth.size()) + "), found " +
-                                std::to_string(estimate.size()));
+                                std::to_string(ground_truth.size()) + "), found " + std::to_string(estimate.size()));
   AssociationResult result;
   result.pairs.reserve(estimate.size());
   for (std::size_t i = 0; i < estimate.size(); ++i)

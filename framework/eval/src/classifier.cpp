@@ -11,12 +11,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void checkInputs(const char* what, const std::vector<double>& scores,
-                 const std::vector<bool>& is_positive) {
+void checkInputs(const char* what, const std::vector<double>& scores, const std::vector<bool>& is_positive) {
   if (scores.size() != is_positive.size())
-    throw std::invalid_argument(std::string(what) + ": expected one label per score (" +
-                                std::to_string(scores.size()) + " scores), found " +
-                                std::to_string(is_positive.size()) + " labels");
+    throw std::invalid_argument(std::string(what) + ": expected one label per score (" + std::to_string(scores.size()) +
+                                " scores), found " + std::to_string(is_positive.size()) + " labels");
   for (std::size_t i = 0; i < scores.size(); ++i)
     if (std::isnan(scores[i]))
       throw std::invalid_argument(std::string(what) + ": expected numeric scores, found NaN at index " +
@@ -26,22 +24,19 @@ void checkInputs(const char* what, const std::vector<double>& scores,
 std::vector<std::size_t> indicesByDecreasingScore(const std::vector<double>& scores) {
   std::vector<std::size_t> order(scores.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
   return order;
 }
 
 // Walks the thresholds from high to low; calls step(threshold, tp, fp) once per distinct score,
 // after every candidate with that score has been accepted (ties move together).
 template <typename Step>
-void sweepThresholds(const std::vector<double>& scores, const std::vector<bool>& is_positive,
-                     Step step) {
+void sweepThresholds(const std::vector<double>& scores, const std::vector<bool>& is_positive, Step step) {
   const auto order = indicesByDecreasingScore(scores);
   std::size_t tp = 0, fp = 0;
   for (std::size_t i = 0; i < order.size();) {
     const double threshold = scores[order[i]];
-    for (; i < order.size() && scores[order[i]] == threshold; ++i)
-      (is_positive[order[i]] ? tp : fp) += 1;
+    for (; i < order.size() && scores[order[i]] == threshold; ++i) (is_positive[order[i]] ? tp : fp) += 1;
     step(threshold, tp, fp);
   }
 }
@@ -71,8 +66,8 @@ RocCurve computeRoc(const std::vector<double>& scores, const std::vector<bool>& 
   for (std::size_t k = 1; k < curve.points.size(); ++k) {
     const auto& a = curve.points[k - 1];
     const auto& b = curve.points[k];
-    curve.auroc += (b.false_positive_rate - a.false_positive_rate) *
-                   0.5 * (a.true_positive_rate + b.true_positive_rate);
+    curve.auroc +=
+        (b.false_positive_rate - a.false_positive_rate) * 0.5 * (a.true_positive_rate + b.true_positive_rate);
   }
   return curve;
 }
@@ -100,8 +95,7 @@ double aurocMannWhitney(const std::vector<double>& scores, const std::vector<boo
   return u / (p * static_cast<double>(negatives));
 }
 
-PrCurve computePrecisionRecall(const std::vector<double>& scores,
-                               const std::vector<bool>& is_positive) {
+PrCurve computePrecisionRecall(const std::vector<double>& scores, const std::vector<bool>& is_positive) {
   checkInputs("precision-recall", scores, is_positive);
   PrCurve curve;
   curve.positives = countPositives(is_positive);
@@ -122,16 +116,17 @@ PrCurve computePrecisionRecall(const std::vector<double>& scores,
   return curve;
 }
 
-PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores,
-                                    const std::vector<bool>& is_positive, double threshold,
-                                    std::optional<std::size_t> loop_opportunities) {
+PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores, const std::vector<bool>& is_positive,
+                                    double threshold, std::optional<std::size_t> loop_opportunities) {
   checkInputs("precision/recall at threshold", scores, is_positive);
   PrecisionRecallAt r;
   r.threshold = threshold;
   for (std::size_t i = 0; i < scores.size(); ++i) {
     const bool accepted = scores[i] >= threshold;
-    if (accepted) (is_positive[i] ? r.true_positives : r.false_positives) += 1;
-    else (is_positive[i] ? r.false_negatives : r.true_negatives) += 1;
+    if (accepted)
+      (is_positive[i] ? r.true_positives : r.false_positives) += 1;
+    else
+      (is_positive[i] ? r.false_negatives : r.true_negatives) += 1;
   }
   if (loop_opportunities)
     r.false_negatives = *loop_opportunities > r.true_positives ? *loop_opportunities - r.true_positives : 0;
@@ -149,35 +144,50 @@ LoopOutcome classifyLoop(bool is_true_loop, bool accepted) {
 
 std::string toString(LoopOutcome outcome) {
   switch (outcome) {
-    case LoopOutcome::DangerousFailure: return "dangerous_failure";
-    case LoopOutcome::SafeFailureFalseRejected: return "safe_failure_false_rejected";
-    case LoopOutcome::SafeFailureTrueRejected: return "safe_failure_true_rejected";
-    case LoopOutcome::Success: return "success";
+    case LoopOutcome::DangerousFailure:
+      return "dangerous_failure";
+    case LoopOutcome::SafeFailureFalseRejected:
+      return "safe_failure_false_rejected";
+    case LoopOutcome::SafeFailureTrueRejected:
+      return "safe_failure_true_rejected";
+    case LoopOutcome::Success:
+      return "success";
   }
   return "unknown";
 }
 
 void LoopOutcomeCounts::add(LoopOutcome outcome) {
   switch (outcome) {
-    case LoopOutcome::DangerousFailure: ++dangerous_failure; break;
-    case LoopOutcome::SafeFailureFalseRejected: ++safe_failure_false_rejected; break;
-    case LoopOutcome::SafeFailureTrueRejected: ++safe_failure_true_rejected; break;
-    case LoopOutcome::Success: ++success; break;
+    case LoopOutcome::DangerousFailure:
+      ++dangerous_failure;
+      break;
+    case LoopOutcome::SafeFailureFalseRejected:
+      ++safe_failure_false_rejected;
+      break;
+    case LoopOutcome::SafeFailureTrueRejected:
+      ++safe_failure_true_rejected;
+      break;
+    case LoopOutcome::Success:
+      ++success;
+      break;
   }
 }
 
 std::size_t LoopOutcomeCounts::count(LoopOutcome outcome) const {
   switch (outcome) {
-    case LoopOutcome::DangerousFailure: return dangerous_failure;
-    case LoopOutcome::SafeFailureFalseRejected: return safe_failure_false_rejected;
-    case LoopOutcome::SafeFailureTrueRejected: return safe_failure_true_rejected;
-    case LoopOutcome::Success: return success;
+    case LoopOutcome::DangerousFailure:
+      return dangerous_failure;
+    case LoopOutcome::SafeFailureFalseRejected:
+      return safe_failure_false_rejected;
+    case LoopOutcome::SafeFailureTrueRejected:
+      return safe_failure_true_rejected;
+    case LoopOutcome::Success:
+      return success;
   }
   return 0;
 }
 
-LoopOutcomeCounts countLoopOutcomes(const std::vector<bool>& is_true_loop,
-                                    const std::vector<bool>& accepted) {
+LoopOutcomeCounts countLoopOutcomes(const std::vector<bool>& is_true_loop, const std::vector<bool>& accepted) {
   if (is_true_loop.size() != accepted.size())
     throw std::invalid_argument("loop outcomes: expected one decision per candidate (" +
                                 std::to_string(is_true_loop.size()) + " labels), found " +

@@ -11,9 +11,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / EIGEN_PI;
 
 // SE(2) evaluation keeps x, y and yaw only (z = 0, no roll/pitch), for both trajectories.
-Eigen::Isometry3d projectToPlane(const Eigen::Isometry3d& T) {
-  return Pose2::fromIsometry3(T).toIsometry3();
-}
+Eigen::Isometry3d projectToPlane(const Eigen::Isometry3d& T) { return Pose2::fromIsometry3(T).toIsometry3(); }
 
 std::string formatNumber(const char* format, double value) {
   char buffer[64];
@@ -27,9 +25,8 @@ std::string DriftResult::summary() const {
   if (!available())
     return "too short (<" + formatNumber("%g", shortest_length_m) + " m; ground-truth path " +
            formatNumber("%.1f", path_length_m) + " m): no KITTI drift";
-  return "t_rel " + formatNumber("%.4f", *t_rel_percent) + " %, r_rel " +
-         formatNumber("%.4f", *r_rel_deg_per_100m) + " deg/100 m over " +
-         std::to_string(segment_count) + " segments";
+  return "t_rel " + formatNumber("%.4f", *t_rel_percent) + " %, r_rel " + formatNumber("%.4f", *r_rel_deg_per_100m) +
+         " deg/100 m over " + std::to_string(segment_count) + " segments";
 }
 
 DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOptions& options) {
@@ -37,10 +34,8 @@ DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOpt
     throw std::invalid_argument("KITTI drift: expected at least one segment length, found none");
   for (const double length_m : options.segment_lengths_m)
     if (!(length_m > 0.0))
-      throw std::invalid_argument("KITTI drift: expected positive segment lengths, found " +
-                                  std::to_string(length_m));
-  if (options.step_frames == 0)
-    throw std::invalid_argument("KITTI drift: expected step_frames >= 1, found 0");
+      throw std::invalid_argument("KITTI drift: expected positive segment lengths, found " + std::to_string(length_m));
+  if (options.step_frames == 0) throw std::invalid_argument("KITTI drift: expected step_frames >= 1, found 0");
 
   const std::size_t n = pairs.size();
   std::vector<Eigen::Isometry3d> gt(n), est(n);
@@ -55,8 +50,7 @@ DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOpt
   DriftResult result;
   result.planar = options.planar;
   result.path_length_m = n > 0 ? dist_m.back() : 0.0;
-  result.shortest_length_m =
-      *std::min_element(options.segment_lengths_m.begin(), options.segment_lengths_m.end());
+  result.shortest_length_m = *std::min_element(options.segment_lengths_m.begin(), options.segment_lengths_m.end());
 
   const std::size_t lengths = options.segment_lengths_m.size();
   std::vector<std::size_t> count(lengths, 0);
@@ -67,8 +61,7 @@ DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOpt
       // dist is non-decreasing, so the first frame with dist > dist[first] + length is an
       // upper bound: O(log n) instead of the devkit's linear scan, same frame.
       const auto last_it =
-          std::upper_bound(dist_m.begin() + static_cast<std::ptrdiff_t>(first), dist_m.end(),
-                           dist_m[first] + length_m);
+          std::upper_bound(dist_m.begin() + static_cast<std::ptrdiff_t>(first), dist_m.end(), dist_m[first] + length_m);
       if (last_it == dist_m.end()) continue;  // runs past the end of the sequence
       const auto last = static_cast<std::size_t>(last_it - dist_m.begin());
       const Eigen::Isometry3d gt_motion = gt[first].inverse() * gt[last];

@@ -45,8 +45,8 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
   for (std::size_t i = 1; i < t.poses.size(); ++i)
     if (t.poses[i].stamp_ns <= t.poses[i - 1].stamp_ns)
       throw InputError(path + ": expected strictly increasing timestamps in the " + role + " trajectory, found pose " +
-                       std::to_string(i + 1) + " at t=" + formatStampSeconds(t.poses[i].stamp_ns) + " s after t=" +
-                       formatStampSeconds(t.poses[i - 1].stamp_ns) + " s (" +
+                       std::to_string(i + 1) + " at t=" + formatStampSeconds(t.poses[i].stamp_ns) +
+                       " s after t=" + formatStampSeconds(t.poses[i - 1].stamp_ns) + " s (" +
                        (t.poses[i].stamp_ns == t.poses[i - 1].stamp_ns ? "a duplicate" : "going back") +
                        "); sort the file or split it");
   return t;
@@ -54,8 +54,7 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
 
 std::string spanSeconds(const std::vector<StampedPose>& poses) {
   const auto [lo, hi] = std::minmax_element(
-      poses.begin(), poses.end(),
-      [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
+      poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
   return "[" + formatStampSeconds(lo->stamp_ns) + ", " + formatStampSeconds(hi->stamp_ns) + "] s";
 }
 
@@ -64,10 +63,9 @@ void writeTrajectoryInfo(JsonWriter& json, const LoadedTrajectory& t) {
 }
 
 std::string ateLine(const AteResult& ate) {
-  std::string line = "ATE (alignment " + toString(ate.alignment.method) + "): rmse " +
-                     fixed(ate.rmse_m, 4) + " m, mean " + fixed(ate.mean_m, 4) + " m, median " +
-                     fixed(ate.median_m, 4) + " m, max " + fixed(ate.max_m, 4) + " m over " +
-                     std::to_string(ate.count) + " pairs";
+  std::string line = "ATE (alignment " + toString(ate.alignment.method) + "): rmse " + fixed(ate.rmse_m, 4) +
+                     " m, mean " + fixed(ate.mean_m, 4) + " m, median " + fixed(ate.median_m, 4) + " m, max " +
+                     fixed(ate.max_m, 4) + " m over " + std::to_string(ate.count) + " pairs";
   if (ate.alignment.method == Alignment::Sim3) line += ", scale " + fixed(ate.alignment.scale, 6);
   if (ate.alignment.method == Alignment::SE2) line += " (planar: xy errors only)";
   return line;
@@ -122,9 +120,12 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     if (!(options.max_gap_s >= 0.0 && options.max_gap_s <= kMaxToleranceS))
       throw InputError("max_gap_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_gap_s));
     AssociationOptions association;
-    if (options.association == "nearest") association.method = AssociationMethod::Nearest;
-    else if (options.association == "interpolate") association.method = AssociationMethod::Interpolate;
-    else throw InputError("association: expected nearest or interpolate, found \"" + options.association + "\"");
+    if (options.association == "nearest")
+      association.method = AssociationMethod::Nearest;
+    else if (options.association == "interpolate")
+      association.method = AssociationMethod::Interpolate;
+    else
+      throw InputError("association: expected nearest or interpolate, found \"" + options.association + "\"");
     association.max_dt_ns = secondsToNs(options.max_dt_s);
     association.max_gap_ns = secondsToNs(options.max_gap_s);
 
@@ -138,22 +139,21 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     if (by_index) {
       association_name = "index";
       if (gt.poses.size() != est.poses.size())
-        throw InputError("KITTI poses carry no stamps, so poses are paired by index: expected as many estimate poses (" +
-                         est.path + ") as ground-truth poses (" + gt.path + ", " + std::to_string(gt.poses.size()) +
-                         "), found " + std::to_string(est.poses.size()) +
-                         "; give both files with stamps (TUM or csv) to associate by time");
+        throw InputError(
+            "KITTI poses carry no stamps, so poses are paired by index: expected as many estimate poses (" + est.path +
+            ") as ground-truth poses (" + gt.path + ", " + std::to_string(gt.poses.size()) + "), found " +
+            std::to_string(est.poses.size()) + "; give both files with stamps (TUM or csv) to associate by time");
       matched = associateByIndex(gt.poses, est.poses);
     } else {
       association_name = options.association;
       matched = associate(gt.poses, est.poses, association);
       if (matched.pairs.empty())
-        throw InputError("no estimate pose could be associated with the ground truth (" + options.association +
-                         (association.method == AssociationMethod::Nearest
-                              ? ", max |dt| " + fixed(options.max_dt_s, 6) + " s"
-                              : ", max gap " + fixed(options.max_gap_s, 6) + " s") +
-                         "): ground truth " + gt.path + " spans " + spanSeconds(gt.poses) + ", estimate " + est.path +
-                         " spans " + spanSeconds(est.poses) +
-                         "; check that both files use the same clock and unit, or widen the tolerance");
+        throw InputError(
+            "no estimate pose could be associated with the ground truth (" + options.association +
+            (association.method == AssociationMethod::Nearest ? ", max |dt| " + fixed(options.max_dt_s, 6) + " s"
+                                                              : ", max gap " + fixed(options.max_gap_s, 6) + " s") +
+            "): ground truth " + gt.path + " spans " + spanSeconds(gt.poses) + ", estimate " + est.path + " spans " +
+            spanSeconds(est.poses) + "; check that both files use the same clock and unit, or widen the tolerance");
     }
 
     // An ATE over one or two pairs is 0 by construction after alignment: a number that looks like
@@ -207,9 +207,12 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     out << "ground truth: " << gt.path << " (" << gt.format << ", " << gt.poses.size() << " poses)\n";
     out << "estimate:     " << est.path << " (" << est.format << ", " << est.poses.size() << " poses)\n";
     out << "matched:      " << matched.pairs.size() << " pairs, " << matched.dropped << " estimate poses dropped (";
-    if (by_index) out << "paired by index: KITTI poses carry no stamps";
-    else if (association.method == AssociationMethod::Nearest) out << "nearest stamp within " << fixed(options.max_dt_s, 6) << " s";
-    else out << "ground truth interpolated, gaps up to " << fixed(options.max_gap_s, 6) << " s";
+    if (by_index)
+      out << "paired by index: KITTI poses carry no stamps";
+    else if (association.method == AssociationMethod::Nearest)
+      out << "nearest stamp within " << fixed(options.max_dt_s, 6) << " s";
+    else
+      out << "ground truth interpolated, gaps up to " << fixed(options.max_gap_s, 6) << " s";
     out << ")\n";
     out << ateLine(ate) << '\n';
     out << "KITTI drift SE(3): " << drift_se3.summary() << '\n';

@@ -14,13 +14,27 @@ std::string jsonEscape(std::string_view s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20) {  // other control characters are not allowed raw in a JSON string
           out += "\\u00";
@@ -123,7 +137,8 @@ JsonWriter& JsonWriter::value(double number) { return raw(jsonNumber(number)); }
 JsonWriter& JsonWriter::value(std::nullptr_t) { return raw("null"); }
 
 const std::string& JsonWriter::str() const {
-  if (!complete()) throw std::logic_error("JsonWriter: the document is incomplete (an open object or array, or nothing written)");
+  if (!complete())
+    throw std::logic_error("JsonWriter: the document is incomplete (an open object or array, or nothing written)");
   return out_;
 }
 

@@ -73,8 +73,8 @@ std::uint64_t OverlapIndex::keyOf(const Eigen::Array3i& c) {
   return part(c.x()) | (part(c.y()) << 21) | (part(c.z()) << 42);
 }
 
-bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt,
-                          const Eigen::Isometry3d& T_world_match_gt, double max_distance_m) {
+bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt, const Eigen::Isometry3d& T_world_match_gt,
+                          double max_distance_m) {
   return (T_world_query_gt.translation() - T_world_match_gt.translation()).norm() <= max_distance_m;
 }
 

@@ -20,9 +20,7 @@ namespace {
 constexpr StampNs kNsPerSecond = 1'000'000'000;
 
 // Prefix for every message about one line of one file, so an editor can jump to it.
-std::string where(const std::string& source, std::size_t line) {
-  return source + ":" + std::to_string(line) + ": ";
-}
+std::string where(const std::string& source, std::size_t line) { return source + ":" + std::to_string(line) + ": "; }
 
 std::string quoted(std::string_view s) {
   constexpr std::size_t kMaxShown = 40;  // a binary file must not flood the message
@@ -82,17 +80,15 @@ double parseNumber(std::string_view token, const std::string& at, const char* co
   double value = 0.0;
   const auto [end, ec] = std::from_chars(body.data(), body.data() + body.size(), value);
   if (ec == std::errc::result_out_of_range)
-    throw std::runtime_error(at + "expected a finite number in column '" + column_name +
-                             "', found " + quoted(token) + " (out of range)");
+    throw std::runtime_error(at + "expected a finite number in column '" + column_name + "', found " + quoted(token) +
+                             " (out of range)");
   if (ec != std::errc() || end != body.data() + body.size() || body.empty())
-    throw std::runtime_error(at + "expected a number in column '" + column_name + "', found " +
-                             quoted(token));
+    throw std::runtime_error(at + "expected a number in column '" + column_name + "', found " + quoted(token));
   if (std::isnan(value))
-    throw std::runtime_error(at + "expected a finite number in column '" + column_name +
-                             "', found NaN");
+    throw std::runtime_error(at + "expected a finite number in column '" + column_name + "', found NaN");
   if (std::isinf(value))
-    throw std::runtime_error(at + "expected a finite number in column '" + column_name +
-                             "', found " + quoted(token) + " (infinite)");
+    throw std::runtime_error(at + "expected a finite number in column '" + column_name + "', found " + quoted(token) +
+                             " (infinite)");
   return value;
 }
 
@@ -109,15 +105,13 @@ bool looksNumeric(std::string_view token) {
   return !body.empty() && (std::isdigit(static_cast<unsigned char>(body.front())) || body.front() == '.');
 }
 
-Eigen::Quaterniond normalisedQuaternion(double qx, double qy, double qz, double qw,
-                                        const std::string& at) {
+Eigen::Quaterniond normalisedQuaternion(double qx, double qy, double qz, double qw, const std::string& at) {
   Eigen::Quaterniond q(qw, qx, qy, qz);
   const double norm = q.norm();
   // Anything but a (near) zero quaternion is a rotation once normalised; files routinely carry
   // quaternions printed with 6 digits whose norm is 1 ± 1e-6.
   if (!(norm > 1e-9))
-    throw std::runtime_error(at + "expected a non-zero quaternion (qx qy qz qw), found norm " +
-                             std::to_string(norm));
+    throw std::runtime_error(at + "expected a non-zero quaternion (qx qy qz qw), found norm " + std::to_string(norm));
   q.coeffs() /= norm;
   return q;
 }
@@ -138,8 +132,7 @@ std::ifstream openForReading(const std::string& path) {
 }
 
 std::string toLower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -170,8 +163,7 @@ void finishWriting(std::ofstream& out, const std::string& path) {
 }
 
 const char* const kTumColumns[] = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
-const char* const kKittiColumns[] = {"r11", "r12", "r13", "tx", "r21", "r22", "r23", "ty",
-                                     "r31", "r32", "r33", "tz"};
+const char* const kKittiColumns[] = {"r11", "r12", "r13", "tx", "r21", "r22", "r23", "ty", "r31", "r32", "r33", "tz"};
 const char* const kCsvColumns[] = {"seconds", "nanoseconds", "x", "y", "z", "qx", "qy", "qz", "qw"};
 
 }  // namespace
@@ -235,8 +227,8 @@ StampNs parseStampSeconds(const std::string& text) {
 std::string formatStampSeconds(StampNs stamp_ns) {
   // Work on the magnitude in unsigned arithmetic so that INT64_MIN prints correctly too.
   const bool negative = stamp_ns < 0;
-  const std::uint64_t magnitude = negative ? 0u - static_cast<std::uint64_t>(stamp_ns)
-                                           : static_cast<std::uint64_t>(stamp_ns);
+  const std::uint64_t magnitude =
+      negative ? 0u - static_cast<std::uint64_t>(stamp_ns) : static_cast<std::uint64_t>(stamp_ns);
   const std::uint64_t seconds = magnitude / static_cast<std::uint64_t>(kNsPerSecond);
   const std::uint64_t fraction = magnitude % static_cast<std::uint64_t>(kNsPerSecond);
   std::string fraction_text = std::to_string(fraction);
@@ -292,14 +284,16 @@ std::vector<StampedPose> readKitti(std::istream& in, const std::string& source_n
       throw std::runtime_error(at + "expected 12 columns (row-major 3x4 pose [R | t]), found " +
                                std::to_string(tokens.size()));
     Eigen::Matrix<double, 3, 4> M;
-    for (int k = 0; k < 12; ++k) M(k / 4, k % 4) = parseNumber(tokens[static_cast<std::size_t>(k)], at, kKittiColumns[k]);
+    for (int k = 0; k < 12; ++k)
+      M(k / 4, k % 4) = parseNumber(tokens[static_cast<std::size_t>(k)], at, kKittiColumns[k]);
     const Eigen::Matrix3d R = M.leftCols<3>();
     // Printed rotations are orthonormal only to their printed precision; project onto SO(3) and
     // reject what is clearly not a rotation (a scaled matrix, a reflection, a wrong column order).
     const double orthogonality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
     if (!(orthogonality_error < 1e-2) || R.determinant() < 0.0)
-      throw std::runtime_error(at + "expected a rotation matrix in columns r11..r33 (|R^T R - I| < 0.01, det > 0), found |R^T R - I| = " +
-                               std::to_string(orthogonality_error) + ", det = " + std::to_string(R.determinant()));
+      throw std::runtime_error(
+          at + "expected a rotation matrix in columns r11..r33 (|R^T R - I| < 0.01, det > 0), found |R^T R - I| = " +
+          std::to_string(orthogonality_error) + ", det = " + std::to_string(R.determinant()));
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
     StampedPose pose;
     pose.stamp_ns = static_cast<StampNs>(poses.size());
@@ -339,8 +333,9 @@ std::vector<StampedPose> readDatasetCsv(std::istream& in, const std::string& sou
       if (!starts_with_integer && !looksNumeric(fields[0])) return;
     }
     if (fields.size() != 9)
-      throw std::runtime_error(at + "expected 9 comma-separated columns (seconds, nanoseconds, x, y, z, qx, qy, qz, qw), found " +
-                               std::to_string(fields.size()));
+      throw std::runtime_error(
+          at + "expected 9 comma-separated columns (seconds, nanoseconds, x, y, z, qx, qy, qz, qw), found " +
+          std::to_string(fields.size()));
     if (!starts_with_integer)
       throw std::runtime_error(at + "expected an integer in column 'seconds', found " + quoted(fields[0]));
     std::int64_t nanoseconds = 0;

@@ -8,7 +8,6 @@
 
 namespace example {
 
-
 class RangeFilter : public rslam::Features {
  public:
   // The one place each parameter is declared: key, default, unit, description, valid range.

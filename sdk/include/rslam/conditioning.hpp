@@ -29,9 +29,9 @@
 namespace rslam {
 
 struct Conditioning {
-  bool analysed = false;  // false: the registration filled nothing (e.g. it did not converge)
-  bool planar = false;    // true: only x, y, yaw are estimated (z, roll, pitch held fixed)
-  double threshold = 0.0;               // the fraction below which a direction is unobservable
+  bool analysed = false;                 // false: the registration filled nothing (e.g. it did not converge)
+  bool planar = false;                   // true: only x, y, yaw are estimated (z, roll, pitch held fixed)
+  double threshold = 0.0;                // the fraction below which a direction is unobservable
   double characteristic_length_m = 1.0;  // L: RMS distance of the source points from the origin
   // Normalised eigenvalues (ascending) and unit eigenvectors (columns) of the translation block
   // (source frame, metres) and of the rotation block (radians). Planar: translation is 2-D (in
@@ -42,7 +42,7 @@ struct Conditioning {
   Eigen::Matrix3d rotation_eigenvectors = Eigen::Matrix3d::Identity();
   int unobservable_translation = 0;  // the first k translation eigenvectors are unobservable
   int unobservable_rotation = 0;     // the first k rotation eigenvectors are unobservable
-  bool remapped = false;  // the solution was held at the initial guess along the unobservable directions
+  bool remapped = false;             // the solution was held at the initial guess along the unobservable directions
   // Coupled analysis (optional, `coupled`): the whole information matrix, translation and rotation
   // scaled as above, analysed at once. It also finds mixed directions that neither block shows —
   // in a uniformly curving tunnel a turn about the centre of curvature (a translation along the
@@ -56,14 +56,12 @@ struct Conditioning {
       Eigen::Matrix<double, 6, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Matrix<double, 6, 6> coupled_directions = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 6> coupled_duals = Eigen::Matrix<double, 6, 6>::Zero();
-  int unobservable_coupled = 0;  // the first k coupled directions are unobservable
+  int unobservable_coupled = 0;    // the first k coupled directions are unobservable
   double translation_trace = 0.0;  // trace(H_tt): the summed correspondence weight (the normaliser)
 
   int translationDof() const { return planar ? 2 : 3; }
   int rotationDof() const { return planar ? 1 : 3; }
-  int unobservable() const {
-    return coupled ? unobservable_coupled : unobservable_translation + unobservable_rotation;
-  }
+  int unobservable() const { return coupled ? unobservable_coupled : unobservable_translation + unobservable_rotation; }
   bool degenerate() const { return unobservable() > 0; }
   // Directions the geometry constrains (6 or 3 minus the unobservable ones).
   int constrainedDof() const { return translationDof() + rotationDof() - unobservable(); }
@@ -120,7 +118,8 @@ inline Conditioning analyseConditioning(const Eigen::Matrix<double, 6, 6>& infor
     c.rotation_eigenvectors(2, 0) = 1.0;  // yaw first
     c.rotation_eigenvectors(0, 1) = 1.0;
     c.rotation_eigenvectors(1, 2) = 1.0;
-    c.unobservable_translation = static_cast<int>(ev(0) / scale_t < threshold) + static_cast<int>(ev(1) / scale_t < threshold);
+    c.unobservable_translation =
+        static_cast<int>(ev(0) / scale_t < threshold) + static_cast<int>(ev(1) / scale_t < threshold);
     c.unobservable_rotation = fr < threshold ? 1 : 0;
   } else {
     const Eigen::Matrix3d Htt = information.topLeftCorner<3, 3>();
@@ -143,7 +142,8 @@ inline Conditioning analyseConditioning(const Eigen::Matrix<double, 6, 6>& infor
     // blocks' normalisation. An orthonormal eigenvector v of Hn is the direction S⁻¹v in δ, measured
     // by the row (S v)ᵀ; the projector removing it is I − (S⁻¹v)(S v)ᵀ.
     c.coupled = true;
-    c.translation_trace = planar ? information.topLeftCorner<2, 2>().trace() : information.topLeftCorner<3, 3>().trace();
+    c.translation_trace =
+        planar ? information.topLeftCorner<2, 2>().trace() : information.topLeftCorner<3, 3>().trace();
     const double st = std::sqrt(c.translation_trace);
     const double sr = st * characteristic_length_m;
     const std::vector<int> idx = planar ? std::vector<int>{0, 1, 5} : std::vector<int>{0, 1, 2, 3, 4, 5};

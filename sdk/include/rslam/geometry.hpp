@@ -32,8 +32,8 @@ inline Eigen::Isometry3d poseFromList(const std::vector<double>& v, const std::s
     if (!std::isfinite(d)) throw std::invalid_argument(what + ": contains a NaN or infinite number");
   const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
   if (std::abs(q.norm() - 1.0) > 1e-3)
-    throw std::invalid_argument(what + ": the quaternion [qx, qy, qz, qw] is not unit (norm " + std::to_string(q.norm()) +
-                                ")");
+    throw std::invalid_argument(what + ": the quaternion [qx, qy, qz, qw] is not unit (norm " +
+                                std::to_string(q.norm()) + ")");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = q.normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);

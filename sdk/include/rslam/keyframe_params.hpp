@@ -9,10 +9,12 @@ namespace rslam {
 
 template <typename Owner, typename Get>
 void bindKeyframeParams(ParamBinding<Owner>& b, Get get) {
-  b.add("keyframe_distance_m", [get](auto& o) -> auto& { return get(o).min_distance_m; }, "m",
-        "A new keyframe when the motion since the last exceeds this distance.")
+  b.add(
+       "keyframe_distance_m", [get](auto& o) -> auto& { return get(o).min_distance_m; }, "m",
+       "A new keyframe when the motion since the last exceeds this distance.")
       .range(0.0, 1e6);
-  b.addAngle("keyframe_rotation_deg", [get](auto& o) -> auto& { return get(o).min_rotation_rad; }, "... or this rotation.")
+  b.addAngle(
+       "keyframe_rotation_deg", [get](auto& o) -> auto& { return get(o).min_rotation_rad; }, "... or this rotation.")
       .range(0.0, 180.0);
 }
 

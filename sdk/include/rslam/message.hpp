@@ -16,24 +16,33 @@ enum class DataKind { RadarCloud, PolarScan, Imu, GroundTruth, Pose, Keyframe, D
 
 inline const char* toString(DataKind k) {
   switch (k) {
-    case DataKind::RadarCloud: return "radar_cloud";
-    case DataKind::PolarScan: return "polar_scan";
-    case DataKind::Imu: return "imu";
-    case DataKind::GroundTruth: return "ground_truth";
-    case DataKind::Pose: return "pose";
-    case DataKind::Keyframe: return "keyframe";
-    case DataKind::Descriptor: return "descriptor";
-    case DataKind::Loop: return "loop";
-    case DataKind::LoopCandidate: return "loop_candidate";
+    case DataKind::RadarCloud:
+      return "radar_cloud";
+    case DataKind::PolarScan:
+      return "polar_scan";
+    case DataKind::Imu:
+      return "imu";
+    case DataKind::GroundTruth:
+      return "ground_truth";
+    case DataKind::Pose:
+      return "pose";
+    case DataKind::Keyframe:
+      return "keyframe";
+    case DataKind::Descriptor:
+      return "descriptor";
+    case DataKind::Loop:
+      return "loop";
+    case DataKind::LoopCandidate:
+      return "loop_candidate";
   }
   return "?";
 }
 
-using Payload = std::variant<std::shared_ptr<const RadarCloud>, std::shared_ptr<const PolarScan>,
-                             std::shared_ptr<const ImuSample>, std::shared_ptr<const GroundTruthPose>,
-                             std::shared_ptr<const PoseEstimate>, std::shared_ptr<const Keyframe>,
-                             std::shared_ptr<const PlaceDescriptor>, std::shared_ptr<const LoopConstraint>,
-                             std::shared_ptr<const LoopCandidate>>;
+using Payload =
+    std::variant<std::shared_ptr<const RadarCloud>, std::shared_ptr<const PolarScan>, std::shared_ptr<const ImuSample>,
+                 std::shared_ptr<const GroundTruthPose>, std::shared_ptr<const PoseEstimate>,
+                 std::shared_ptr<const Keyframe>, std::shared_ptr<const PlaceDescriptor>,
+                 std::shared_ptr<const LoopConstraint>, std::shared_ptr<const LoopCandidate>>;
 
 // The variant's alternative order follows DataKind, so index() maps 1:1.
 inline DataKind kindOf(const Payload& p) { return static_cast<DataKind>(p.index()); }

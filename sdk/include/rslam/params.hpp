@@ -24,14 +24,22 @@ enum class ParamType { Bool, Int, Double, String, DoubleList, StringList, Compon
 
 inline const char* toString(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::DoubleList: return "list<double>";
-    case ParamType::StringList: return "list<string>";
-    case ParamType::Component: return "component";
-    case ParamType::ComponentList: return "list<component>";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::String:
+      return "string";
+    case ParamType::DoubleList:
+      return "list<double>";
+    case ParamType::StringList:
+      return "list<string>";
+    case ParamType::Component:
+      return "component";
+    case ParamType::ComponentList:
+      return "list<component>";
   }
   return "?";
 }
@@ -44,16 +52,20 @@ struct ComponentRef {
   bool operator==(const ComponentRef& o) const { return plugin == o.plugin && params_yaml == o.params_yaml; }
 };
 
-using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                                std::vector<std::string>, ComponentRef, std::vector<ComponentRef>>;
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::string>,
+                                ComponentRef, std::vector<ComponentRef>>;
 
 inline std::string formatParamValue(const ParamValue& v) {
   std::ostringstream os;
   os.precision(10);
-  if (auto b = std::get_if<bool>(&v)) os << (*b ? "true" : "false");
-  else if (auto i = std::get_if<std::int64_t>(&v)) os << *i;
-  else if (auto d = std::get_if<double>(&v)) os << *d;
-  else if (auto s = std::get_if<std::string>(&v)) os << '"' << *s << '"';
+  if (auto b = std::get_if<bool>(&v))
+    os << (*b ? "true" : "false");
+  else if (auto i = std::get_if<std::int64_t>(&v))
+    os << *i;
+  else if (auto d = std::get_if<double>(&v))
+    os << *d;
+  else if (auto s = std::get_if<std::string>(&v))
+    os << '"' << *s << '"';
   else if (auto dl = std::get_if<std::vector<double>>(&v)) {
     os << '[';
     for (std::size_t k = 0; k < dl->size(); ++k) os << (k ? ", " : "") << (*dl)[k];
@@ -76,12 +88,12 @@ struct ParamSpec {
   std::string key;
   ParamType type = ParamType::Double;
   ParamValue default_value;
-  std::string unit;         // "m", "deg", "m/s", "" for unitless; "path": a file, resolved by the
-                            // runtime against the folder of the config file that wrote the value
-  std::string description;  // one sentence: what it does and why one would change it
+  std::string unit;           // "m", "deg", "m/s", "" for unitless; "path": a file, resolved by the
+                              // runtime against the folder of the config file that wrote the value
+  std::string description;    // one sentence: what it does and why one would change it
   std::optional<double> min;  // inclusive bounds for Int/Double (and every DoubleList entry)
   std::optional<double> max;
-  std::vector<std::string> choices;  // allowed values of a String parameter (empty: any)
+  std::vector<std::string> choices;    // allowed values of a String parameter (empty: any)
   Role component_role = Role::Source;  // Component / ComponentList: the role the plugin must have
 };
 
@@ -93,10 +105,24 @@ class ParamSchema {
   class Entry {
    public:
     explicit Entry(ParamSpec& spec) : spec_(spec) {}
-    Entry& range(double lo, double hi) { spec_.min = lo; spec_.max = hi; return *this; }
-    Entry& min(double lo) { spec_.min = lo; return *this; }
-    Entry& max(double hi) { spec_.max = hi; return *this; }
-    Entry& choices(std::vector<std::string> c) { spec_.choices = std::move(c); return *this; }
+    Entry& range(double lo, double hi) {
+      spec_.min = lo;
+      spec_.max = hi;
+      return *this;
+    }
+    Entry& min(double lo) {
+      spec_.min = lo;
+      return *this;
+    }
+    Entry& max(double hi) {
+      spec_.max = hi;
+      return *this;
+    }
+    Entry& choices(std::vector<std::string> c) {
+      spec_.choices = std::move(c);
+      return *this;
+    }
+
    private:
     ParamSpec& spec_;
   };
@@ -128,7 +154,8 @@ class ParamSchema {
 
   // A component parameter: default plugin name ("" = none configured), the role it must have.
   Entry addComponent(std::string key, Role role, std::string default_plugin, std::string desc) {
-    Entry e = addSpec(std::move(key), ParamType::Component, ComponentRef{std::move(default_plugin), ""}, "", std::move(desc));
+    Entry e =
+        addSpec(std::move(key), ParamType::Component, ComponentRef{std::move(default_plugin), ""}, "", std::move(desc));
     specs_.back().component_role = role;
     return e;
   }
@@ -151,7 +178,8 @@ class ParamSchema {
   Entry addSpec(std::string key, ParamType type, ParamValue def, std::string unit, std::string desc) {
     for (const auto& s : specs_)
       if (s.key == key) throw std::logic_error("ParamSchema: parameter '" + key + "' declared twice");
-    specs_.push_back(ParamSpec{std::move(key), type, std::move(def), std::move(unit), std::move(desc), {}, {}, {}, Role::Source});
+    specs_.push_back(
+        ParamSpec{std::move(key), type, std::move(def), std::move(unit), std::move(desc), {}, {}, {}, Role::Source});
     return Entry(specs_.back());
   }
   // std::vector would invalidate the Entry reference on growth; Entry is used immediately only.

@@ -31,18 +31,18 @@ struct PluginInfo {
 }  // namespace rslam
 
 // The class must be default-constructible and provide `static rslam::ParamSchema schema();`.
-#define RSLAM_PLUGIN(CLASS, NAME, VERSION, DESCRIPTION)                                          \
-  namespace rslam_plugin_registration {                                                          \
-  static ::rslam::Plugin* create() { return new CLASS(); }                                       \
-  static void schema(::rslam::ParamSchema& out) { out = CLASS::schema(); }                       \
-  const ::rslam::PluginInfo info = {::rslam::kApiVersion,                                        \
-                                    static_cast<std::uint32_t>(sizeof(::rslam::PluginInfo)),      \
-                                    static_cast<std::uint32_t>(::rslam::roleOf<CLASS>()),         \
-                                    NAME,                                                        \
-                                    VERSION,                                                     \
-                                    DESCRIPTION,                                                 \
-                                    ::rslam::kSdkVersion,                                        \
-                                    &create,                                                     \
-                                    &schema};                                                    \
-  }                                                                                              \
+#define RSLAM_PLUGIN(CLASS, NAME, VERSION, DESCRIPTION)                                      \
+  namespace rslam_plugin_registration {                                                      \
+  static ::rslam::Plugin* create() { return new CLASS(); }                                   \
+  static void schema(::rslam::ParamSchema& out) { out = CLASS::schema(); }                   \
+  const ::rslam::PluginInfo info = {::rslam::kApiVersion,                                    \
+                                    static_cast<std::uint32_t>(sizeof(::rslam::PluginInfo)), \
+                                    static_cast<std::uint32_t>(::rslam::roleOf<CLASS>()),    \
+                                    NAME,                                                    \
+                                    VERSION,                                                 \
+                                    DESCRIPTION,                                             \
+                                    ::rslam::kSdkVersion,                                    \
+                                    &create,                                                 \
+                                    &schema};                                                \
+  }                                                                                          \
   BOOST_DLL_ALIAS(rslam_plugin_registration::info, rslam_plugin_info)

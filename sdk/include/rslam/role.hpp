@@ -4,20 +4,41 @@
 namespace rslam {
 
 // Sink: consumes messages and writes or learns from them (bag writers, classifier trainers).
-enum class Role { Source, Odometry, Features, Descriptor, Registration, Quality, Classifier, LoopDetector, Optimizer, Sink };
+enum class Role {
+  Source,
+  Odometry,
+  Features,
+  Descriptor,
+  Registration,
+  Quality,
+  Classifier,
+  LoopDetector,
+  Optimizer,
+  Sink
+};
 
 inline const char* toString(Role r) {
   switch (r) {
-    case Role::Source: return "source";
-    case Role::Odometry: return "odometry";
-    case Role::Features: return "features";
-    case Role::Descriptor: return "descriptor";
-    case Role::Registration: return "registration";
-    case Role::Quality: return "quality";
-    case Role::Classifier: return "classifier";
-    case Role::LoopDetector: return "loop";
-    case Role::Optimizer: return "optimizer";
-    case Role::Sink: return "sink";
+    case Role::Source:
+      return "source";
+    case Role::Odometry:
+      return "odometry";
+    case Role::Features:
+      return "features";
+    case Role::Descriptor:
+      return "descriptor";
+    case Role::Registration:
+      return "registration";
+    case Role::Quality:
+      return "quality";
+    case Role::Classifier:
+      return "classifier";
+    case Role::LoopDetector:
+      return "loop";
+    case Role::Optimizer:
+      return "optimizer";
+    case Role::Sink:
+      return "sink";
   }
   return "?";
 }

@@ -129,7 +129,8 @@ class RSLAM_API Descriptor : public Plugin {
   // The descriptors a query is made with: by default just compute(). A descriptor may return
   // several variants (ScanContext's lateral origin augmentation, each with its
   // lateral_offset_m); retrieval keeps, per database entry, the variant that matched best.
-  virtual std::vector<PlaceDescriptor> computeQueries(const std::vector<std::shared_ptr<const Keyframe>>& submap) const {
+  virtual std::vector<PlaceDescriptor> computeQueries(
+      const std::vector<std::shared_ptr<const Keyframe>>& submap) const {
     return {compute(submap)};
   }
   virtual Match compare(const PlaceDescriptor& query, const PlaceDescriptor& candidate) const = 0;
@@ -190,16 +191,26 @@ class RSLAM_API Classifier : public Plugin {
 // Which role interface T derives from; a class deriving from none does not compile.
 template <typename T>
 constexpr Role roleOf() {
-  if constexpr (std::is_base_of_v<Source, T>) return Role::Source;
-  else if constexpr (std::is_base_of_v<Odometry, T>) return Role::Odometry;
-  else if constexpr (std::is_base_of_v<Features, T>) return Role::Features;
-  else if constexpr (std::is_base_of_v<LoopDetector, T>) return Role::LoopDetector;
-  else if constexpr (std::is_base_of_v<Optimizer, T>) return Role::Optimizer;
-  else if constexpr (std::is_base_of_v<Sink, T>) return Role::Sink;
-  else if constexpr (std::is_base_of_v<Descriptor, T>) return Role::Descriptor;
-  else if constexpr (std::is_base_of_v<Registration, T>) return Role::Registration;
-  else if constexpr (std::is_base_of_v<Quality, T>) return Role::Quality;
-  else if constexpr (std::is_base_of_v<Classifier, T>) return Role::Classifier;
+  if constexpr (std::is_base_of_v<Source, T>)
+    return Role::Source;
+  else if constexpr (std::is_base_of_v<Odometry, T>)
+    return Role::Odometry;
+  else if constexpr (std::is_base_of_v<Features, T>)
+    return Role::Features;
+  else if constexpr (std::is_base_of_v<LoopDetector, T>)
+    return Role::LoopDetector;
+  else if constexpr (std::is_base_of_v<Optimizer, T>)
+    return Role::Optimizer;
+  else if constexpr (std::is_base_of_v<Sink, T>)
+    return Role::Sink;
+  else if constexpr (std::is_base_of_v<Descriptor, T>)
+    return Role::Descriptor;
+  else if constexpr (std::is_base_of_v<Registration, T>)
+    return Role::Registration;
+  else if constexpr (std::is_base_of_v<Quality, T>)
+    return Role::Quality;
+  else if constexpr (std::is_base_of_v<Classifier, T>)
+    return Role::Classifier;
   else {
     static_assert(std::is_base_of_v<Source, T>,
                   "RSLAM_PLUGIN: the class must derive from one role interface of rslam/roles.hpp");

@@ -86,13 +86,12 @@ struct RadarCloud {
   void checkConsistent() const {
     const auto n = xyz_m.size();
     if (doppler_mps.size() != n || power_db.size() != n)
-      throw std::invalid_argument("RadarCloud: doppler_mps/power_db length differs from xyz_m (" +
-                                  std::to_string(n) + " points)");
+      throw std::invalid_argument("RadarCloud: doppler_mps/power_db length differs from xyz_m (" + std::to_string(n) +
+                                  " points)");
     for (const auto& [name, values] : extra)
       if (values.size() != n)
-        throw std::invalid_argument("RadarCloud: extra field '" + name + "' has " +
-                                    std::to_string(values.size()) + " values, expected " +
-                                    std::to_string(n));
+        throw std::invalid_argument("RadarCloud: extra field '" + name + "' has " + std::to_string(values.size()) +
+                                    " values, expected " + std::to_string(n));
   }
 };
 
@@ -108,8 +107,7 @@ struct PolarScan {
 
   int rows() const { return static_cast<int>(azimuth_rad.size()); }
   float at(int row, int bin) const {
-    return power[static_cast<std::size_t>(row) * static_cast<std::size_t>(bins) +
-                 static_cast<std::size_t>(bin)];
+    return power[static_cast<std::size_t>(row) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(bin)];
   }
   double binRange_m(int bin) const { return range_resolution_m * (0.5 + bin); }
 };
@@ -143,7 +141,7 @@ struct Keyframe {
   double distance_travelled_m = 0.0;  // odometry path length from the start
   // Gravity direction estimate (roll/pitch) at the keyframe, world ← base rotation without yaw.
   Eigen::Quaterniond levelling = Eigen::Quaterniond::Identity();
-  std::shared_ptr<const RadarCloud> cloud;  // e.g. the RANSAC inliers, base frame
+  std::shared_ptr<const RadarCloud> cloud;   // e.g. the RANSAC inliers, base frame
   std::vector<SurfacePoint> surface_points;  // base frame
 };
 

@@ -84,4 +84,5 @@ class DriftOdometry : public rslam::Odometry {
 };
 }  // namespace
 
-RSLAM_PLUGIN(DriftOdometry, "test.drift_odometry", "1.0.0", "Test odometry: ground-truth increments with a heading bias")
+RSLAM_PLUGIN(DriftOdometry, "test.drift_odometry", "1.0.0",
+             "Test odometry: ground-truth increments with a heading bias")

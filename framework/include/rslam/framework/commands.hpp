@@ -16,7 +16,7 @@ struct RunArgs {
   std::string out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
-  bool plot = true;  // draw trajectory.png/.pdf with share/rslam/plot_run.py (matplotlib)
+  bool plot = true;        // draw trajectory.png/.pdf with share/rslam/plot_run.py (matplotlib)
   bool overwrite = false;  // empty an existing run folder first (refused unless it looks like one)
 };
 
@@ -81,8 +81,8 @@ int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out,
 int commandPluginsList(const std::vector<std::string>& extra_paths, std::ostream& out, std::ostream& err);
 int commandPluginsDescribe(const std::string& name, const std::vector<std::string>& extra_paths, std::ostream& out,
                            std::ostream& err);
-int commandPluginsReference(const std::string& out_path, const std::vector<std::string>& extra_paths,
-                            std::ostream& out, std::ostream& err);
+int commandPluginsReference(const std::string& out_path, const std::vector<std::string>& extra_paths, std::ostream& out,
+                            std::ostream& err);
 int commandEval(const EvalArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace rslam

@@ -15,9 +15,9 @@ namespace rslam {
 struct ConfigNode {
   enum class Type { Null, Scalar, Sequence, Map };
   Type type = Type::Null;
-  std::string scalar;  // Scalar only
-  bool quoted = false;  // the scalar was written in quotes: always a string
-  std::vector<ConfigNode> items;                           // Sequence
+  std::string scalar;                                       // Scalar only
+  bool quoted = false;                                      // the scalar was written in quotes: always a string
+  std::vector<ConfigNode> items;                            // Sequence
   std::vector<std::pair<std::string, ConfigNode>> entries;  // Map, in file order
   SourceLocation loc;
 

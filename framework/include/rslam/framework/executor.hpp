@@ -15,12 +15,12 @@
 namespace rslam {
 
 struct RunOptions {
-  std::string out_dir;        // run folder; empty = do not record
+  std::string out_dir;  // run folder; empty = do not record
   // A run folder that holds anything is refused unless this is set, which empties it first
   // (only a folder that looks like a run folder; see prepareOutputFolder in run_folder.hpp).
   bool overwrite = false;
-  bool quiet = false;         // no progress bar and no info lines on the terminal
-  bool progress_bar = true;   // shown only when stderr is a terminal and not quiet
+  bool quiet = false;        // no progress bar and no info lines on the terminal
+  bool progress_bar = true;  // shown only when stderr is a terminal and not quiet
 };
 
 struct NodeTiming {
@@ -59,9 +59,9 @@ struct RunMetrics {
 // What a run leaves in memory; the same numbers are written to the run folder.
 struct RunResult {
   bool ok = false;
-  std::string error;       // the failure, naming node and plugin, when !ok
+  std::string error;  // the failure, naming node and plugin, when !ok
   std::string failed_node;
-  std::string run_dir;     // empty when the folder was refused or could not be created
+  std::string run_dir;               // empty when the folder was refused or could not be created
   bool output_folder_error = false;  // the run did not start: `error` says why the folder cannot be used
   // SIGINT/SIGTERM/SIGHUP stopped the run early (status "interrupted"); 0 otherwise.
   int signal = 0;
@@ -72,18 +72,18 @@ struct RunResult {
   double data_duration_s = 0.0;
   std::uint64_t scans = 0;
   std::uint64_t messages = 0;
-  std::map<std::string, NodeTiming> timing;                  // by node name
+  std::map<std::string, NodeTiming> timing;                       // by node name
   std::map<std::string, std::map<std::string, double>> counters;  // by node name
-  std::vector<StampedPose> odometry;      // poses from the (first) odometry node
+  std::vector<StampedPose> odometry;                              // poses from the (first) odometry node
   std::vector<StampedPose> slam;          // poses from the optimizer node (last emission per stamp)
   std::vector<StampedPose> ground_truth;  // from sources
   std::vector<Keyframe> keyframes;        // metadata only (no clouds), from the odometry node
   // A subsample of each odometry keyframe's cloud (base frame), for the overlap loop-truth rule.
   std::map<std::int64_t, std::vector<Eigen::Vector3d>> keyframe_points;
-  std::vector<LoopConstraint> loops;                              // accepted constraints
+  std::vector<LoopConstraint> loops;                                   // accepted constraints
   std::vector<std::pair<std::string, LoopCandidate>> loop_candidates;  // (node, candidate), all judged
   RunMetrics metrics;
-  std::string metrics_json;               // the text of metrics.json
+  std::string metrics_json;  // the text of metrics.json
 };
 
 RunResult runPipeline(PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options);

@@ -40,7 +40,7 @@ struct UsedPlugin {
   std::string version;
   std::string sdk_version;
   std::string library_path;
-  std::string library_fnv1a64;  // content hash of the library file (16 hex digits; empty if unreadable)
+  std::string library_fnv1a64;        // content hash of the library file (16 hex digits; empty if unreadable)
   std::vector<std::string> shadowed;  // same-name libraries later in the search path, not used
 };
 
@@ -49,10 +49,10 @@ struct PipelineSpec {
   std::string config_path;
   std::string config_dir;
   std::uint64_t seed = 0;
-  ConfigNode resolved;               // after includes and overrides
-  std::vector<PipelineNode> nodes;   // in topological order (producers before consumers)
+  ConfigNode resolved;              // after includes and overrides
+  std::vector<PipelineNode> nodes;  // in topological order (producers before consumers)
   std::vector<PipelineEdge> edges;
-  std::vector<UsedPlugin> plugins;   // every plugin used, sorted by name
+  std::vector<UsedPlugin> plugins;    // every plugin used, sorted by name
   std::vector<std::string> warnings;  // e.g. a used plugin shadows another library of that name
 };
 

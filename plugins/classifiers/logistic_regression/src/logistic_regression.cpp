@@ -66,7 +66,9 @@ double readScalar(const YAML::Node& node, const std::string& key, const std::str
   return v;
 }
 
-bool close(double a, double b, double scale) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b), scale}); }
+bool close(double a, double b, double scale) {
+  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b), scale});
+}
 
 }  // namespace
 
@@ -229,8 +231,9 @@ LogisticRegressionModel LogisticRegressionModel::train(std::vector<std::string> 
 double LogisticRegressionModel::score(const std::vector<double>& x) const {
   if (!trained()) throw std::logic_error("logistic regression: the model is untrained (no coefficients)");
   if (x.size() != feature_names_.size())
-    throw std::invalid_argument("logistic regression: got " + std::to_string(x.size()) + " features, the model expects " +
-                                std::to_string(feature_names_.size()) + " " + formatNames(feature_names_));
+    throw std::invalid_argument("logistic regression: got " + std::to_string(x.size()) +
+                                " features, the model expects " + std::to_string(feature_names_.size()) + " " +
+                                formatNames(feature_names_));
   double z = intercept_std_;
   for (std::size_t j = 0; j < x.size(); ++j) {
     if (!std::isfinite(x[j]))
@@ -327,7 +330,8 @@ LogisticRegressionModel LogisticRegressionModel::fromYaml(const std::string& tex
         bool ok = close(b, m.intercept(), scale);
         for (Eigen::Index j = 0; j < di; ++j) ok = ok && close(beta(j), derived(j), 0.0);
         if (!ok)
-          throw std::runtime_error(what + ": 'coefficients'/'intercept' disagree with 'standardized' (with mean/std); "
+          throw std::runtime_error(what +
+                                   ": 'coefficients'/'intercept' disagree with 'standardized' (with mean/std); "
                                    "edit both forms consistently or remove one of them");
       }
     } else {

@@ -37,8 +37,9 @@ void LogisticRegressionClassifier::configure(const Params& p, Context& context) 
 
 const LogisticRegressionModel& LogisticRegressionClassifier::requireModel() const {
   if (!model_.trained())
-    throw std::logic_error("classifier.logistic_regression: untrained: set the 'model' parameter to a trained model "
-                           "file or call train() first");
+    throw std::logic_error(
+        "classifier.logistic_regression: untrained: set the 'model' parameter to a trained model "
+        "file or call train() first");
   return model_;
 }
 

@@ -37,7 +37,7 @@ struct Options {
 
 // What compare() needs of a descriptor beyond its magnitudes: the complex spectrum (k = 0..S/2).
 struct Spectrum {
-  Eigen::MatrixXcd F;  // rings × (S/2 + 1)
+  Eigen::MatrixXcd F;         // rings × (S/2 + 1)
   Eigen::VectorXf magnitude;  // rings × harmonics, flattened, unit norm (or zero)
 };
 
@@ -47,7 +47,8 @@ class PolarFourier : public Descriptor {
     const Options d;
     ParamSchema s;
     s.add("rings", d.rings, "", "Range bins of the polar grid.").range(1, 1000);
-    s.add("sectors", d.sectors, "", "Azimuth bins over 360 deg (the yaw is estimated below one sector).").range(4, 3600);
+    s.add("sectors", d.sectors, "", "Azimuth bins over 360 deg (the yaw is estimated below one sector).")
+        .range(4, 3600);
     s.add("harmonics", d.harmonics, "",
           "Fourier magnitudes per ring kept in the descriptor (k = 0 .. harmonics-1; at most sectors/2 + 1). Low "
           "frequencies are the coarse layout around the vehicle, robust to a few metres of offset.")
@@ -72,9 +73,9 @@ class PolarFourier : public Descriptor {
     o_.intensity_divider = p.getDouble("intensity_divider");
     o_.intensity_field = p.getString("intensity_field");
     if (o_.harmonics > o_.sectors / 2 + 1)
-      throw std::invalid_argument("harmonics " + std::to_string(o_.harmonics) + " exceeds sectors/2 + 1 = " +
-                                  std::to_string(o_.sectors / 2 + 1) + " (the distinct frequencies of " +
-                                  std::to_string(o_.sectors) + " sectors)");
+      throw std::invalid_argument("harmonics " + std::to_string(o_.harmonics) +
+                                  " exceeds sectors/2 + 1 = " + std::to_string(o_.sectors / 2 + 1) +
+                                  " (the distinct frequencies of " + std::to_string(o_.sectors) + " sectors)");
     const int S = o_.sectors, K = S / 2 + 1;
     // e^{-2πi k j / S}: forward DFT of a ring; the inverse twiddles are the conjugates.
     twiddle_.resize(K, S);
@@ -196,7 +197,8 @@ class PolarFourier : public Descriptor {
     out.F = cells.cast<double>() * twiddle_.transpose();
     out.magnitude.resize(o_.rings * o_.harmonics);
     for (int r = 0; r < o_.rings; ++r)
-      for (int k = 0; k < o_.harmonics; ++k) out.magnitude(r * o_.harmonics + k) = static_cast<float>(std::abs(out.F(r, k)));
+      for (int k = 0; k < o_.harmonics; ++k)
+        out.magnitude(r * o_.harmonics + k) = static_cast<float>(std::abs(out.F(r, k)));
     const float n = out.magnitude.norm();
     if (n > 0.0f) out.magnitude /= n;
   }

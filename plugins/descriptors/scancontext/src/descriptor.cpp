@@ -10,7 +10,6 @@ namespace rslam::scancontext {
 
 namespace {
 
-
 // atan2 to ~1e-5 rad (Hastings' minimax polynomial on [0, 1] plus octant folding): 0.8 mm at
 // 80 m, far below a 3° sector, and several times faster than std::atan2, which dominated the
 // descriptor time on 50 000-point submaps.
@@ -31,15 +30,17 @@ Encoding encodingFromString(const std::string& name) {
   if (name == "sum_intensity") return Encoding::SumIntensity;
   if (name == "z_max") return Encoding::ZMax;
   if (name == "p_max") return Encoding::PMax;
-  throw std::invalid_argument("scancontext: unknown encoding '" + name +
-                              "' (expected sum_intensity, z_max or p_max)");
+  throw std::invalid_argument("scancontext: unknown encoding '" + name + "' (expected sum_intensity, z_max or p_max)");
 }
 
 const char* toString(Encoding e) {
   switch (e) {
-    case Encoding::SumIntensity: return "sum_intensity";
-    case Encoding::ZMax: return "z_max";
-    case Encoding::PMax: return "p_max";
+    case Encoding::SumIntensity:
+      return "sum_intensity";
+    case Encoding::ZMax:
+      return "z_max";
+    case Encoding::PMax:
+      return "p_max";
   }
   return "?";
 }
@@ -49,7 +50,8 @@ void DescriptorConfig::validate() const {
   if (rings < 1) fail("rings must be >= 1, got " + std::to_string(rings));
   if (sectors < 2) fail("sectors must be >= 2, got " + std::to_string(sectors));
   if (!(max_range_m > 0.0)) fail("max_range_m must be > 0");
-  if (!(intensity_divider != 0.0) || !std::isfinite(intensity_divider)) fail("intensity_divider must be finite and non-zero");
+  if (!(intensity_divider != 0.0) || !std::isfinite(intensity_divider))
+    fail("intensity_divider must be finite and non-zero");
   if (fov_only && !(fov_deg > 0.0 && fov_deg <= 360.0)) fail("fov_deg must be in (0, 360]");
   if (search_radius_sectors < 0) fail("search_radius_sectors must be >= 0");
   if (!std::isfinite(empty_value)) fail("empty_value must be finite");
@@ -83,8 +85,8 @@ LevelledPoints accumulateSubmap(const std::vector<std::shared_ptr<const Keyframe
     if (intensity_field != "power_db") {
       auto it = cloud.extra.find(intensity_field);
       if (it == cloud.extra.end())
-        throw std::invalid_argument("scancontext: keyframe " + std::to_string(kf->id) +
-                                    " has no point field '" + intensity_field + "' (intensity_field)");
+        throw std::invalid_argument("scancontext: keyframe " + std::to_string(kf->id) + " has no point field '" +
+                                    intensity_field + "' (intensity_field)");
       values = &it->second;
     }
     // One float transform per keyframe: level(newest ← kf); float is plenty within 80 m.
@@ -111,8 +113,8 @@ PlaceDescriptor ScanContext::toPlaceDescriptor() const {
 }
 
 std::size_t ScanContext::memoryBytes() const {
-  return sizeof(float) * static_cast<std::size_t>(cells.size() + ring_key.size() + sector_key.size() +
-                                                  column_norm.size()) +
+  return sizeof(float) *
+             static_cast<std::size_t>(cells.size() + ring_key.size() + sector_key.size() + column_norm.size()) +
          column_occupied.size() + sizeof(ScanContext);
 }
 
@@ -177,9 +179,15 @@ ScanContext ScanContextDescriptor::fromPoints(const LevelledPoints& points, doub
     const int ring = std::min(static_cast<int>(std::sqrt(r_sq) * ring_scale), R - 1);
     float value = 0.0f;
     switch (config_.encoding) {
-      case Encoding::SumIntensity: value = points.intensity[i] * inv_divider; break;
-      case Encoding::ZMax: value = p.z() + height; break;
-      case Encoding::PMax: value = points.intensity[i]; break;
+      case Encoding::SumIntensity:
+        value = points.intensity[i] * inv_divider;
+        break;
+      case Encoding::ZMax:
+        value = p.z() + height;
+        break;
+      case Encoding::PMax:
+        value = points.intensity[i];
+        break;
     }
     if (!std::isfinite(value)) continue;
     float& cell = d.cells(ring, sector);
@@ -194,7 +202,8 @@ ScanContext ScanContextDescriptor::fromPoints(const LevelledPoints& points, doub
       if (!hit[static_cast<std::size_t>(s) * R + r]) cell = empty;
       // Occupancy is read back from the cells (PlaceDescriptor carries no mask), so an occupied
       // cell must never hold the empty value: move it by one ulp.
-      else if (cell == empty) cell = std::nextafter(cell, std::numeric_limits<float>::infinity());
+      else if (cell == empty)
+        cell = std::nextafter(cell, std::numeric_limits<float>::infinity());
     }
   finish(d);
   return d;
@@ -284,9 +293,9 @@ int ScanContextDescriptor::coarseShift(const ScanContext& q, const ScanContext& 
     std::copy(q.sector_key.data(), q.sector_key.data() + S, doubled.begin());
     std::copy(q.sector_key.data(), q.sector_key.data() + S, doubled.begin() + S);
     for (int k = 0; k < S; ++k) {
-      const float cost = (Eigen::Map<const Eigen::VectorXf>(doubled.data() + (S - k), S) -
-                          Eigen::Map<const Eigen::VectorXf>(ck, S))
-                             .squaredNorm();
+      const float cost =
+          (Eigen::Map<const Eigen::VectorXf>(doubled.data() + (S - k), S) - Eigen::Map<const Eigen::VectorXf>(ck, S))
+              .squaredNorm();
       if (cost < best_cost) {
         best_cost = cost;
         best = k;
@@ -317,8 +326,7 @@ int ScanContextDescriptor::coarseShift(const ScanContext& q, const ScanContext& 
 
 Match ScanContextDescriptor::compare(const ScanContext& q, const ScanContext& c) const {
   const int S = config_.sectors;
-  if (q.cells.rows() != config_.rings || q.cells.cols() != S || c.cells.rows() != config_.rings ||
-      c.cells.cols() != S)
+  if (q.cells.rows() != config_.rings || q.cells.cols() != S || c.cells.rows() != config_.rings || c.cells.cols() != S)
     throw std::invalid_argument("scancontext: compare() of descriptors with another grid than configured");
   Match best;
   best.distance = std::numeric_limits<double>::infinity();

@@ -26,7 +26,8 @@ void addDescriptorParams(ParamSchema& s) {
       .range(0, 3600);
   s.add("exhaustive", d.exhaustive, "", "Search every column shift instead (slower, immune to a wrong coarse shift).");
   s.add("augmentation_offsets_m", std::vector<double>{}, "m",
-        "Lateral origin offsets of extra query descriptors (computeQueries) (spinning radar, TBV: [0, -2, 2, -4, 4]); empty = off.");
+        "Lateral origin offsets of extra query descriptors (computeQueries) (spinning radar, TBV: [0, -2, 2, -4, 4]); "
+        "empty = off.");
 }
 
 DescriptorConfig descriptorConfigFromParams(const Params& p) {

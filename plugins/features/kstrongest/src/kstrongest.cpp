@@ -25,8 +25,7 @@ RadarCloud kStrongest(const PolarScan& scan, const KStrongestOptions& o, const s
   if (!scan.azimuth_stamp_ns.empty() && static_cast<int>(scan.azimuth_stamp_ns.size()) != rows)
     throw std::invalid_argument("k-strongest: azimuth_stamp_ns has " + std::to_string(scan.azimuth_stamp_ns.size()) +
                                 " entries for " + std::to_string(rows) + " rows");
-  if (!(scan.range_resolution_m > 0.0))
-    throw std::invalid_argument("k-strongest: range_resolution_m must be > 0");
+  if (!(scan.range_resolution_m > 0.0)) throw std::invalid_argument("k-strongest: range_resolution_m must be > 0");
 
   // Bin window from the distance limits, tested on the same range formula as the output points.
   int first_bin = 0;
@@ -65,9 +64,10 @@ RadarCloud kStrongest(const PolarScan& scan, const KStrongestOptions& o, const s
 
     const double a = scan.azimuth_rad[static_cast<std::size_t>(row)];
     const double c = std::cos(a), s = std::sin(a);
-    const float dt = scan.azimuth_stamp_ns.empty()
-                         ? 0.0f
-                         : static_cast<float>(nsToSeconds(scan.azimuth_stamp_ns[static_cast<std::size_t>(row)] - scan.stamp_ns));
+    const float dt =
+        scan.azimuth_stamp_ns.empty()
+            ? 0.0f
+            : static_cast<float>(nsToSeconds(scan.azimuth_stamp_ns[static_cast<std::size_t>(row)] - scan.stamp_ns));
     for (const auto& [z, bin] : candidates) {
       const double r = scan.binRange_m(bin);
       cloud.push_back(Eigen::Vector3f(static_cast<float>(r * c), static_cast<float>(r * s), 0.0f), 0.0f, z);

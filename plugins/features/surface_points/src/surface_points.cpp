@@ -71,7 +71,8 @@ std::vector<Gaussian<D>> compute(const std::vector<Vec<D>>& input, const std::ve
   std::vector<std::pair<Key, std::size_t>> keyed(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     Key k;
-    for (int d = 0; d < D; ++d) k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::floor(pts[i](d) / voxel_m));
+    for (int d = 0; d < D; ++d)
+      k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::floor(pts[i](d) / voxel_m));
     keyed[i] = {k, i};
   }
   std::sort(keyed.begin(), keyed.end());

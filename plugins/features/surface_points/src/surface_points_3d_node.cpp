@@ -20,8 +20,7 @@ class SurfacePoints3dNode : public Features {
     s.add("intensity_min", 0.0, "dB", "z_min: power that gets zero weight.");
     s.add("max_eigenvalue_ratio", 1e4, "", "Reject Gaussians more elongated than this (lambda_max/lambda_min).")
         .min(1.0);
-    s.add("min_determinant", 1e-5, "m^6", "Reject Gaussians whose covariance determinant is not above this.")
-        .min(0.0);
+    s.add("min_determinant", 1e-5, "m^6", "Reject Gaussians whose covariance determinant is not above this.").min(0.0);
     s.add("sensor_origin_m", std::vector<double>{0.0, 0.0, 0.0}, "m",
           "Sensor position in the keyframe cloud's (base) frame; normals are flipped towards it.");
     return s;

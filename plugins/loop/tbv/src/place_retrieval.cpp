@@ -60,8 +60,8 @@ struct KeyCloud {
   }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Adaptor<float, KeyCloud, float>, KeyCloud, -1,
-                                                   std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Adaptor<float, KeyCloud, float>, KeyCloud, -1, std::uint32_t>;
 
 // The `capacity` smallest hits, kept sorted; linear insertion wins for the ~10 kept here.
 class TopK {
@@ -132,10 +132,12 @@ struct PlaceRetriever::Impl {
 
   // Squared key distance, abandoned (returning a value ≥ bound) once the partial sum
   // reaches bound: most entries are rejected after a few key entries.
-  double keyDistanceSq(std::size_t idx, const float* key, double bound = std::numeric_limits<double>::infinity()) const {
+  double keyDistanceSq(std::size_t idx, const float* key,
+                       double bound = std::numeric_limits<double>::infinity()) const {
     const float* k = keys.data() + idx * dim;
-    const float limit = bound < static_cast<double>(std::numeric_limits<float>::max()) ? static_cast<float>(bound)
-                                                                                       : std::numeric_limits<float>::infinity();
+    const float limit = bound < static_cast<double>(std::numeric_limits<float>::max())
+                            ? static_cast<float>(bound)
+                            : std::numeric_limits<float>::infinity();
     using Block = Eigen::Map<const Eigen::Matrix<float, 8, 1>, Eigen::Unaligned>;
     float s = 0.0f;
     std::size_t d = 0;
@@ -196,7 +198,8 @@ struct PlaceRetriever::Impl {
     // Entries added after the last build: brute force.
     const std::size_t n_tree = indexed();
     TopK tail(count);
-    for (std::size_t i = n_tree; i < n_eligible; ++i) tail.insert(hit(i, keyDistanceSq(i, key), position_m, travelled_now_m));
+    for (std::size_t i = n_tree; i < n_eligible; ++i)
+      tail.insert(hit(i, keyDistanceSq(i, key), position_m, travelled_now_m));
 
     // The tree orders by the descriptor key only, while the retrieval key adds a non-negative odometry
     // coordinate and some tree entries may be excluded. Ask for k key neighbours, doubling k
@@ -235,13 +238,15 @@ void PlaceRetriever::add(PlaceDescriptor d, const Eigen::Vector3d& position_m, d
   Impl& m = *impl_;
   const std::size_t key_size = static_cast<std::size_t>(d.key.size());
   if (m.have_dim && key_size != m.dim)
-    throw std::invalid_argument("retrieval: a descriptor key of size " + std::to_string(key_size) + " after keys of size " +
-                                std::to_string(m.dim) + " (one descriptor configuration per database)");
+    throw std::invalid_argument("retrieval: a descriptor key of size " + std::to_string(key_size) +
+                                " after keys of size " + std::to_string(m.dim) +
+                                " (one descriptor configuration per database)");
   if (!std::isfinite(distance_travelled_m) || (!m.travelled_m.empty() && distance_travelled_m < m.travelled_m.back()))
-    throw std::invalid_argument("retrieval: keyframes must be added in odometry order (distance "
-                                "travelled " + std::to_string(distance_travelled_m) + " m after " +
-                                (m.travelled_m.empty() ? std::string("none") : std::to_string(m.travelled_m.back())) +
-                                " m)");
+    throw std::invalid_argument(
+        "retrieval: keyframes must be added in odometry order (distance "
+        "travelled " +
+        std::to_string(distance_travelled_m) + " m after " +
+        (m.travelled_m.empty() ? std::string("none") : std::to_string(m.travelled_m.back())) + " m)");
   if (!m.have_dim) {
     m.dim = key_size;
     m.cloud.dim = key_size;
@@ -261,7 +266,7 @@ void PlaceRetriever::add(PlaceDescriptor d, const Eigen::Vector3d& position_m, d
 }
 
 std::vector<KeyHit> PlaceRetriever::keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& position_m,
-                                             double travelled_now_m, std::size_t count, KeyIndex index) const {
+                                              double travelled_now_m, std::size_t count, KeyIndex index) const {
   return impl_->search(key, position_m, travelled_now_m, count, index);
 }
 
@@ -278,8 +283,8 @@ std::vector<LoopCandidate> PlaceRetriever::query(const std::vector<PlaceDescript
 
   std::map<std::size_t, LoopCandidate> best;  // per database entry: its best augmentation
   for (const PlaceDescriptor& q : queries) {
-    const auto hits = m.search(q.key, position_m, travelled_now_m,
-                               static_cast<std::size_t>(m.config.key_candidates), m.config.index);
+    const auto hits =
+        m.search(q.key, position_m, travelled_now_m, static_cast<std::size_t>(m.config.key_candidates), m.config.index);
     for (const KeyHit& h : hits) {
       const auto& e = m.entries[h.database_index];
       const Descriptor::Match match = m.descriptor->compare(q, e.descriptor);
@@ -308,7 +313,8 @@ std::vector<LoopCandidate> PlaceRetriever::query(const std::vector<PlaceDescript
     const double ra = rankOf(a), rb = rankOf(b);
     return ra < rb || (ra == rb && a.database_index < b.database_index);
   });
-  if (out.size() > static_cast<std::size_t>(m.config.candidates)) out.resize(static_cast<std::size_t>(m.config.candidates));
+  if (out.size() > static_cast<std::size_t>(m.config.candidates))
+    out.resize(static_cast<std::size_t>(m.config.candidates));
   return out;
 }
 
@@ -327,11 +333,12 @@ void addRetrievalParams(ParamSchema& s) {
   s.add("key_candidates", r.key_candidates, "", "Retrieval-key neighbours compared with the full descriptor.")
       .range(1, 100000);
   s.add("candidates", r.candidates, "", "Candidates returned per query (1 or 3 in the paper).").range(1, 1000);
-  s.add("max_d_odom", r.max_d_odom, "", "Candidates with d_odom above this are dropped (1 keeps all).")
-      .range(0.0, 1.0);
-  s.add("key_index", "auto", "", "Descriptor-key search: auto (brute force below kd_min_size entries), kdtree, brute_force.")
+  s.add("max_d_odom", r.max_d_odom, "", "Candidates with d_odom above this are dropped (1 keeps all).").range(0.0, 1.0);
+  s.add("key_index", "auto", "",
+        "Descriptor-key search: auto (brute force below kd_min_size entries), kdtree, brute_force.")
       .choices({"auto", "kdtree", "brute_force"});
-  s.add("kd_min_size", r.kd_min_size, "", "Eligible entries from which auto uses the KD-tree with coupling none (no crossover measured up to 10 000).")
+  s.add("kd_min_size", r.kd_min_size, "",
+        "Eligible entries from which auto uses the KD-tree with coupling none (no crossover measured up to 10 000).")
       .min(0);
 }
 

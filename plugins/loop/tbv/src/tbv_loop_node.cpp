@@ -17,6 +17,7 @@
 #include <map>
 
 #include "rslam/loop/place_retrieval.hpp"
+#include "rslam/param_binding.hpp"
 
 namespace {
 
@@ -26,85 +27,125 @@ class TbvLoopNode : public LoopDetector {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.addComponent("descriptor", Role::Descriptor, "descriptor.scancontext",
-                   "Place descriptor of the query submap and of every database entry; its key pre-filters, its "
-                   "compare() gives d_sc and the yaw guess (e.g. {plugin: descriptor.scancontext, params: {rings: 20}}).");
+    s.addComponent(
+        "descriptor", Role::Descriptor, "descriptor.scancontext",
+        "Place descriptor of the query submap and of every database entry; its key pre-filters, its "
+        "compare() gives d_sc and the yaw guess (e.g. {plugin: descriptor.scancontext, params: {rings: 20}}).");
     loop::addRetrievalParams(s);
-    s.add("keyframes", 1, "", "Consecutive keyframes accumulated into one descriptor (the paper: 1 or 5).").range(1, 100);
-    s.addComponent("registration", Role::Registration, "registration.cfear",
-                   "Registers each candidate keyframe onto the query (e.g. {plugin: registration.cfear, params: {dof: 3, "
-                   "cost: p2d}}).");
-    s.addComponentList("quality", Role::Quality, {"quality.cfear"},
-                       "Alignment-quality measures evaluated at the registered pose (inputs of the alignment classifier).");
+    s.addComponent(
+        "registration", Role::Registration, "registration.cfear",
+        "Registers each candidate keyframe onto the query (e.g. {plugin: registration.cfear, params: {dof: 3, "
+        "cost: p2d}}).");
+    s.addComponentList(
+        "quality", Role::Quality, {"quality.cfear"},
+        "Alignment-quality measures evaluated at the registered pose (inputs of the alignment classifier).");
     s.addComponent("alignment_classifier", Role::Classifier, "",
                    "Logistic regression over the quality measures; its linear score is d_align. none: d_align = 0.");
     s.addComponent("verifier", Role::Classifier, "",
                    "Logistic regression over [d_odom, d_sc, d_align] (names as its model says). none: accept nothing "
                    "(collect candidates for training).");
-    s.add("threshold", 0.9, "", "A candidate is accepted when the verifier's probability exceeds this (y_th).").range(0.0, 1.0);
-    s.add("require_converged", true, "", "Reject candidates whose registration did not converge.");
-    s.add("require_valid_measures", true, "",
+    binding().declare(s, TbvLoopNode{});
+    return s;
+  }
+
+  // Every scalar parameter bound once to the member it sets (rslam/param_binding.hpp); the default
+  // is the member's initial value. Components and retrieval parameters are declared in schema().
+  static const ParamBinding<TbvLoopNode>& binding() {
+    static const ParamBinding<TbvLoopNode> bound = [] {
+      ParamBinding<TbvLoopNode> b;
+      b.add(
+           "keyframes", [](auto& o) -> auto& { return o.submap_size_; }, "",
+           "Consecutive keyframes accumulated into one descriptor (the paper: 1 or 5).")
+          .range(1, 100);
+      b.add(
+           "threshold", [](auto& o) -> auto& { return o.threshold_; }, "",
+           "A candidate is accepted when the verifier's probability exceeds this (y_th).")
+          .range(0.0, 1.0);
+      b.add(
+          "require_converged", [](auto& o) -> auto& { return o.require_converged_; }, "",
+          "Reject candidates whose registration did not converge.");
+      b.add(
+          "require_valid_measures", [](auto& o) -> auto& { return o.require_valid_measures_; }, "",
           "Reject candidates a quality plugin flags as degenerate (CFEAR: no correspondence; CorAl: overlap below "
           "min_overlap): a zero cost over nothing must not read as a perfect alignment.");
-    s.add("max_yaw_disagreement_deg", 0.0, "deg",
-          "Odometry consistency gate (not in TBV; 0 = off): reject a candidate whose registered relative yaw differs "
-          "from the odometry's by more than this plus yaw_drift_deg_per_100m per 100 m travelled between the two "
-          "keyframes. The disagreement is recorded as the measure yaw_disagreement_deg either way.")
-        .min(0.0);
-    s.add("yaw_drift_deg_per_100m", 2.0, "deg/100m",
-          "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
-        .min(0.0);
-    s.add("degenerate_max_travelled_m", 0.0, "m",
-          "0 = off. Otherwise a candidate whose registration reported a translation direction unobservable (a "
-          "tunnel's axis) is rejected when query and candidate are more than this far apart along the path: along "
-          "that direction only the odometry says where the two keyframes are, and it drifts with distance travelled. "
-          "Choose it as the error a loop may have divided by the odometry's drift (4 m / 7 % ≈ 50 m). Counted as "
-          "candidates_degenerate_beyond_odometry.")
-        .min(0.0);
-    s.add("submap_distance_m", 0.0, "m",
-          "0: descriptors and registration use `keyframes` keyframes. > 0: they use every keyframe of the last this "
-          "many metres travelled (a forward-looking radar's submap then reaches behind the vehicle, which is what an "
-          "opposite-direction pass sees ahead).")
-        .min(0.0);
-    s.add("submap_voxel_m", 1.0, "m",
-          "Submaps (submap_distance_m > 0): surface points thinned to one per voxel of this size before registration.")
-        .min(0.0);
-    s.add("direction", "any", "",
+      b.add(
+           "max_yaw_disagreement_deg", [](auto& o) -> auto& { return o.max_yaw_disagreement_deg_; }, "deg",
+           "Odometry consistency gate (not in TBV; 0 = off): reject a candidate whose registered relative yaw differs "
+           "from the odometry's by more than this plus yaw_drift_deg_per_100m per 100 m travelled between the two "
+           "keyframes. The disagreement is recorded as the measure yaw_disagreement_deg either way.")
+          .min(0.0);
+      b.add(
+           "yaw_drift_deg_per_100m", [](auto& o) -> auto& { return o.yaw_drift_deg_per_100m_; }, "deg/100m",
+           "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
+          .min(0.0);
+      b.add(
+           "degenerate_max_travelled_m", [](auto& o) -> auto& { return o.degenerate_max_travelled_m_; }, "m",
+           "0 = off. Otherwise a candidate whose registration reported a translation direction unobservable (a "
+           "tunnel's axis) is rejected when query and candidate are more than this far apart along the path: along "
+           "that direction only the odometry says where the two keyframes are, and it drifts with distance travelled. "
+           "Choose it as the error a loop may have divided by the odometry's drift (4 m / 7 % ≈ 50 m). Counted as "
+           "candidates_degenerate_beyond_odometry.")
+          .min(0.0);
+      b.add(
+           "submap_distance_m", [](auto& o) -> auto& { return o.submap_distance_m_; }, "m",
+           "0: descriptors and registration use `keyframes` keyframes. > 0: they use every keyframe of the last this "
+           "many metres travelled (a forward-looking radar's submap then reaches behind the vehicle, which is what an "
+           "opposite-direction pass sees ahead).")
+          .min(0.0);
+      b.add(
+           "submap_voxel_m", [](auto& o) -> auto& { return o.submap_voxel_m_; }, "m",
+           "Submaps (submap_distance_m > 0): surface points thinned to one per voxel of this size before registration.")
+          .min(0.0);
+      b.addChoice(
+          "direction", [](auto& o) -> auto& { return o.direction_; },
+          std::vector<std::pair<std::string, Direction>>{
+              {"any", Direction::Any}, {"same", Direction::Same}, {"opposite", Direction::Opposite}},
           "Which candidates are judged, by the odometry's relative yaw between query and candidate: any; same (below "
           "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
-          "revisits.")
-        .choices({"any", "same", "opposite"});
-    s.add("facing_min_overlap", 0.3, "",
-          "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
-          "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
-        .range(0.0, 1.0);
-    s.add("facing_radius_m", 1.0, "m", "opposite_edge: facing — neighbour radius of that overlap estimate.").min(0.01);
-    s.add("along_axis_from_odometry", false, "",
+          "revisits.");
+      b.add(
+           "facing_min_overlap", [](auto& o) -> auto& { return o.facing_min_overlap_; }, "",
+           "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
+           "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
+          .range(0.0, 1.0);
+      b.add(
+           "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
+           "opposite_edge: facing — neighbour radius of that overlap estimate.")
+          .min(0.01);
+      b.add(
+          "along_axis_from_odometry", [](auto& o) -> auto& { return o.along_axis_from_odometry_; }, "",
           "Along the translation directions the registration reported unobservable (a tunnel's axis) the loop's "
           "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
           "uniform tunnel the system has.");
-    s.add("reanchor_distance_m", 0.0, "m",
-          "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
-          "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
-          "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
-        .min(0.0);
-    s.add("initial_translation", "descriptor", "",
+      b.add(
+           "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
+           "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
+           "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
+           "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
+          .min(0.0);
+      b.addChoice(
+          "initial_translation", [](auto& o) -> auto& { return o.odometry_translation_; },
+          std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
           "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
           "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
-          "where the registration keeps its guess).")
-        .choices({"descriptor", "odometry"});
-    s.add("initial_rotation", "descriptor", "",
-          "Rotation of the registration's initial guess: descriptor (ScanContext's yaw, levelled; TBV) or odometry (the "
+          "where the registration keeps its guess).");
+      b.addChoice(
+          "initial_rotation", [](auto& o) -> auto& { return o.odometry_rotation_; },
+          std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
+          "Rotation of the registration's initial guess: descriptor (ScanContext's yaw, levelled; TBV) or odometry "
+          "(the "
           "odometry's relative rotation of the two keyframes). A straight tunnel looks alike from both ends: the "
           "descriptor's best shift is as often 0 as 180 deg (measured in the simulated mine), the odometry's yaw "
-          "drift is a few degrees.")
-        .choices({"descriptor", "odometry"});
-    s.add("opposite_edge", "candidate", "",
+          "drift is a few degrees.");
+      b.addChoice(
+          "opposite_edge", [](auto& o) -> auto& { return o.facing_edge_; },
+          std::vector<std::pair<std::string, bool>>{{"candidate", false}, {"facing", true}},
           "Which keyframe of an accepted opposite-direction candidate's submap the loop edge goes to: candidate (the "
           "retrieved keyframe, beside the query but facing away) or facing (the keyframe of the candidate's submap "
-          "whose view overlaps the query's most under the registered pose: ahead of the query, facing it).")
-        .choices({"candidate", "facing"});
-    return s;
+          "whose view overlaps the query's most under the registered pose: ahead of the query, facing it).");
+      return b;
+    }();
+    return bound;
   }
 
   void configure(const Params& p, Context& ctx) override {
@@ -113,27 +154,11 @@ class TbvLoopNode : public LoopDetector {
     if (desc.plugin.empty()) throw std::invalid_argument("'descriptor' must name a descriptor plugin");
     descriptor_ = ctx.create<Descriptor>(desc.plugin, desc.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
-    submap_size_ = static_cast<std::size_t>(p.getInt("keyframes"));
-    threshold_ = p.getDouble("threshold");
-    require_converged_ = p.getBool("require_converged");
-    require_valid_measures_ = p.getBool("require_valid_measures");
-    max_yaw_disagreement_deg_ = p.getDouble("max_yaw_disagreement_deg");
-    yaw_drift_deg_per_100m_ = p.getDouble("yaw_drift_deg_per_100m");
-    degenerate_max_travelled_m_ = p.getDouble("degenerate_max_travelled_m");
-    submap_distance_m_ = p.getDouble("submap_distance_m");
-    submap_voxel_m_ = p.getDouble("submap_voxel_m");
-    const std::string direction = p.getString("direction");
-    direction_ = direction == "same" ? Direction::Same : direction == "opposite" ? Direction::Opposite : Direction::Any;
-    facing_edge_ = p.getString("opposite_edge") == "facing";
-    odometry_translation_ = p.getString("initial_translation") == "odometry";
-    odometry_rotation_ = p.getString("initial_rotation") == "odometry";
-    facing_min_overlap_ = p.getDouble("facing_min_overlap");
-    along_axis_from_odometry_ = p.getBool("along_axis_from_odometry");
-    reanchor_distance_m_ = p.getDouble("reanchor_distance_m");
-    facing_radius_m_ = p.getDouble("facing_radius_m");
+    binding().readInto(p, *this);
     if (facing_edge_ && !(submap_distance_m_ > 0.0))
-      throw std::invalid_argument("opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
-                                  "of the candidate's submap)");
+      throw std::invalid_argument(
+          "opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
+          "of the candidate's submap)");
     const auto reg = p.getComponent("registration");
     if (reg.plugin.empty()) throw std::invalid_argument("'registration' must name a registration plugin");
     registration_ = ctx.create<Registration>(reg.plugin, reg.params_yaml);
@@ -141,8 +166,10 @@ class TbvLoopNode : public LoopDetector {
     const auto align = p.getComponent("alignment_classifier");
     if (!align.plugin.empty()) alignment_ = ctx.create<Classifier>(align.plugin, align.params_yaml);
     const auto ver = p.getComponent("verifier");
-    if (!ver.plugin.empty()) verifier_ = ctx.create<Classifier>(ver.plugin, ver.params_yaml);
-    else ctx.log(LogLevel::Info, "no verifier configured: every candidate is recorded and rejected");
+    if (!ver.plugin.empty())
+      verifier_ = ctx.create<Classifier>(ver.plugin, ver.params_yaml);
+    else
+      ctx.log(LogLevel::Info, "no verifier configured: every candidate is recorded and rejected");
   }
 
   std::vector<PortSpec> inputs() const override {
@@ -158,10 +185,11 @@ class TbvLoopNode : public LoopDetector {
     keyframes_[kf->id] = kf;
     submap_.push_back(kf);
     if (submap_distance_m_ > 0.0) {
-      while (submap_.size() > 1 && kf->distance_travelled_m - submap_.front()->distance_travelled_m > submap_distance_m_)
+      while (submap_.size() > 1 &&
+             kf->distance_travelled_m - submap_.front()->distance_travelled_m > submap_distance_m_)
         submap_.pop_front();
     } else {
-      while (submap_.size() > submap_size_) submap_.pop_front();
+      while (submap_.size() > static_cast<std::size_t>(submap_size_)) submap_.pop_front();
     }
     const std::vector<std::shared_ptr<const Keyframe>> submap(submap_.begin(), submap_.end());
     const Eigen::Vector3d position = kf->T_world_base.translation();
@@ -230,7 +258,7 @@ class TbvLoopNode : public LoopDetector {
       const auto& kf = it->second;
       if (submap_distance_m_ > 0.0) {
         if (!kfs.empty() && newest.distance_travelled_m - kf->distance_travelled_m > submap_distance_m_) break;
-      } else if (kfs.size() >= submap_size_) {
+      } else if (kfs.size() >= static_cast<std::size_t>(submap_size_)) {
         break;
       }
       kfs.push_back(kf);
@@ -262,9 +290,10 @@ class TbvLoopNode : public LoopDetector {
         moved.normal = T.linear() * sp.normal;
         moved.covariance = T.linear() * sp.covariance * T.linear().transpose();
         if (submap_voxel_m_ > 0.0) {
-          const std::array<std::int64_t, 3> key{static_cast<std::int64_t>(std::floor(moved.mean_m.x() / submap_voxel_m_)),
-                                                static_cast<std::int64_t>(std::floor(moved.mean_m.y() / submap_voxel_m_)),
-                                                static_cast<std::int64_t>(std::floor(moved.mean_m.z() / submap_voxel_m_))};
+          const std::array<std::int64_t, 3> key{
+              static_cast<std::int64_t>(std::floor(moved.mean_m.x() / submap_voxel_m_)),
+              static_cast<std::int64_t>(std::floor(moved.mean_m.y() / submap_voxel_m_)),
+              static_cast<std::int64_t>(std::floor(moved.mean_m.z() / submap_voxel_m_))};
           if (!occupied.insert(key).second) continue;
         }
         in.surface_points.push_back(moved);
@@ -435,7 +464,8 @@ class TbvLoopNode : public LoopDetector {
     r.T_query_candidate = T_qc;
     judged.edge_information = edgeInformation(reg, T_qc);
     const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
-    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && cond.analysed && cond.unobservable_translation > 0) {
+    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && cond.analysed &&
+        cond.unobservable_translation > 0) {
       // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the
       // keyframe near the retrieved one that lies nearest the query under T_qc.
       const Keyframe* nearest = &candidate;
@@ -507,7 +537,7 @@ class TbvLoopNode : public LoopDetector {
   std::shared_ptr<Classifier> alignment_, verifier_;
   std::map<std::int64_t, std::shared_ptr<const Keyframe>> keyframes_;
   std::deque<std::shared_ptr<const Keyframe>> submap_;
-  std::size_t submap_size_ = 1;
+  int submap_size_ = 1;
   double threshold_ = 0.9;
   bool require_converged_ = true;
   bool require_valid_measures_ = true;

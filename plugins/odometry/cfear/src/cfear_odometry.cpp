@@ -61,52 +61,70 @@ const ParamBinding<CfearOdometry>& CfearOdometry::binding() {
   static const ParamBinding<CfearOdometry> bound = [] {
     ParamBinding<CfearOdometry> b;
     // k-strongest
-    b.add("k", [](auto& o) -> auto& { return o.kstrongest_.k; }, "", "Strongest bins kept per azimuth (CFEAR-3: 40).")
+    b.add(
+         "k", [](auto& o) -> auto& { return o.kstrongest_.k; }, "", "Strongest bins kept per azimuth (CFEAR-3: 40).")
         .range(1, 100000);
-    b.add("z_min", [](auto& o) -> auto& { return o.kstrongest_.z_min; }, "", "Least bin power kept, in the image's unit.");
-    b.add("min_distance_m", [](auto& o) -> auto& { return o.kstrongest_.min_distance_m; }, "m",
-          "Bins closer than this are dropped.")
+    b.add(
+        "z_min", [](auto& o) -> auto& { return o.kstrongest_.z_min; }, "",
+        "Least bin power kept, in the image's unit.");
+    b.add(
+         "min_distance_m", [](auto& o) -> auto& { return o.kstrongest_.min_distance_m; }, "m",
+         "Bins closer than this are dropped.")
         .min(0.0);
-    b.add("max_distance_m", [](auto& o) -> auto& { return o.kstrongest_.max_distance_m; }, "m",
-          "Bins farther than this are dropped (0: no limit).")
+    b.add(
+         "max_distance_m", [](auto& o) -> auto& { return o.kstrongest_.max_distance_m; }, "m",
+         "Bins farther than this are dropped (0: no limit).")
         .min(0.0);
-    surface::bindSurfaceParams(b, [](auto& o) -> auto& { return o.surface_; });
+    surface::bindSurfaceParams(
+        b, [](auto& o) -> auto& { return o.surface_; });
     // odometry
-    b.add("window_keyframes", [](auto& o) -> auto& { return o.window_keyframes_; }, "",
-          "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).")
+    b.add(
+         "window_keyframes", [](auto& o) -> auto& { return o.window_keyframes_; }, "",
+         "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).")
         .range(1, 1000);
-    bindKeyframeParams(b, [](auto& o) -> auto& { return o.keyframe_policy_; });
-    b.add("motion_compensation", [](auto& o) -> auto& { return o.motion_compensation_; }, "",
-          "Move every azimuth to the scan stamp with the velocity estimate (a scan takes ~0.25 s).");
-    b.add("compensation_passes", [](auto& o) -> auto& { return o.compensation_passes_; }, "",
-          "Registrations per scan: 1 = CFEAR (compensate with the previous velocity); 2 = re-compensate with the "
-          "velocity the first registration implies and register again (stable through turns).")
+    bindKeyframeParams(
+        b, [](auto& o) -> auto& { return o.keyframe_policy_; });
+    b.add(
+        "motion_compensation", [](auto& o) -> auto& { return o.motion_compensation_; }, "",
+        "Move every azimuth to the scan stamp with the velocity estimate (a scan takes ~0.25 s).");
+    b.add(
+         "compensation_passes", [](auto& o) -> auto& { return o.compensation_passes_; }, "",
+         "Registrations per scan: 1 = CFEAR (compensate with the previous velocity); 2 = re-compensate with the "
+         "velocity the first registration implies and register again (stable through turns).")
         .range(1, 5);
-    b.add("scan_period_s", [](auto& o) -> auto& { return o.scan_period_s_; }, "s",
-          "Revolution time, used for the azimuth capture times when rows carry no stamps and for the first "
-          "prediction.")
+    b.add(
+         "scan_period_s", [](auto& o) -> auto& { return o.scan_period_s_; }, "s",
+         "Revolution time, used for the azimuth capture times when rows carry no stamps and for the first "
+         "prediction.")
         .min(1e-4);
-    b.add("base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
-          "frame_id of the emitted clouds (base frame).");
-    b.add("registration_sigma_m", [](auto& o) -> auto& { return o.registration_sigma_m_; }, "m",
-          "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
+    b.add(
+        "base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
+        "frame_id of the emitted clouds (base frame).");
+    b.add(
+         "registration_sigma_m", [](auto& o) -> auto& { return o.registration_sigma_m_; }, "m",
+         "Pose covariance = sigma^2 x inverse registration information (unit-noise J^T J of the residuals).")
         .min(1e-9);
-    b.add("motion_prior_position_sigma_m", [](auto& o) -> auto& { return o.prior_position_sigma_m_; }, "m",
-          "Standard deviation of the constant-velocity prediction's position per scan, used as a prior inside the "
-          "registration (weighed against data residuals of noise registration_sigma_m); 0: no prior (CFEAR).")
+    b.add(
+         "motion_prior_position_sigma_m", [](auto& o) -> auto& { return o.prior_position_sigma_m_; }, "m",
+         "Standard deviation of the constant-velocity prediction's position per scan, used as a prior inside the "
+         "registration (weighed against data residuals of noise registration_sigma_m); 0: no prior (CFEAR).")
         .min(0.0);
-    b.addAngle("motion_prior_yaw_sigma_deg", [](auto& o) -> auto& { return o.prior_yaw_sigma_rad_; },
-               "... and of its yaw per scan; 0: no prior on yaw. Both 0: the registration alone decides (CFEAR).")
+    b.addAngle(
+         "motion_prior_yaw_sigma_deg", [](auto& o) -> auto& { return o.prior_yaw_sigma_rad_; },
+         "... and of its yaw per scan; 0: no prior on yaw. Both 0: the registration alone decides (CFEAR).")
         .range(0.0, 180.0);
-    b.add("degraded_position_sigma_m", [](auto& o) -> auto& { return o.degraded_position_sigma_m_; }, "m",
-          "Position standard deviation reported for a degraded scan.")
+    b.add(
+         "degraded_position_sigma_m", [](auto& o) -> auto& { return o.degraded_position_sigma_m_; }, "m",
+         "Position standard deviation reported for a degraded scan.")
         .min(0.0);
-    b.addAngle("degraded_yaw_sigma_deg", [](auto& o) -> auto& { return o.degraded_yaw_sigma_rad_; },
-               "Yaw standard deviation reported for a degraded scan.")
+    b.addAngle(
+         "degraded_yaw_sigma_deg", [](auto& o) -> auto& { return o.degraded_yaw_sigma_rad_; },
+         "Yaw standard deviation reported for a degraded scan.")
         .min(0.0);
-    b.add("max_imu_gap_s", [](auto& o) -> auto& { return o.max_imu_gap_s_; }, "s",
-          "imu input connected: gyro samples further apart than this (or this far from a scan stamp) give no gyro "
-          "yaw; that scan's prediction falls back to the constant velocity (counted as scans_without_gyro).")
+    b.add(
+         "max_imu_gap_s", [](auto& o) -> auto& { return o.max_imu_gap_s_; }, "s",
+         "imu input connected: gyro samples further apart than this (or this far from a scan stamp) give no gyro "
+         "yaw; that scan's prediction falls back to the constant velocity (counted as scans_without_gyro).")
         .range(1e-4, 100.0);
     return b;
   }();
@@ -148,9 +166,10 @@ std::vector<PortSpec> CfearOdometry::inputs() const {
 }
 
 std::vector<PortSpec> CfearOdometry::outputs() const {
-  return {{"pose", DataKind::Pose, "base pose per scan at the scan stamp (world <- base)"},
-          {"keyframe", DataKind::Keyframe, "keyframes with the compensated k-strongest cloud and surface points (base)"},
-          {"inliers", DataKind::RadarCloud, "the compensated k-strongest cloud of every scan (base frame)"}};
+  return {
+      {"pose", DataKind::Pose, "base pose per scan at the scan stamp (world <- base)"},
+      {"keyframe", DataKind::Keyframe, "keyframes with the compensated k-strongest cloud and surface points (base)"},
+      {"inliers", DataKind::RadarCloud, "the compensated k-strongest cloud of every scan (base frame)"}};
 }
 
 void CfearOdometry::process(std::size_t input_port, const Message& msg, Emitter& out) {
@@ -345,7 +364,8 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
         frame = buildFrame(raw, &implied);
         guess = T_world_base;
       }
-      const RegistrationResult r = registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
+      const RegistrationResult r =
+          registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
       if (!r.converged) {
         if (pass == 0) degraded = true;
         break;  // a failed refinement keeps the previous pass

@@ -2,5 +2,6 @@
 #include "rslam/cfear/cfear_odometry.hpp"
 #include "rslam/plugin.hpp"
 
-RSLAM_PLUGIN(rslam::cfear::CfearOdometry, "odometry.cfear", "1.0.0",
-             "CFEAR spinning-radar odometry: k-strongest, motion compensation, surface points, scan-to-keyframes registration")
+RSLAM_PLUGIN(
+    rslam::cfear::CfearOdometry, "odometry.cfear", "1.0.0",
+    "CFEAR spinning-radar odometry: k-strongest, motion compensation, surface points, scan-to-keyframes registration")

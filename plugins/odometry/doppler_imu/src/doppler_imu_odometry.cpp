@@ -29,62 +29,121 @@ Eigen::Quaterniond levellingOf(const Eigen::Matrix3d& R_world_base) {
 const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
   static const ParamBinding<DopplerImuOdometry> bound = [] {
     ParamBinding<DopplerImuOdometry> b;
-    b.add("doppler_sign", [](auto& o) -> auto& { return o.ego_options_.doppler_sign; }, "", "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
-          "-1 for a sensor with the opposite convention.")
+    b.add(
+         "doppler_sign", [](auto& o) -> auto& { return o.ego_options_.doppler_sign; }, "",
+         "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
+         "-1 for a sensor with the opposite convention.")
         .range(-1, 1);
-    b.add("min_power_db", [](auto& o) -> auto& { return o.ego_options_.min_power_db; }, "dB", "Points with a weaker return are ignored by the ego-velocity estimator.");
-    b.addAngle("max_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.max_azimuth_rad; }, "Points farther off boresight in azimuth are ignored.").range(0.0, 180.0);
-    b.addAngle("max_elevation_deg", [](auto& o) -> auto& { return o.ego_options_.max_elevation_rad; }, "Points farther off the horizontal plane are ignored.").range(0.0, 90.0);
-    b.addAngle("boresight_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.boresight_azimuth_rad; }, "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
-          "raw Sensrad Hugin).")
+    b.add(
+        "min_power_db", [](auto& o) -> auto& { return o.ego_options_.min_power_db; }, "dB",
+        "Points with a weaker return are ignored by the ego-velocity estimator.");
+    b.addAngle(
+         "max_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.max_azimuth_rad; },
+         "Points farther off boresight in azimuth are ignored.")
+        .range(0.0, 180.0);
+    b.addAngle(
+         "max_elevation_deg", [](auto& o) -> auto& { return o.ego_options_.max_elevation_rad; },
+         "Points farther off the horizontal plane are ignored.")
+        .range(0.0, 90.0);
+    b.addAngle(
+         "boresight_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.boresight_azimuth_rad; },
+         "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
+         "raw Sensrad Hugin).")
         .range(-180.0, 180.0);
-    b.add("min_range_m", [](auto& o) -> auto& { return o.ego_options_.min_range_m; }, "m", "Closer points are ignored (near-field clutter).").range(0.0, 1e4);
-    b.add("max_range_m", [](auto& o) -> auto& { return o.ego_options_.max_range_m; }, "m", "Farther points are ignored.").range(0.01, 1e5);
-    b.add("ransac_inlier_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.inlier_threshold_mps; }, "m/s", "A point is static (inlier) when its Doppler differs from the model by less than this.")
+    b.add(
+         "min_range_m", [](auto& o) -> auto& { return o.ego_options_.min_range_m; }, "m",
+         "Closer points are ignored (near-field clutter).")
+        .range(0.0, 1e4);
+    b.add(
+         "max_range_m", [](auto& o) -> auto& { return o.ego_options_.max_range_m; }, "m", "Farther points are ignored.")
+        .range(0.01, 1e5);
+    b.add(
+         "ransac_inlier_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.inlier_threshold_mps; }, "m/s",
+         "A point is static (inlier) when its Doppler differs from the model by less than this.")
         .range(1e-3, 100.0);
-    b.add("ransac_outlier_probability", [](auto& o) -> auto& { return o.ego_options_.outlier_probability; }, "", "Prior outlier fraction; sets the minimum RANSAC iteration count.")
+    b.add(
+         "ransac_outlier_probability", [](auto& o) -> auto& { return o.ego_options_.outlier_probability; }, "",
+         "Prior outlier fraction; sets the minimum RANSAC iteration count.")
         .range(0.0, 0.99);
-    b.add("ransac_success_probability", [](auto& o) -> auto& { return o.ego_options_.success_probability; }, "", "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
+    b.add(
+         "ransac_success_probability", [](auto& o) -> auto& { return o.ego_options_.success_probability; }, "",
+         "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
         .range(0.5, 0.999999);
-    b.add("ransac_max_iterations", [](auto& o) -> auto& { return o.ego_options_.max_iterations; }, "", "Cap on RANSAC hypotheses per scan (bounds run time).")
+    b.add(
+         "ransac_max_iterations", [](auto& o) -> auto& { return o.ego_options_.max_iterations; }, "",
+         "Cap on RANSAC hypotheses per scan (bounds run time).")
         .range(1, 1e6);
-    b.add("ransac_min_inliers", [](auto& o) -> auto& { return o.ego_options_.min_inliers; }, "", "Fewer inliers than this mark the scan degraded (no consensus).")
+    b.add(
+         "ransac_min_inliers", [](auto& o) -> auto& { return o.ego_options_.min_inliers; }, "",
+         "Fewer inliers than this mark the scan degraded (no consensus).")
         .range(3, 1e9);
-    b.add("ransac_min_inlier_fraction", [](auto& o) -> auto& { return o.ego_options_.min_inlier_fraction; }, "", "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
+    b.add(
+         "ransac_min_inlier_fraction", [](auto& o) -> auto& { return o.ego_options_.min_inlier_fraction; }, "",
+         "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
         .range(0.0, 1.0);
-    b.add("motion_prior", [](auto& o) -> auto& { return o.motion_prior_; }, "", "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
-          "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
-          "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
-    b.add("motion_prior_gate_mps", [](auto& o) -> auto& { return o.motion_prior_gate_mps_; }, "m/s", "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
+    b.add(
+        "motion_prior", [](auto& o) -> auto& { return o.motion_prior_; }, "",
+        "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
+        "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
+        "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
+    b.add(
+         "motion_prior_gate_mps", [](auto& o) -> auto& { return o.motion_prior_gate_mps_; }, "m/s",
+         "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
         .range(1e-3, 100.0);
-    b.add("motion_prior_max_accel_mps2", [](auto& o) -> auto& { return o.motion_prior_max_accel_mps2_; }, "m/s^2", "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
+    b.add(
+         "motion_prior_max_accel_mps2", [](auto& o) -> auto& { return o.motion_prior_max_accel_mps2_; }, "m/s^2",
+         "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
         .range(0.0, 1000.0);
-    b.add("zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; }, "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
+    b.add(
+         "zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; },
+         "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
         .range(0.0, 100.0);
-    b.add("min_velocity_sigma_mps", [](auto& o) -> auto& { return o.ego_options_.min_sigma_mps; }, "m/s", "Floor of the Doppler residual standard deviation used for the velocity covariance.")
+    b.add(
+         "min_velocity_sigma_mps", [](auto& o) -> auto& { return o.ego_options_.min_sigma_mps; }, "m/s",
+         "Floor of the Doppler residual standard deviation used for the velocity covariance.")
         .range(1e-6, 100.0);
-    b.addChoice("orientation_source", [](auto& o) -> auto& { return o.orientation_options_.source; },
-                  std::vector<std::pair<std::string, OrientationSource>>{
-                    {"auto", OrientationSource::Auto}, {"ahrs", OrientationSource::Ahrs}, {"gyro", OrientationSource::Gyro}},
-                  "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
-          "ahrs or gyro force one.");
-    b.add("max_imu_gap_s", [](auto& o) -> auto& { return o.orientation_options_.max_gap_s; }, "s", "IMU samples further apart than this around a scan count as missing: the orientation is held.")
+    b.addChoice(
+        "orientation_source", [](auto& o) -> auto& { return o.orientation_options_.source; },
+        std::vector<std::pair<std::string, OrientationSource>>{
+            {"auto", OrientationSource::Auto}, {"ahrs", OrientationSource::Ahrs}, {"gyro", OrientationSource::Gyro}},
+        "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
+        "ahrs or gyro force one.");
+    b.add(
+         "max_imu_gap_s", [](auto& o) -> auto& { return o.orientation_options_.max_gap_s; }, "s",
+         "IMU samples further apart than this around a scan count as missing: the orientation is held.")
         .range(1e-4, 100.0);
-    b.add("levelling_samples", [](auto& o) -> auto& { return o.orientation_options_.levelling_samples; }, "", "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
+    b.add(
+         "levelling_samples", [](auto& o) -> auto& { return o.orientation_options_.levelling_samples; }, "",
+         "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
         .range(1, 1e9);
-    b.add("zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "", "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
-    b.add("compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "", "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
-          "ego-velocity.");
-    bindKeyframeParams(b, [](auto& o) -> auto& { return o.keyframe_policy_; });
-    b.addAngle("rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
-               "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
+    b.add(
+        "zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "",
+        "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
+    b.add(
+        "compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "",
+        "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
+        "ego-velocity.");
+    bindKeyframeParams(
+        b, [](auto& o) -> auto& { return o.keyframe_policy_; });
+    b.addAngle(
+         "rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
+         "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
         .range(0.0, 100.0);
-    b.add("degraded_velocity_sigma_mps", [](auto& o) -> auto& { return o.degraded_velocity_sigma_mps_; }, "m/s", "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
+    b.add(
+         "degraded_velocity_sigma_mps", [](auto& o) -> auto& { return o.degraded_velocity_sigma_mps_; }, "m/s",
+         "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
         .range(1e-3, 1e3);
-    b.add("base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "", "frame_id of the emitted inlier clouds (base frame).");
-    b.add("surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "", "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
-    surface::bindSurfaceParams(b, [](auto& o) -> auto& { return o.surface_options_; });
-    b.add("surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB", "Power that gets zero weight in the surface points.");
+    b.add(
+        "base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
+        "frame_id of the emitted inlier clouds (base frame).");
+    b.add(
+        "surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "",
+        "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
+    surface::bindSurfaceParams(
+        b, [](auto& o) -> auto& { return o.surface_options_; });
+    b.add(
+        "surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB",
+        "Power that gets zero weight in the surface points.");
     return b;
   }();
   return bound;
@@ -207,7 +266,8 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
     if (!in_imu_gap_ && imu_gap_warnings_ < kMaxGapWarnings) {
       ++imu_gap_warnings_;
       ctx.log(LogLevel::Warn, "IMU gap at the scan of t=" + std::to_string(nsToSeconds(t_ns)) +
-                                  " s: no IMU sample within max_imu_gap_s (" + std::to_string(nsToSeconds(max_imu_gap_ns_)) +
+                                  " s: no IMU sample within max_imu_gap_s (" +
+                                  std::to_string(nsToSeconds(max_imu_gap_ns_)) +
                                   " s); the orientation is held from the previous scan until the IMU returns (a turn "
                                   "during the gap is missing; counter imu_gap_scans" +
                                   (imu_gap_warnings_ == kMaxGapWarnings ? ", further gaps only counted)" : ")"));
@@ -232,7 +292,8 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
   const bool use_prior = motion_prior_ && have_good_velocity_ && t_ns >= good_velocity_stamp_ns_;
   if (use_prior) {
     prior.velocity_mps = good_velocity_radar_mps_;
-    prior.gate_mps = motion_prior_gate_mps_ + motion_prior_max_accel_mps2_ * nsToSeconds(t_ns - good_velocity_stamp_ns_);
+    prior.gate_mps =
+        motion_prior_gate_mps_ + motion_prior_max_accel_mps2_ * nsToSeconds(t_ns - good_velocity_stamp_ns_);
   }
   EgoVelocityResult ego;
   try {

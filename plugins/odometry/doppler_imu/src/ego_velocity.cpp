@@ -13,10 +13,14 @@ namespace rslam::doppler {
 
 const char* toString(EgoVelocityStatus status) {
   switch (status) {
-    case EgoVelocityStatus::Ok: return "ok";
-    case EgoVelocityStatus::TooFewPoints: return "too_few_points";
-    case EgoVelocityStatus::NoConsensus: return "no_consensus";
-    case EgoVelocityStatus::ZeroVelocity: return "zero_velocity";
+    case EgoVelocityStatus::Ok:
+      return "ok";
+    case EgoVelocityStatus::TooFewPoints:
+      return "too_few_points";
+    case EgoVelocityStatus::NoConsensus:
+      return "no_consensus";
+    case EgoVelocityStatus::ZeroVelocity:
+      return "zero_velocity";
   }
   return "?";
 }
@@ -32,8 +36,8 @@ void require(bool condition, const std::string& what) {
 // The pre-filtered scan as a structure of float arrays: the inlier count over all points is the
 // hot loop (≈ iterations × points), and contiguous floats let the compiler vectorise it.
 struct Rays {
-  std::vector<float> dx, dy, dz;  // unit direction from the sensor
-  std::vector<float> vr_mps;      // radial velocity in the SDK convention (positive away)
+  std::vector<float> dx, dy, dz;     // unit direction from the sensor
+  std::vector<float> vr_mps;         // radial velocity in the SDK convention (positive away)
   std::vector<std::uint32_t> index;  // into the input cloud
 
   std::size_t size() const { return index.size(); }
@@ -133,11 +137,9 @@ Fit leastSquares(const Rays& rays, const std::vector<std::uint32_t>& ray_ids) {
   // The smallest eigenvalue of AᵀA/n is the mean squared extent of the directions along the
   // worst-determined axis; a ±22.5° elevation field of view gives ≈ 0.05, a planar scan 0.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(AtA);
-  if (eig.info() != Eigen::Success ||
-      eig.eigenvalues()(0) < 1e-4 * static_cast<double>(ray_ids.size()))
-    return fit;
-  fit.velocity_mps = eig.eigenvectors() * (eig.eigenvalues().cwiseInverse().asDiagonal() *
-                                           (eig.eigenvectors().transpose() * Atb));
+  if (eig.info() != Eigen::Success || eig.eigenvalues()(0) < 1e-4 * static_cast<double>(ray_ids.size())) return fit;
+  fit.velocity_mps =
+      eig.eigenvectors() * (eig.eigenvalues().cwiseInverse().asDiagonal() * (eig.eigenvectors().transpose() * Atb));
   fit.information = AtA;
   fit.valid = fit.velocity_mps.allFinite();
   return fit;
@@ -250,8 +252,10 @@ EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::u
       result.inliers = toCloudIndices(rays, all);
       Fit zero = leastSquares(rays, all);
       zero.velocity_mps.setZero();
-      if (zero.valid) fillCovariance(rays, all, zero, o, result);
-      else result.sigma_mps = o.min_sigma_mps;
+      if (zero.valid)
+        fillCovariance(rays, all, zero, o, result);
+      else
+        result.sigma_mps = o.min_sigma_mps;
       return result;
     }
   }
@@ -287,8 +291,8 @@ EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::u
       best_count = count;
       best_velocity = v;
       const double fraction = static_cast<double>(count) / static_cast<double>(n);
-      required = std::max(min_iterations,
-                          ransacIterations(fraction, o.success_probability, kSampleSize, o.max_iterations));
+      required =
+          std::max(min_iterations, ransacIterations(fraction, o.success_probability, kSampleSize, o.max_iterations));
     }
   }
   result.iterations = k;

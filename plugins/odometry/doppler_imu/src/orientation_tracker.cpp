@@ -17,8 +17,9 @@ bool usableOrientation(const std::optional<Eigen::Quaterniond>& q) {
 
 Eigen::Quaterniond expMap(const Eigen::Vector3d& rotation_vector) {
   const double angle = rotation_vector.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * rotation_vector.x(), 0.5 * rotation_vector.y(),
-                                               0.5 * rotation_vector.z()).normalized();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * rotation_vector.x(), 0.5 * rotation_vector.y(), 0.5 * rotation_vector.z())
+        .normalized();
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
 }
 
@@ -101,8 +102,8 @@ OrientationQuery OrientationTracker::query(StampNs t) const {
   const Eigen::Quaterniond q_imu_base = options_.q_base_imu.conjugate();
   const Eigen::Matrix3d R_base_imu = options_.q_base_imu.toRotationMatrix();
 
-  auto upper = std::lower_bound(history_.begin(), history_.end(), t,
-                                [](const Entry& e, StampNs s) { return e.stamp_ns < s; });
+  auto upper =
+      std::lower_bound(history_.begin(), history_.end(), t, [](const Entry& e, StampNs s) { return e.stamp_ns < s; });
   Eigen::Quaterniond q_frame_imu;
   Eigen::Vector3d gyro_imu;
   if (upper == history_.end()) {

@@ -99,7 +99,9 @@ Summary optimize(PoseGraph& graph, const Options& options) {
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) index[graph.nodes[i].id] = i;
   auto lookup = [&](std::int64_t id) {
     auto it = index.find(id);
-    if (it == index.end()) throw std::invalid_argument("pose graph: an edge names node " + std::to_string(id) + ", which is not in the graph");
+    if (it == index.end())
+      throw std::invalid_argument("pose graph: an edge names node " + std::to_string(id) +
+                                  ", which is not in the graph");
     return it->second;
   };
 

@@ -59,16 +59,19 @@ class CeresPoseGraph : public rslam::Optimizer {
   }
 
   std::vector<rslam::PortSpec> inputs() const override {
-    return {{"keyframe", rslam::DataKind::Keyframe, "odometry keyframes, in order"},
-            {"loop", rslam::DataKind::Loop, "verified loop constraints (from one or several loop detectors)", true, true}};
+    return {
+        {"keyframe", rslam::DataKind::Keyframe, "odometry keyframes, in order"},
+        {"loop", rslam::DataKind::Loop, "verified loop constraints (from one or several loop detectors)", true, true}};
   }
   std::vector<rslam::PortSpec> outputs() const override {
     return {{"pose", rslam::DataKind::Pose, "optimised keyframe poses (world <- base)"}};
   }
 
   void process(std::size_t port, const rslam::Message& msg, rslam::Emitter& out) override {
-    if (port == 0) addKeyframe(*msg.get<rslam::Keyframe>(), out);
-    else addLoop(*msg.get<rslam::LoopConstraint>());
+    if (port == 0)
+      addKeyframe(*msg.get<rslam::Keyframe>(), out);
+    else
+      addLoop(*msg.get<rslam::LoopConstraint>());
     if (incremental_ && pending_loops_ && msg.stamp_ns - last_optimised_ns_ >= period_ns_) {
       solve();
       last_optimised_ns_ = msg.stamp_ns;

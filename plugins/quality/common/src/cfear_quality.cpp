@@ -67,11 +67,13 @@ ParamSchema CfearQuality::schema() {
   s.add("association_radius_m", d.association_radius_m, "m",
         "A source surface point pairs with its nearest target surface point only within this distance.")
       .range(1e-3, 100.0);
-  s.add("use_normal_check", d.use_normal_check, "", "Reject correspondences whose normals differ by more than max_normal_angle_deg.");
+  s.add("use_normal_check", d.use_normal_check, "",
+        "Reject correspondences whose normals differ by more than max_normal_angle_deg.");
   s.add("max_normal_angle_deg", 30.0, "deg", "Largest angle between corresponding normals.").range(0.0, 180.0);
   s.add("normal_ignore_sign", d.normal_ignore_sign, "",
         "Compare normals up to sign (surfaces seen from opposite sides still match).");
-  s.add("huber_delta", d.huber_delta, "m", "Huber loss scale on the point-to-line residual (TBV: 0.3).").range(1e-6, 100.0);
+  s.add("huber_delta", d.huber_delta, "m", "Huber loss scale on the point-to-line residual (TBV: 0.3).")
+      .range(1e-6, 100.0);
   return s;
 }
 

@@ -113,8 +113,8 @@ class CellGrid {
   Cell cellOf(const Vec& p) const {
     Cell c;
     for (int k = 0; k < D; ++k)
-      c(k) = std::clamp(static_cast<std::int64_t>(std::floor((p(k) - lo_(k)) * inv_cell_)), std::int64_t{0},
-                        kMaxCell - 1);
+      c(k) =
+          std::clamp(static_cast<std::int64_t>(std::floor((p(k) - lo_(k)) * inv_cell_)), std::int64_t{0}, kMaxCell - 1);
     return c;
   }
   static std::uint64_t key(const Cell& c) {
@@ -143,9 +143,9 @@ class CellGrid {
 
   Vec lo_;
   double inv_cell_ = 1.0;
-  std::vector<std::uint64_t> cell_keys_;    // occupied cells, ascending
-  std::vector<std::uint32_t> cell_begin_;   // first sorted point of each cell, plus the end
-  std::vector<std::uint32_t> index_;        // sorted point → original index
+  std::vector<std::uint64_t> cell_keys_;   // occupied cells, ascending
+  std::vector<std::uint32_t> cell_begin_;  // first sorted point of each cell, plus the end
+  std::vector<std::uint32_t> index_;       // sorted point → original index
   PointVector<D> sorted_;
 };
 

@@ -100,8 +100,8 @@ void writeSamplesCsv(std::ostream& out, const SampleSet& set) {
                                   " features, the header " + std::to_string(set.feature_names.size()));
     for (double v : s.features) out << v << ',';
     out << s.label << ',' << s.source_id << ',' << s.target_id << ',' << s.perturbation << ','
-        << s.perturbation_translation_m << ',' << radToDeg(s.perturbation_rotation_rad) << ','
-        << (s.valid ? 1 : 0) << '\n';
+        << s.perturbation_translation_m << ',' << radToDeg(s.perturbation_rotation_rad) << ',' << (s.valid ? 1 : 0)
+        << '\n';
   }
   out.precision(old_precision);
 }

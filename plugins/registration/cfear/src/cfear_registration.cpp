@@ -42,12 +42,14 @@ struct MeanCloud {
   std::size_t kdtree_get_point_count() const { return xyz.size(); }
   double kdtree_get_pt(std::size_t i, std::size_t d) const { return xyz[i][d]; }
   template <class BBox>
-  bool kdtree_get_bbox(BBox&) const { return false; }
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
 };
 
 template <int D>
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MeanCloud>, MeanCloud, D,
-                                                   std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MeanCloud>, MeanCloud, D, std::uint32_t>;
 
 // Whitening S (SᵀS = Σ'⁻¹) of Σ' = λ I + Σ: S = Lᵀ with L the Cholesky factor of Σ'⁻¹. Eigenvalues
 // are floored first so that λ = 0 with a degenerate Σ still gives a finite matrix.
@@ -188,8 +190,10 @@ double lossDerivative(Loss loss, double scale, double s) {
       const double b = scale * scale;
       return s <= b ? 1.0 : scale / std::sqrt(s);
     }
-    case Loss::Cauchy: return 1.0 / (1.0 + s / (scale * scale));
-    case Loss::None: return 1.0;
+    case Loss::Cauchy:
+      return 1.0 / (1.0 + s / (scale * scale));
+    case Loss::None:
+      return 1.0;
   }
   return 1.0;
 }
@@ -220,8 +224,10 @@ struct TargetSet::Impl {
     if (mean.empty()) return false;
     double d2 = 0.0;
     std::size_t found = 0;
-    if (dof == 2) found = tree2->knnSearch(p.data(), 1, &index, &d2);
-    else found = tree3->knnSearch(p.data(), 1, &index, &d2);
+    if (dof == 2)
+      found = tree2->knnSearch(p.data(), 1, &index, &d2);
+    else
+      found = tree3->knnSearch(p.data(), 1, &index, &d2);
     return found == 1 && d2 <= radius_m * radius_m;
   }
 };
@@ -254,15 +260,19 @@ TargetSet::TargetSet(const std::vector<SurfacePoint>& points, const Eigen::Isome
     if (p2d) {
       const Eigen::Matrix3d cov = R * sp.covariance * R.transpose();
       Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
-      if (planar) W.topLeftCorner<2, 2>() = whitening<2>(cov.topLeftCorner<2, 2>(), options.p2d_regularisation_m2);
-      else W = whitening<3>(cov, options.p2d_regularisation_m2);
+      if (planar)
+        W.topLeftCorner<2, 2>() = whitening<2>(cov.topLeftCorner<2, 2>(), options.p2d_regularisation_m2);
+      else
+        W = whitening<3>(cov, options.p2d_regularisation_m2);
       s.whitening.push_back(W);
     }
     s.cloud.xyz.push_back({m.x(), m.y(), m.z()});
   }
   const nanoflann::KDTreeSingleIndexAdaptorParams params(10);
-  if (planar) s.tree2 = std::make_unique<KdTree<2>>(2, s.cloud, params);
-  else s.tree3 = std::make_unique<KdTree<3>>(3, s.cloud, params);
+  if (planar)
+    s.tree2 = std::make_unique<KdTree<2>>(2, s.cloud, params);
+  else
+    s.tree3 = std::make_unique<KdTree<3>>(3, s.cloud, params);
 }
 
 TargetSet::~TargetSet() = default;
@@ -333,8 +343,10 @@ class Solver {
         c.A.setZero();
         switch (o_.cost) {
           case Cost::PointToPoint:
-            if (planar_) c.A.topLeftCorner<2, 2>().setIdentity();
-            else c.A.setIdentity();
+            if (planar_)
+              c.A.topLeftCorner<2, 2>().setIdentity();
+            else
+              c.A.setIdentity();
             c.rows = planar_ ? 2 : 3;
             break;
           case Cost::PointToLine:
@@ -363,15 +375,16 @@ class Solver {
     bool usable = false;
   };
 
-  Step solve(const Eigen::Isometry3d& T0, const std::vector<Correspondence>& corr,
-             const MotionPrior* prior) const {
+  Step solve(const Eigen::Isometry3d& T0, const std::vector<Correspondence>& corr, const MotionPrior* prior) const {
     ceres::Problem::Options problem_options;
     problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
     // One robust kernel shared by all residuals; each residual scales it by its weight.
     std::unique_ptr<ceres::LossFunction> base_loss;
-    if (o_.loss == Loss::Huber) base_loss = std::make_unique<ceres::HuberLoss>(o_.loss_scale);
-    else if (o_.loss == Loss::Cauchy) base_loss = std::make_unique<ceres::CauchyLoss>(o_.loss_scale);
+    if (o_.loss == Loss::Huber)
+      base_loss = std::make_unique<ceres::HuberLoss>(o_.loss_scale);
+    else if (o_.loss == Loss::Cauchy)
+      base_loss = std::make_unique<ceres::CauchyLoss>(o_.loss_scale);
 
     std::array<double, 3> xyyaw{};
     std::array<double, 3> t{};
@@ -388,12 +401,16 @@ class Solver {
       auto* loss = new ceres::ScaledLoss(base_loss.get(), c.weight, ceres::DO_NOT_TAKE_OWNERSHIP);
       ceres::CostFunction* f = nullptr;
       if (planar_) {
-        if (c.rows == 1) f = new PlanarResidual<1>(c);
-        else f = new PlanarResidual<2>(c);
+        if (c.rows == 1)
+          f = new PlanarResidual<1>(c);
+        else
+          f = new PlanarResidual<2>(c);
         problem.AddResidualBlock(f, loss, xyyaw.data());
       } else {
-        if (c.rows == 1) f = new ceres::AutoDiffCostFunction<SpatialResidual<1>, 1, 3, 4>(new SpatialResidual<1>(c));
-        else f = new ceres::AutoDiffCostFunction<SpatialResidual<3>, 3, 3, 4>(new SpatialResidual<3>(c));
+        if (c.rows == 1)
+          f = new ceres::AutoDiffCostFunction<SpatialResidual<1>, 1, 3, 4>(new SpatialResidual<1>(c));
+        else
+          f = new ceres::AutoDiffCostFunction<SpatialResidual<3>, 3, 3, 4>(new SpatialResidual<3>(c));
         problem.AddResidualBlock(f, loss, t.data(), q.data());
       }
     }

@@ -60,7 +60,8 @@ Conditioning conditioningAt(const Eigen::Isometry3d& T, const Cloud& src, const 
     const int found = tree.nearestKSearch(query, k, idx, d2);
     if (found < 3 || d2[0] > max_d2) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int i = 0; i < found; ++i) mean += tgt.points[static_cast<std::size_t>(idx[i])].getVector3fMap().cast<double>();
+    for (int i = 0; i < found; ++i)
+      mean += tgt.points[static_cast<std::size_t>(idx[i])].getVector3fMap().cast<double>();
     mean /= found;
     Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
     for (int i = 0; i < found; ++i) {

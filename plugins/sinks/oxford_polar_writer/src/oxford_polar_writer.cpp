@@ -17,7 +17,9 @@ class OxfordPolarWriter : public Sink {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.add("folder", "", "path", "Dataset folder to write (radar/, radar.timestamps, gt/); <timestamp_us>.png files already in radar/ are deleted first.");
+    s.add("folder", "", "path",
+          "Dataset folder to write (radar/, radar.timestamps, gt/); <timestamp_us>.png files already in radar/ are "
+          "deleted first.");
     s.add("encoder_size", 5600, "", "Encoder ticks per revolution written in each row.").range(1, 65536);
     s.add("counter_clockwise", false, "",
           "Write the encoder angle of a counter-clockwise radar (the reader's parameter of the same name).");
@@ -68,7 +70,8 @@ class OxfordPolarWriter : public Sink {
     if (s.scans_without_ground_truth > 0 && s.ground_truth_poses > 0)
       ctx_->count("scans_without_ground_truth", static_cast<double>(s.scans_without_ground_truth));
     ctx_->log(LogLevel::Info, "wrote " + std::to_string(s.scans) + " polar PNGs and " +
-                                  std::to_string(s.ground_truth_poses) + " ground-truth poses to '" + writer_->folder() +
+                                  std::to_string(s.ground_truth_poses) + " ground-truth poses to '" +
+                                  writer_->folder() +
                                   "'; read it with range_resolution_m: " + std::to_string(resolution_m_));
   }
 
@@ -82,5 +85,6 @@ class OxfordPolarWriter : public Sink {
 
 }  // namespace
 
-RSLAM_PLUGIN(OxfordPolarWriter, "sink.oxford_polar_writer", "1.0.0",
-             "Writes polar scans and ground truth as an Oxford Radar RobotCar folder (radar/*.png, radar.timestamps, gt/)")
+RSLAM_PLUGIN(
+    OxfordPolarWriter, "sink.oxford_polar_writer", "1.0.0",
+    "Writes polar scans and ground truth as an Oxford Radar RobotCar folder (radar/*.png, radar.timestamps, gt/)")

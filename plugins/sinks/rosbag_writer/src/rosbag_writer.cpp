@@ -24,7 +24,8 @@ class RosbagWriter : public Sink {
     s.add("radar_topic", "/hugin_raf_1/radar_data", "", "Topic of the radar clouds.");
     s.add("radar_frame", "hugin_raf_1", "", "frame_id of the radar clouds.");
     s.add("imu_topic", "/imu/data", "", "Topic of the IMU messages.");
-    s.add("radar_receive_delay_s", 0.1, "s", "Bag receive time = header stamp + this (the real rig's lateness).").min(0.0);
+    s.add("radar_receive_delay_s", 0.1, "s", "Bag receive time = header stamp + this (the real rig's lateness).")
+        .min(0.0);
     s.add("imu_receive_delay_s", 0.0, "s", "Bag receive time of IMU messages = header stamp + this.").min(0.0);
     return s;
   }
@@ -73,8 +74,8 @@ class RosbagWriter : public Sink {
       const auto& g = *msg.get<GroundTruthPose>();
       const Eigen::Quaterniond q(g.T_world_base.linear());
       const Eigen::Vector3d t = g.T_world_base.translation();
-      gt_ << g.stamp_ns / 1000000000 << "," << g.stamp_ns % 1000000000 << "," << t.x() << "," << t.y() << ","
-          << t.z() << "," << q.x() << "," << q.y() << "," << q.z() << "," << q.w() << "\n";
+      gt_ << g.stamp_ns / 1000000000 << "," << g.stamp_ns % 1000000000 << "," << t.x() << "," << t.y() << "," << t.z()
+          << "," << q.x() << "," << q.y() << "," << q.z() << "," << q.w() << "\n";
       if (!gt_) throw std::runtime_error("cannot write '" + gt_path_ + "': " + std::strerror(errno));
     }
   }

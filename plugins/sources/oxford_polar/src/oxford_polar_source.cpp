@@ -37,7 +37,8 @@ ParamSchema OxfordPolarSource::schema() {
   s.add("range_resolution_m", 0.0438, "m",
         "Metres per range bin: 0.0438 as in CFEAR's configuration, 0.0432 in the dataset SDK; MulRan 0.0595.")
       .range(1e-4, 10.0);
-  s.add("encoder_size", 5600, "", "Encoder ticks per revolution: a row's angle is encoder / encoder_size of a full turn.")
+  s.add("encoder_size", 5600, "",
+        "Encoder ticks per revolution: a row's angle is encoder / encoder_size of a full turn.")
       .range(1, 65536);
   s.add("counter_clockwise", false, "",
         "The radar turns counter-clockwise seen from above (some datasets); Oxford's Navtech turns clockwise.");
@@ -75,8 +76,9 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
   max_invalid_row_fraction_ = p.getDouble("max_invalid_row_fraction");
   const std::string folder_param = p.getString("folder");
   if (folder_param.empty())
-    throw std::runtime_error("source.oxford_polar: parameter 'folder' is empty; set it to the dataset folder that "
-                             "holds radar/<timestamp_us>.png");
+    throw std::runtime_error(
+        "source.oxford_polar: parameter 'folder' is empty; set it to the dataset folder that "
+        "holds radar/<timestamp_us>.png");
   const std::string folder = context.resolvePath(folder_param);
   FolderListing listing = listDataset(folder);
 
@@ -84,8 +86,8 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
   const std::int64_t first_us = listing.scans.front().stamp_us;
   const auto start_us = first_us + static_cast<std::int64_t>(std::llround(p.getDouble("start_s") * 1e6));
   const double end_s = p.getDouble("end_s");
-  const std::int64_t end_us = end_s > 0.0 ? first_us + static_cast<std::int64_t>(std::llround(end_s * 1e6))
-                                          : listing.scans.back().stamp_us;
+  const std::int64_t end_us =
+      end_s > 0.0 ? first_us + static_cast<std::int64_t>(std::llround(end_s * 1e6)) : listing.scans.back().stamp_us;
   const int max_scans = p.getInt("max_scans");
   for (const auto& s : listing.scans) {
     if (s.stamp_us < start_us || s.stamp_us > end_us) continue;
@@ -96,7 +98,8 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
     throw std::runtime_error("source.oxford_polar: no scan of '" + folder + "' lies in the window start_s " +
                              std::to_string(p.getDouble("start_s")) + " s, end_s " + std::to_string(end_s) +
                              " s (the folder's " + std::to_string(listed) + " scans span " +
-                             std::to_string(1e-6 * static_cast<double>(listing.scans.back().stamp_us - first_us)) + " s)");
+                             std::to_string(1e-6 * static_cast<double>(listing.scans.back().stamp_us - first_us)) +
+                             " s)");
 
   auto c = [&](const char* name, std::size_t v) { context.count(name, static_cast<double>(v)); };
   c("dropped_duplicate_stamp", listing.duplicate_stamps);
@@ -107,19 +110,22 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
     context.log(LogLevel::Warn, std::to_string(listing.duplicate_stamps) +
                                     " PNGs repeat another PNG's timestamp: only the first of each is read");
   if (listing.ignored_pngs > 0)
-    context.log(LogLevel::Warn, std::to_string(listing.ignored_pngs) + " PNGs in radar/ are not named <timestamp_us>.png: ignored");
+    context.log(LogLevel::Warn,
+                std::to_string(listing.ignored_pngs) + " PNGs in radar/ are not named <timestamp_us>.png: ignored");
   if (listing.timestamps_file && !listing.timestamps_file_sorted)
     context.log(LogLevel::Warn, "radar.timestamps is not in increasing order; scans are read in stamp order");
   if (listing.listed_but_missing > 0)
-    context.log(LogLevel::Warn, std::to_string(listing.listed_but_missing) +
-                                    " stamps of radar.timestamps have no PNG in radar/");
+    context.log(LogLevel::Warn,
+                std::to_string(listing.listed_but_missing) + " stamps of radar.timestamps have no PNG in radar/");
 
   // Ground truth.
   if (p.getBool("read_ground_truth")) {
     std::string gt = p.getString("ground_truth");
     const bool explicit_gt = !gt.empty();
-    if (explicit_gt) gt = context.resolvePath(gt);
-    else gt = (fs::path(folder) / "gt" / "radar_odometry.csv").string();
+    if (explicit_gt)
+      gt = context.resolvePath(gt);
+    else
+      gt = (fs::path(folder) / "gt" / "radar_odometry.csv").string();
     std::vector<StampedPose> poses;
     if (explicit_gt || fs::exists(gt)) {
       if (!fs::exists(gt)) throw std::runtime_error("source.oxford_polar: ground_truth '" + gt + "' does not exist");
@@ -135,8 +141,9 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
 #if RSLAM_OXFORD_HAVE_EVAL
         poses = eval::readTrajectory(gt, "auto");
 #else
-        throw std::runtime_error("source.oxford_polar: ground_truth '" + gt +
-                                 "' is not a radar_odometry.csv and this build has no rslam_eval to read other formats");
+        throw std::runtime_error(
+            "source.oxford_polar: ground_truth '" + gt +
+            "' is not a radar_odometry.csv and this build has no rslam_eval to read other formats");
 #endif
       }
       std::stable_sort(poses.begin(), poses.end(),

@@ -3,5 +3,6 @@
 
 #include "rslam/oxford/oxford_polar_source.hpp"
 
-RSLAM_PLUGIN(rslam::oxford::OxfordPolarSource, "source.oxford_polar", "1.0.0",
-             "Oxford Radar RobotCar polar PNG folder (radar/<stamp_us>.png): polar scans + ground truth, in stamp order.")
+RSLAM_PLUGIN(
+    rslam::oxford::OxfordPolarSource, "source.oxford_polar", "1.0.0",
+    "Oxford Radar RobotCar polar PNG folder (radar/<stamp_us>.png): polar scans + ground truth, in stamp order.")

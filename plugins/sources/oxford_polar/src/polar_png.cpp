@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 std::int64_t readInt64Le(const std::uint8_t* p) {
   std::uint64_t v = 0;
   for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
@@ -101,13 +100,20 @@ std::vector<std::uint8_t> readFileBytes(const std::string& path) {
 
 const char* depthName(int depth) {
   switch (depth) {
-    case CV_8U: return "8-bit unsigned";
-    case CV_8S: return "8-bit signed";
-    case CV_16U: return "16-bit unsigned";
-    case CV_16S: return "16-bit signed";
-    case CV_32S: return "32-bit integer";
-    case CV_32F: return "32-bit float";
-    case CV_64F: return "64-bit float";
+    case CV_8U:
+      return "8-bit unsigned";
+    case CV_8S:
+      return "8-bit signed";
+    case CV_16U:
+      return "16-bit unsigned";
+    case CV_16S:
+      return "16-bit signed";
+    case CV_32S:
+      return "32-bit integer";
+    case CV_32F:
+      return "32-bit float";
+    case CV_64F:
+      return "64-bit float";
   }
   return "unknown depth";
 }
@@ -197,7 +203,8 @@ std::vector<std::uint8_t> encodePolarImage(const PolarScan& scan, const PolarFor
   std::vector<std::uint8_t> img(static_cast<std::size_t>(rows) * width);
   for (int r = 0; r < rows; ++r) {
     std::uint8_t* row = img.data() + static_cast<std::size_t>(r) * width;
-    const StampNs t = scan.azimuth_stamp_ns.empty() ? scan.stamp_ns : scan.azimuth_stamp_ns[static_cast<std::size_t>(r)];
+    const StampNs t =
+        scan.azimuth_stamp_ns.empty() ? scan.stamp_ns : scan.azimuth_stamp_ns[static_cast<std::size_t>(r)];
     writeInt64Le(row, toMicroseconds(t));
     const std::uint16_t enc = encoderFromAzimuth(scan.azimuth_rad[static_cast<std::size_t>(r)], format);
     row[8] = static_cast<std::uint8_t>(enc & 0xffu);
@@ -265,7 +272,8 @@ std::optional<std::int64_t> stampFromFileName(const std::string& file_name) {
   const auto dot = file_name.rfind('.');
   if (dot == std::string::npos || dot == 0) return std::nullopt;
   std::string ext = file_name.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != "png") return std::nullopt;
   const std::string stem = file_name.substr(0, dot);
   if (!std::all_of(stem.begin(), stem.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) return std::nullopt;
@@ -289,8 +297,8 @@ std::vector<TimestampEntry> readTimestampsFile(const std::string& path) {
     TimestampEntry e;
     std::int64_t flag = 1;
     if (fields.size() > 2 || !parseInt64(fields[0], e.stamp_us) || (fields.size() == 2 && !parseInt64(fields[1], flag)))
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 'timestamp_us flag' (two integers), found '" +
-                               trim(line) + "'");
+      throw std::runtime_error(path + ":" + std::to_string(n) +
+                               ": expected 'timestamp_us flag' (two integers), found '" + trim(line) + "'");
     e.flag = static_cast<int>(flag);
     out.push_back(e);
   }
@@ -315,14 +323,16 @@ FolderListing listDataset(const std::string& folder) {
                                   : std::string()));
   }
   if (!fs::is_directory(root, ec))
-    throw std::runtime_error("dataset folder '" + folder + "' is a file, not a folder (expected the folder holding radar/)");
+    throw std::runtime_error("dataset folder '" + folder +
+                             "' is a file, not a folder (expected the folder holding radar/)");
   const fs::path radar = root / "radar";
   if (!fs::is_directory(radar, ec)) {
     std::string hint;
     if (root.filename() == "radar") hint = " It is itself called radar: set the folder to its parent.";
     throw std::runtime_error("dataset folder '" + folder +
                              "' has no radar/ folder (an Oxford dataset folder holds radar/<timestamp_us>.png and "
-                             "radar.timestamps); it holds: " + listNames(root, 12) + "." + hint);
+                             "radar.timestamps); it holds: " +
+                             listNames(root, 12) + "." + hint);
   }
 
   FolderListing l;
@@ -334,7 +344,8 @@ FolderListing listDataset(const std::string& folder) {
     const auto stamp = stampFromFileName(name);
     if (!stamp) {
       std::string ext = e.path().extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      std::transform(ext.begin(), ext.end(), ext.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       if (ext == ".png") ++l.ignored_pngs;
       continue;
     }
@@ -344,8 +355,9 @@ FolderListing listDataset(const std::string& folder) {
   if (l.scans.empty())
     throw std::runtime_error("'" + radar.string() + "' holds no polar scan named <timestamp_us>.png; found " +
                              (entries == 0 ? std::string("nothing (the folder is empty)") : listNames(radar, 12)));
-  std::sort(l.scans.begin(), l.scans.end(),
-            [](const ScanFile& a, const ScanFile& b) { return a.stamp_us != b.stamp_us ? a.stamp_us < b.stamp_us : a.path < b.path; });
+  std::sort(l.scans.begin(), l.scans.end(), [](const ScanFile& a, const ScanFile& b) {
+    return a.stamp_us != b.stamp_us ? a.stamp_us < b.stamp_us : a.path < b.path;
+  });
   std::vector<ScanFile> unique;
   unique.reserve(l.scans.size());
   for (auto& s : l.scans) {
@@ -428,9 +440,11 @@ std::vector<StampedPose> readRadarOdometryCsv(const std::string& path, GroundTru
   const int cx = column("x"), cy = column("y"), cz = column("z"), cr = column("roll"), cp = column("pitch"),
             cw = column("yaw");
   if (src < 0 || dst < 0 || cx < 0 || cy < 0 || cz < 0 || cr < 0 || cp < 0 || cw < 0)
-    throw std::runtime_error(path + ":1: expected a radar_odometry.csv header with source_radar_timestamp, "
+    throw std::runtime_error(path +
+                             ":1: expected a radar_odometry.csv header with source_radar_timestamp, "
                              "destination_radar_timestamp (or source_timestamp, destination_timestamp), x, y, z, roll, "
-                             "pitch, yaw; found '" + trim(line) + "'");
+                             "pitch, yaw; found '" +
+                             trim(line) + "'");
   const int needed = std::max({src, dst, cx, cy, cz, cr, cp, cw}) + 1;
 
   struct Row {
@@ -449,7 +463,8 @@ std::vector<StampedPose> readRadarOdometryCsv(const std::string& path, GroundTru
     r.line = n;
     double v[6];
     const int cols[6] = {cx, cy, cz, cr, cp, cw};
-    if (!parseInt64(f[static_cast<std::size_t>(src)], r.src_us) || !parseInt64(f[static_cast<std::size_t>(dst)], r.dst_us))
+    if (!parseInt64(f[static_cast<std::size_t>(src)], r.src_us) ||
+        !parseInt64(f[static_cast<std::size_t>(dst)], r.dst_us))
       throw std::runtime_error(path + ":" + std::to_string(n) + ": expected integer µs timestamps, found '" +
                                f[static_cast<std::size_t>(src)] + "', '" + f[static_cast<std::size_t>(dst)] + "'");
     for (int k = 0; k < 6; ++k)
@@ -516,8 +531,8 @@ void writeTum(const std::string& path, const std::vector<StampedPose>& poses) {
     const Eigen::Vector3d t = p.T_world_base.translation();
     const StampNs a = p.stamp_ns < 0 ? -p.stamp_ns : p.stamp_ns;
     char stamp[40];
-    std::snprintf(stamp, sizeof stamp, "%s%lld.%09lld", p.stamp_ns < 0 ? "-" : "", static_cast<long long>(a / 1000000000),
-                  static_cast<long long>(a % 1000000000));
+    std::snprintf(stamp, sizeof stamp, "%s%lld.%09lld", p.stamp_ns < 0 ? "-" : "",
+                  static_cast<long long>(a / 1000000000), static_cast<long long>(a % 1000000000));
     out << stamp << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y() << ' ' << q.z() << ' '
         << q.w() << '\n';
   }
@@ -526,8 +541,8 @@ void writeTum(const std::string& path, const std::vector<StampedPose>& poses) {
 
 std::optional<Eigen::Isometry3d> interpolatePose(const std::vector<StampedPose>& sorted, StampNs t) {
   if (sorted.empty() || t < sorted.front().stamp_ns || t > sorted.back().stamp_ns) return std::nullopt;
-  const auto hi = std::lower_bound(sorted.begin(), sorted.end(), t,
-                                   [](const StampedPose& p, StampNs s) { return p.stamp_ns < s; });
+  const auto hi =
+      std::lower_bound(sorted.begin(), sorted.end(), t, [](const StampedPose& p, StampNs s) { return p.stamp_ns < s; });
   if (hi->stamp_ns == t) return hi->T_world_base;
   const auto lo = hi - 1;
   const double f = static_cast<double>(t - lo->stamp_ns) / static_cast<double>(hi->stamp_ns - lo->stamp_ns);
@@ -579,8 +594,10 @@ FolderWriter::Summary FolderWriter::finish(std::vector<StampedPose> ground_truth
   std::vector<StampedPose> at_scans;
   for (const auto us : stamps_us_) {
     const StampNs t = fromMicroseconds(us);
-    if (const auto T = interpolatePose(ground_truth, t)) at_scans.push_back({t, *T});
-    else ++s.scans_without_ground_truth;
+    if (const auto T = interpolatePose(ground_truth, t))
+      at_scans.push_back({t, *T});
+    else
+      ++s.scans_without_ground_truth;
   }
   s.ground_truth_poses = at_scans.size();
   const fs::path gt = fs::path(folder_) / "gt";

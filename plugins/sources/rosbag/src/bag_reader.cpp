@@ -77,9 +77,7 @@ constexpr const char* kCloudType = "sensor_msgs/PointCloud2";
 constexpr const char* kImuType = "sensor_msgs/Imu";
 constexpr const char* kHeaderType = "std_msgs/Header";
 
-StampNs toNs(const ros::Time& t) {
-  return static_cast<StampNs>(t.sec) * 1000000000LL + static_cast<StampNs>(t.nsec);
-}
+StampNs toNs(const ros::Time& t) { return static_cast<StampNs>(t.sec) * 1000000000LL + static_cast<StampNs>(t.nsec); }
 ros::Time fromNs(StampNs ns) {
   ros::Time t;
   t.fromNSec(static_cast<std::uint64_t>(std::max<StampNs>(ns, 0)));
@@ -159,16 +157,20 @@ std::string notABagReason(const std::string& path, std::uintmax_t size) {
   std::string shown;
   for (char c : head.substr(0, 16)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u < 0x7F) shown += c;
+    if (u >= 0x20 && u < 0x7F)
+      shown += c;
     else {
       char hex[5];
       std::snprintf(hex, sizeof hex, "\\x%02X", u);
       shown += hex;
     }
   }
-  std::string why = "it does not start with the ROS1 bag version line '#ROSBAG V2.0' (its first bytes: '" + shown + "')";
-  if (head.rfind("#ROSBAG V1", 0) == 0) why += "; it is a ROS1 bag of format 1.x, which rosbag_storage cannot read";
-  else if (head.rfind("SQLite format 3", 0) == 0) why += "; it is an SQLite file, perhaps a ROS2 bag (.db3)";
+  std::string why =
+      "it does not start with the ROS1 bag version line '#ROSBAG V2.0' (its first bytes: '" + shown + "')";
+  if (head.rfind("#ROSBAG V1", 0) == 0)
+    why += "; it is a ROS1 bag of format 1.x, which rosbag_storage cannot read";
+  else if (head.rfind("SQLite format 3", 0) == 0)
+    why += "; it is an SQLite file, perhaps a ROS2 bag (.db3)";
   return why;
 }
 
@@ -180,8 +182,8 @@ std::string notABagReason(const std::string& path, std::uintmax_t size) {
 // Chunks are not walked: damage inside one is met while reading, where the intact part before it
 // is still delivered (on_damage). Only lengths are read, with a seek per record.
 struct RecordWalk {
-  std::string damage;          // why the layout is impossible, or ""
-  bool cut = false;            // a record runs past the end of the range
+  std::string damage;           // why the layout is impossible, or ""
+  bool cut = false;             // a record runs past the end of the range
   std::uint64_t index_pos = 0;  // from the bag header record (op 0x03)
   bool have_index_pos = false;
 };
@@ -190,8 +192,8 @@ bool readU32(std::ifstream& in, std::uint64_t at, std::uint32_t& v) {
   unsigned char b[4];
   in.seekg(static_cast<std::streamoff>(at));
   if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
-  v = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 | static_cast<std::uint32_t>(b[2]) << 16 |
-      static_cast<std::uint32_t>(b[3]) << 24;
+  v = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+      static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
   return true;
 }
 
@@ -239,8 +241,10 @@ void walkRecords(std::ifstream& in, std::uint64_t begin, std::uint64_t end, std:
         w.damage = at + ": a header field has no '=' (name=value)";
         return;
       }
-      if (field.substr(0, eq) == "op") op = std::string(field.substr(eq + 1));
-      else if (field.substr(0, eq) == "index_pos") index_pos = std::string(field.substr(eq + 1));
+      if (field.substr(0, eq) == "op")
+        op = std::string(field.substr(eq + 1));
+      else if (field.substr(0, eq) == "index_pos")
+        index_pos = std::string(field.substr(eq + 1));
       pos += field_len;
     }
     const std::uint64_t data_at = off + 4 + header_len;
@@ -275,7 +279,9 @@ LayoutDamage damagedLayout(const std::string& path, std::uintmax_t size) {
   if (!d.header.empty() || !head.have_index_pos || head.index_pos >= size || head.index_pos < 13) return d;
   RecordWalk index;
   walkRecords(in, head.index_pos, size, std::numeric_limits<std::size_t>::max(), index);
-  d.index = !index.damage.empty() ? index.damage : index.cut ? "a record of the index runs past the end of the file" : "";
+  d.index = !index.damage.empty() ? index.damage
+            : index.cut           ? "a record of the index runs past the end of the file"
+                                  : "";
   return d;
 }
 
@@ -332,8 +338,8 @@ struct BagReader::Impl {
     std::string msg = "rosbag source: '" + path + "' ";
     msg += found_type.empty() ? "has no topic '" + topic + "'"
                               : "has topic '" + topic + "' of type " + found_type + ", not " + type;
-    msg += " (parameter " + param + "). Its topics are:\n" + describeTopics(topics) + "\nSet " + param +
-           " to a " + type + " topic of this list.";
+    msg += " (parameter " + param + "). Its topics are:\n" + describeTopics(topics) + "\nSet " + param + " to a " +
+           type + " topic of this list.";
     throw std::runtime_error(msg);
   }
 
@@ -351,13 +357,13 @@ struct BagReader::Impl {
     const fs::path p(path);
     if (!fs::exists(p, ec))
       throw std::runtime_error("rosbag source: bag file '" + path + "' does not exist; " + describeFolder(p) + ".");
-    if (!fs::is_regular_file(p, ec))
-      throw std::runtime_error("rosbag source: '" + path + "' is not a regular file.");
+    if (!fs::is_regular_file(p, ec)) throw std::runtime_error("rosbag source: '" + path + "' is not a regular file.");
     const auto size = fs::file_size(p, ec);
     const std::string not_a_bag = notABagReason(path, size);
     if (!not_a_bag.empty())
-      throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) + " bytes) is not a ROS1 bag: " +
-                               not_a_bag + ". Set path to a .bag recorded by ROS1 (rosbag record).");
+      throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) +
+                               " bytes) is not a ROS1 bag: " + not_a_bag +
+                               ". Set path to a .bag recorded by ROS1 (rosbag record).");
     const LayoutDamage damage = damagedLayout(path, size);
     if (!damage.header.empty())
       throw std::runtime_error("rosbag source: '" + path + "' (" + std::to_string(size) + " bytes) is damaged: " +
@@ -388,8 +394,10 @@ struct BagReader::Impl {
     for (const rosbag::ConnectionInfo* c : all.getConnections()) {
       auto& t = by_topic[c->topic];
       t.topic = c->topic;
-      if (t.datatype.empty()) t.datatype = c->datatype;
-      else if (t.datatype != c->datatype) t.datatype += " | " + c->datatype;
+      if (t.datatype.empty())
+        t.datatype = c->datatype;
+      else if (t.datatype != c->datatype)
+        t.datatype += " | " + c->datatype;
     }
     for (auto& [name, t] : by_topic) {
       rosbag::View one(bag, rosbag::TopicQuery(name));
@@ -411,9 +419,9 @@ struct BagReader::Impl {
       stats.corrupt = true;
       std::ostringstream os;
       os << "rosbag source: '" << path << "' is truncated: it has no index (a cut copy or an interrupted "
-         << "recording). `" << opt.reindex_tool << " reindex` recovered its intact chunks into '" << stats.recovered_copy
-         << "': " << radar_messages << " messages on " << opt.radar_topic << ", "
-         << std::fixed << std::setprecision(3) << static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9
+         << "recording). `" << opt.reindex_tool << " reindex` recovered its intact chunks into '"
+         << stats.recovered_copy << "': " << radar_messages << " messages on " << opt.radar_topic << ", " << std::fixed
+         << std::setprecision(3) << static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9
          << " s; everything after the cut is lost.";
       stats.corrupt_message = os.str();
       if (radar_messages == 0)
@@ -438,10 +446,10 @@ struct BagReader::Impl {
       throw std::runtime_error("rosbag source: start_s = " + std::to_string(opt.start_s) + " s is outside '" + path +
                                "', which spans " + std::to_string(length_s) + " s of receive time.");
     window_begin_ns = bag_begin_ns + secondsToNs(opt.start_s);
-    window_end_ns = opt.duration_s > 0.0 ? std::min(bag_end_ns, window_begin_ns + secondsToNs(opt.duration_s))
-                                         : bag_end_ns;
-    view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(wanted), fromNs(window_begin_ns),
-                                          fromNs(window_end_ns));
+    window_end_ns =
+        opt.duration_s > 0.0 ? std::min(bag_end_ns, window_begin_ns + secondsToNs(opt.duration_s)) : bag_end_ns;
+    view =
+        std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(wanted), fromNs(window_begin_ns), fromNs(window_end_ns));
     last_receive_ns = window_begin_ns;
     try {
       it = view->begin();
@@ -454,9 +462,10 @@ struct BagReader::Impl {
   // throws `cannot` with what was tried. The original is never modified.
   std::string recoverTruncated(const std::string& cannot) const {
     if (opt.reindex_tool.empty())
-      throw std::runtime_error(cannot + " rosbag_storage reads a bag through the index at its end; a truncated copy "
-                                        "or an interrupted recording has none. Set reindex_tool (e.g. rosbag, Debian "
-                                        "package python3-rosbag) to recover its intact chunks, or copy the bag again.");
+      throw std::runtime_error(cannot +
+                               " rosbag_storage reads a bag through the index at its end; a truncated copy "
+                               "or an interrupted recording has none. Set reindex_tool (e.g. rosbag, Debian "
+                               "package python3-rosbag) to recover its intact chunks, or copy the bag again.");
     std::error_code ec;
     fs::path dir = opt.recovery_dir;
     if (dir.empty()) {
@@ -484,12 +493,13 @@ struct BagReader::Impl {
       }
       while (!tail.empty() && tail.back() == '\n') tail.pop_back();
       if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
-      throw std::runtime_error(cannot + " It looks truncated (no index at its end); recovering its intact chunks with `" +
-                               opt.reindex_tool + " reindex` failed (exit status " + std::to_string(rc) + ")" +
-                               (tail.empty() ? std::string(".") : ": " + tail + ".") +
-                               (rc == 127 || rc == 127 * 256 ? " Install Debian's python3-rosbag for the rosbag tool, or"
-                                                             : " The bag is beyond repair:") +
-                               " copy the bag again.");
+      throw std::runtime_error(
+          cannot + " It looks truncated (no index at its end); recovering its intact chunks with `" + opt.reindex_tool +
+          " reindex` failed (exit status " + std::to_string(rc) + ")" +
+          (tail.empty() ? std::string(".") : ": " + tail + ".") +
+          (rc == 127 || rc == 127 * 256 ? " Install Debian's python3-rosbag for the rosbag tool, or"
+                                        : " The bag is beyond repair:") +
+          " copy the bag again.");
     }
     return copy.string();
   }
@@ -499,8 +509,8 @@ struct BagReader::Impl {
     stats.corrupt = true;
     std::ostringstream os;
     os << "rosbag source: '" << path << "' is damaged: reading failed at message " << read_index
-       << " of the window (receive time " << std::fixed << static_cast<double>(last_receive_ns) * 1e-9
-       << " s, " << static_cast<double>(last_receive_ns - bag_begin_ns) * 1e-9 << " s into the bag): " << what
+       << " of the window (receive time " << std::fixed << static_cast<double>(last_receive_ns) * 1e-9 << " s, "
+       << static_cast<double>(last_receive_ns - bag_begin_ns) * 1e-9 << " s into the bag): " << what
        << ". Every message before it was delivered.";
     stats.corrupt_message = os.str();
   }
@@ -529,7 +539,8 @@ struct BagReader::Impl {
       return s;
     }
     if (header_stamp.isZero())
-      throw std::runtime_error(where(m) + ": the header stamp is zero — the driver did not stamp its messages. "
+      throw std::runtime_error(where(m) +
+                               ": the header stamp is zero — the driver did not stamp its messages. "
                                "Set stamp_source to 'trigger' (with trigger_topic, for a hardware-triggered sensor) "
                                "or to 'receive' (bag receive time for every topic). Topics of the bag:\n" +
                                describeTopics(topics));
@@ -579,8 +590,7 @@ struct BagReader::Impl {
     s.stamp_ns = stampOf(m, im->header.stamp, false);
     const Eigen::Matrix3d R = opt.T_base_imu.rotation();
     s.gyro_radps = R * Eigen::Vector3d(im->angular_velocity.x, im->angular_velocity.y, im->angular_velocity.z);
-    s.accel_mps2 =
-        R * Eigen::Vector3d(im->linear_acceleration.x, im->linear_acceleration.y, im->linear_acceleration.z);
+    s.accel_mps2 = R * Eigen::Vector3d(im->linear_acceleration.x, im->linear_acceleration.y, im->linear_acceleration.z);
     const auto& q = im->orientation;
     ++stats.imu_messages_read;
     const bool motion_finite = s.gyro_radps.allFinite() && s.accel_mps2.allFinite();
@@ -645,9 +655,12 @@ struct BagReader::Impl {
       ++read_index;
       last_receive_ns = toNs(m.getTime());
       const std::string& topic = m.getTopic();
-      if (topic == opt.radar_topic) readCloud(m);
-      else if (topic == opt.imu_topic) readImu(m);
-      else if (topic == opt.trigger_topic) readTrigger(m);
+      if (topic == opt.radar_topic)
+        readCloud(m);
+      else if (topic == opt.imu_topic)
+        readImu(m);
+      else if (topic == opt.trigger_topic)
+        readTrigger(m);
       ++it;
     } catch (const rosbag::BagException& e) {
       markCorrupt(e.what());

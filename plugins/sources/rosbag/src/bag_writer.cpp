@@ -11,7 +11,8 @@ namespace rslam::bagio {
 
 namespace {
 ros::Time rosTime(StampNs ns) {
-  if (ns <= 0) throw std::invalid_argument("BagWriter: stamps must be positive (ROS time), found " + std::to_string(ns) + " ns");
+  if (ns <= 0)
+    throw std::invalid_argument("BagWriter: stamps must be positive (ROS time), found " + std::to_string(ns) + " ns");
   ros::Time t;
   t.fromNSec(static_cast<std::uint64_t>(ns));
   return t;
@@ -47,9 +48,15 @@ BagWriter::BagWriter(const std::string& path, BagWriterOptions options) : impl_(
     throw std::runtime_error("BagWriter: cannot create '" + path + "': " + e.what());
   }
   switch (impl_->opt.compression) {
-    case BagWriterOptions::Compression::None: impl_->bag.setCompression(rosbag::compression::Uncompressed); break;
-    case BagWriterOptions::Compression::Lz4: impl_->bag.setCompression(rosbag::compression::LZ4); break;
-    case BagWriterOptions::Compression::Bz2: impl_->bag.setCompression(rosbag::compression::BZ2); break;
+    case BagWriterOptions::Compression::None:
+      impl_->bag.setCompression(rosbag::compression::Uncompressed);
+      break;
+    case BagWriterOptions::Compression::Lz4:
+      impl_->bag.setCompression(rosbag::compression::LZ4);
+      break;
+    case BagWriterOptions::Compression::Bz2:
+      impl_->bag.setCompression(rosbag::compression::BZ2);
+      break;
   }
 }
 

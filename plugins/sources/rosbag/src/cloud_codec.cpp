@@ -11,14 +11,22 @@ namespace rslam::bagio {
 
 const char* toString(PointType t) {
   switch (t) {
-    case PointType::Int8: return "int8";
-    case PointType::UInt8: return "uint8";
-    case PointType::Int16: return "int16";
-    case PointType::UInt16: return "uint16";
-    case PointType::Int32: return "int32";
-    case PointType::UInt32: return "uint32";
-    case PointType::Float32: return "float32";
-    case PointType::Float64: return "float64";
+    case PointType::Int8:
+      return "int8";
+    case PointType::UInt8:
+      return "uint8";
+    case PointType::Int16:
+      return "int16";
+    case PointType::UInt16:
+      return "uint16";
+    case PointType::Int32:
+      return "int32";
+    case PointType::UInt32:
+      return "uint32";
+    case PointType::Float32:
+      return "float32";
+    case PointType::Float64:
+      return "float64";
   }
   return "?";
 }
@@ -26,13 +34,17 @@ const char* toString(PointType t) {
 std::size_t sizeOf(std::uint8_t datatype) {
   switch (static_cast<PointType>(datatype)) {
     case PointType::Int8:
-    case PointType::UInt8: return 1;
+    case PointType::UInt8:
+      return 1;
     case PointType::Int16:
-    case PointType::UInt16: return 2;
+    case PointType::UInt16:
+      return 2;
     case PointType::Int32:
     case PointType::UInt32:
-    case PointType::Float32: return 4;
-    case PointType::Float64: return 8;
+    case PointType::Float32:
+      return 4;
+    case PointType::Float64:
+      return 8;
   }
   return 0;
 }
@@ -63,14 +75,46 @@ struct Accessor {
     std::memcpy(bytes, point + offset, size);
     if (swap) std::reverse(bytes, bytes + size);
     switch (static_cast<PointType>(datatype)) {
-      case PointType::Int8: { std::int8_t v; std::memcpy(&v, bytes, 1); return v; }
-      case PointType::UInt8: { std::uint8_t v; std::memcpy(&v, bytes, 1); return v; }
-      case PointType::Int16: { std::int16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PointType::UInt16: { std::uint16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PointType::Int32: { std::int32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PointType::UInt32: { std::uint32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PointType::Float32: { float v; std::memcpy(&v, bytes, 4); return v; }
-      case PointType::Float64: { double v; std::memcpy(&v, bytes, 8); return v; }
+      case PointType::Int8: {
+        std::int8_t v;
+        std::memcpy(&v, bytes, 1);
+        return v;
+      }
+      case PointType::UInt8: {
+        std::uint8_t v;
+        std::memcpy(&v, bytes, 1);
+        return v;
+      }
+      case PointType::Int16: {
+        std::int16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PointType::UInt16: {
+        std::uint16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PointType::Int32: {
+        std::int32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PointType::UInt32: {
+        std::uint32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PointType::Float32: {
+        float v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PointType::Float64: {
+        double v;
+        std::memcpy(&v, bytes, 8);
+        return v;
+      }
     }
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -79,11 +123,11 @@ struct Accessor {
 Accessor resolve(const CloudView& view, const FieldDesc& f, bool swap) {
   const std::size_t size = sizeOf(f.datatype);
   if (size == 0)
-    throw std::runtime_error("field '" + f.name + "' has unknown " + typeName(f.datatype) +
-                             " (the cloud has fields " + describeFields(view.fields) + ")");
-  if (f.count == 0)
-    throw std::runtime_error("field '" + f.name + "' has count 0 (the cloud has fields " +
+    throw std::runtime_error("field '" + f.name + "' has unknown " + typeName(f.datatype) + " (the cloud has fields " +
                              describeFields(view.fields) + ")");
+  if (f.count == 0)
+    throw std::runtime_error("field '" + f.name + "' has count 0 (the cloud has fields " + describeFields(view.fields) +
+                             ")");
   if (static_cast<std::size_t>(f.offset) + size > view.point_step)
     throw std::runtime_error("field '" + f.name + "' at offset " + std::to_string(f.offset) + " (" +
                              std::to_string(size) + " bytes) does not fit in point_step " +
@@ -126,12 +170,11 @@ void requireDisjointFields(const CloudView& view) {
       if (sb == 0) continue;
       const std::size_t ea = std::size_t{fa.offset} + sa, eb = std::size_t{fb.offset} + sb;
       if (fa.offset < eb && fb.offset < ea)
-        throw std::runtime_error("fields " + describeOne(fa) + " (bytes " + std::to_string(fa.offset) + "–" +
-                                 std::to_string(ea - 1) + ") and " + describeOne(fb) + " (bytes " +
-                                 std::to_string(fb.offset) + "–" + std::to_string(eb - 1) +
-                                 ") overlap in the point layout (point_step " + std::to_string(view.point_step) +
-                                 "; the cloud has fields " + describeFields(view.fields) +
-                                 "): the message is malformed, a value read from either would be wrong");
+        throw std::runtime_error(
+            "fields " + describeOne(fa) + " (bytes " + std::to_string(fa.offset) + "–" + std::to_string(ea - 1) +
+            ") and " + describeOne(fb) + " (bytes " + std::to_string(fb.offset) + "–" + std::to_string(eb - 1) +
+            ") overlap in the point layout (point_step " + std::to_string(view.point_step) + "; the cloud has fields " +
+            describeFields(view.fields) + "): the message is malformed, a value read from either would be wrong");
     }
   }
 }
@@ -190,8 +233,8 @@ RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, Deco
     const std::size_t needed = (height - 1) * static_cast<std::size_t>(view.row_step) + width * view.point_step;
     if (view.data_size < needed)
       throw std::runtime_error("the cloud's data has " + std::to_string(view.data_size) + " bytes, but " +
-                               std::to_string(height) + " rows × " + std::to_string(width) +
-                               " points need " + std::to_string(needed));
+                               std::to_string(height) + " rows × " + std::to_string(width) + " points need " +
+                               std::to_string(needed));
   }
 
   RadarCloud cloud;
@@ -263,14 +306,30 @@ void store(std::uint8_t* dst, double v) {
 
 void storeAs(PointType type, std::uint8_t* dst, double v) {
   switch (type) {
-    case PointType::Int8: store<std::int8_t>(dst, v); break;
-    case PointType::UInt8: store<std::uint8_t>(dst, v); break;
-    case PointType::Int16: store<std::int16_t>(dst, v); break;
-    case PointType::UInt16: store<std::uint16_t>(dst, v); break;
-    case PointType::Int32: store<std::int32_t>(dst, v); break;
-    case PointType::UInt32: store<std::uint32_t>(dst, v); break;
-    case PointType::Float32: store<float>(dst, v); break;
-    case PointType::Float64: store<double>(dst, v); break;
+    case PointType::Int8:
+      store<std::int8_t>(dst, v);
+      break;
+    case PointType::UInt8:
+      store<std::uint8_t>(dst, v);
+      break;
+    case PointType::Int16:
+      store<std::int16_t>(dst, v);
+      break;
+    case PointType::UInt16:
+      store<std::uint16_t>(dst, v);
+      break;
+    case PointType::Int32:
+      store<std::int32_t>(dst, v);
+      break;
+    case PointType::UInt32:
+      store<std::uint32_t>(dst, v);
+      break;
+    case PointType::Float32:
+      store<float>(dst, v);
+      break;
+    case PointType::Float64:
+      store<double>(dst, v);
+      break;
   }
 }
 
@@ -278,8 +337,7 @@ void storeAs(PointType type, std::uint8_t* dst, double v) {
 
 EncodedCloud encodeCloud(const RadarCloud& cloud, const CloudLayout& layout) {
   cloud.checkConsistent();
-  if (hostIsBigEndian())
-    throw std::runtime_error("encodeCloud: writing on a big-endian host is not supported");
+  if (hostIsBigEndian()) throw std::runtime_error("encodeCloud: writing on a big-endian host is not supported");
   EncodedCloud out;
   const std::size_t n = cloud.size();
   std::vector<const std::vector<float>*> sources;
@@ -291,18 +349,21 @@ EncodedCloud encodeCloud(const RadarCloud& cloud, const CloudLayout& layout) {
     out.point_step += static_cast<std::uint32_t>(size);
     const std::vector<float>* src = nullptr;
     bool range = false;
-    if (lf.source == "doppler") src = &cloud.doppler_mps;
-    else if (lf.source == "power") src = &cloud.power_db;
+    if (lf.source == "doppler")
+      src = &cloud.doppler_mps;
+    else if (lf.source == "power")
+      src = &cloud.power_db;
     else if (lf.source != "x" && lf.source != "y" && lf.source != "z") {
       auto it = cloud.extra.find(lf.source);
-      if (it != cloud.extra.end()) src = &it->second;
-      else if (lf.source == "range") range = true;
+      if (it != cloud.extra.end())
+        src = &it->second;
+      else if (lf.source == "range")
+        range = true;
       else {
         std::string have;
         for (const auto& [name, values] : cloud.extra) have += (have.empty() ? "" : ", ") + name;
         throw std::runtime_error("encodeCloud: field '" + lf.name + "' takes extra '" + lf.source +
-                                 "', which the cloud does not have (extras: " + (have.empty() ? "none" : have) +
-                                 ")");
+                                 "', which the cloud does not have (extras: " + (have.empty() ? "none" : have) + ")");
       }
     }
     sources.push_back(src);
@@ -315,11 +376,16 @@ EncodedCloud encodeCloud(const RadarCloud& cloud, const CloudLayout& layout) {
     for (std::size_t k = 0; k < layout.fields.size(); ++k) {
       const auto& lf = layout.fields[k];
       double v = 0.0;
-      if (lf.source == "x") v = cloud.xyz_m[i].x();
-      else if (lf.source == "y") v = cloud.xyz_m[i].y();
-      else if (lf.source == "z") v = cloud.xyz_m[i].z();
-      else if (computed_range[k]) v = cloud.xyz_m[i].norm();
-      else v = (*sources[k])[i];
+      if (lf.source == "x")
+        v = cloud.xyz_m[i].x();
+      else if (lf.source == "y")
+        v = cloud.xyz_m[i].y();
+      else if (lf.source == "z")
+        v = cloud.xyz_m[i].z();
+      else if (computed_range[k])
+        v = cloud.xyz_m[i].norm();
+      else
+        v = (*sources[k])[i];
       storeAs(lf.datatype, p + out.fields[k].offset, v);
     }
   }

@@ -24,8 +24,9 @@ ParamSchema RosbagSource::schema() {
   s.add("x_field", "x", "", "PointCloud2 field with the x coordinate (read by name, never by offset).");
   s.add("y_field", "y", "", "PointCloud2 field with the y coordinate.");
   s.add("z_field", "z", "", "PointCloud2 field with the z coordinate.");
-  s.add("doppler_field", "doppler", "",
-        "PointCloud2 field with the radial velocity: 'doppler' on the Hugin (Mine-and-Forest), 'velocity' on TI mmWave.");
+  s.add(
+      "doppler_field", "doppler", "",
+      "PointCloud2 field with the radial velocity: 'doppler' on the Hugin (Mine-and-Forest), 'velocity' on TI mmWave.");
   s.add("power_field", "power", "",
         "PointCloud2 field with the return strength: 'power' on the Hugin, 'intensity' on TI mmWave.");
   s.add("doppler_sign", 1, "",
@@ -79,8 +80,7 @@ std::vector<PortSpec> RosbagSource::outputs() const {
 void RosbagSource::configure(const Params& p, Context& context) {
   ctx_ = &context;
   const std::string path = p.getString("path");
-  if (path.empty())
-    throw std::runtime_error("source.rosbag: parameter 'path' is empty; set it to a ROS1 .bag file.");
+  if (path.empty()) throw std::runtime_error("source.rosbag: parameter 'path' is empty; set it to a ROS1 .bag file.");
 
   BagReaderOptions o;
   o.radar_topic = p.getString("radar_topic");
@@ -182,11 +182,11 @@ void RosbagSource::report() {
   c("library_log_lines", s.library_log_lines);
 
   std::ostringstream os;
-  os << "read '" << reader_->path() << "': " << s.radar_scans << " scans (" << s.points << " points, "
-     << s.empty_scans << " empty), " << s.imu_samples << " IMU samples, " << gt_emitted_ << " ground-truth poses";
+  os << "read '" << reader_->path() << "': " << s.radar_scans << " scans (" << s.points << " points, " << s.empty_scans
+     << " empty), " << s.imu_samples << " IMU samples, " << gt_emitted_ << " ground-truth poses";
   ctx_->log(LogLevel::Info, os.str());
-  const std::size_t dropped = s.nonfinite_points_dropped + s.dropped_out_of_order + s.dropped_duplicate_stamp +
-                              s.dropped_no_trigger;
+  const std::size_t dropped =
+      s.nonfinite_points_dropped + s.dropped_out_of_order + s.dropped_duplicate_stamp + s.dropped_no_trigger;
   if (dropped > 0) {
     std::ostringstream w;
     w << "dropped " << s.nonfinite_points_dropped << " non-finite points, " << s.dropped_out_of_order
@@ -195,17 +195,19 @@ void RosbagSource::report() {
     ctx_->log(LogLevel::Warn, w.str());
   }
   if (s.triggers_out_of_order > 0)
-    ctx_->log(LogLevel::Warn, std::to_string(s.triggers_out_of_order) +
-                                  " trigger stamps were earlier than the trigger before them: the scans they stamp were "
-                                  "put back in stamp order (the sensor's order is not the bag's)");
+    ctx_->log(LogLevel::Warn,
+              std::to_string(s.triggers_out_of_order) +
+                  " trigger stamps were earlier than the trigger before them: the scans they stamp were "
+                  "put back in stamp order (the sensor's order is not the bag's)");
   if (s.nonfinite_imu > 0)
     ctx_->log(LogLevel::Warn, std::to_string(s.nonfinite_imu) + " of " + std::to_string(s.imu_messages_read) +
-                                  " IMU messages had a NaN or infinite value (" + std::to_string(s.dropped_nonfinite_imu) +
+                                  " IMU messages had a NaN or infinite value (" +
+                                  std::to_string(s.dropped_nonfinite_imu) +
                                   " dropped, the others delivered without orientation)");
   if (s.library_log_lines > kMaxLibraryLogLines)
-    ctx_->log(LogLevel::Warn, "rosbag_storage logged " + std::to_string(s.library_log_lines) + " lines while reading '" +
-                                  reader_->path() + "'; the first " + std::to_string(kMaxLibraryLogLines) +
-                                  " were printed (counter library_log_lines)");
+    ctx_->log(LogLevel::Warn, "rosbag_storage logged " + std::to_string(s.library_log_lines) +
+                                  " lines while reading '" + reader_->path() + "'; the first " +
+                                  std::to_string(kMaxLibraryLogLines) + " were printed (counter library_log_lines)");
   if (s.corrupt) ctx_->log(LogLevel::Warn, s.corrupt_message);
 }
 

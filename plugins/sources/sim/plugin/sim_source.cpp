@@ -15,17 +15,18 @@ class SimSource : public rslam::Source {
   void configure(const rslam::Params& params, rslam::Context& context) override {
     const rslam::sim::SimConfig cfg = rslam::sim::simConfigFromParams(params, context.seed());
     sim_ = std::make_unique<rslam::sim::Simulator>(cfg);
-    context.log(rslam::LogLevel::Info,
-                "sim: world '" + sim_->world().name + "', seed " + std::to_string(cfg.seed) + ", " +
-                    std::to_string(sim_->world().mesh.triangleCount()) + " triangles, route " +
-                    std::to_string(static_cast<long long>(sim_->trajectory().length_m())) + " m, " +
-                    std::to_string(static_cast<long long>(sim_->duration_s())) + " s");
+    context.log(rslam::LogLevel::Info, "sim: world '" + sim_->world().name + "', seed " + std::to_string(cfg.seed) +
+                                           ", " + std::to_string(sim_->world().mesh.triangleCount()) +
+                                           " triangles, route " +
+                                           std::to_string(static_cast<long long>(sim_->trajectory().length_m())) +
+                                           " m, " + std::to_string(static_cast<long long>(sim_->duration_s())) + " s");
   }
 
   std::vector<rslam::PortSpec> outputs() const override {
     using rslam::DataKind;
     // Fixed order = rslam::sim::SimPort. `polar` stays silent unless `spinning` is on.
-    return {{"radar", DataKind::RadarCloud, "4D radar scans (sensor frame, Doppler positive = moving away, extra[\"range\"])"},
+    return {{"radar", DataKind::RadarCloud,
+             "4D radar scans (sensor frame, Doppler positive = moving away, extra[\"range\"])"},
             {"imu", DataKind::Imu, "IMU samples with the AHRS orientation (yaw drifts)"},
             {"ground_truth", DataKind::GroundTruth, "true base poses (T_world_base) at radar and/or IMU stamps"},
             {"polar", DataKind::PolarScan, "spinning radar polar images (parameter spinning)"}};
@@ -48,4 +49,5 @@ class SimSource : public rslam::Source {
 }  // namespace
 
 RSLAM_PLUGIN(SimSource, "source.sim", "1.0.0",
-             "Radar + IMU simulator: forest, mine and small worlds with 4D radar, IMU/AHRS, ground truth, optional spinning radar")
+             "Radar + IMU simulator: forest, mine and small worlds with 4D radar, IMU/AHRS, ground truth, optional "
+             "spinning radar")

@@ -19,15 +19,24 @@ Eigen::Matrix3d rpy(const Eigen::Vector3d& r) {
 
 double materialPower(const RadarConfig& c, Material m) {
   switch (m) {
-    case Material::Ground: return c.power_ground_db;
-    case Material::Trunk: return c.power_trunk_db;
-    case Material::Rock: return c.power_rock_db;
-    case Material::Vegetation: return c.power_vegetation_db;
-    case Material::Wall: return c.power_wall_db;
-    case Material::Fixture: return c.power_fixture_db;
-    case Material::Vehicle: return c.power_vehicle_db;
-    case Material::Person: return c.power_person_db;
-    case Material::Count: break;
+    case Material::Ground:
+      return c.power_ground_db;
+    case Material::Trunk:
+      return c.power_trunk_db;
+    case Material::Rock:
+      return c.power_rock_db;
+    case Material::Vegetation:
+      return c.power_vegetation_db;
+    case Material::Wall:
+      return c.power_wall_db;
+    case Material::Fixture:
+      return c.power_fixture_db;
+    case Material::Vehicle:
+      return c.power_vehicle_db;
+    case Material::Person:
+      return c.power_person_db;
+    case Material::Count:
+      break;
   }
   return c.power_wall_db;
 }
@@ -99,7 +108,11 @@ RadarCloud RadarModel::simulate(std::uint64_t scan_index, double t_s, StampNs st
   std::vector<RawPoint> pts;
   pts.reserve(hits.size() + hits.size() / 4);
   std::vector<Eigen::Vector3f> ghost_org, ghost_dir;
-  struct GhostSeed { Eigen::Vector3d P1, n; double r1; float az, el; };
+  struct GhostSeed {
+    Eigen::Vector3d P1, n;
+    double r1;
+    float az, el;
+  };
   std::vector<GhostSeed> ghosts;
   std::size_t nhit = 0;
   const double range_cap = c.max_range_m;
@@ -232,7 +245,8 @@ RadarCloud RadarModel::simulate(std::uint64_t scan_index, double t_s, StampNs st
     const double dop = (1.0 + c.doppler_scale_error) * p.doppler_mps + c.doppler_noise_mps * N01(rng);
     const double pw = p.power_db + (p.label == PointLabel::Clutter ? 1.0 : c.power_noise_db) * N01(rng);
     const Eigen::Vector3f xyz(static_cast<float>(r * std::cos(el) * std::cos(az)),
-                              static_cast<float>(r * std::cos(el) * std::sin(az)), static_cast<float>(r * std::sin(el)));
+                              static_cast<float>(r * std::cos(el) * std::sin(az)),
+                              static_cast<float>(r * std::sin(el)));
     cloud.push_back(R_out * xyz, static_cast<float>(c.doppler_sign * dop), static_cast<float>(pw));
     range_out.push_back(static_cast<float>(r));
     if (label_out) label_out->push_back(static_cast<float>(p.label));

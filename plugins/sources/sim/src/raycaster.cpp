@@ -49,8 +49,8 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
   const Mesh& m = world.mesh;
   if (!m.triangles.empty()) {
     RTCGeometry g = rtcNewGeometry(I.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.vertices.size()));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
     for (std::size_t i = 0; i < m.vertices.size(); ++i)
       for (int k = 0; k < 3; ++k) v[3 * i + k] = m.vertices[i][k];
     auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
@@ -77,7 +77,8 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
                                               {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
     for (std::size_t b = 0; b < I.movers; ++b)
       for (int f = 0; f < kBoxTriangles; ++f)
-        for (int k = 0; k < 3; ++k) t[3 * (b * kBoxTriangles + f) + k] = static_cast<unsigned>(b * kBoxVertices) + faces[f][k];
+        for (int k = 0; k < 3; ++k)
+          t[3 * (b * kBoxTriangles + f) + k] = static_cast<unsigned>(b * kBoxVertices) + faces[f][k];
     rtcAttachGeometryByID(I.dynamic_scene, I.movers_geom, 0);
     rtcReleaseGeometry(I.movers_geom);
   }
@@ -112,13 +113,13 @@ void RayCaster::moverState(int index, double t_s, Eigen::Isometry3d& T, Eigen::V
   impl_->world->movers.at(static_cast<std::size_t>(index)).stateAt(t_s, T, v);
 }
 
-void RayCaster::cast(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& dirs, float tnear,
-                     float tfar, std::vector<RayHit>& hits) const {
+void RayCaster::cast(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& dirs, float tnear, float tfar,
+                     std::vector<RayHit>& hits) const {
   cast(std::vector<Eigen::Vector3f>(1, origin), dirs, tnear, tfar, hits);
 }
 
-void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& dirs,
-                     float tnear, float tfar, std::vector<RayHit>& hits) const {
+void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& dirs, float tnear,
+                     float tfar, std::vector<RayHit>& hits) const {
   const auto& I = *impl_;
   if (!I.movers_placed && I.movers > 0) const_cast<RayCaster*>(this)->updateMovers(0.0);
   const std::size_t n = dirs.size();
@@ -160,8 +161,12 @@ void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vec
           valid[k] = k < m ? -1 : 0;
           const Eigen::Vector3f& o = origin(i);
           const Eigen::Vector3f& d = dirs[i];
-          rh.ray.org_x[k] = o.x(); rh.ray.org_y[k] = o.y(); rh.ray.org_z[k] = o.z();
-          rh.ray.dir_x[k] = d.x(); rh.ray.dir_y[k] = d.y(); rh.ray.dir_z[k] = d.z();
+          rh.ray.org_x[k] = o.x();
+          rh.ray.org_y[k] = o.y();
+          rh.ray.org_z[k] = o.z();
+          rh.ray.dir_x[k] = d.x();
+          rh.ray.dir_y[k] = d.y();
+          rh.ray.dir_z[k] = d.z();
           rh.ray.tnear[k] = tnear;
           rh.ray.tfar[k] = farOf(i, pass);
           rh.ray.time[k] = 0.0f;
@@ -190,8 +195,12 @@ void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vec
         const Eigen::Vector3f& o = origin(base + k);
         const Eigen::Vector3f& d = dirs[base + k];
         RTCRay& r = rh[k].ray;
-        r.org_x = o.x(); r.org_y = o.y(); r.org_z = o.z();
-        r.dir_x = d.x(); r.dir_y = d.y(); r.dir_z = d.z();
+        r.org_x = o.x();
+        r.org_y = o.y();
+        r.org_z = o.z();
+        r.dir_x = d.x();
+        r.dir_y = d.y();
+        r.dir_z = d.z();
         r.tnear = tnear;
         r.tfar = farOf(base + k, pass);
         r.time = 0.0f;
@@ -202,8 +211,10 @@ void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vec
         rh[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       }
       RTCScene scene = pass == 0 ? I.static_scene : I.dynamic_scene;
-      if (mode_ == CastMode::Stream) rtcIntersect1M(scene, &ctx, rh.data(), static_cast<unsigned>(m), sizeof(RTCRayHit));
-      else rtcIntersect1(scene, &ctx, rh.data());
+      if (mode_ == CastMode::Stream)
+        rtcIntersect1M(scene, &ctx, rh.data(), static_cast<unsigned>(m), sizeof(RTCRayHit));
+      else
+        rtcIntersect1(scene, &ctx, rh.data());
       for (std::size_t k = 0; k < m; ++k)
         record(base + k, rh[k].hit.geomID, rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.Ng_x, rh[k].hit.Ng_y,
                rh[k].hit.Ng_z, pass);

@@ -29,7 +29,8 @@ Simulator::Simulator(const SimConfig& config) : cfg_(config) {
   radar_ = std::make_unique<RadarModel>(cfg_.radar, *traj_, *caster_, streamSeed(cfg_.seed, "radar"));
   imu_ = std::make_unique<ImuModel>(cfg_.imu, *traj_, streamSeed(cfg_.seed, "imu"));
   if (cfg_.spinning.enabled)
-    spinning_ = std::make_unique<SpinningRadarModel>(cfg_.spinning, *traj_, *caster_, streamSeed(cfg_.seed, "spinning"));
+    spinning_ =
+        std::make_unique<SpinningRadarModel>(cfg_.spinning, *traj_, *caster_, streamSeed(cfg_.seed, "spinning"));
   duration_s_ = traj_->duration_s();
   if (cfg_.duration_s > 0) duration_s_ = std::min(duration_s_, cfg_.duration_s);
   radar_count_ = countFor(duration_s_, cfg_.radar.rate_hz);

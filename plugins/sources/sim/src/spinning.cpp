@@ -22,15 +22,24 @@ struct FastUniform {
 
 double materialDb(Material m) {
   switch (m) {
-    case Material::Ground: return 52.0;
-    case Material::Vegetation: return 55.0;
-    case Material::Trunk: return 62.0;
-    case Material::Rock: return 62.0;
-    case Material::Wall: return 62.0;
-    case Material::Fixture: return 68.0;
-    case Material::Vehicle: return 72.0;
-    case Material::Person: return 55.0;
-    case Material::Count: break;
+    case Material::Ground:
+      return 52.0;
+    case Material::Vegetation:
+      return 55.0;
+    case Material::Trunk:
+      return 62.0;
+    case Material::Rock:
+      return 62.0;
+    case Material::Wall:
+      return 62.0;
+    case Material::Fixture:
+      return 68.0;
+    case Material::Vehicle:
+      return 72.0;
+    case Material::Person:
+      return 55.0;
+    case Material::Count:
+      break;
   }
   return 60.0;
 }

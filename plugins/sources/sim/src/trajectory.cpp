@@ -45,8 +45,10 @@ Trajectory::Trajectory(const World& world, const VehicleConfig& cfg, std::uint64
   v_.front() = 0.0;
   v_.back() = 0.0;
   const double acc = cfg.max_longitudinal_accel_mps2;
-  for (std::size_t i = 1; i < n; ++i) v_[i] = std::min(v_[i], std::sqrt(v_[i - 1] * v_[i - 1] + 2 * acc * (s_[i] - s_[i - 1])));
-  for (std::size_t i = n - 1; i-- > 0;) v_[i] = std::min(v_[i], std::sqrt(v_[i + 1] * v_[i + 1] + 2 * acc * (s_[i + 1] - s_[i])));
+  for (std::size_t i = 1; i < n; ++i)
+    v_[i] = std::min(v_[i], std::sqrt(v_[i - 1] * v_[i - 1] + 2 * acc * (s_[i] - s_[i - 1])));
+  for (std::size_t i = n - 1; i-- > 0;)
+    v_[i] = std::min(v_[i], std::sqrt(v_[i + 1] * v_[i + 1] + 2 * acc * (s_[i + 1] - s_[i])));
   t_.assign(n, cfg.start_still_s);
   for (std::size_t i = 1; i < n; ++i) t_[i] = t_[i - 1] + 2.0 * (s_[i] - s_[i - 1]) / std::max(1e-6, v_[i - 1] + v_[i]);
   duration_s_ = t_.back() + cfg.end_still_s;
@@ -111,7 +113,8 @@ Eigen::Isometry3d Trajectory::pose(double t) const {
 
 FrameKinematics Trajectory::kinematics(double t, const Eigen::Isometry3d& T_base_frame) const {
   const double hs = kDiffStep_s;
-  const Eigen::Isometry3d Tm = pose(t - hs) * T_base_frame, T0 = pose(t) * T_base_frame, Tp = pose(t + hs) * T_base_frame;
+  const Eigen::Isometry3d Tm = pose(t - hs) * T_base_frame, T0 = pose(t) * T_base_frame,
+                          Tp = pose(t + hs) * T_base_frame;
   FrameKinematics k;
   k.T_world_frame = T0;
   k.velocity_world_mps = (Tp.translation() - Tm.translation()) / (2 * hs);

@@ -10,15 +10,24 @@ namespace rslam::sim {
 
 const char* toString(Material m) {
   switch (m) {
-    case Material::Ground: return "ground";
-    case Material::Trunk: return "trunk";
-    case Material::Rock: return "rock";
-    case Material::Vegetation: return "vegetation";
-    case Material::Wall: return "wall";
-    case Material::Fixture: return "fixture";
-    case Material::Vehicle: return "vehicle";
-    case Material::Person: return "person";
-    case Material::Count: break;
+    case Material::Ground:
+      return "ground";
+    case Material::Trunk:
+      return "trunk";
+    case Material::Rock:
+      return "rock";
+    case Material::Vegetation:
+      return "vegetation";
+    case Material::Wall:
+      return "wall";
+    case Material::Fixture:
+      return "fixture";
+    case Material::Vehicle:
+      return "vehicle";
+    case Material::Person:
+      return "person";
+    case Material::Count:
+      break;
   }
   return "?";
 }
@@ -74,9 +83,15 @@ void MovingObject::stateAt(double t_s, Eigen::Isometry3d& T_world_box, Eigen::Ve
 World buildWorld(const WorldConfig& config, std::uint64_t seed) {
   World w;
   switch (config.kind) {
-    case WorldKind::Forest: w = detail::buildForest(config, seed, false); break;
-    case WorldKind::Small: w = detail::buildForest(config, seed, true); break;
-    case WorldKind::Mine: w = detail::buildMine(config, seed); break;
+    case WorldKind::Forest:
+      w = detail::buildForest(config, seed, false);
+      break;
+    case WorldKind::Small:
+      w = detail::buildForest(config, seed, true);
+      break;
+    case WorldKind::Mine:
+      w = detail::buildMine(config, seed);
+      break;
   }
   w.T_world_local = Eigen::Isometry3d::Identity();
   w.T_world_local.linear() = Eigen::AngleAxisd(config.world_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -129,8 +144,8 @@ void addBox(Mesh& mesh, const Eigen::Vector3d& c, const Eigen::Matrix3d& axes, c
   mesh.addQuad(v[1], v[3], v[7], v[5], material);  // +x
 }
 
-std::vector<Eigen::Vector3d> smoothPolyline(const std::vector<Eigen::Vector3d>& pts, double spacing_m,
-                                            double radius_m, int passes) {
+std::vector<Eigen::Vector3d> smoothPolyline(const std::vector<Eigen::Vector3d>& pts, double spacing_m, double radius_m,
+                                            int passes) {
   const int n = static_cast<int>(pts.size());
   const int half = std::max(1, static_cast<int>(std::lround(radius_m / spacing_m)));
   std::vector<Eigen::Vector3d> cur = pts, next(pts.size());
@@ -147,9 +162,9 @@ std::vector<Eigen::Vector3d> smoothPolyline(const std::vector<Eigen::Vector3d>& 
   return cur;
 }
 
-MovingObject makeMover(const std::vector<Eigen::Vector3d>& route_local, double s0_m, double length_m,
-                       double lateral_m, Material material, const Eigen::Vector3d& size_m, double speed_mps,
-                       double phase_m, const Terrain& terrain) {
+MovingObject makeMover(const std::vector<Eigen::Vector3d>& route_local, double s0_m, double length_m, double lateral_m,
+                       Material material, const Eigen::Vector3d& size_m, double speed_mps, double phase_m,
+                       const Terrain& terrain) {
   std::vector<Eigen::Vector3d> stretch;
   double s = 0.0;
   for (std::size_t i = 0; i < route_local.size(); ++i) {
@@ -174,7 +189,8 @@ void transformWorld(World& world) {
   for (auto& m : world.movers) {
     for (auto& p : m.path) p = world.T_world_local * p;
     m.path_s.assign(1, 0.0);
-    for (std::size_t i = 1; i < m.path.size(); ++i) m.path_s.push_back(m.path_s.back() + (m.path[i] - m.path[i - 1]).norm());
+    for (std::size_t i = 1; i < m.path.size(); ++i)
+      m.path_s.push_back(m.path_s.back() + (m.path[i] - m.path[i - 1]).norm());
   }
 }
 

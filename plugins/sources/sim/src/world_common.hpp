@@ -19,8 +19,8 @@ void addBox(Mesh& mesh, const Eigen::Vector3d& centre, const Eigen::Matrix3d& ax
             Material material);
 
 // Rounds corners with repeated moving averages; endpoints stay where they are.
-std::vector<Eigen::Vector3d> smoothPolyline(const std::vector<Eigen::Vector3d>& pts, double spacing_m,
-                                            double radius_m, int passes);
+std::vector<Eigen::Vector3d> smoothPolyline(const std::vector<Eigen::Vector3d>& pts, double spacing_m, double radius_m,
+                                            int passes);
 // Offsets a polyline sideways by offset(s) (left positive), s = arc length.
 template <typename F>
 std::vector<Eigen::Vector3d> offsetPolyline(const std::vector<Eigen::Vector3d>& pts, F offset_of_s) {
@@ -40,9 +40,9 @@ std::vector<Eigen::Vector3d> offsetPolyline(const std::vector<Eigen::Vector3d>& 
 }
 
 // Ping-pong movers along stretches of a polyline, laterally offset.
-MovingObject makeMover(const std::vector<Eigen::Vector3d>& route_local, double s0_m, double length_m,
-                       double lateral_m, Material material, const Eigen::Vector3d& size_m, double speed_mps,
-                       double phase_m, const Terrain& terrain);
+MovingObject makeMover(const std::vector<Eigen::Vector3d>& route_local, double s0_m, double length_m, double lateral_m,
+                       Material material, const Eigen::Vector3d& size_m, double speed_mps, double phase_m,
+                       const Terrain& terrain);
 
 // Applies T_world_local to the mesh and movers (the route stays local).
 void transformWorld(World& world);

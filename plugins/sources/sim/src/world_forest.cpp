@@ -18,7 +18,8 @@ class RouteIndex {
   }
   double distance(double x, double y) const {
     double best = std::numeric_limits<double>::infinity();
-    const auto cx = static_cast<std::int64_t>(std::floor(x / cell_)), cy = static_cast<std::int64_t>(std::floor(y / cell_));
+    const auto cx = static_cast<std::int64_t>(std::floor(x / cell_)),
+               cy = static_cast<std::int64_t>(std::floor(y / cell_));
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         auto it = cells_.find(pack(cx + dx, cy + dy));
@@ -56,8 +57,10 @@ DistanceGrid makeDistanceGrid(const std::vector<Eigen::Vector3d>& loop, double e
   g.cell = cell_m;
   double xmin = 1e18, xmax = -1e18, ymin = 1e18, ymax = -1e18;
   for (const auto& p : loop) {
-    xmin = std::min(xmin, p.x()); xmax = std::max(xmax, p.x());
-    ymin = std::min(ymin, p.y()); ymax = std::max(ymax, p.y());
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
   }
   g.x0 = xmin - extent_m - 2 * cell_m;
   g.y0 = ymin - extent_m - 2 * cell_m;
@@ -82,7 +85,10 @@ DistanceGrid makeDistanceGrid(const std::vector<Eigen::Vector3d>& loop, double e
 // A smooth closed curve r(θ) = R (1 + Σ a_k cos(kθ + φ_k)) with the requested perimeter.
 std::vector<Eigen::Vector3d> makeLoop(double perimeter_m, bool small, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> phase(0.0, 2.0 * kPi);
-  struct Harmonic { int k; double a, phi; };
+  struct Harmonic {
+    int k;
+    double a, phi;
+  };
   std::vector<Harmonic> hs;
   auto harmonic = [&](int k, double lo, double hi) {
     const double a = std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -165,7 +171,8 @@ World buildForest(const WorldConfig& cfg, std::uint64_t seed, bool small) {
         if (dist.at(cx, cy) > extent + 2.0) continue;
         const int a = vertex(i, j), b = vertex(i + 1, j), cc = vertex(i + 1, j + 1), d = vertex(i, j + 1);
         // Alternate the diagonal so the triangulation has no preferred direction.
-        if ((i + j) & 1) w.mesh.addQuad(a, b, cc, d, Material::Ground);
+        if ((i + j) & 1)
+          w.mesh.addQuad(a, b, cc, d, Material::Ground);
         else {
           w.mesh.addTriangle(a, b, d, Material::Ground);
           w.mesh.addTriangle(b, cc, d, Material::Ground);
@@ -204,7 +211,8 @@ World buildForest(const WorldConfig& cfg, std::uint64_t seed, bool small) {
       top[s] = w.mesh.addVertex(Eigen::Vector3d(x + lean_x + 0.6 * radius * std::cos(a),
                                                 y + lean_y + 0.6 * radius * std::sin(a), z0 + height));
     }
-    for (int s = 0; s < sides; ++s) w.mesh.addQuad(base[s], base[(s + 1) % sides], top[(s + 1) % sides], top[s], Material::Trunk);
+    for (int s = 0; s < sides; ++s)
+      w.mesh.addQuad(base[s], base[(s + 1) % sides], top[(s + 1) % sides], top[s], Material::Trunk);
   });
   place(cfg.rock_density_per_m2, 0.8, [&](double x, double y, double u) {
     const double size = 0.2 + 0.6 * u;

@@ -61,8 +61,11 @@ Eigen::Vector3d atArc(const Edge& e, double s, Eigen::Vector3d* tangent) {
 class MineBuilder {
  public:
   MineBuilder(const WorldConfig& cfg, std::uint64_t seed)
-      : cfg_(cfg), rng_(makeRng(seed, "mine.layout")), rough_(streamSeed(seed, "mine.rough")),
-        rough_fine_(streamSeed(seed, "mine.rough_fine")), jitter_seed_(streamSeed(seed, "mine.jitter")) {
+      : cfg_(cfg),
+        rng_(makeRng(seed, "mine.layout")),
+        rough_(streamSeed(seed, "mine.rough")),
+        rough_fine_(streamSeed(seed, "mine.rough_fine")),
+        jitter_seed_(streamSeed(seed, "mine.jitter")) {
     terrain_.seed = streamSeed(seed, "mine.floor");
     terrain_.hill_amplitude_m = 0.0;
     terrain_.bump_amplitude_m = 0.03;
@@ -90,10 +93,20 @@ class MineBuilder {
     const int Sj1 = node(Ld + jf * Ld, -30, nodes_[J1].p.z()), Sj2 = node(Ld - jf * Ld, Lc + 30, nodes_[J2].p.z());
 
     const double meander = cfg_.mine_meander_m;
-    edge(A0, A1, meander); edge(A1, J1, 0.0); edge(J1, A2, meander);
-    edge(B0, J2, meander); edge(J2, B1, 0.0); edge(B1, B2, meander);
-    edge(A0, B0, 0.5 * meander); edge(A1, B1, 0.5 * meander); edge(A2, B2, 0.5 * meander);
-    edge(A0, Sw, 0.0); edge(A2, Se, 0.0); edge(B0, Sn0, 0.0); edge(B2, Sn2, 0.0); edge(J1, Sj1, 0.0);
+    edge(A0, A1, meander);
+    edge(A1, J1, 0.0);
+    edge(J1, A2, meander);
+    edge(B0, J2, meander);
+    edge(J2, B1, 0.0);
+    edge(B1, B2, meander);
+    edge(A0, B0, 0.5 * meander);
+    edge(A1, B1, 0.5 * meander);
+    edge(A2, B2, 0.5 * meander);
+    edge(A0, Sw, 0.0);
+    edge(A2, Se, 0.0);
+    edge(B0, Sn0, 0.0);
+    edge(B2, Sn2, 0.0);
+    edge(J1, Sj1, 0.0);
     edge(J2, Sj2, 0.0);
 
     for (auto& n : nodes_) {
@@ -128,8 +141,8 @@ class MineBuilder {
       const double lateral = (k % 2 ? 1.0 : -1.0) * 1.4;
       w.movers.push_back(makeMover(w.route_local, s0, len, lateral, vehicle ? Material::Vehicle : Material::Person,
                                    vehicle ? Eigen::Vector3d(3.5, 1.6, 1.8) : Eigen::Vector3d(0.4, 0.5, 1.8),
-                                   vehicle ? 2.0 + U(rng_movers) : 1.0 + 0.4 * U(rng_movers),
-                                   2.0 * len * U(rng_movers), terrain_));
+                                   vehicle ? 2.0 + U(rng_movers) : 1.0 + 0.4 * U(rng_movers), 2.0 * len * U(rng_movers),
+                                   terrain_));
     }
     return w;
   }
@@ -159,7 +172,8 @@ class MineBuilder {
       e.curve.push_back(p);
     }
     e.cum.assign(1, 0.0);
-    for (std::size_t k = 1; k < e.curve.size(); ++k) e.cum.push_back(e.cum.back() + (e.curve[k] - e.curve[k - 1]).norm());
+    for (std::size_t k = 1; k < e.curve.size(); ++k)
+      e.cum.push_back(e.cum.back() + (e.curve[k] - e.curve[k - 1]).norm());
     nodes_[a].edges.push_back(static_cast<int>(edges_.size()));
     nodes_[b].edges.push_back(static_cast<int>(edges_.size()));
     edges_.push_back(std::move(e));
@@ -247,8 +261,8 @@ class MineBuilder {
       const Eigen::Vector3d lat(-t.y(), t.x(), 0.0);
       const double side = U(rng_) < 0.5 ? -1.0 : 1.0;
       const Eigen::Vector3d h(0.3 + 0.7 * U(rng_), 0.15 + 0.25 * U(rng_), 0.3 + 0.6 * U(rng_));
-      const Eigen::Vector3d centre = c + side * (0.5 * e.W_m - 0.6 * h.y()) * lat +
-                                     (h.z() + 1.2 * U(rng_)) * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d centre =
+          c + side * (0.5 * e.W_m - 0.6 * h.y()) * lat + (h.z() + 1.2 * U(rng_)) * Eigen::Vector3d::UnitZ();
       Eigen::Matrix3d axes;
       axes << t, lat, Eigen::Vector3d::UnitZ();
       addBox(mesh_, centre, axes, h, Material::Fixture);
@@ -259,7 +273,10 @@ class MineBuilder {
   // extra corners where the angular gap is wide; flat floor and ceiling.
   void chamber(int ni) {
     const Node& n = nodes_[ni];
-    struct Mouth { double angle; Eigen::Vector2d right, left; };
+    struct Mouth {
+      double angle;
+      Eigen::Vector2d right, left;
+    };
     std::vector<Mouth> mouths;
     for (int ei : n.edges) {
       const Edge& e = edges_[ei];

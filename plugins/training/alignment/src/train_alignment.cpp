@@ -22,7 +22,8 @@ class TrainAlignment : public Sink {
     ParamSchema s;
     s.add("mode", "train", "", "train: fit and save the classifier; evaluate: score a trained model.")
         .choices({"train", "evaluate"});
-    s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"}, "Measures computed for each sample.");
+    s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"},
+                       "Measures computed for each sample.");
     s.addComponentList("classifiers", Role::Classifier, {"classifier.logistic_regression"},
                        "The classifiers (e.g. CorAl-only, CFEAR-only, combined): each one's `features` choose among "
                        "the measures; in evaluate mode each one's `model` is scored. All see the same samples.");
@@ -67,7 +68,8 @@ class TrainAlignment : public Sink {
     std::vector<std::shared_ptr<const Quality>> qualities(qualities_.begin(), qualities_.end());
     const quality::SampleSet set = quality::generateAlignmentSamples(keyframes_, qualities, options_);
     if (!samples_csv_.empty()) quality::writeSamplesCsv(samples_csv_, set);
-    if (set.samples.empty()) throw std::runtime_error("no training samples: the run produced fewer than two usable keyframes");
+    if (set.samples.empty())
+      throw std::runtime_error("no training samples: the run produced fewer than two usable keyframes");
     ctx_->count("samples", static_cast<double>(set.samples.size()));
     for (std::size_t k = 0; k < classifiers_.size(); ++k) fitOrScore(*classifiers_[k], outs_[k], set);
   }

@@ -16,10 +16,10 @@ struct EvalOptions {
   std::string est_path;            // estimated trajectory file
   std::string gt_format = "auto";  // auto, tum, kitti, csv (see readTrajectory)
   std::string est_format = "auto";
-  std::string alignment = "se3";  // none, se3, se2, sim3 (see Alignment)
-  double max_dt_s = 0.01;         // nearest association: largest |Δt| of a pair
-  bool json = false;              // one JSON object on `out` instead of text
-  bool se2_drift = false;         // also report the KITTI drift in SE(2) (spinning radar)
+  std::string alignment = "se3";        // none, se3, se2, sim3 (see Alignment)
+  double max_dt_s = 0.01;               // nearest association: largest |Δt| of a pair
+  bool json = false;                    // one JSON object on `out` instead of text
+  bool se2_drift = false;               // also report the KITTI drift in SE(2) (spinning radar)
   std::string association = "nearest";  // nearest, or interpolate (ground truth, linear/slerp)
   double max_gap_s = 1.0;               // interpolate: largest ground-truth gap bridged
 };

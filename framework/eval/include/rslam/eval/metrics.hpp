@@ -47,8 +47,7 @@ struct AssociationResult {
 };
 
 // Inputs need not be sorted (they are sorted by stamp, stably, on a copy).
-AssociationResult associate(const std::vector<StampedPose>& ground_truth,
-                            const std::vector<StampedPose>& estimate,
+AssociationResult associate(const std::vector<StampedPose>& ground_truth, const std::vector<StampedPose>& estimate,
                             const AssociationOptions& options = {});
 // Pairs pose i with pose i (KITTI poses carry no stamps). Throws std::invalid_argument if the
 // counts differ.
@@ -86,8 +85,7 @@ struct AlignmentResult {
 // coordinates take part. Throws std::invalid_argument when the sizes differ, there are no points,
 // or (Sim3) all estimate positions coincide so that no scale is defined.
 AlignmentResult alignPositions(const std::vector<Eigen::Vector3d>& est_positions,
-                               const std::vector<Eigen::Vector3d>& gt_positions,
-                               Alignment alignment);
+                               const std::vector<Eigen::Vector3d>& gt_positions, Alignment alignment);
 
 // ---------------------------------------------------------------------------------------------
 // Absolute trajectory error: statistics of ‖p_gt − align(p_est)‖ over the associated pairs.
@@ -186,8 +184,7 @@ struct PrCurve {
   std::size_t positives = 0;
 };
 
-PrCurve computePrecisionRecall(const std::vector<double>& scores,
-                               const std::vector<bool>& is_positive);
+PrCurve computePrecisionRecall(const std::vector<double>& scores, const std::vector<bool>& is_positive);
 
 struct PrecisionRecallAt {
   double threshold = 0.0;
@@ -205,16 +202,15 @@ struct PrecisionRecallAt {
 // query keyframes that have at least one earlier keyframe satisfying the ground-truth loop rule
 // (outside the caller's exclusion window). With one candidate per query keyframe, an accepted
 // true candidate covers exactly one opportunity, so FN = opportunities − TP (never below 0).
-PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores,
-                                    const std::vector<bool>& is_positive, double threshold,
-                                    std::optional<std::size_t> loop_opportunities = std::nullopt);
+PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores, const std::vector<bool>& is_positive,
+                                    double threshold, std::optional<std::size_t> loop_opportunities = std::nullopt);
 
 // ---------------------------------------------------------------------------------------------
 // Loop ground truth: is a candidate (query, match) a true loop? Both rules take ground-truth data.
 
 // Distance rule (TBV): the two ground-truth positions are within max_distance_m (inclusive).
-bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt,
-                          const Eigen::Isometry3d& T_world_match_gt, double max_distance_m = 6.0);
+bool isTrueLoopByDistance(const Eigen::Isometry3d& T_world_query_gt, const Eigen::Isometry3d& T_world_match_gt,
+                          double max_distance_m = 6.0);
 
 // Overlap rule (Gupta et al. 2024): the fraction of the query scan's points that have a point of
 // the match scan within radius_m, both clouds already in one frame (transformed by ground truth).
@@ -280,7 +276,6 @@ struct LoopOutcomeCounts {
 };
 
 // Throws std::invalid_argument when the sizes differ.
-LoopOutcomeCounts countLoopOutcomes(const std::vector<bool>& is_true_loop,
-                                    const std::vector<bool>& accepted);
+LoopOutcomeCounts countLoopOutcomes(const std::vector<bool>& is_true_loop, const std::vector<bool>& accepted);
 
 }  // namespace rslam::eval

@@ -34,8 +34,8 @@ Encoding encodingFromString(const std::string& name);  // "sum_intensity" | "z_m
 const char* toString(Encoding e);
 
 struct DescriptorConfig {
-  int rings = 40;       // TBV (original: 20)
-  int sectors = 120;    // TBV (original: 60)
+  int rings = 40;     // TBV (original: 20)
+  int sectors = 120;  // TBV (original: 60)
   double max_range_m = 80.0;
   Encoding encoding = Encoding::SumIntensity;
   double intensity_divider = 1000.0;  // TBV's occupancy/information balancing weight
@@ -83,12 +83,12 @@ LevelledPoints accumulateSubmap(const std::vector<std::shared_ptr<const Keyframe
 struct ScanContext {
   std::int64_t keyframe_id = 0;
   StampNs stamp_ns = 0;
-  Eigen::MatrixXf cells;        // rings × sectors (column-major: a sector column is contiguous)
-  Eigen::VectorXf ring_key;     // row mean: rotation invariant, the retrieval key
-  Eigen::VectorXf sector_key;   // column mean: finds the coarse shift
-  Eigen::VectorXf column_norm;  // L2 norm of each column (cosine similarity)
+  Eigen::MatrixXf cells;                      // rings × sectors (column-major: a sector column is contiguous)
+  Eigen::VectorXf ring_key;                   // row mean: rotation invariant, the retrieval key
+  Eigen::VectorXf sector_key;                 // column mean: finds the coarse shift
+  Eigen::VectorXf column_norm;                // L2 norm of each column (cosine similarity)
   std::vector<std::uint8_t> column_occupied;  // 1 if some point fell into the column
-  double lateral_offset_m = 0.0;  // origin augmentation offset this descriptor was built with
+  double lateral_offset_m = 0.0;              // origin augmentation offset this descriptor was built with
 
   PlaceDescriptor toPlaceDescriptor() const;
   // Bytes held by one descriptor (cells, keys, norms, occupancy), for memory budgets.

@@ -19,7 +19,8 @@ class ScanContextPlace : public rslam::Descriptor {
   void configure(const Params& params, Context& context) override;
 
   PlaceDescriptor compute(const std::vector<std::shared_ptr<const Keyframe>>& submap) const override;
-  std::vector<PlaceDescriptor> computeQueries(const std::vector<std::shared_ptr<const Keyframe>>& submap) const override;
+  std::vector<PlaceDescriptor> computeQueries(
+      const std::vector<std::shared_ptr<const Keyframe>>& submap) const override;
   Match compare(const PlaceDescriptor& query, const PlaceDescriptor& candidate) const override;
 
   const ScanContextDescriptor& descriptor() const { return descriptor_; }

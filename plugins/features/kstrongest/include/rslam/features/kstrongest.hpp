@@ -8,8 +8,8 @@
 namespace rslam::features {
 
 struct KStrongestOptions {
-  int k = 12;                   // CFEAR-3: 40
-  double z_min = 60.0;          // power threshold in the image's unit
+  int k = 12;           // CFEAR-3: 40
+  double z_min = 60.0;  // power threshold in the image's unit
   double min_distance_m = 2.5;
   double max_distance_m = 0.0;  // 0: no upper bound
 };

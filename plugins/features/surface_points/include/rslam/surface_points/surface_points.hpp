@@ -13,9 +13,9 @@
 namespace rslam::surface {
 
 struct SurfacePointOptions {
-  double radius_m = 3.0;     // r: neighbourhood radius (CFEAR-3: 3 m)
+  double radius_m = 3.0;      // r: neighbourhood radius (CFEAR-3: 3 m)
   double voxel_factor = 1.0;  // f: voxel size r/f; f > 1 gives more, overlapping surface points
-  int min_points = 6;        // fewer neighbours give no surface point
+  int min_points = 6;         // fewer neighbours give no surface point
   // Weights max(I − intensity_min, 0), normalised; uniform when intensity_weighting is false.
   bool intensity_weighting = true;
   double intensity_min = 0.0;

@@ -60,18 +60,18 @@ RetrievalConfig retrievalConfigFromParams(const Params& params);
 
 // TBV's odometry similarity; 0 = consistent with odometry, → 1 = implausible.
 // traveled_m ≤ 0 gives 0 if err = 0, else 1 (no path to explain any displacement).
-double odometrySimilarity(const Eigen::Vector3d& t_now_m, const Eigen::Vector3d& t_candidate_m,
-                          double traveled_m, double slack_m, double sigma);
+double odometrySimilarity(const Eigen::Vector3d& t_now_m, const Eigen::Vector3d& t_candidate_m, double traveled_m,
+                          double slack_m, double sigma);
 
 struct LoopCandidate {
   std::int64_t keyframe_id = 0;  // the candidate (database) keyframe
   StampNs stamp_ns = 0;
   std::size_t database_index = 0;
-  double d_sc = 1.0;        // the descriptor's distance (named after TBV's d_sc, the verifier feature)
-  double d_odom = 0.0;      // computed in both couplings (reported), used for ranking only in Odometry
-  double joint_cost = 2.0;  // d_sc + d_odom
-  double key_distance = 0.0;  // L2 retrieval-key distance the candidate was found with
-  double yaw_rad = 0.0;     // Descriptor::Match convention: yaw of T_candidate_query
+  double d_sc = 1.0;              // the descriptor's distance (named after TBV's d_sc, the verifier feature)
+  double d_odom = 0.0;            // computed in both couplings (reported), used for ranking only in Odometry
+  double joint_cost = 2.0;        // d_sc + d_odom
+  double key_distance = 0.0;      // L2 retrieval-key distance the candidate was found with
+  double yaw_rad = 0.0;           // Descriptor::Match convention: yaw of T_candidate_query
   double lateral_offset_m = 0.0;  // lateral origin offset of the query variant that matched
   // Initial guess for registration: Trans(0, offset, 0)·Rz(−yaw_rad); in the levelled frames
   // (the keyframes' roll/pitch are not included), zero translation without augmentation.
@@ -116,8 +116,8 @@ class PlaceRetriever {
 
   // The key search alone: the `count` nearest eligible entries by the coupling's retrieval key
   // (exact in both index modes), ascending.
-  std::vector<KeyHit> keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& position_m,
-                                double travelled_now_m, std::size_t count, KeyIndex index) const;
+  std::vector<KeyHit> keySearch(const Eigen::VectorXf& key, const Eigen::Vector3d& position_m, double travelled_now_m,
+                                std::size_t count, KeyIndex index) const;
 
  private:
   struct Impl;

@@ -43,7 +43,7 @@ struct PrPoint {
 };
 
 struct PrCurve {
-  std::vector<PrPoint> points;  // one per distinct threshold, ascending
+  std::vector<PrPoint> points;     // one per distinct threshold, ascending
   double average_precision = 0.0;  // Σ precision·Δrecall over the points
   double max_f1 = 0.0;
 };

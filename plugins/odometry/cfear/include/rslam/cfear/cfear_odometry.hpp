@@ -78,7 +78,7 @@ class CfearOdometry : public Odometry {
     Eigen::Isometry3d T_world_base;
     std::shared_ptr<const TargetSet> target;
     std::shared_ptr<const RadarCloud> raw_base;  // set while the keyframe waits for compensation
-    std::shared_ptr<Keyframe> pending;            // not emitted yet
+    std::shared_ptr<Keyframe> pending;           // not emitted yet
   };
 
   void processScan(const PolarScan& scan, Emitter& out);

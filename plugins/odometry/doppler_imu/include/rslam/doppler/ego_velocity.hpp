@@ -109,7 +109,9 @@ class EgoVelocityEstimator {
   // Deterministic: the same cloud and seed give the same result. Throws std::invalid_argument for
   // a cloud whose doppler/power arrays do not match its points; every other input (NaN points,
   // empty clouds, degenerate geometry) yields a status, never NaN.
-  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed) const { return estimate(cloud, seed, nullptr); }
+  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed) const {
+    return estimate(cloud, seed, nullptr);
+  }
   // With a motion prior (nullptr: none). The zero-velocity test does not use it.
   EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed, const VelocityPrior* prior) const;
   EgoVelocityResult estimate(const RadarCloud& cloud) const { return estimate(cloud, options_.seed); }

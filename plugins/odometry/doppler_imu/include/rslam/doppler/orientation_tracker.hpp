@@ -29,7 +29,7 @@ enum class OrientationStatus { Ok, Gap, NoData };
 struct OrientationQuery {
   OrientationStatus status = OrientationStatus::NoData;
   Eigen::Quaterniond q_world_base = Eigen::Quaterniond::Identity();  // valid when Ok
-  Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();        // valid when Ok
+  Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();         // valid when Ok
 };
 
 class OrientationTracker {

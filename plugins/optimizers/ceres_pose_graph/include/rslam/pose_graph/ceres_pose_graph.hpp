@@ -10,11 +10,11 @@
 namespace rslam::pose_graph {
 
 struct Options {
-  bool planar = false;              // SE(2) instead of SE(3)
+  bool planar = false;               // SE(2) instead of SE(3)
   std::string loop_loss = "cauchy";  // cauchy | huber | none
-  double loop_loss_scale = 0.1;     // scale of the robust loss on the whitened loop residual
+  double loop_loss_scale = 0.1;      // scale of the robust loss on the whitened loop residual
   int max_iterations = 200;
-  int threads = 1;                  // >1 is faster but not bit-reproducible
+  int threads = 1;  // >1 is faster but not bit-reproducible
 };
 
 struct Summary {

@@ -20,8 +20,8 @@ struct CoralOptions {
   // deviation, below radar resolution, so collinear or coplanar neighbourhoods (3 points in 3D
   // always are) give a finite entropy instead of −∞.
   double epsilon_m2 = 1e-3;
-  int dimension = 3;          // 2: x, y only (spinning radar); 3: x, y, z
-  double min_overlap = 0.1;   // H_o below this flags the pair invalid
+  int dimension = 3;         // 2: x, y only (spinning radar); 3: x, y, z
+  double min_overlap = 0.1;  // H_o below this flags the pair invalid
 };
 
 // Names of the measures, in this order.

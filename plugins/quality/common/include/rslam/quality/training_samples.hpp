@@ -42,11 +42,11 @@ struct AlignmentSample {
   int label = 0;               // 1 aligned (odometry), 0 perturbed
   // "aligned", or "<level>_<+x|-x|+y|-y>", e.g. "small_+x".
   std::string perturbation = "aligned";
-  double perturbation_translation_m = 0.0;  // signed, along the axis
-  double perturbation_rotation_rad = 0.0;   // signed yaw
+  double perturbation_translation_m = 0.0;                            // signed, along the axis
+  double perturbation_rotation_rad = 0.0;                             // signed yaw
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();  // the transform evaluated
-  std::vector<double> features;  // in SampleSet::feature_names order
-  bool valid = true;             // every quality reported valid
+  std::vector<double> features;                                       // in SampleSet::feature_names order
+  bool valid = true;                                                  // every quality reported valid
 };
 
 struct SampleSet {

@@ -95,7 +95,7 @@ class TargetSet {
 struct OuterIteration {
   double association_radius_m = 0.0;
   int correspondences = 0;
-  double cost = 0.0;  // Ceres' final cost on this iteration's correspondences (a sum)
+  double cost = 0.0;           // Ceres' final cost on this iteration's correspondences (a sum)
   double compared_cost = 0.0;  // what the stopping rule used: cost, or cost / correspondences
   int inner_iterations = 0;
   bool reverted = false;  // the cost rose: this iteration's estimate was discarded
@@ -128,9 +128,9 @@ class CfearRegistration {
   explicit CfearRegistration(RegistrationOptions options = {});
   const RegistrationOptions& options() const { return options_; }
 
-  std::shared_ptr<const TargetSet> prepareTarget(const std::vector<SurfacePoint>& points,
-                                                 const Eigen::Isometry3d& T_common_target =
-                                                     Eigen::Isometry3d::Identity()) const;
+  std::shared_ptr<const TargetSet> prepareTarget(
+      const std::vector<SurfacePoint>& points,
+      const Eigen::Isometry3d& T_common_target = Eigen::Isometry3d::Identity()) const;
 
   // Source to several targets (scan-to-keyframes): every source point may pair with one point
   // of each target. Returns T_common_source.

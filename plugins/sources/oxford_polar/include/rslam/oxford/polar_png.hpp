@@ -57,7 +57,8 @@ double azimuthFromEncoder(std::uint16_t encoder, const PolarFormat& format);
 std::uint16_t encoderFromAzimuth(double azimuth_rad, const PolarFormat& format);
 // Power → byte: round half up, clamp to [0, 255], NaN → 0 (branch-free enough to vectorise).
 inline std::uint8_t quantizePower(float power) {
-  return power > 0.0f ? (power < 255.0f ? static_cast<std::uint8_t>(power + 0.5f) : std::uint8_t{255}) : std::uint8_t{0};
+  return power > 0.0f ? (power < 255.0f ? static_cast<std::uint8_t>(power + 0.5f) : std::uint8_t{255})
+                      : std::uint8_t{0};
 }
 std::int64_t toMicroseconds(StampNs stamp_ns);  // nearest µs
 // µs → ns. Throws std::range_error (a runtime_error) beyond what int64 ns holds (±292 years from
@@ -118,13 +119,13 @@ struct ScanFile {
   std::string path;
 };
 struct FolderListing {
-  std::vector<ScanFile> scans;             // sorted, unique stamps
-  std::size_t duplicate_stamps = 0;        // PNGs whose stamp another PNG already has (dropped)
-  std::size_t ignored_pngs = 0;            // PNGs whose name is not a timestamp
-  std::size_t flagged_invalid = 0;         // listed in radar.timestamps with flag 0 (dropped)
-  std::size_t listed_but_missing = 0;      // in radar.timestamps without a PNG
-  bool timestamps_file = false;            // radar.timestamps was found and read
-  bool timestamps_file_sorted = true;      // its lines were in increasing order
+  std::vector<ScanFile> scans;         // sorted, unique stamps
+  std::size_t duplicate_stamps = 0;    // PNGs whose stamp another PNG already has (dropped)
+  std::size_t ignored_pngs = 0;        // PNGs whose name is not a timestamp
+  std::size_t flagged_invalid = 0;     // listed in radar.timestamps with flag 0 (dropped)
+  std::size_t listed_but_missing = 0;  // in radar.timestamps without a PNG
+  bool timestamps_file = false;        // radar.timestamps was found and read
+  bool timestamps_file_sorted = true;  // its lines were in increasing order
 };
 // Throws std::runtime_error naming the path and what was found for a missing folder, a folder
 // without radar/ (listing what it holds), or a radar/ folder with no timestamp-named PNG.

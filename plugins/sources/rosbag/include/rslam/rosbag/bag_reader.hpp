@@ -111,13 +111,13 @@ struct BagReaderStats {
   // Trigger stamps earlier than the previous trigger's: the scans they stamp are put back in stamp
   // order by the reorder buffer (or dropped as out of order), so the sensor order is not the bag's.
   std::size_t triggers_out_of_order = 0;
-  std::size_t imu_messages_read = 0;         // IMU messages of the window, finite or not
-  std::size_t nonfinite_imu = 0;             // of which with a NaN/Inf (see max_nonfinite_imu_fraction)
-  std::size_t dropped_nonfinite_imu = 0;     // of which dropped (gyro or accelerometer not finite)
+  std::size_t imu_messages_read = 0;      // IMU messages of the window, finite or not
+  std::size_t nonfinite_imu = 0;          // of which with a NaN/Inf (see max_nonfinite_imu_fraction)
+  std::size_t dropped_nonfinite_imu = 0;  // of which dropped (gyro or accelerometer not finite)
   // Lines rosbag_storage and its libraries logged (console_bridge) while this bag was read; only
   // the first kMaxLibraryLogLines of them are printed, a damaged bag can log thousands.
   std::size_t library_log_lines = 0;
-  bool corrupt = false;                // reading stopped at a damaged part of the bag
+  bool corrupt = false;  // reading stopped at a damaged part of the bag
   std::string corrupt_message;
   std::string recovered_copy;  // non-empty: the bag had no index; this reindexed copy was read
 };
@@ -129,8 +129,8 @@ inline constexpr std::size_t kMaxLibraryLogLines = 5;
 class BagReader {
  public:
   // Opens the bag and checks the topics; throws std::runtime_error naming the file for a missing
-  // or unreadable file, a truncated bag that reindexing cannot recover, or a topic that is absent or of the wrong type (the
-  // message lists every topic of the bag with its type and message count).
+  // or unreadable file, a truncated bag that reindexing cannot recover, or a topic that is absent or of the wrong type
+  // (the message lists every topic of the bag with its type and message count).
   BagReader(const std::string& path, BagReaderOptions options);
   ~BagReader();
   BagReader(const BagReader&) = delete;

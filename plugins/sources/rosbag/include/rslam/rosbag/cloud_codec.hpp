@@ -86,9 +86,9 @@ struct DecodeStats {
 // mapped field is missing ("… has fields x@0 float32, …"), has an unknown datatype or count 0,
 // when two fields share bytes of the point layout ("fields 'z'@8 float64 … and 'doppler'@12 …
 // overlap"), when height is 0 under a non-zero width or data, or when the steps and the buffer
-// size disagree. An empty cloud (width 0, no data) decodes as an empty RadarCloud. Every other scalar FLOAT32/FLOAT64 field goes
-// to RadarCloud::extra under its own name; integer fields besides the mapped ones are skipped
-// (packed flags or colours are not meaningful as floats).
+// size disagree. An empty cloud (width 0, no data) decodes as an empty RadarCloud. Every other scalar FLOAT32/FLOAT64
+// field goes to RadarCloud::extra under its own name; integer fields besides the mapped ones are skipped (packed flags
+// or colours are not meaningful as floats).
 RadarCloud decodeCloud(const CloudView& view, const DecodeOptions& options, DecodeStats* stats = nullptr);
 
 // What the writer puts into each PointCloud2 field. `source` is "x", "y", "z", "doppler",

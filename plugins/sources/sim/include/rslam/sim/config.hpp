@@ -53,8 +53,8 @@ struct WorldConfig {
   double tunnel_height_min_m = 4.0;
   double tunnel_height_max_m = 5.0;
   double wall_roughness_m = 0.15;
-  double mine_ramp_rise_m = 8.0;  // height gained along each cross-cut
-  double mine_meander_m = 3.0;    // lateral bend amplitude of a drift
+  double mine_ramp_rise_m = 8.0;         // height gained along each cross-cut
+  double mine_meander_m = 3.0;           // lateral bend amplitude of a drift
   double mine_fixture_spacing_m = 30.0;  // mean distance between wall fixtures (cabinets, niches)
   double tunnel_ring_spacing_m = 0.5;
 
@@ -90,9 +90,9 @@ struct RadarConfig {
   double elevation_noise_rad = 2.0 * kDegToRad;
   double doppler_noise_mps = 0.1;
   double detection_probability = 0.9;
-  double detection_incidence_exponent = 1.0;  // hard surfaces: pd *= cos(incidence)^e
+  double detection_incidence_exponent = 1.0;         // hard surfaces: pd *= cos(incidence)^e
   double detection_ground_incidence_exponent = 0.5;  // rough ground scatters diffusely
-  double detection_range_falloff = 0.5;  // pd *= 1 - falloff * (range / max_range)^2
+  double detection_range_falloff = 0.5;              // pd *= 1 - falloff * (range / max_range)^2
   double power_noise_db = 3.0;
   double range_loss_db_per_decade = 20.0;
   double power_incidence_exponent = 1.0;
@@ -110,7 +110,7 @@ struct RadarConfig {
   // Extra Doppler spread of ghosts on top of their path's Doppler: multi-bounce and sidelobe
   // ghosts do not carry the Doppler of one clean path.
   double ghost_doppler_spread_mps = 0.5;
-  double clutter_fraction = 0.06;   // clutter points per detection
+  double clutter_fraction = 0.06;  // clutter points per detection
   double clutter_power_db = 18.0;
   double clutter_doppler_mps = 3.0;  // clutter Doppler is uniform in ±this
   double doppler_sign = 1.0;         // +1: SDK convention (positive = moving away)
@@ -150,8 +150,8 @@ struct SpinningConfig {
   bool counter_clockwise = false;
   double noise_floor_db = 10.0;  // receiver noise floor (mean, exponential speckle around it)
   double beam_width_rad = 1.8 * kDegToRad;
-  int beam_rays = 3;              // rays per azimuth across the beam width
-  int elevation_rays = 5;         // fan across the vertical beam
+  int beam_rays = 3;       // rays per azimuth across the beam width
+  int elevation_rays = 5;  // fan across the vertical beam
   double elevation_fov_rad = 6.0 * kDegToRad;
   double multipath_probability = 0.2;
   Eigen::Vector3d mount_xyz_m{0.0, 0.0, 1.2};
@@ -160,7 +160,7 @@ struct SpinningConfig {
 struct SimConfig {
   std::uint64_t seed = 1;
   StampNs start_time_ns = 1700000000000000000LL;
-  double duration_s = 0.0;  // 0: the whole route
+  double duration_s = 0.0;               // 0: the whole route
   std::string ground_truth_at = "both";  // radar | imu | both
   WorldConfig world;
   VehicleConfig vehicle;

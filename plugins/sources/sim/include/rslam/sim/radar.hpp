@@ -18,10 +18,10 @@ enum class PointLabel : std::uint8_t { Static = 0, Moving = 1, Ghost = 2, Clutte
 
 // What the simulator knows about a scan beyond what the sensor reports (for tests/evaluation).
 struct ScanTruth {
-  std::vector<PointLabel> labels;            // per point, in cloud order
-  std::vector<Material> materials;           // surface that produced the point (clutter: Ground)
-  std::vector<float> true_range_m;           // noise-free (apparent, for ghosts) range
-  FrameKinematics sensor;                    // true radar frame (standard axes, x forward)
+  std::vector<PointLabel> labels;                                 // per point, in cloud order
+  std::vector<Material> materials;                                // surface that produced the point (clutter: Ground)
+  std::vector<float> true_range_m;                                // noise-free (apparent, for ghosts) range
+  FrameKinematics sensor;                                         // true radar frame (standard axes, x forward)
   Eigen::Vector3d velocity_sensor_mps = Eigen::Vector3d::Zero();  // sensor velocity in its own frame
   std::size_t rays = 0, hits = 0;
 };

@@ -35,11 +35,11 @@ class RayCaster {
   void setMode(CastMode mode) { mode_ = mode; }
   CastMode mode() const { return mode_; }
   // Casts rays from one origin along unit directions (world frame), nearest hit in [tnear, tfar].
-  void cast(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions, float tnear_m,
-            float tfar_m, std::vector<RayHit>& hits) const;
+  void cast(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions, float tnear_m, float tfar_m,
+            std::vector<RayHit>& hits) const;
   // Casts rays with individual origins.
-  void cast(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions,
-            float tnear_m, float tfar_m, std::vector<RayHit>& hits) const;
+  void cast(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions, float tnear_m,
+            float tfar_m, std::vector<RayHit>& hits) const;
 
  private:
   struct Impl;

@@ -1,0 +1,43 @@
+// What a run keeps of the messages that pass (internal to the framework library): the source's
+// scan count and ground truth, the odometry's poses and keyframes (metadata and a thinned cloud
+// for the overlap rule), the optimiser's poses, loops and every loop candidate — in RunResult —
+// and the odometry and ground-truth trajectories streamed to the run folder as they come, so that
+// a run that dies keeps them.
+#pragma once
+#include <boost/filesystem.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "line_file.hpp"
+#include "rslam/framework/executor.hpp"
+#include "rslam/message.hpp"
+#include "rslam/role.hpp"
+
+namespace rslam::detail {
+
+class RunRecorder {
+ public:
+  explicit RunRecorder(RunResult& result) : result_(result) {}
+  // The node whose poses and keyframes are "the odometry" (the first odometry node).
+  void setOdometryNode(std::size_t node) { odometry_node_ = node; }
+  // Opens trajectory_odom.tum and ground_truth.tum in `dir`; throws RunError naming the file.
+  void openFiles(const boost::filesystem::path& dir);
+  // One message that node `node` (role `role`, name `name`) emitted. Throws RunError when a
+  // streamed file cannot be written.
+  void observe(std::size_t node, Role role, const std::string& name, const Message& msg);
+  // The optimiser's latest pose per keyframe stamp, in stamp order, into result.slam.
+  void collectSlam();
+  // Closes the streamed files; returns the description of each one that failed.
+  std::vector<std::string> closeFiles();
+
+ private:
+  RunResult& result_;
+  std::size_t odometry_node_ = SIZE_MAX;
+  std::map<StampNs, StampedPose> slam_by_stamp_;
+  LineFile odom_file_, gt_file_;
+};
+
+}  // namespace rslam::detail
