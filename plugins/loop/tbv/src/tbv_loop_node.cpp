@@ -378,7 +378,8 @@ class TbvLoopNode : public LoopDetector {
     return M * reg.information * M.transpose();
   }
 
-  // Registration, measures, alignment score and verification of one candidate.
+  // Registration, measures, alignment score and verification of one candidate, then where its
+  // edge goes: judge → registrationMeasures, odometry gates, loopPose, reanchor, faceOpposite.
   Judged judge(const Keyframe& query, const AlignmentInput& tgt, const Keyframe& candidate,
                const loop::LoopCandidate& c, int rank) {
     ctx_->count("loop_candidates");
@@ -401,6 +402,36 @@ class TbvLoopNode : public LoopDetector {
     r.registration_converged = reg.converged;
     r.T_query_candidate = reg.T_target_source;
 
+    std::map<std::string, double> measures = registrationMeasures(c, reg);
+    bool measures_valid = true;
+    for (const auto& q : qualities_) {
+      const QualityMeasures m = q->evaluate(src, tgt, reg.T_target_source);
+      measures_valid = measures_valid && m.valid;
+      for (const auto& [k, v] : m.values) measures[k] = v;
+    }
+    measures["d_align"] = alignment_ ? alignment_->score(select(*alignment_, measures)) : 0.0;
+    if (verifier_) r.probability = verifier_->probability(select(*verifier_, measures));
+    measures["measures_valid"] = measures_valid ? 1.0 : 0.0;
+    const bool consistent = passesOdometryGates(query, candidate, T_odom_qc, reg, measures);
+    r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
+                 (measures_valid || !require_valid_measures_) && consistent;
+    if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
+    if (reg.conditioning.degenerate()) ctx_->count("candidates_degenerate");
+    const Eigen::Isometry3d T_qc = loopPose(reg, T_odom_qc);
+    r.T_query_candidate = T_qc;
+    judged.edge_information = edgeInformation(reg, T_qc);
+    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
+    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && reg.conditioning.analysed &&
+        reg.conditioning.unobservable_translation > 0)
+      reanchor(judged, reg, T_qc, query, candidate);
+    if (facing_edge_ && r.accepted && opposite) faceOpposite(judged, reg, T_qc, query, candidate);
+    for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
+    return judged;
+  }
+
+  // What retrieval and registration say of a candidate, by feature name.
+  static std::map<std::string, double> registrationMeasures(const loop::LoopCandidate& c,
+                                                            const RegistrationResult& reg) {
     std::map<std::string, double> measures;
     measures["d_sc"] = c.d_sc;
     measures["d_odom"] = c.d_odom;
@@ -423,15 +454,14 @@ class TbvLoopNode : public LoopDetector {
     measures["reg_unobservable_axis_x"] = axis.x();
     measures["reg_unobservable_axis_y"] = axis.y();
     measures["reg_unobservable_axis_z"] = axis.z();
-    bool measures_valid = true;
-    for (const auto& q : qualities_) {
-      const QualityMeasures m = q->evaluate(src, tgt, reg.T_target_source);
-      measures_valid = measures_valid && m.valid;
-      for (const auto& [k, v] : m.values) measures[k] = v;
-    }
-    measures["d_align"] = alignment_ ? alignment_->score(select(*alignment_, measures)) : 0.0;
-    if (verifier_) r.probability = verifier_->probability(select(*verifier_, measures));
-    measures["measures_valid"] = measures_valid ? 1.0 : 0.0;
+    return measures;
+  }
+
+  // The two gates against the odometry (both off by default): the registered yaw must agree with
+  // the odometry's within its drift, and a registration that could not observe a translation
+  // rests on the odometry along it, trusted only over degenerate_max_travelled_m of path.
+  bool passesOdometryGates(const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_odom_qc,
+                           const RegistrationResult& reg, std::map<std::string, double>& measures) {
     // Yaw of the registered relative pose against the odometry's, about the query's z axis.
     const Eigen::Matrix3d dR = T_odom_qc.linear().transpose() * reg.T_target_source.linear();
     const double yaw_disagreement_deg = std::abs(std::atan2(dR(1, 0), dR(0, 0))) * 180.0 / M_PI;
@@ -441,18 +471,18 @@ class TbvLoopNode : public LoopDetector {
         max_yaw_disagreement_deg_ <= 0.0 ||
         yaw_disagreement_deg <= max_yaw_disagreement_deg_ + yaw_drift_deg_per_100m_ * travelled_m / 100.0;
     if (!odometry_consistent) ctx_->count("candidates_inconsistent_with_odometry");
-    // A registration that could not observe a translation direction rests on the odometry along it:
-    // trusted only as far as the odometry is, over the path between the two keyframes.
+    const Conditioning& cond = reg.conditioning;
     const bool within_odometry_reach = degenerate_max_travelled_m_ <= 0.0 || !cond.analysed ||
                                        cond.unobservable_translation == 0 || travelled_m <= degenerate_max_travelled_m_;
     if (!within_odometry_reach) ctx_->count("candidates_degenerate_beyond_odometry");
-    r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
-                 (measures_valid || !require_valid_measures_) && odometry_consistent && within_odometry_reach;
-    if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
-    if (cond.degenerate()) ctx_->count("candidates_degenerate");
-    // The loop's relative pose: the registration's, and along what it could not observe the
-    // odometry's (along_axis_from_odometry).
+    return odometry_consistent && within_odometry_reach;
+  }
+
+  // The loop's relative pose: the registration's, and along what it could not observe the
+  // odometry's (along_axis_from_odometry).
+  Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc) const {
     Eigen::Isometry3d T_qc = reg.T_target_source;
+    const Conditioning& cond = reg.conditioning;
     if (along_axis_from_odometry_ && cond.analysed && cond.unobservable_translation > 0) {
       Eigen::Vector3d t = T_qc.translation();
       for (int i = 0; i < cond.unobservable_translation; ++i) {
@@ -461,57 +491,57 @@ class TbvLoopNode : public LoopDetector {
       }
       T_qc.translation() = t;
     }
-    r.T_query_candidate = T_qc;
-    judged.edge_information = edgeInformation(reg, T_qc);
-    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
-    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && cond.analysed &&
-        cond.unobservable_translation > 0) {
-      // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the
-      // keyframe near the retrieved one that lies nearest the query under T_qc.
-      const Keyframe* nearest = &candidate;
-      double best_m = T_qc.translation().norm();
-      for (auto k = keyframes_.begin(); k != keyframes_.end(); ++k) {
-        const Keyframe& kf = *k->second;
-        if (std::abs(kf.distance_travelled_m - candidate.distance_travelled_m) > reanchor_distance_m_) continue;
-        if (std::abs(query.distance_travelled_m - kf.distance_travelled_m) < submap_distance_m_ + 10.0) continue;
-        const double d = (T_qc * candidate.T_world_base.inverse() * kf.T_world_base).translation().norm();
-        if (d < best_m) {
-          best_m = d;
-          nearest = &kf;
-        }
-      }
-      if (nearest != &candidate) {
-        moveEdge(judged, reg, T_qc, candidate, *nearest);
-        ctx_->count("reanchored_edges");
+    return T_qc;
+  }
+
+  // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the keyframe
+  // near the retrieved one that lies nearest the query under T_qc.
+  void reanchor(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
+                const Keyframe& candidate) {
+    const Keyframe* nearest = &candidate;
+    double best_m = T_qc.translation().norm();
+    for (auto k = keyframes_.begin(); k != keyframes_.end(); ++k) {
+      const Keyframe& kf = *k->second;
+      if (std::abs(kf.distance_travelled_m - candidate.distance_travelled_m) > reanchor_distance_m_) continue;
+      if (std::abs(query.distance_travelled_m - kf.distance_travelled_m) < submap_distance_m_ + 10.0) continue;
+      const double d = (T_qc * candidate.T_world_base.inverse() * kf.T_world_base).translation().norm();
+      if (d < best_m) {
+        best_m = d;
+        nearest = &kf;
       }
     }
-    if (facing_edge_ && r.accepted && opposite) {
-      // The edge goes to the keyframe of the candidate's submap whose own view overlaps the
-      // query's most under the registered pose (ahead of the query, facing it): a co-located
-      // keyframe facing away shares no view with the query. Its pose in the candidate's frame is
-      // the odometry's over at most submap_distance_m. No keyframe overlapping enough: rejected.
-      const auto submap = submapEndingAt(candidate);
-      const Keyframe* facing = nullptr;
-      double best_overlap = -1.0;
-      for (const auto& k : submap) {
-        const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-        const double o = estimatedOverlap(query, *k, T_q_k);
-        if (o > best_overlap) {
-          best_overlap = o;
-          facing = k.get();
-        }
-      }
-      r.features.emplace_back("facing_overlap", best_overlap);
-      if (!facing || best_overlap < facing_min_overlap_) {
-        r.accepted = false;
-        ctx_->count("opposite_without_facing_keyframe");
-      } else {
-        moveEdge(judged, reg, T_qc, candidate, *facing);
-        ctx_->count("facing_edges");
+    if (nearest != &candidate) {
+      moveEdge(judged, reg, T_qc, candidate, *nearest);
+      ctx_->count("reanchored_edges");
+    }
+  }
+
+  // An accepted opposite-direction loop: the edge goes to the keyframe of the candidate's submap
+  // whose own view overlaps the query's most under the registered pose (ahead of the query,
+  // facing it): a co-located keyframe facing away shares no view with the query. Its pose in the
+  // candidate's frame is the odometry's over at most submap_distance_m. No keyframe overlapping
+  // enough: rejected.
+  void faceOpposite(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
+                    const Keyframe& candidate) {
+    const auto submap = submapEndingAt(candidate);
+    const Keyframe* facing = nullptr;
+    double best_overlap = -1.0;
+    for (const auto& k : submap) {
+      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
+      const double o = estimatedOverlap(query, *k, T_q_k);
+      if (o > best_overlap) {
+        best_overlap = o;
+        facing = k.get();
       }
     }
-    for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
-    return judged;
+    judged.record.features.emplace_back("facing_overlap", best_overlap);
+    if (!facing || best_overlap < facing_min_overlap_) {
+      judged.record.accepted = false;
+      ctx_->count("opposite_without_facing_keyframe");
+    } else {
+      moveEdge(judged, reg, T_qc, candidate, *facing);
+      ctx_->count("facing_edges");
+    }
   }
 
   // The classifier's features, by name, from the measures of this candidate.
