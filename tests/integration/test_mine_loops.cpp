@@ -18,8 +18,10 @@
 
 using namespace rslam;
 
-TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
-  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
+namespace {
+// The short mine (route scaled to 30 %, seed 303) through `config` (relative to the source tree).
+RunResult runShortMine(const std::string& relative_config) {
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/" + relative_config;
   ConfigNode root = loadConfigFile(config);
   for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"})
     applyOverride(root, o);
@@ -29,7 +31,12 @@ TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
   options.out_dir =
       (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%")).string();
   options.quiet = true;
-  const RunResult r = runPipeline(spec, registry, options);
+  return runPipeline(spec, registry, options);
+}
+}  // namespace
+
+TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
+  const RunResult r = runShortMine("configs/radar4d/tbv_mine.yaml");
   ASSERT_TRUE(r.ok) << r.error;
   const RunMetrics& m = r.metrics;
   EXPECT_GT(m.loops_accepted, 0u);
@@ -58,17 +65,7 @@ TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
 // issue's "at least one accepted opposite-direction loop" is met (measured: 10 loops, 25 of 131
 // opposite-direction opportunities closed, none false; docs/results.md).
 TEST(MineLoops, SpinningShortMineClosesOppositeDirectionLoopsWithoutDangerousFailures) {
-  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/spinning/tbv_mine.yaml";
-  ConfigNode root = loadConfigFile(config);
-  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"})
-    applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
-  PipelineSpec spec = buildPipeline(root, config, registry);
-  RunOptions options;
-  options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-spinning-mine-%%%%")).string();
-  options.quiet = true;
-  const RunResult r = runPipeline(spec, registry, options);
+  const RunResult r = runShortMine("configs/spinning/tbv_mine.yaml");
   ASSERT_TRUE(r.ok) << r.error;
   const RunMetrics& m = r.metrics;
   EXPECT_GT(m.loops_accepted, 0u);
