@@ -177,6 +177,16 @@ TEST(CfearOdometry, TwistIntegrationRoundTrips) {
   EXPECT_NEAR(back.vx_mps, 3.0, 1e-12);
   EXPECT_NEAR(back.vy_mps, -0.5, 1e-12);
   EXPECT_NEAR(back.yaw_rate_radps, 0.4, 1e-12);
+  // Tiny rotations (a scan whose yaw barely changed): 1 - cos θ is 0 in double below θ ≈ 1.5e-8,
+  // and the velocity must still be the translation over the time, finite (a simulated mine run's
+  // odometry once turned NaN here for good).
+  for (const double yaw_rate : {0.0, 1e-12, 4e-9, 2e-8, 1e-7, 3e-6, -2e-8}) {
+    const cfear::PlanarTwist tiny{2.0, 0.1, yaw_rate};
+    const cfear::PlanarTwist got = cfear::twistBetween(cfear::integrateTwist(tiny, 0.25), 0.25);
+    EXPECT_NEAR(got.vx_mps, 2.0, 1e-9) << yaw_rate;
+    EXPECT_NEAR(got.vy_mps, 0.1, 1e-9) << yaw_rate;
+    EXPECT_NEAR(got.yaw_rate_radps, yaw_rate, 1e-12) << yaw_rate;
+  }
   // Composition: Exp(ξ a) Exp(ξ b) = Exp(ξ (a + b)).
   EXPECT_TRUE((cfear::integrateTwist(w, 0.2) * cfear::integrateTwist(w, 0.3)).isApprox(T, 1e-12));
 

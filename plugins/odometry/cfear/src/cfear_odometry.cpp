@@ -21,10 +21,16 @@ Eigen::Isometry3d integrateTwist(const PlanarTwist& twist, double dt_s) {
   const double theta = twist.yaw_rate_radps * dt_s;
   const double ux = twist.vx_mps * dt_s, uy = twist.vy_mps * dt_s;
   double x = ux, y = uy;
-  if (std::abs(theta) > 1e-9) {
+  if (std::abs(theta) > 1e-6) {
     const double s = std::sin(theta), c = std::cos(theta);
     x = (s * ux - (1.0 - c) * uy) / theta;
     y = ((1.0 - c) * ux + s * uy) / theta;
+  } else if (theta != 0.0) {
+    // 1 - cos θ as 2 sin²(θ/2): the difference is 0 in double for tiny θ (see twistBetween).
+    const double s = std::sin(theta), sh = std::sin(0.5 * theta);
+    const double omc = 2.0 * sh * sh;
+    x = (s * ux - omc * uy) / theta;
+    y = (omc * ux + s * uy) / theta;
   }
   return Pose2{x, y, theta}.toIsometry3();
 }
@@ -34,12 +40,20 @@ PlanarTwist twistBetween(const Eigen::Isometry3d& T_a_b, double dt_s) {
   const Pose2 d = Pose2::fromIsometry3(T_a_b);
   double ux = d.x_m, uy = d.y_m;
   const double theta = d.yaw_rad;
-  if (std::abs(theta) > 1e-9) {
+  if (std::abs(theta) > 1e-6) {
     // Inverse of the SE(2) left Jacobian V = (1/θ)[[s, -(1-c)], [1-c, s]].
     const double s = std::sin(theta), c = std::cos(theta);
     const double k = theta / (2.0 * (1.0 - c));
     ux = k * (s * d.x_m + (1.0 - c) * d.y_m);
     uy = k * (-(1.0 - c) * d.x_m + s * d.y_m);
+  } else if (theta != 0.0) {
+    // The same inverse as [[a, θ/2], [-θ/2, a]], a = (θ/2)/tan(θ/2): for tiny θ the form above
+    // divides by 1 - cos θ, which is 0 in double below θ ≈ 1.5e-8 (infinite, then NaN, velocity:
+    // a simulated mine run lost its odometry that way) and inexact well above it.
+    const double half = 0.5 * theta;
+    const double a = half / std::tan(half);
+    ux = a * d.x_m + half * d.y_m;
+    uy = -half * d.x_m + a * d.y_m;
   }
   return {ux / dt_s, uy / dt_s, theta / dt_s};
 }
@@ -364,8 +378,12 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
         frame = buildFrame(raw, &implied);
         guess = T_world_base;
       }
-      const RegistrationResult r =
+      RegistrationResult r =
           registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
+      if (r.converged && !r.T_target_source.matrix().allFinite()) {
+        r.converged = false;  // never let a non-finite pose into the trajectory and the velocity
+        context_->count("nonfinite_registrations");
+      }
       if (!r.converged) {
         if (pass == 0) degraded = true;
         break;  // a failed refinement keeps the previous pass
@@ -379,8 +397,13 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
     }
     // Constant velocity: the twist of this scan's motion (held through degraded scans).
     if (!degraded && dt_s > 0.0) {
-      twist_ = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
-      have_twist_ = true;
+      const PlanarTwist w = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
+      if (std::isfinite(w.vx_mps) && std::isfinite(w.vy_mps) && std::isfinite(w.yaw_rate_radps)) {
+        twist_ = w;
+        have_twist_ = true;
+      } else {
+        context_->count("nonfinite_velocities");  // held: a NaN velocity would poison every later scan
+      }
     }
     distance_travelled_m_ += (T_world_last_.inverse() * T_world_base).translation().norm();
   }
