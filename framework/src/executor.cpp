@@ -324,6 +324,13 @@ void Runner::closeOutputs(std::string status) {
   result_.total_s = std::chrono::duration<double>(Clock::now() - start_).count();
   result_.data_duration_s = have_stamp_ ? nsToSeconds(last_stamp_ - first_stamp_) : 0.0;
   recorder_.collectSlam();
+  if (const std::size_t bad = recorder_.nonfiniteOdometryPoses()) {
+    result_.counters["runtime"]["nonfinite_odometry_poses"] = static_cast<double>(bad);
+    log("runtime", LogLevel::Warn,
+        "the odometry emitted " + std::to_string(bad) + " non-finite poses, the first at " +
+            formatStamp(recorder_.firstNonfiniteStamp()) +
+            ": its trajectory metrics are not meaningful (trajectory_odom.tum shows them as nan)");
+  }
   try {
     result_.metrics = computeRunMetrics(result_);
   } catch (const std::exception& e) {

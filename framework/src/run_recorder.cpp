@@ -34,6 +34,8 @@ void RunRecorder::observe(std::size_t node, Role role, const std::string& name, 
       const auto* p = msg.get<PoseEstimate>();
       StampedPose sp{p->stamp_ns, p->T_world_base};
       if (role == Role::Odometry && node == odometry_node_) {
+        if (!sp.T_world_base.matrix().allFinite() && nonfinite_odometry_poses_++ == 0)
+          first_nonfinite_ns_ = sp.stamp_ns;
         result_.odometry.push_back(sp);
         if (odom_file_.isOpen() && !odom_file_.write(eval::formatTumLine(sp) + "\n"))
           throw RunError(odom_file_.describe(), "");

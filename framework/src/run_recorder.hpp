@@ -32,12 +32,19 @@ class RunRecorder {
   void collectSlam();
   // Closes the streamed files; returns the description of each one that failed.
   std::vector<std::string> closeFiles();
+  // Non-finite poses the odometry emitted (kept as they are: the trajectory shows what the
+  // odometry said) and the stamp of the first; the run warns about them instead of reporting a
+  // NaN ATE silently.
+  std::size_t nonfiniteOdometryPoses() const { return nonfinite_odometry_poses_; }
+  StampNs firstNonfiniteStamp() const { return first_nonfinite_ns_; }
 
  private:
   RunResult& result_;
   std::size_t odometry_node_ = SIZE_MAX;
   std::map<StampNs, StampedPose> slam_by_stamp_;
   LineFile odom_file_, gt_file_;
+  std::size_t nonfinite_odometry_poses_ = 0;
+  StampNs first_nonfinite_ns_ = 0;
 };
 
 }  // namespace rslam::detail

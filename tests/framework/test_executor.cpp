@@ -58,6 +58,22 @@ TEST(Executor, RunWritesASelfDescribingRunFolder) {
   EXPECT_EQ(m["counters"]["odom"]["scans"].as<int>(), 60);
 }
 
+// An odometry that turns NaN is not a silent NaN ATE: the run warns, naming the first stamp, and
+// counts the poses; the trajectory keeps what the odometry said.
+TEST(Executor, NonFiniteOdometryPosesAreReportedNotSilent) {
+  const RunOutcome r = runFixture("good.yaml", {"nodes.odom.params.nan_from_scan=40"});
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  const YAML::Node m = YAML::LoadFile(r.dir + "/metrics.json");
+  EXPECT_EQ(m["counters"]["runtime"]["nonfinite_odometry_poses"].as<int>(), 20);  // scans 41..60
+  const std::string log = test::readFile(r.dir + "/log.txt");
+  EXPECT_NE(log.find("the odometry emitted 20 non-finite poses, the first at"), std::string::npos) << log;
+  EXPECT_EQ(test::countLines(test::readFile(r.dir + "/trajectory_odom.tum")), 60);
+  const RunOutcome clean = runFixture("good.yaml");
+  const YAML::Node mc = YAML::LoadFile(clean.dir + "/metrics.json");
+  EXPECT_FALSE(mc["counters"]["runtime"].IsDefined() &&
+               mc["counters"]["runtime"]["nonfinite_odometry_poses"].IsDefined());
+}
+
 TEST(Executor, SameConfigAndSeedGiveIdenticalOutputs) {
   const RunOutcome a = runFixture("good.yaml");
   const RunOutcome b = runFixture("good.yaml");

@@ -3,6 +3,7 @@
 // it throw, to test how the runtime reports a failing plugin.
 #include <rslam/sdk.hpp>
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -14,12 +15,14 @@ class DriftOdometry : public rslam::Odometry {
     s.add("yaw_bias_deg_per_m", 0.1, "deg/m", "Heading error added per metre travelled.");
     s.add("noise_m", 0.0, "m", "Random position noise per scan (uses the node's seed).").min(0.0);
     s.add("fail_at_scan", -1, "", "Throw while processing this scan (-1: never).").min(-1);
+    s.add("nan_from_scan", -1, "", "From this scan on, emit poses with a NaN position (-1: never).").min(-1);
     return s;
   }
   void configure(const rslam::Params& p, rslam::Context& ctx) override {
     bias_rad_per_m_ = p.getAngleRad("yaw_bias_deg_per_m");
     noise_m_ = p.getDouble("noise_m");
     fail_at_ = p.getInt("fail_at_scan");
+    nan_from_ = p.getInt("nan_from_scan");
     rng_.seed(ctx.seed());
     ctx_ = &ctx;
   }
@@ -56,6 +59,7 @@ class DriftOdometry : public rslam::Odometry {
     rslam::PoseEstimate p;
     p.stamp_ns = msg.stamp_ns;
     p.T_world_base = pose_;
+    if (nan_from_ >= 0 && scan_ > nan_from_) p.T_world_base.translation().setConstant(std::nan(""));
     out.emit(0, rslam::makeMessage(msg.stamp_ns, p));
     if (!have_kf_ || policy_.isNewKeyframe(last_kf_, pose_)) {
       rslam::Keyframe kf;
@@ -73,7 +77,7 @@ class DriftOdometry : public rslam::Odometry {
 
  private:
   double bias_rad_per_m_ = 0, noise_m_ = 0, travelled_ = 0;
-  int fail_at_ = -1, scan_ = 0;
+  int fail_at_ = -1, nan_from_ = -1, scan_ = 0;
   std::int64_t next_id_ = 0;
   bool have_gt_ = false, have_kf_ = false;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity(), last_gt_ = Eigen::Isometry3d::Identity(),
