@@ -33,18 +33,22 @@ RunResult runShortMine(const std::string& relative_config) {
   options.quiet = true;
   return runPipeline(spec, registry, options);
 }
-}  // namespace
 
-TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
-  const RunResult r = runShortMine("configs/radar4d/tbv_mine.yaml");
-  ASSERT_TRUE(r.ok) << r.error;
-  const RunMetrics& m = r.metrics;
+// Loops were accepted, and none is dangerous under either truth rule.
+void expectLoopsWithoutDangerousFailures(const RunMetrics& m) {
   EXPECT_GT(m.loops_accepted, 0u);
   ASSERT_TRUE(m.dangerous_failures.has_value());
   EXPECT_EQ(*m.dangerous_failures, 0u);
   ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
   EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
-  ASSERT_TRUE(m.odometry.ate_m && m.slam.ate_m);
+}
+}  // namespace
+
+TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
+  const RunResult r = runShortMine("configs/radar4d/tbv_mine.yaml");
+  ASSERT_TRUE(r.ok) << r.error;
+  expectLoopsWithoutDangerousFailures(r.metrics);
+  ASSERT_TRUE(r.metrics.odometry.ate_m && r.metrics.slam.ate_m);
 
   const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
   const YAML::Node opposite = j["loops"]["by_direction"]["opposite"];
@@ -67,12 +71,7 @@ TEST(MineLoops, ShortMineClosesLoopsWithoutDangerousFailuresInEitherDirection) {
 TEST(MineLoops, SpinningShortMineClosesOppositeDirectionLoopsWithoutDangerousFailures) {
   const RunResult r = runShortMine("configs/spinning/tbv_mine.yaml");
   ASSERT_TRUE(r.ok) << r.error;
-  const RunMetrics& m = r.metrics;
-  EXPECT_GT(m.loops_accepted, 0u);
-  ASSERT_TRUE(m.dangerous_failures.has_value());
-  EXPECT_EQ(*m.dangerous_failures, 0u);
-  ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
-  EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
+  expectLoopsWithoutDangerousFailures(r.metrics);
   const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
   const YAML::Node opposite = j["loops"]["by_direction"]["opposite"];
   ASSERT_TRUE(opposite.IsMap());
