@@ -15,12 +15,11 @@ if [ "${1:-}" = "--fix" ]; then
   echo "check-format: formatted ${#files[@]} files"
   exit 0
 fi
-if ! "$CF" --dry-run --Werror --style=file "${files[@]}" 2> /tmp/check-format.$$; then
-  grep -E "^[^ ].*: (error|warning):" /tmp/check-format.$$ | sed 's/: error: .*//; s/: warning: .*//' | cut -d: -f1 | sort -u |
-    sed 's/^/  not formatted: /' >&2
-  rm -f /tmp/check-format.$$
+report=$(mktemp)
+trap 'rm -f "$report"' EXIT
+if ! "$CF" --dry-run --Werror --style=file "${files[@]}" 2> "$report"; then
+  grep -E "^[^ ].*: (error|warning):" "$report" | cut -d: -f1 | sort -u | sed 's/^/  not formatted: /' >&2
   echo "check-format: run scripts/check-format.sh --fix (clang-format-14, .clang-format)" >&2
   exit 1
 fi
-rm -f /tmp/check-format.$$
 echo "check-format: ${#files[@]} files formatted as .clang-format says"
