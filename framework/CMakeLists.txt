@@ -1,7 +1,7 @@
 # The runtime: plugin loading, YAML graph, executor, run recording, evaluation, the CLI.
 find_package(CLI11 QUIET)
 
-# Evaluation metrics and trajectory files: usable without the runtime (rslam eval, tests, tools).
+# Evaluation metrics over rslam_io (sdk/io): usable without the runtime (rslam eval, tests, tools).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
   add_subdirectory(eval)
 endif()
@@ -10,7 +10,7 @@ file(GLOB RSLAM_FRAMEWORK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(RSLAM_FRAMEWORK_SOURCES)
   add_library(rslam_framework SHARED ${RSLAM_FRAMEWORK_SOURCES})
   target_include_directories(rslam_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(rslam_framework PUBLIC rslam_sdk PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
+  target_link_libraries(rslam_framework PUBLIC rslam_sdk rslam_io PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
   if(TARGET rslam_eval)
     target_link_libraries(rslam_framework PUBLIC rslam_eval)
   endif()

@@ -2,7 +2,7 @@
 // writers (bag writer, cloud encoder, polar PNG writer, trajectory writers): valid inputs of every
 // format, so the fuzzer starts inside the decoders rather than at their first check. Run at build
 // time (fuzz/CMakeLists.txt); nothing binary is committed.
-#include <rslam/eval/trajectory_io.hpp>
+#include <rslam/io/trajectory_io.hpp>
 #include <rslam/oxford/polar_png.hpp>
 #include <rslam/rosbag/bag_writer.hpp>
 #include <rslam/rosbag/cloud_codec.hpp>
@@ -154,8 +154,8 @@ int main(int argc, char** argv) {
                                   oxford::GroundTruthAxes::ForwardRightDown);
 
     // Trajectories in the three formats.
-    eval::writeTum((root / "fuzz_trajectory" / "traj.tum").string(), poses);
-    eval::writeKitti((root / "fuzz_trajectory" / "traj.kitti").string(), poses);
+    io::writeTum((root / "fuzz_trajectory" / "traj.tum").string(), poses);
+    io::writeKitti((root / "fuzz_trajectory" / "traj.kitti").string(), poses);
     writeText(root / "fuzz_trajectory" / "gt.csv",
               "sec,nsec,x,y,z,qx,qy,qz,qw\n1547131046,353776000,0,0,0,0,0,0,1\n1547131046,603776000,1.0,0.1,0,0,0,0."
               "025,0.9997\n");

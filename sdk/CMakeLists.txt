@@ -1,5 +1,6 @@
 # The SDK: headers only (plain Eigen/std types, role interfaces, parameter schema, registration
-# macro) plus the CMake package that gives third-party authors find_package(rslam).
+# macro), the small exported library rslam_io beneath it (io/), and the CMake package that gives
+# third-party authors find_package(rslam) with rslam::sdk and rslam::io.
 add_library(rslam_sdk INTERFACE)
 add_library(rslam::sdk ALIAS rslam_sdk)
 target_include_directories(rslam_sdk INTERFACE
@@ -11,6 +12,8 @@ set_target_properties(rslam_sdk PROPERTIES EXPORT_NAME sdk)
 
 install(DIRECTORY include/rslam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rslam_sdk EXPORT rslamTargets)
+add_subdirectory(io)
+
 install(EXPORT rslamTargets NAMESPACE rslam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rslam)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/rslamConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rslamConfig.cmake

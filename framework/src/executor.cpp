@@ -22,7 +22,7 @@
 #include "line_file.hpp"
 #include "run_recorder.hpp"
 #include "rslam/geometry.hpp"
-#include "rslam/eval/trajectory_io.hpp"
+#include "rslam/io/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/run_folder.hpp"
 #include "rslam/framework/text.hpp"
@@ -352,7 +352,7 @@ void Runner::closeOutputs(std::string status) {
   // Every write is checked: a run whose files are not all on disk is not reported as a success.
   if (!result_.slam.empty()) {
     std::string text = "# timestamp tx ty tz qx qy qz qw  (SLAM, optimised keyframes, world <- base)\n";
-    for (const auto& p : result_.slam) text += eval::formatTumLine(p) + "\n";
+    for (const auto& p : result_.slam) text += io::formatTumLine(p) + "\n";
     if (const std::string e = writeWholeFile(dir / "trajectory_slam.tum", text); !e.empty()) writeFailed(e);
   }
   try {

@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "rslam/eval/json.hpp"
-#include "rslam/eval/trajectory_io.hpp"
 #include "rslam/eval/metrics.hpp"
+#include "rslam/io/json.hpp"
+#include "rslam/io/trajectory_io.hpp"
 
 namespace rslam {
 namespace {
@@ -130,7 +130,7 @@ bool distanceRuleTruth(const RunResult& r, const std::vector<StampedPose>& gt, c
                            [&] { return gtOverlap(r, gt, c); });
 }
 
-void writeTrajectory(eval::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
+void writeTrajectory(io::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
   j.key(key).beginObject();
   j.key("poses").value(static_cast<double>(m.poses));
   j.key("matched").value(static_cast<double>(m.matched));
@@ -342,7 +342,7 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
 
 std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const std::string& status) {
   const RunMetrics& m = r.metrics;
-  eval::JsonWriter j(2);
+  io::JsonWriter j(2);
   j.beginObject();
   j.key("status").value(status);
   if (!r.signal_name.empty()) j.key("signal").value(r.signal_name);
@@ -480,8 +480,8 @@ std::string loopsCsv(const RunResult& r) {
         "label_distance,outcome,gt_overlap,label_overlap,outcome_overlap\n";
   os << std::setprecision(10);
   for (const auto& [node, c] : r.loop_candidates) {
-    os << node << "," << c.query_id << "," << c.candidate_id << "," << eval::formatStampSeconds(c.query_stamp_ns) << ","
-       << eval::formatStampSeconds(c.candidate_stamp_ns) << "," << c.rank;
+    os << node << "," << c.query_id << "," << c.candidate_id << "," << io::formatStampSeconds(c.query_stamp_ns) << ","
+       << io::formatStampSeconds(c.candidate_stamp_ns) << "," << c.rank;
     for (const auto& f : feature_names) {
       auto it = std::find_if(c.features.begin(), c.features.end(), [&](const auto& kv) { return kv.first == f; });
       os << ",";

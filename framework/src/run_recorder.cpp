@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "rslam/eval/trajectory_io.hpp"
+#include "rslam/io/trajectory_io.hpp"
 #include "rslam/framework/error.hpp"
 
 namespace rslam::detail {
@@ -26,7 +26,7 @@ void RunRecorder::observe(std::size_t node, Role role, const std::string& name, 
       if (role == Role::Source) {
         const auto* gt = msg.get<GroundTruthPose>();
         result_.ground_truth.push_back(*gt);
-        if (gt_file_.isOpen() && !gt_file_.write(eval::formatTumLine(*gt) + "\n"))
+        if (gt_file_.isOpen() && !gt_file_.write(io::formatTumLine(*gt) + "\n"))
           throw RunError(gt_file_.describe(), "");
       }
       break;
@@ -37,7 +37,7 @@ void RunRecorder::observe(std::size_t node, Role role, const std::string& name, 
         if (!sp.T_world_base.matrix().allFinite() && nonfinite_odometry_poses_++ == 0)
           first_nonfinite_ns_ = sp.stamp_ns;
         result_.odometry.push_back(sp);
-        if (odom_file_.isOpen() && !odom_file_.write(eval::formatTumLine(sp) + "\n"))
+        if (odom_file_.isOpen() && !odom_file_.write(io::formatTumLine(sp) + "\n"))
           throw RunError(odom_file_.describe(), "");
       } else if (role == Role::Optimizer) {
         slam_by_stamp_[sp.stamp_ns] = sp;

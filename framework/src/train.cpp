@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "rslam/eval/metrics.hpp"
+#include "rslam/io/roc.hpp"
 #include "rslam/framework/commands.hpp"
 #include "rslam/framework/config.hpp"
 #include "rslam/framework/error.hpp"
@@ -296,7 +297,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
     scores.push_back(classifier->score(x[i]));
     pos.push_back(y[i] == 1);
   }
-  const double auroc = eval::computeRoc(scores, pos).auroc;
+  const double auroc = io::computeRoc(scores, pos).auroc;
   // The verifier's threshold that accepts no false candidate of the training data: a class-
   // balanced model need not put true loops above the paper's 0.9, and the threshold is then chosen
   // here, on the training seed, never on evaluation data.

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <rslam/eval/metrics.hpp>
+#include <rslam/io/roc.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -235,12 +235,12 @@ TEST(LogisticRegression, HeldOutAurocIsHigh) {
     scores.push_back(m.score(test.X[i]));
     positive.push_back(test.y[i] == 1);
   }
-  const auto roc = rslam::eval::computeRoc(scores, positive);
+  const auto roc = rslam::io::computeRoc(scores, positive);
   // The true model's AUROC on this generator is ~0.88: the trained model must come close to it.
   EXPECT_GT(roc.auroc, 0.85);
   std::vector<double> true_scores;
   for (const auto& x : test.X) true_scores.push_back(1.5 + beta[0] * x[0] + beta[1] * x[1] + beta[2] * x[2]);
-  EXPECT_NEAR(roc.auroc, rslam::eval::computeRoc(true_scores, positive).auroc, 0.005);
+  EXPECT_NEAR(roc.auroc, rslam::io::computeRoc(true_scores, positive).auroc, 0.005);
 }
 
 TEST(LogisticRegressionClassifier, PluginTrainsSavesAndLoads) {

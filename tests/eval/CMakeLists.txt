@@ -1,4 +1,5 @@
-# One binary for the evaluation library: trajectory files, metrics, JSON, `rslam eval`.
+# One binary for the evaluation library (metrics, `rslam eval`) and the rslam_io beneath it
+# (trajectory files, ROC / precision-recall, JSON).
 rslam_add_test(test_eval
   SOURCES
     test_trajectory_io.cpp

@@ -1,11 +1,12 @@
-// ROC / AUROC, precision–recall / average precision, and loop outcome classes.
+// ROC / AUROC, precision–recall / average precision (rslam_io), and loop outcome classes (rslam_eval).
 #include <gtest/gtest.h>
 #include <rslam/eval/metrics.hpp>
+#include <rslam/io/roc.hpp>
 
 #include <cmath>
 #include <random>
 
-namespace rslam::eval {
+namespace rslam::io {
 namespace {
 
 TEST(Roc, AurocOfAKnownRankingIsTheFractionOfCorrectlyOrderedPairs) {
@@ -121,6 +122,12 @@ TEST(PrecisionRecall, AtAThresholdAcceptsScoresAtOrAboveIt) {
   EXPECT_TRUE(std::isnan(precisionRecallAt(scores, labels, 0.95).precision));  // nothing accepted
 }
 
+}  // namespace
+}  // namespace rslam::io
+
+namespace rslam::eval {
+namespace {
+
 TEST(LoopOutcome, ClassesFollowTruthAndDecision) {
   EXPECT_EQ(classifyLoop(false, true), LoopOutcome::DangerousFailure);
   EXPECT_EQ(classifyLoop(false, false), LoopOutcome::SafeFailureFalseRejected);
@@ -141,12 +148,6 @@ TEST(LoopOutcome, CountsAddUpPerClass) {
   EXPECT_EQ(counts.count(LoopOutcome::DangerousFailure), 2u);
   EXPECT_THROW(countLoopOutcomes({true}, {}), std::invalid_argument);
 }
-
-}  // namespace
-}  // namespace rslam::eval
-
-namespace rslam::eval {
-namespace {
 
 TEST(LoopGroundTruth, DistanceRuleAcceptsPosesWithinSixMetres) {
   Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = Eigen::Isometry3d::Identity();

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <rslam/eval/eval_command.hpp>
-#include <rslam/eval/trajectory_io.hpp>
+#include <rslam/io/trajectory_io.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -50,7 +50,7 @@ Files writeRun(int frames, double offset_m) {
     est.push_back({t_ns + 2'000'000, pose(i, offset_m, 0)});
   }
   Files f{writeScratchFile("gt.csv", csv), scratchPath("est.tum")};
-  writeTum(f.est_tum, est);
+  io::writeTum(f.est_tum, est);
   return f;
 }
 
@@ -122,8 +122,8 @@ TEST(EvalCommand, KittiFilesArePairedByIndex) {
   std::vector<StampedPose> poses;
   for (int i = 0; i < 50; ++i) poses.push_back({i, pose(i, 0, 0)});
   const auto gt = scratchPath("gt.txt"), est = scratchPath("est.txt");
-  writeKitti(gt, poses);
-  writeKitti(est, poses);
+  io::writeKitti(gt, poses);
+  io::writeKitti(est, poses);
   EvalOptions options;
   options.gt_path = gt;
   options.est_path = est;
@@ -136,7 +136,7 @@ TEST(EvalCommand, KittiFilesArePairedByIndex) {
   EXPECT_EQ(j["association"]["matched"].number, 50);
 
   poses.pop_back();
-  writeKitti(est, poses);
+  io::writeKitti(est, poses);
   options.json = false;
   const auto mismatch = run(options);
   EXPECT_EQ(mismatch.code, 2);
@@ -158,9 +158,9 @@ TEST(EvalCommand, TooFewPairsReturn2InsteadOfAZeroAte) {
 
 TEST(EvalCommand, NonFiniteAteReturns2) {
   const auto files = writeRun(10, 0.0);
-  std::vector<StampedPose> est = readTrajectory(files.est_tum);
+  std::vector<StampedPose> est = io::readTrajectory(files.est_tum);
   est[5].T_world_base.translation().x() = 1e308;
-  writeTum(files.est_tum, est);
+  io::writeTum(files.est_tum, est);
   EvalOptions options;
   options.gt_path = files.gt_csv;
   options.est_path = files.est_tum;
@@ -215,7 +215,7 @@ TEST(EvalCommand, BadOptionsReturn2) {
 TEST(EvalCommand, NoMatchingStampsReturns2AndShowsBothTimeSpans) {
   const auto files = writeRun(10, 0.0);
   const auto other_clock = scratchPath("other.tum");
-  writeTum(other_clock, {{5'000'000'000, pose(0, 0, 0)}, {6'000'000'000, pose(1, 0, 0)}});
+  io::writeTum(other_clock, {{5'000'000'000, pose(0, 0, 0)}, {6'000'000'000, pose(1, 0, 0)}});
   EvalOptions options;
   options.gt_path = files.gt_csv;
   options.est_path = other_clock;

@@ -1,18 +1,18 @@
 // The JSON writer: valid output (it parses), escaping, NaN → null, full double precision, and
 // misuse caught as logic errors.
 #include <gtest/gtest.h>
-#include <rslam/eval/json.hpp>
+#include <rslam/io/json.hpp>
 
 #include <cmath>
 #include <limits>
 
 #include "eval_test_support.hpp"
 
-namespace rslam::eval {
+namespace rslam::io {
 namespace {
 
-using test::Json;
-using test::JsonReader;
+using eval::test::Json;
+using eval::test::JsonReader;
 
 TEST(JsonWriter, NestedDocumentParsesBackWithTheSameValues) {
   for (const int indent : {0, 2}) {
@@ -109,4 +109,4 @@ TEST(JsonWriter, MisuseIsALogicError) {
 }
 
 }  // namespace
-}  // namespace rslam::eval
+}  // namespace rslam::io

@@ -2,18 +2,18 @@
 // sees for a bad file (each names the file, the line, what was expected and what was found).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <rslam/eval/trajectory_io.hpp>
+#include <rslam/io/trajectory_io.hpp>
 
 #include <sstream>
 
 #include "eval_test_support.hpp"
 
-namespace rslam::eval {
+namespace rslam::io {
 namespace {
 
-using test::pose;
-using test::scratchPath;
-using test::writeScratchFile;
+using eval::test::pose;
+using eval::test::scratchPath;
+using eval::test::writeScratchFile;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
@@ -129,7 +129,7 @@ TEST(Kitti, ReadingGivesIndexStampsOrTheGivenStamps) {
 }
 
 TEST(Kitti, WriteThenReadReproducesThePoses) {
-  const auto poses = test::wigglyPath(20);
+  const auto poses = eval::test::wigglyPath(20);
   const auto path = scratchPath("kitti.txt");
   writeKitti(path, poses);
   const auto back = readKitti(path);
@@ -238,4 +238,4 @@ TEST(TrajectoryErrors, ZeroQuaternionAndBadNumbersAreRejected) {
 }
 
 }  // namespace
-}  // namespace rslam::eval
+}  // namespace rslam::io

@@ -6,7 +6,7 @@
 #include <boost/filesystem.hpp>
 #include <cmath>
 
-#include "rslam/eval/trajectory_io.hpp"
+#include "rslam/io/trajectory_io.hpp"
 #include "rslam/framework/config.hpp"
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"

@@ -15,7 +15,7 @@ add_dependencies(test_oxford_plugins source_oxford_polar sink_oxford_polar_write
 
 # `rslam sim` always writes the bag too, so the end-to-end test needs the rosbag writer.
 if(TARGET sink_rosbag_writer AND TARGET source_sim)
-  rslam_add_test(test_oxford_sim SOURCES test_sim_oxford.cpp LINK rslam_eval yaml-cpp)
+  rslam_add_test(test_oxford_sim SOURCES test_sim_oxford.cpp LINK rslam_io yaml-cpp)
   add_dependencies(test_oxford_sim rslam source_sim sink_rosbag_writer sink_oxford_polar_writer source_oxford_polar
     odometry_cfear loop_tbv optimizer_ceres_pose_graph registration_cfear quality_cfear classifier_logistic_regression)
 endif()

@@ -2,7 +2,7 @@
 // RobotCar folder beside the bag, and configs/spinning/oxford.yaml (CFEAR odometry + TBV) runs on
 // it with the ground truth it carries — the same ground truth as the simulator's own.
 #include <gtest/gtest.h>
-#include <rslam/eval/trajectory_io.hpp>
+#include <rslam/io/trajectory_io.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -51,8 +51,8 @@ TEST(OxfordSimEndToEnd, SimSpinningWritesAFolderThatTheOxfordConfigRunsOn) {
 
   // The Oxford ground truth (relative poses in Oxford axes, chained from identity) is the
   // simulator's truth seen from the first scan.
-  const auto chained = rslam::eval::readTum((dir / "run" / "ground_truth.tum").string());
-  const auto truth = rslam::eval::readTum((dir / "sim" / "ground_truth.tum").string());
+  const auto chained = rslam::io::readTum((dir / "run" / "ground_truth.tum").string());
+  const auto truth = rslam::io::readTum((dir / "sim" / "ground_truth.tum").string());
   std::map<rslam::StampNs, Eigen::Isometry3d> by_stamp;
   for (const auto& p : truth) by_stamp[p.stamp_ns] = p.T_world_base;
   ASSERT_EQ(chained.size(), 120u);

@@ -105,9 +105,6 @@ TEST(SourcePlugin, ReadsTheRealBagOntoItsPortsInStampOrderAndCounts) {
 
 TEST(SourcePlugin, GroundTruthIsInterleavedByStampWithinTheBagsSpan) {
   RSLAM_REQUIRE_TI_BAG();
-#if !RSLAM_ROSBAG_HAVE_EVAL
-  GTEST_SKIP() << "this build has no rslam_eval (trajectory readers)";
-#endif
   // A TUM file in the TI bag's IMU clock: one pose per second, from 2 s before its first stamp
   // to 2 s after its last (the bag has no ground truth of its own; poses are made up).
   const auto dir = scratchDir();

@@ -1,6 +1,6 @@
 #include "rslam/eval/eval_command.hpp"
 
-#include "rslam/eval/trajectory_io.hpp"
+#include <rslam/io/trajectory_io.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -36,8 +36,8 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
   std::string lower = format;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  t.format = lower == "auto" ? detectTrajectoryFormat(path) : lower;
-  t.poses = readTrajectory(path, t.format);
+  t.format = lower == "auto" ? io::detectTrajectoryFormat(path) : lower;
+  t.poses = io::readTrajectory(path, t.format);
   if (t.poses.empty())
     throw InputError(path + ": expected at least one pose in the " + role + " trajectory, found none");
   // Association assumes time order; a file whose stamps go back (two files concatenated, a
@@ -45,8 +45,8 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
   for (std::size_t i = 1; i < t.poses.size(); ++i)
     if (t.poses[i].stamp_ns <= t.poses[i - 1].stamp_ns)
       throw InputError(path + ": expected strictly increasing timestamps in the " + role + " trajectory, found pose " +
-                       std::to_string(i + 1) + " at t=" + formatStampSeconds(t.poses[i].stamp_ns) +
-                       " s after t=" + formatStampSeconds(t.poses[i - 1].stamp_ns) + " s (" +
+                       std::to_string(i + 1) + " at t=" + io::formatStampSeconds(t.poses[i].stamp_ns) +
+                       " s after t=" + io::formatStampSeconds(t.poses[i - 1].stamp_ns) + " s (" +
                        (t.poses[i].stamp_ns == t.poses[i - 1].stamp_ns ? "a duplicate" : "going back") +
                        "); sort the file or split it");
   return t;
@@ -55,10 +55,10 @@ LoadedTrajectory load(const std::string& role, const std::string& path, const st
 std::string spanSeconds(const std::vector<StampedPose>& poses) {
   const auto [lo, hi] = std::minmax_element(
       poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });
-  return "[" + formatStampSeconds(lo->stamp_ns) + ", " + formatStampSeconds(hi->stamp_ns) + "] s";
+  return "[" + io::formatStampSeconds(lo->stamp_ns) + ", " + io::formatStampSeconds(hi->stamp_ns) + "] s";
 }
 
-void writeTrajectoryInfo(JsonWriter& json, const LoadedTrajectory& t) {
+void writeTrajectoryInfo(io::JsonWriter& json, const LoadedTrajectory& t) {
   json.beginObject().field("path", t.path).field("format", t.format).field("poses", t.poses.size()).endObject();
 }
 
@@ -73,7 +73,7 @@ std::string ateLine(const AteResult& ate) {
 
 }  // namespace
 
-void writeAteJson(JsonWriter& json, const AteResult& ate) {
+void writeAteJson(io::JsonWriter& json, const AteResult& ate) {
   json.beginObject()
       .field("alignment", toString(ate.alignment.method))
       .field("count", ate.count)
@@ -85,7 +85,7 @@ void writeAteJson(JsonWriter& json, const AteResult& ate) {
       .endObject();
 }
 
-void writeDriftJson(JsonWriter& json, const DriftResult& drift) {
+void writeDriftJson(io::JsonWriter& json, const DriftResult& drift) {
   json.beginObject()
       .field("mode", drift.planar ? "se2" : "se3")
       .field("available", drift.available())
@@ -181,7 +181,7 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     }
 
     if (options.json) {
-      JsonWriter json(2);
+      io::JsonWriter json(2);
       json.beginObject();
       json.key("ground_truth");
       writeTrajectoryInfo(json, gt);

@@ -18,11 +18,8 @@ rslam_warnings(rslam_polar_png)
 
 # The plugin class, separate from its registration so that tests can construct it directly.
 add_library(rslam_oxford_polar_source STATIC src/oxford_polar_source.cpp)
-target_link_libraries(rslam_oxford_polar_source PUBLIC rslam_polar_png rslam_sdk)
-if(TARGET rslam_eval)
-  target_link_libraries(rslam_oxford_polar_source PRIVATE rslam_eval)
-  target_compile_definitions(rslam_oxford_polar_source PRIVATE RSLAM_OXFORD_HAVE_EVAL=1)
-endif()
+# Ground truth in other formats (TUM, KITTI, Mine-and-Forest CSV) through rslam_io, beneath the SDK.
+target_link_libraries(rslam_oxford_polar_source PUBLIC rslam_polar_png rslam_sdk PRIVATE rslam_io)
 set_target_properties(rslam_oxford_polar_source PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rslam_warnings(rslam_oxford_polar_source)
 

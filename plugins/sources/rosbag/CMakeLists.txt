@@ -34,15 +34,12 @@ rslam_warnings(rslam_rosbag_io)
 
 # The plugin class, separate from its registration so that tests can construct it directly.
 add_library(rslam_rosbag_source STATIC src/rosbag_source.cpp)
-target_link_libraries(rslam_rosbag_source PUBLIC rslam_rosbag_io rslam_sdk)
-if(TARGET rslam_eval)
-  target_link_libraries(rslam_rosbag_source PRIVATE rslam_eval)
-  target_compile_definitions(rslam_rosbag_source PRIVATE RSLAM_ROSBAG_HAVE_EVAL=1)
-endif()
+# Ground truth files (TUM, KITTI, Mine-and-Forest CSV) through rslam_io, beneath the SDK.
+target_link_libraries(rslam_rosbag_source PUBLIC rslam_rosbag_io rslam_sdk PRIVATE rslam_io)
 set_target_properties(rslam_rosbag_source PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rslam_warnings(rslam_rosbag_source)
 
 rslam_add_plugin(source_rosbag SOURCES src/plugin.cpp LINK rslam_rosbag_source)
-# rslam_eval and rslam_rosbag_io are static: without this their functions would be exported by
+# rslam_io and rslam_rosbag_io are static: without this their functions would be exported by
 # the plugin, and two plugins carrying different copies could interpose each other's symbols.
 target_link_options(source_rosbag PRIVATE -Wl,--exclude-libs,ALL)

@@ -8,9 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#if RSLAM_OXFORD_HAVE_EVAL
-#include <rslam/eval/trajectory_io.hpp>
-#endif
+#include <rslam/io/trajectory_io.hpp>
 
 namespace rslam::oxford {
 
@@ -19,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // An Oxford relative-pose CSV starts with its header; anything else is read as an absolute
-// trajectory (TUM, KITTI, Mine-and-Forest CSV) by rslam_eval.
+// trajectory (TUM, KITTI, Mine-and-Forest CSV) by rslam_io.
 bool isRadarOdometryCsv(const std::string& path) {
   std::ifstream in(path);
   std::string line;
@@ -138,13 +136,7 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
           context.log(LogLevel::Warn, "ground truth '" + gt + "': " + std::to_string(st.gaps) +
                                           " rows do not start where the previous one ended (chained across the gap)");
       } else {
-#if RSLAM_OXFORD_HAVE_EVAL
-        poses = eval::readTrajectory(gt, "auto");
-#else
-        throw std::runtime_error(
-            "source.oxford_polar: ground_truth '" + gt +
-            "' is not a radar_odometry.csv and this build has no rslam_eval to read other formats");
-#endif
+        poses = io::readTrajectory(gt, "auto");
       }
       std::stable_sort(poses.begin(), poses.end(),
                        [](const StampedPose& a, const StampedPose& b) { return a.stamp_ns < b.stamp_ns; });

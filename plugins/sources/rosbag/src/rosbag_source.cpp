@@ -4,9 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#if RSLAM_ROSBAG_HAVE_EVAL
-#include <rslam/eval/trajectory_io.hpp>
-#endif
+#include <rslam/io/trajectory_io.hpp>
 
 namespace rslam::bagio {
 
@@ -111,14 +109,9 @@ void RosbagSource::configure(const Params& p, Context& context) {
 
   const std::string gt_path = p.getString("ground_truth");
   if (!gt_path.empty()) {
-#if RSLAM_ROSBAG_HAVE_EVAL
-    ground_truth_ = eval::readTrajectory(context.resolvePath(gt_path), "auto");
+    ground_truth_ = io::readTrajectory(context.resolvePath(gt_path), "auto");
     std::stable_sort(ground_truth_.begin(), ground_truth_.end(),
                      [](const GroundTruthPose& a, const GroundTruthPose& b) { return a.stamp_ns < b.stamp_ns; });
-#else
-    throw std::runtime_error("source.rosbag: ground_truth '" + gt_path +
-                             "' cannot be read: this build has no rslam_eval (trajectory readers).");
-#endif
   }
 }
 

@@ -8,8 +8,8 @@
 
 #include <fstream>
 
-#include "rslam/eval/json.hpp"
-#include "rslam/eval/metrics.hpp"
+#include "rslam/io/json.hpp"
+#include "rslam/io/roc.hpp"
 #include "rslam/quality/training_samples.hpp"
 
 namespace {
@@ -103,7 +103,7 @@ class TrainAlignment : public Sink {
       scores.push_back(classifier.score(x[i]));
       positive.push_back(y[i] == 1);
     }
-    const auto roc = eval::computeRoc(scores, positive);
+    const auto roc = io::computeRoc(scores, positive);
     std::string names;
     for (const auto& f : classifier.featureNames()) names += (names.empty() ? "" : ",") + f;
     if (!evaluate_) {
@@ -114,7 +114,7 @@ class TrainAlignment : public Sink {
                                     std::to_string(roc.auroc) + "; model " + out);
       return;
     }
-    eval::JsonWriter j(2);
+    io::JsonWriter j(2);
     j.beginObject();
     j.field("auroc", roc.auroc);
     j.field("samples", x.size());

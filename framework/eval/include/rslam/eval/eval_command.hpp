@@ -3,8 +3,8 @@
 // how many poses were matched — as text, or as one JSON object. The CLI parses the arguments
 // into EvalOptions and calls runEval; the JSON helpers are shared with the run's metrics.json.
 #pragma once
-#include <rslam/eval/json.hpp>
 #include <rslam/eval/metrics.hpp>
+#include <rslam/io/json.hpp>
 
 #include <iosfwd>
 #include <string>
@@ -34,7 +34,7 @@ int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err);
 //   ATE:   {"alignment", "count", "rmse_m", "mean_m", "median_m", "max_m", "scale"}
 //   drift: {"mode" ("se3"|"se2"), "available", "segments", "path_length_m", "t_rel_percent",
 //           "r_rel_deg_per_100m" (null when not available), "note", "per_length": [...]}
-void writeAteJson(JsonWriter& json, const AteResult& ate);
-void writeDriftJson(JsonWriter& json, const DriftResult& drift);
+void writeAteJson(io::JsonWriter& json, const AteResult& ate);
+void writeDriftJson(io::JsonWriter& json, const DriftResult& drift);
 
 }  // namespace rslam::eval

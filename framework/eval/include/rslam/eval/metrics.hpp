@@ -1,7 +1,8 @@
 // Evaluation metrics, defined as evo, the KITTI devkit and the loop-closure papers define them
 // (see shared/reference/evaluation.md): timestamp association, Umeyama alignment, absolute
-// trajectory error, KITTI relative drift (SE(3) and SE(2)), ROC/AUROC, precision–recall with
-// average precision, and the four loop outcome classes. Plain Eigen/std types in and out.
+// trajectory error, KITTI relative drift (SE(3) and SE(2)), the loop ground-truth rules and the
+// four loop outcome classes. Plain Eigen/std types in and out. ROC/AUROC and precision–recall are
+// rslam_io's (<rslam/io/roc.hpp>, namespace rslam::io), which plugins may use too.
 #pragma once
 #include <rslam/types.hpp>
 
@@ -145,65 +146,6 @@ struct DriftResult {
 
 // Throws std::invalid_argument on an empty length list, a non-positive length or step 0.
 DriftResult computeKittiDrift(const std::vector<PosePair>& pairs, const DriftOptions& options = {});
-
-// ---------------------------------------------------------------------------------------------
-// Classifier quality. Scores are "higher = more likely positive"; a candidate is accepted at
-// threshold y when score ≥ y. Equal scores form one threshold step (ties are never split).
-
-struct RocPoint {
-  double threshold = 0.0;  // +inf for the first point (nothing accepted)
-  double false_positive_rate = 0.0;
-  double true_positive_rate = 0.0;
-};
-
-struct RocCurve {
-  // From (0, 0) at threshold +inf to (1, 1) at the lowest score, one point per distinct score.
-  std::vector<RocPoint> points;
-  double auroc = 0.0;  // trapezoid rule over points; NaN (and no points) without both classes
-  std::size_t positives = 0;
-  std::size_t negatives = 0;
-};
-
-// Throws std::invalid_argument when the sizes differ or a score is NaN.
-RocCurve computeRoc(const std::vector<double>& scores, const std::vector<bool>& is_positive);
-// The Mann–Whitney U statistic / (P·N) with mid-ranks for ties: equal to the trapezoid AUROC.
-// NaN without both classes.
-double aurocMannWhitney(const std::vector<double>& scores, const std::vector<bool>& is_positive);
-
-struct PrPoint {
-  double threshold = 0.0;
-  double precision = 0.0;  // TP / (TP + FP)
-  double recall = 0.0;     // TP / P
-};
-
-struct PrCurve {
-  std::vector<PrPoint> points;  // one per distinct score, decreasing threshold
-  // AP = Σ_k (R_k − R_{k−1}) · P_k over the points, R_0 = 0 (the step-wise sum, no
-  // interpolation, as scikit-learn's average_precision_score). NaN without positives.
-  double average_precision = 0.0;
-  std::size_t positives = 0;
-};
-
-PrCurve computePrecisionRecall(const std::vector<double>& scores, const std::vector<bool>& is_positive);
-
-struct PrecisionRecallAt {
-  double threshold = 0.0;
-  std::size_t true_positives = 0;   // accepted, positive
-  std::size_t false_positives = 0;  // accepted, negative
-  std::size_t false_negatives = 0;  // positives (or loop opportunities) not accepted
-  std::size_t true_negatives = 0;   // rejected, negative
-  double precision = 0.0;           // NaN when nothing is accepted
-  double recall = 0.0;              // NaN when there is nothing to find
-};
-
-// Precision and recall at the operating threshold y_th.
-// Without loop_opportunities, every positive candidate is one opportunity: FN = positives
-// rejected. For loop closure pass the number of ground-truth loop opportunities instead: the
-// query keyframes that have at least one earlier keyframe satisfying the ground-truth loop rule
-// (outside the caller's exclusion window). With one candidate per query keyframe, an accepted
-// true candidate covers exactly one opportunity, so FN = opportunities − TP (never below 0).
-PrecisionRecallAt precisionRecallAt(const std::vector<double>& scores, const std::vector<bool>& is_positive,
-                                    double threshold, std::optional<std::size_t> loop_opportunities = std::nullopt);
 
 // ---------------------------------------------------------------------------------------------
 // Loop ground truth: is a candidate (query, match) a true loop? Both rules take ground-truth data.

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace rslam::eval {
+namespace rslam::io {
 
 // Format names used by readTrajectory and the command line: "tum", "kitti", "csv" (the
 // Mine-and-Forest ground truth), and "auto" to detect.
@@ -62,4 +62,4 @@ std::string formatKittiLine(const Eigen::Isometry3d& T_world_base);
 void writeTum(const std::string& path, const std::vector<StampedPose>& poses);
 void writeKitti(const std::string& path, const std::vector<StampedPose>& poses);
 
-}  // namespace rslam::eval
+}  // namespace rslam::io

@@ -1,11 +1,11 @@
-#include "rslam/eval/json.hpp"
+#include "rslam/io/json.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <system_error>
 
-namespace rslam::eval {
+namespace rslam::io {
 
 std::string jsonEscape(std::string_view s) {
   static const char kHex[] = "0123456789abcdef";
@@ -142,4 +142,4 @@ const std::string& JsonWriter::str() const {
   return out_;
 }
 
-}  // namespace rslam::eval
+}  // namespace rslam::io

@@ -1,7 +1,8 @@
-// A small streaming JSON writer for result files (metrics.json, `rslam eval --json`). It writes
-// valid JSON or throws: strings are escaped, doubles are printed with the shortest text that
-// reads back to the same value (full precision), NaN and ±inf become null (JSON has no such
-// numbers), and commas, nesting and key/value order are checked as you go.
+// A small streaming JSON writer for result files (metrics.json, `rslam eval --json`, a plugin's own
+// reports such as train.alignment's ROC). It writes valid JSON or throws: strings are escaped, doubles
+// are printed with the shortest text that reads back to the same value (full precision), NaN and
+// ±inf become null (JSON has no such numbers), and commas, nesting and key/value order are checked
+// as you go.
 //
 //   JsonWriter w;
 //   w.beginObject().field("rmse_m", 0.25).key("lengths_m").beginArray().value(100).endArray()
@@ -15,7 +16,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace rslam::eval {
+namespace rslam::io {
 
 // The body of a JSON string literal for s (without the quotes). Bytes ≥ 0x80 are passed
 // through, so UTF-8 text stays UTF-8.
@@ -87,4 +88,4 @@ class JsonWriter {
   bool done_ = false;
 };
 
-}  // namespace rslam::eval
+}  // namespace rslam::io

@@ -1,4 +1,4 @@
-#include "rslam/eval/trajectory_io.hpp"
+#include "rslam/io/trajectory_io.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -14,7 +14,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace rslam::eval {
+namespace rslam::io {
 namespace {
 
 constexpr StampNs kNsPerSecond = 1'000'000'000;
@@ -426,4 +426,4 @@ void writeKitti(const std::string& path, const std::vector<StampedPose>& poses) 
   finishWriting(out, path);
 }
 
-}  // namespace rslam::eval
+}  // namespace rslam::io
