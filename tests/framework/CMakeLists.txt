@@ -23,3 +23,8 @@ target_compile_definitions(test_framework PRIVATE
 add_test(NAME external_plugin_against_installed_sdk
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(external_plugin_against_installed_sdk PROPERTIES TIMEOUT 600)
+
+# The layering of docs/architecture.md in the code: no plugin includes a runtime header or links a
+# runtime library (plugins depend on the SDK and rslam_io only).
+add_test(NAME PluginLayering.SdkAndIoOnly
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_layering_test.sh ${PROJECT_SOURCE_DIR})

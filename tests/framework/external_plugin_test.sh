@@ -45,6 +45,45 @@ grep -q '"points_dropped": 360' "$work/run/metrics.json"
 grep -q '"status": "ok"' "$work/run/metrics.json"
 echo "external plugin built against the installed SDK and ran: ok"
 
+# rslam::io comes with the package (the library beneath plugins and the runtime): a program of the
+# author's own finds it with find_package(rslam) and reads and writes trajectories, ROC and JSON.
+mkdir -p "$work/io-src"
+cat > "$work/io-src/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.20)
+project(rslam_io_user LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(rslam 0.1 REQUIRED)
+add_executable(io_user io_user.cpp)
+target_link_libraries(io_user PRIVATE rslam::io)
+CMAKE
+cat > "$work/io-src/io_user.cpp" <<'CPP'
+#include <rslam/io/json.hpp>
+#include <rslam/io/roc.hpp>
+#include <rslam/io/trajectory_io.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 2;
+  rslam::StampedPose pose;
+  pose.stamp_ns = 1'500'000'000;
+  rslam::io::writeTum(argv[1], {pose});
+  const auto back = rslam::io::readTrajectory(argv[1]);
+  const auto roc = rslam::io::computeRoc({0.9, 0.1}, {true, false});
+  rslam::io::JsonWriter json;
+  json.beginObject().field("poses", back.size()).field("stamp", rslam::io::formatStampSeconds(back.at(0).stamp_ns));
+  json.field("auroc", roc.auroc).endObject();
+  std::cout << json.str() << '\n';
+  return 0;
+}
+CPP
+cmake -S "$work/io-src" -B "$work/io-build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
+  > "$work/io-configure.log"
+cmake --build "$work/io-build" > "$work/io-build.log"
+io_out=$("$work/io-build/io_user" "$work/io.tum")
+test "$io_out" = '{"poses":1,"stamp":"1.500000000","auroc":1}' || { echo "io_user printed: $io_out"; exit 1; }
+echo "rslam::io found through find_package(rslam) and used out of tree: ok"
+
 # A descriptor plugin built on its own against the installed SDK (plugins/descriptors/polar_fourier
 # uses the SDK only), installed into its own prefix, configured into loop.tbv: it runs the small
 # world and changes the loop candidates. The installed rslam has a descriptor.polar_fourier of its
