@@ -8,7 +8,7 @@ if(NOT OpenCV_FOUND)
   return()
 endif()
 
-add_library(rslam_polar_png STATIC src/polar_png.cpp)
+add_library(rslam_polar_png STATIC src/polar_png.cpp src/dataset_folder.cpp)
 target_include_directories(rslam_polar_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(rslam_polar_png SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rslam_polar_png PUBLIC rslam_sdk PRIVATE opencv_core opencv_imgcodecs)

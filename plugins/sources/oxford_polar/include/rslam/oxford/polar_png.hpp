@@ -1,7 +1,7 @@
 // Oxford Radar RobotCar polar radar files ↔ rslam types, as plain functions: one polar PNG ↔
 // PolarScan, the `radar.timestamps` list, the folder listing, and `gt/radar_odometry.csv` ↔
 // absolute poses. The source plugin, the writer sink, the tests and the benchmark share them;
-// OpenCV (core + imgcodecs) stays inside polar_png.cpp.
+// OpenCV (core + imgcodecs) stays inside polar_png.cpp (the PNGs; dataset_folder.cpp has the rest).
 //
 // The PNG (one file per revolution, `radar/<timestamp_us>.png`): 8-bit grayscale, one row per
 // azimuth (400 in Oxford). Each row starts with 11 bytes of metadata — an int64 little-endian
