@@ -105,118 +105,152 @@ void writeDriftJson(io::JsonWriter& json, const DriftResult& drift) {
   json.endArray().endObject();
 }
 
+namespace {
+
+Alignment parseAlignmentOption(const std::string& name) {
+  try {
+    return parseAlignment(name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("alignment: ") + e.what());
+  }
+}
+
+AssociationOptions parseAssociationOptions(const EvalOptions& options) {
+  // Bounded so that the conversion to int64 nanoseconds cannot overflow (1e6 s is 11 days).
+  constexpr double kMaxToleranceS = 1e6;
+  if (!(options.max_dt_s >= 0.0 && options.max_dt_s <= kMaxToleranceS))
+    throw InputError("max_dt_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_dt_s));
+  if (!(options.max_gap_s >= 0.0 && options.max_gap_s <= kMaxToleranceS))
+    throw InputError("max_gap_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_gap_s));
+  AssociationOptions association;
+  if (options.association == "nearest")
+    association.method = AssociationMethod::Nearest;
+  else if (options.association == "interpolate")
+    association.method = AssociationMethod::Interpolate;
+  else
+    throw InputError("association: expected nearest or interpolate, found \"" + options.association + "\"");
+  association.max_dt_ns = secondsToNs(options.max_dt_s);
+  association.max_gap_ns = secondsToNs(options.max_gap_s);
+  return association;
+}
+
+// Everything `rslam eval` reports, text or JSON.
+struct EvalReport {
+  LoadedTrajectory gt;
+  LoadedTrajectory est;
+  AssociationOptions association;
+  bool by_index = false;  // KITTI poses have no stamps: paired line by line
+  std::string association_name;
+  AssociationResult matched;
+  AteResult ate;
+  DriftResult drift_se3;
+  std::optional<DriftResult> drift_se2;
+};
+
+void associateTrajectories(const EvalOptions& options, EvalReport& r) {
+  // KITTI poses have no stamps: the devkit pairs line i with line i, and so do we.
+  r.by_index = r.gt.format == "kitti" || r.est.format == "kitti";
+  if (r.by_index) {
+    r.association_name = "index";
+    if (r.gt.poses.size() != r.est.poses.size())
+      throw InputError("KITTI poses carry no stamps, so poses are paired by index: expected as many estimate poses (" +
+                       r.est.path + ") as ground-truth poses (" + r.gt.path + ", " + std::to_string(r.gt.poses.size()) +
+                       "), found " + std::to_string(r.est.poses.size()) +
+                       "; give both files with stamps (TUM or csv) to associate by time");
+    r.matched = associateByIndex(r.gt.poses, r.est.poses);
+    return;
+  }
+  r.association_name = options.association;
+  r.matched = associate(r.gt.poses, r.est.poses, r.association);
+  if (r.matched.pairs.empty())
+    throw InputError(
+        "no estimate pose could be associated with the ground truth (" + options.association +
+        (r.association.method == AssociationMethod::Nearest ? ", max |dt| " + fixed(options.max_dt_s, 6) + " s"
+                                                            : ", max gap " + fixed(options.max_gap_s, 6) + " s") +
+        "): ground truth " + r.gt.path + " spans " + spanSeconds(r.gt.poses) + ", estimate " + r.est.path + " spans " +
+        spanSeconds(r.est.poses) + "; check that both files use the same clock and unit, or widen the tolerance");
+}
+
+AteResult checkedAte(const EvalReport& r, Alignment alignment) {
+  // An ATE over one or two pairs is 0 by construction after alignment: a number that looks like
+  // a result and is not one.
+  if (r.matched.pairs.size() < 3)
+    throw InputError("expected at least 3 associated pose pairs for an ATE, found " +
+                     std::to_string(r.matched.pairs.size()) + " (ground truth " + r.gt.path + ": " +
+                     std::to_string(r.gt.poses.size()) + " poses, estimate " + r.est.path + ": " +
+                     std::to_string(r.est.poses.size()) + ")");
+  AteResult ate;
+  try {
+    ate = computeAte(r.matched.pairs, alignment);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  if (!std::isfinite(ate.rmse_m))
+    throw InputError("the ATE is not finite (" + std::to_string(ate.rmse_m) + "): a pose in " + r.gt.path + " or " +
+                     r.est.path + " has coordinates too large to square (e.g. 1e308)");
+  return ate;
+}
+
+void writeJsonReport(const EvalOptions& options, const EvalReport& r, std::ostream& out) {
+  io::JsonWriter json(2);
+  json.beginObject();
+  json.key("ground_truth");
+  writeTrajectoryInfo(json, r.gt);
+  json.key("estimate");
+  writeTrajectoryInfo(json, r.est);
+  json.key("association").beginObject().field("method", r.association_name);
+  if (!r.by_index && r.association.method == AssociationMethod::Nearest) json.field("max_dt_s", options.max_dt_s);
+  if (!r.by_index && r.association.method == AssociationMethod::Interpolate) json.field("max_gap_s", options.max_gap_s);
+  json.field("matched", r.matched.pairs.size()).field("dropped", r.matched.dropped).endObject();
+  json.key("ate");
+  writeAteJson(json, r.ate);
+  json.key("kitti_drift");
+  writeDriftJson(json, r.drift_se3);
+  if (r.drift_se2) {
+    json.key("kitti_drift_se2");
+    writeDriftJson(json, *r.drift_se2);
+  }
+  json.endObject();
+  out << json.str() << '\n';
+}
+
+void writeTextReport(const EvalOptions& options, const EvalReport& r, std::ostream& out) {
+  out << "ground truth: " << r.gt.path << " (" << r.gt.format << ", " << r.gt.poses.size() << " poses)\n";
+  out << "estimate:     " << r.est.path << " (" << r.est.format << ", " << r.est.poses.size() << " poses)\n";
+  out << "matched:      " << r.matched.pairs.size() << " pairs, " << r.matched.dropped << " estimate poses dropped (";
+  if (r.by_index)
+    out << "paired by index: KITTI poses carry no stamps";
+  else if (r.association.method == AssociationMethod::Nearest)
+    out << "nearest stamp within " << fixed(options.max_dt_s, 6) << " s";
+  else
+    out << "ground truth interpolated, gaps up to " << fixed(options.max_gap_s, 6) << " s";
+  out << ")\n";
+  out << ateLine(r.ate) << '\n';
+  out << "KITTI drift SE(3): " << r.drift_se3.summary() << '\n';
+  if (r.drift_se2) out << "KITTI drift SE(2): " << r.drift_se2->summary() << '\n';
+}
+
+}  // namespace
+
 int runEval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
   try {
-    Alignment alignment = Alignment::SE3;
-    try {
-      alignment = parseAlignment(options.alignment);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("alignment: ") + e.what());
-    }
-    // Bounded so that the conversion to int64 nanoseconds cannot overflow (1e6 s is 11 days).
-    constexpr double kMaxToleranceS = 1e6;
-    if (!(options.max_dt_s >= 0.0 && options.max_dt_s <= kMaxToleranceS))
-      throw InputError("max_dt_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_dt_s));
-    if (!(options.max_gap_s >= 0.0 && options.max_gap_s <= kMaxToleranceS))
-      throw InputError("max_gap_s: expected seconds in [0, 1e6], found " + std::to_string(options.max_gap_s));
-    AssociationOptions association;
-    if (options.association == "nearest")
-      association.method = AssociationMethod::Nearest;
-    else if (options.association == "interpolate")
-      association.method = AssociationMethod::Interpolate;
-    else
-      throw InputError("association: expected nearest or interpolate, found \"" + options.association + "\"");
-    association.max_dt_ns = secondsToNs(options.max_dt_s);
-    association.max_gap_ns = secondsToNs(options.max_gap_s);
-
-    const LoadedTrajectory gt = load("ground-truth", options.gt_path, options.gt_format);
-    const LoadedTrajectory est = load("estimate", options.est_path, options.est_format);
-
-    // KITTI poses have no stamps: the devkit pairs line i with line i, and so do we.
-    const bool by_index = gt.format == "kitti" || est.format == "kitti";
-    AssociationResult matched;
-    std::string association_name;
-    if (by_index) {
-      association_name = "index";
-      if (gt.poses.size() != est.poses.size())
-        throw InputError(
-            "KITTI poses carry no stamps, so poses are paired by index: expected as many estimate poses (" + est.path +
-            ") as ground-truth poses (" + gt.path + ", " + std::to_string(gt.poses.size()) + "), found " +
-            std::to_string(est.poses.size()) + "; give both files with stamps (TUM or csv) to associate by time");
-      matched = associateByIndex(gt.poses, est.poses);
-    } else {
-      association_name = options.association;
-      matched = associate(gt.poses, est.poses, association);
-      if (matched.pairs.empty())
-        throw InputError(
-            "no estimate pose could be associated with the ground truth (" + options.association +
-            (association.method == AssociationMethod::Nearest ? ", max |dt| " + fixed(options.max_dt_s, 6) + " s"
-                                                              : ", max gap " + fixed(options.max_gap_s, 6) + " s") +
-            "): ground truth " + gt.path + " spans " + spanSeconds(gt.poses) + ", estimate " + est.path + " spans " +
-            spanSeconds(est.poses) + "; check that both files use the same clock and unit, or widen the tolerance");
-    }
-
-    // An ATE over one or two pairs is 0 by construction after alignment: a number that looks like
-    // a result and is not one.
-    if (matched.pairs.size() < 3)
-      throw InputError("expected at least 3 associated pose pairs for an ATE, found " +
-                       std::to_string(matched.pairs.size()) + " (ground truth " + gt.path + ": " +
-                       std::to_string(gt.poses.size()) + " poses, estimate " + est.path + ": " +
-                       std::to_string(est.poses.size()) + ")");
-    AteResult ate;
-    try {
-      ate = computeAte(matched.pairs, alignment);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-    if (!std::isfinite(ate.rmse_m))
-      throw InputError("the ATE is not finite (" + std::to_string(ate.rmse_m) + "): a pose in " + gt.path + " or " +
-                       est.path + " has coordinates too large to square (e.g. 1e308)");
+    const Alignment alignment = parseAlignmentOption(options.alignment);
+    EvalReport r;
+    r.association = parseAssociationOptions(options);
+    r.gt = load("ground-truth", options.gt_path, options.gt_format);
+    r.est = load("estimate", options.est_path, options.est_format);
+    associateTrajectories(options, r);
+    r.ate = checkedAte(r, alignment);
     DriftOptions drift_options;
-    const DriftResult drift_se3 = computeKittiDrift(matched.pairs, drift_options);
-    std::optional<DriftResult> drift_se2;
+    r.drift_se3 = computeKittiDrift(r.matched.pairs, drift_options);
     if (options.se2_drift) {
       drift_options.planar = true;
-      drift_se2 = computeKittiDrift(matched.pairs, drift_options);
+      r.drift_se2 = computeKittiDrift(r.matched.pairs, drift_options);
     }
-
-    if (options.json) {
-      io::JsonWriter json(2);
-      json.beginObject();
-      json.key("ground_truth");
-      writeTrajectoryInfo(json, gt);
-      json.key("estimate");
-      writeTrajectoryInfo(json, est);
-      json.key("association").beginObject().field("method", association_name);
-      if (!by_index && association.method == AssociationMethod::Nearest) json.field("max_dt_s", options.max_dt_s);
-      if (!by_index && association.method == AssociationMethod::Interpolate) json.field("max_gap_s", options.max_gap_s);
-      json.field("matched", matched.pairs.size()).field("dropped", matched.dropped).endObject();
-      json.key("ate");
-      writeAteJson(json, ate);
-      json.key("kitti_drift");
-      writeDriftJson(json, drift_se3);
-      if (drift_se2) {
-        json.key("kitti_drift_se2");
-        writeDriftJson(json, *drift_se2);
-      }
-      json.endObject();
-      out << json.str() << '\n';
-      return 0;
-    }
-
-    out << "ground truth: " << gt.path << " (" << gt.format << ", " << gt.poses.size() << " poses)\n";
-    out << "estimate:     " << est.path << " (" << est.format << ", " << est.poses.size() << " poses)\n";
-    out << "matched:      " << matched.pairs.size() << " pairs, " << matched.dropped << " estimate poses dropped (";
-    if (by_index)
-      out << "paired by index: KITTI poses carry no stamps";
-    else if (association.method == AssociationMethod::Nearest)
-      out << "nearest stamp within " << fixed(options.max_dt_s, 6) << " s";
+    if (options.json)
+      writeJsonReport(options, r, out);
     else
-      out << "ground truth interpolated, gaps up to " << fixed(options.max_gap_s, 6) << " s";
-    out << ")\n";
-    out << ateLine(ate) << '\n';
-    out << "KITTI drift SE(3): " << drift_se3.summary() << '\n';
-    if (drift_se2) out << "KITTI drift SE(2): " << drift_se2->summary() << '\n';
+      writeTextReport(options, r, out);
     return 0;
   } catch (const std::runtime_error& e) {  // InputError and the readers' file errors
     err << "rslam eval: " << e.what() << '\n';
