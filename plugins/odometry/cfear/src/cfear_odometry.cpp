@@ -312,12 +312,7 @@ void CfearOdometry::finish(Emitter& out) {
     }
 }
 
-void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
-  const double dt_s = have_pose_ ? nsToSeconds(scan.stamp_ns - last_stamp_ns_) : 0.0;
-  if (have_pose_ && dt_s < 0.0)
-    throw std::invalid_argument("odometry.cfear: scan stamps go backwards (" + std::to_string(dt_s) + " s)");
-
-  // 1. k-strongest (sensor frame) with capture-time offsets per point, then into the base frame.
+RadarCloud CfearOdometry::kStrongestInBase(const PolarScan& scan, double dt_s) const {
   RadarCloud raw = features::kStrongest(scan, kstrongest_, base_frame_id_);
   if (scan.azimuth_stamp_ns.empty() && scan.rows() > 0) {
     // No per-row stamps: each azimuth at its fraction of the revolution.
@@ -327,85 +322,137 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
     for (std::size_t i = 0; i < offset.size(); ++i) offset[i] = static_cast<float>(period * row[i] / scan.rows());
   }
   for (auto& p : raw.xyz_m) p = (T_base_radar_ * p.cast<double>()).cast<float>();
+  return raw;
+}
+
+PlanarTwist CfearOdometry::predictedTwist(StampNs stamp_ns, double dt_s) const {
+  PlanarTwist predicted = twist_;
+  if (imu_seen_ && dt_s > 0.0) {
+    if (const std::optional<double> yaw_rad = gyroYawBetween(last_stamp_ns_, stamp_ns)) {
+      predicted.yaw_rate_radps = *yaw_rad / dt_s;
+      context_->count("scans_with_gyro");
+    } else {
+      context_->count("scans_without_gyro");
+    }
+  }
+  return predicted;
+}
+
+// Compensating with the previous scan's velocity and re-estimating the velocity from the result
+// is a feedback loop: a registration of a scan distorted by a velocity error δ lands about δ·T/2
+// off (the mean distortion), which makes the next velocity error −δ/2 − ... : the error recursion
+// has a root at −1 (marginally stable; measured: the yaw rate oscillates and grows through a
+// 12°/s turn). A second pass — re-compensate with the velocity this scan's own registration
+// implies, register again from there — turns the recursion into e_k = e_{k−1}/3.
+CfearOdometry::ScanRegistration CfearOdometry::registerScan(StampNs stamp_ns, double dt_s, const RadarCloud& raw,
+                                                            Frame& frame) {
+  ScanRegistration s;
+  Eigen::Isometry3d guess = T_world_last_ * integrateTwist(predictedTwist(stamp_ns, dt_s), dt_s);
+  // The prediction as a prior inside every pass (not the pass's guess): the second pass starts
+  // from the first's result but is still pulled towards what the motion model expects.
+  MotionPrior prior;
+  prior.T_common_source = guess;
+  if (prior_position_sigma_m_ > 0.0)
+    prior.sqrt_information(0, 0) = prior.sqrt_information(1, 1) = registration_sigma_m_ / prior_position_sigma_m_;
+  if (prior_yaw_sigma_rad_ > 0.0) prior.sqrt_information(5, 5) = registration_sigma_m_ / prior_yaw_sigma_rad_;
+  // Without a velocity yet the prediction is "no motion", which is no knowledge at all.
+  const bool use_prior = have_twist_ && (prior_position_sigma_m_ > 0.0 || prior_yaw_sigma_rad_ > 0.0);
+  std::vector<std::shared_ptr<const TargetSet>> targets;
+  bool window_pending = false;
+  for (const auto& kf : window_) {
+    targets.push_back(kf.target);
+    window_pending = window_pending || kf.raw_base;
+  }
+  for (int pass = 0; pass < compensation_passes_; ++pass) {
+    if (pass > 0) {
+      // Against a keyframe that is itself still uncompensated, the uncompensated first pass is
+      // the consistent one (both smeared alike); compensating only the scan would bias it.
+      if (!motion_compensation_ || !(dt_s > 0.0) || window_pending) break;
+      const PlanarTwist implied = twistBetween(T_world_last_.inverse() * s.T_world_base, dt_s);
+      frame = buildFrame(raw, &implied);
+      guess = s.T_world_base;
+    }
+    RegistrationResult r =
+        registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
+    if (r.converged && !r.T_target_source.matrix().allFinite()) {
+      r.converged = false;  // never let a non-finite pose into the trajectory and the velocity
+      context_->count("nonfinite_registrations");
+    }
+    if (!r.converged) {
+      if (pass == 0) s.degraded = true;
+      break;  // a failed refinement keeps the previous pass
+    }
+    s.reg = r;
+    s.T_world_base = r.T_target_source;
+  }
+  if (s.degraded) {
+    s.T_world_base = guess;
+    context_->count("degraded_scans");
+  }
+  return s;
+}
+
+// Constant velocity: the twist of this scan's motion (held through degraded scans).
+void CfearOdometry::updateTwist(const Eigen::Isometry3d& T_world_base, double dt_s) {
+  const PlanarTwist w = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
+  if (std::isfinite(w.vx_mps) && std::isfinite(w.vy_mps) && std::isfinite(w.yaw_rate_radps)) {
+    twist_ = w;
+    have_twist_ = true;
+  } else {
+    context_->count("nonfinite_velocities");  // held: a NaN velocity would poison every later scan
+  }
+}
+
+void CfearOdometry::addKeyframe(const PolarScan& scan, const RadarCloud& raw, const Frame& frame,
+                                const ScanRegistration& s, Emitter& out) {
+  const bool first = !have_pose_;
+  auto kf = std::make_shared<Keyframe>();
+  kf->id = next_keyframe_id_++;
+  kf->stamp_ns = scan.stamp_ns;
+  kf->T_world_base = s.T_world_base;
+  kf->T_prev_this = first ? Eigen::Isometry3d::Identity() : T_world_last_keyframe_.inverse() * s.T_world_base;
+  kf->covariance_prev_this = first ? Mat6(Mat6::Identity() * 1e-9) : covarianceFrom(s.reg, false);
+  kf->distance_travelled_m = distance_travelled_m_;
+  kf->cloud = frame.cloud;
+  kf->surface_points = frame.surface_points;
+  WindowKeyframe w{kf->id, s.T_world_base, registration_->prepareTarget(frame.surface_points, s.T_world_base), nullptr,
+                   nullptr};
+  const bool wait = motion_compensation_ && !have_twist_;
+  if (wait) {
+    w.raw_base = std::make_shared<const RadarCloud>(raw);
+    w.pending = kf;
+  }
+  window_.push_back(std::move(w));
+  while (window_.size() > static_cast<std::size_t>(window_keyframes_)) {
+    if (window_.front().pending) {  // leaving the window uncompensated: emit as it is
+      out.emit(kKeyframeOut, makeMessage(window_.front().pending->stamp_ns,
+                                         std::shared_ptr<const Keyframe>(window_.front().pending)));
+    }
+    window_.pop_front();
+  }
+  T_world_last_keyframe_ = s.T_world_base;
+  context_->count("keyframes");
+  if (!wait) out.emit(kKeyframeOut, makeMessage(scan.stamp_ns, std::shared_ptr<const Keyframe>(kf)));
+}
+
+void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
+  const double dt_s = have_pose_ ? nsToSeconds(scan.stamp_ns - last_stamp_ns_) : 0.0;
+  if (have_pose_ && dt_s < 0.0)
+    throw std::invalid_argument("odometry.cfear: scan stamps go backwards (" + std::to_string(dt_s) + " s)");
+
+  // 1. k-strongest (sensor frame) with capture-time offsets per point, then into the base frame.
+  const RadarCloud raw = kStrongestInBase(scan, dt_s);
 
   // 2. Every point to the base pose at the scan stamp (velocity estimate), 2D surface points.
   const bool had_twist = have_twist_;
   Frame frame = buildFrame(raw, (motion_compensation_ && have_twist_) ? &twist_ : nullptr);
 
   // 3. Pose: the first scan defines the world; later ones register to the keyframe window.
-  // Compensating with the previous scan's velocity and re-estimating the velocity from the
-  // result is a feedback loop: a registration of a scan distorted by a velocity error δ lands
-  // about δ·T/2 off (the mean distortion), which makes the next velocity error −δ/2 − ... : the
-  // error recursion has a root at −1 (marginally stable; measured: the yaw rate oscillates and
-  // grows through a 12°/s turn). A second pass — re-compensate with the velocity this scan's own
-  // registration implies, register again from there — turns the recursion into e_k = e_{k−1}/3.
-  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
-  RegistrationResult reg;
-  bool degraded = false;
+  ScanRegistration s;
   if (have_pose_) {
-    // The prediction: constant velocity, with the gyro's yaw when the imu input is connected.
-    PlanarTwist predicted = twist_;
-    if (imu_seen_ && dt_s > 0.0) {
-      if (const std::optional<double> yaw_rad = gyroYawBetween(last_stamp_ns_, scan.stamp_ns)) {
-        predicted.yaw_rate_radps = *yaw_rad / dt_s;
-        context_->count("scans_with_gyro");
-      } else {
-        context_->count("scans_without_gyro");
-      }
-    }
-    Eigen::Isometry3d guess = T_world_last_ * integrateTwist(predicted, dt_s);
-    // The prediction as a prior inside every pass (not the pass's guess): the second pass starts
-    // from the first's result but is still pulled towards what the motion model expects.
-    MotionPrior prior;
-    prior.T_common_source = guess;
-    if (prior_position_sigma_m_ > 0.0)
-      prior.sqrt_information(0, 0) = prior.sqrt_information(1, 1) = registration_sigma_m_ / prior_position_sigma_m_;
-    if (prior_yaw_sigma_rad_ > 0.0) prior.sqrt_information(5, 5) = registration_sigma_m_ / prior_yaw_sigma_rad_;
-    // Without a velocity yet the prediction is "no motion", which is no knowledge at all.
-    const bool use_prior = have_twist_ && (prior_position_sigma_m_ > 0.0 || prior_yaw_sigma_rad_ > 0.0);
-    std::vector<std::shared_ptr<const TargetSet>> targets;
-    bool window_pending = false;
-    for (const auto& kf : window_) {
-      targets.push_back(kf.target);
-      window_pending = window_pending || kf.raw_base;
-    }
-    for (int pass = 0; pass < compensation_passes_; ++pass) {
-      if (pass > 0) {
-        // Against a keyframe that is itself still uncompensated, the uncompensated first pass is
-        // the consistent one (both smeared alike); compensating only the scan would bias it.
-        if (!motion_compensation_ || !(dt_s > 0.0) || window_pending) break;
-        const PlanarTwist implied = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
-        frame = buildFrame(raw, &implied);
-        guess = T_world_base;
-      }
-      RegistrationResult r =
-          registration_->alignToTargets(frame.surface_points, targets, guess, use_prior ? &prior : nullptr).result;
-      if (r.converged && !r.T_target_source.matrix().allFinite()) {
-        r.converged = false;  // never let a non-finite pose into the trajectory and the velocity
-        context_->count("nonfinite_registrations");
-      }
-      if (!r.converged) {
-        if (pass == 0) degraded = true;
-        break;  // a failed refinement keeps the previous pass
-      }
-      reg = r;
-      T_world_base = r.T_target_source;
-    }
-    if (degraded) {
-      T_world_base = guess;
-      context_->count("degraded_scans");
-    }
-    // Constant velocity: the twist of this scan's motion (held through degraded scans).
-    if (!degraded && dt_s > 0.0) {
-      const PlanarTwist w = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
-      if (std::isfinite(w.vx_mps) && std::isfinite(w.vy_mps) && std::isfinite(w.yaw_rate_radps)) {
-        twist_ = w;
-        have_twist_ = true;
-      } else {
-        context_->count("nonfinite_velocities");  // held: a NaN velocity would poison every later scan
-      }
-    }
-    distance_travelled_m_ += (T_world_last_.inverse() * T_world_base).translation().norm();
+    s = registerScan(scan.stamp_ns, dt_s, raw, frame);
+    if (!s.degraded && dt_s > 0.0) updateTwist(s.T_world_base, dt_s);
+    distance_travelled_m_ += (T_world_last_.inverse() * s.T_world_base).translation().norm();
   }
   context_->count("scans");
   if (motion_compensation_ && have_twist_ && !had_twist) {
@@ -415,54 +462,25 @@ void CfearOdometry::processScan(const PolarScan& scan, Emitter& out) {
 
   PoseEstimate pose;
   pose.stamp_ns = scan.stamp_ns;
-  pose.T_world_base = T_world_base;
-  pose.covariance = have_pose_ ? covarianceFrom(reg, degraded) : Mat6(Mat6::Identity() * 1e-9);
+  pose.T_world_base = s.T_world_base;
+  pose.covariance = have_pose_ ? covarianceFrom(s.reg, s.degraded) : Mat6(Mat6::Identity() * 1e-9);
   pose.velocity_base_mps = Eigen::Vector3d(twist_.vx_mps, twist_.vy_mps, 0.0);
-  pose.degraded = degraded;
+  pose.degraded = s.degraded;
   out.emit(kPoseOut, makeMessage(scan.stamp_ns, pose));
 
   // 4. Keyframe: the first scan, then whenever the policy says so (never from a degraded scan:
   // its pose is only a prediction and would poison the window).
-  const bool first = !have_pose_;
   const bool new_keyframe =
-      first || (!degraded && keyframe_policy_.isNewKeyframe(T_world_last_keyframe_, T_world_base));
+      !have_pose_ || (!s.degraded && keyframe_policy_.isNewKeyframe(T_world_last_keyframe_, s.T_world_base));
   // A keyframe is compensated with the final velocity (it serves many later scans); other scans
   // keep the cloud of their last registration pass, which saves one surface-point extraction.
   if (new_keyframe && motion_compensation_ && have_twist_) frame = buildFrame(raw, &twist_);
-  if (new_keyframe) {
-    auto kf = std::make_shared<Keyframe>();
-    kf->id = next_keyframe_id_++;
-    kf->stamp_ns = scan.stamp_ns;
-    kf->T_world_base = T_world_base;
-    kf->T_prev_this = first ? Eigen::Isometry3d::Identity() : T_world_last_keyframe_.inverse() * T_world_base;
-    kf->covariance_prev_this = first ? Mat6(Mat6::Identity() * 1e-9) : covarianceFrom(reg, false);
-    kf->distance_travelled_m = distance_travelled_m_;
-    kf->cloud = frame.cloud;
-    kf->surface_points = frame.surface_points;
-    WindowKeyframe w{kf->id, T_world_base, registration_->prepareTarget(frame.surface_points, T_world_base), nullptr,
-                     nullptr};
-    const bool wait = motion_compensation_ && !have_twist_;
-    if (wait) {
-      w.raw_base = std::make_shared<const RadarCloud>(raw);
-      w.pending = kf;
-    }
-    window_.push_back(std::move(w));
-    while (window_.size() > static_cast<std::size_t>(window_keyframes_)) {
-      if (window_.front().pending) {  // leaving the window uncompensated: emit as it is
-        out.emit(kKeyframeOut, makeMessage(window_.front().pending->stamp_ns,
-                                           std::shared_ptr<const Keyframe>(window_.front().pending)));
-      }
-      window_.pop_front();
-    }
-    T_world_last_keyframe_ = T_world_base;
-    context_->count("keyframes");
-    if (!wait) out.emit(kKeyframeOut, makeMessage(scan.stamp_ns, std::shared_ptr<const Keyframe>(kf)));
-  }
+  if (new_keyframe) addKeyframe(scan, raw, frame, s, out);
   out.emit(kInliersOut, makeMessage(scan.stamp_ns, frame.cloud));
 
   have_pose_ = true;
   last_stamp_ns_ = scan.stamp_ns;
-  T_world_last_ = T_world_base;
+  T_world_last_ = s.T_world_base;
 }
 
 }  // namespace rslam::cfear

@@ -81,7 +81,21 @@ class CfearOdometry : public Odometry {
     std::shared_ptr<Keyframe> pending;           // not emitted yet
   };
 
+  // A scan's registration against the keyframe window: the pose, and the result it came from.
+  struct ScanRegistration {
+    Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+    RegistrationResult reg;
+    bool degraded = false;  // no registration: the pose is the prediction
+  };
+
   void processScan(const PolarScan& scan, Emitter& out);
+  RadarCloud kStrongestInBase(const PolarScan& scan, double dt_s) const;
+  // The constant-velocity prediction, with the gyro's yaw when the imu input is connected.
+  PlanarTwist predictedTwist(StampNs stamp_ns, double dt_s) const;
+  ScanRegistration registerScan(StampNs stamp_ns, double dt_s, const RadarCloud& raw, Frame& frame);
+  void updateTwist(const Eigen::Isometry3d& T_world_base, double dt_s);
+  void addKeyframe(const PolarScan& scan, const RadarCloud& raw, const Frame& frame, const ScanRegistration& s,
+                   Emitter& out);
   Frame buildFrame(const RadarCloud& raw_base, const PlanarTwist* twist) const;
   void compensatePendingKeyframes(Emitter& out);
   Eigen::Matrix<double, 6, 6> covarianceFrom(const RegistrationResult& r, bool degraded) const;
