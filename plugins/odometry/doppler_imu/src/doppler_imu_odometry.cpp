@@ -23,127 +23,144 @@ Eigen::Quaterniond levellingOf(const Eigen::Matrix3d& R_world_base) {
 
 }  // namespace
 
+void DopplerImuOdometry::bindDetectionFilter(ParamBinding<DopplerImuOdometry>& b) {
+  b.add(
+       "doppler_sign", [](auto& o) -> auto& { return o.ego_options_.doppler_sign; }, "",
+       "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
+       "-1 for a sensor with the opposite convention.")
+      .range(-1, 1);
+  b.add(
+      "min_power_db", [](auto& o) -> auto& { return o.ego_options_.min_power_db; }, "dB",
+      "Points with a weaker return are ignored by the ego-velocity estimator.");
+  b.addAngle(
+       "max_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.max_azimuth_rad; },
+       "Points farther off boresight in azimuth are ignored.")
+      .range(0.0, 180.0);
+  b.addAngle(
+       "max_elevation_deg", [](auto& o) -> auto& { return o.ego_options_.max_elevation_rad; },
+       "Points farther off the horizontal plane are ignored.")
+      .range(0.0, 90.0);
+  b.addAngle(
+       "boresight_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.boresight_azimuth_rad; },
+       "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
+       "raw Sensrad Hugin).")
+      .range(-180.0, 180.0);
+  b.add(
+       "min_range_m", [](auto& o) -> auto& { return o.ego_options_.min_range_m; }, "m",
+       "Closer points are ignored (near-field clutter).")
+      .range(0.0, 1e4);
+  b.add(
+       "max_range_m", [](auto& o) -> auto& { return o.ego_options_.max_range_m; }, "m", "Farther points are ignored.")
+      .range(0.01, 1e5);
+}
+
+void DopplerImuOdometry::bindRansac(ParamBinding<DopplerImuOdometry>& b) {
+  b.add(
+       "ransac_inlier_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.inlier_threshold_mps; }, "m/s",
+       "A point is static (inlier) when its Doppler differs from the model by less than this.")
+      .range(1e-3, 100.0);
+  b.add(
+       "ransac_outlier_probability", [](auto& o) -> auto& { return o.ego_options_.outlier_probability; }, "",
+       "Prior outlier fraction; sets the minimum RANSAC iteration count.")
+      .range(0.0, 0.99);
+  b.add(
+       "ransac_success_probability", [](auto& o) -> auto& { return o.ego_options_.success_probability; }, "",
+       "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
+      .range(0.5, 0.999999);
+  b.add(
+       "ransac_max_iterations", [](auto& o) -> auto& { return o.ego_options_.max_iterations; }, "",
+       "Cap on RANSAC hypotheses per scan (bounds run time).")
+      .range(1, 1e6);
+  b.add(
+       "ransac_min_inliers", [](auto& o) -> auto& { return o.ego_options_.min_inliers; }, "",
+       "Fewer inliers than this mark the scan degraded (no consensus).")
+      .range(3, 1e9);
+  b.add(
+       "ransac_min_inlier_fraction", [](auto& o) -> auto& { return o.ego_options_.min_inlier_fraction; }, "",
+       "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
+      .range(0.0, 1.0);
+  b.add(
+      "motion_prior", [](auto& o) -> auto& { return o.motion_prior_; }, "",
+      "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
+      "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
+      "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
+  b.add(
+       "motion_prior_gate_mps", [](auto& o) -> auto& { return o.motion_prior_gate_mps_; }, "m/s",
+       "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
+      .range(1e-3, 100.0);
+  b.add(
+       "motion_prior_max_accel_mps2", [](auto& o) -> auto& { return o.motion_prior_max_accel_mps2_; }, "m/s^2",
+       "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
+      .range(0.0, 1000.0);
+  b.add(
+       "zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; },
+       "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
+      .range(0.0, 100.0);
+  b.add(
+       "min_velocity_sigma_mps", [](auto& o) -> auto& { return o.ego_options_.min_sigma_mps; }, "m/s",
+       "Floor of the Doppler residual standard deviation used for the velocity covariance.")
+      .range(1e-6, 100.0);
+}
+
+void DopplerImuOdometry::bindOrientation(ParamBinding<DopplerImuOdometry>& b) {
+  b.addChoice(
+      "orientation_source", [](auto& o) -> auto& { return o.orientation_options_.source; },
+      std::vector<std::pair<std::string, OrientationSource>>{
+          {"auto", OrientationSource::Auto}, {"ahrs", OrientationSource::Ahrs}, {"gyro", OrientationSource::Gyro}},
+      "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
+      "ahrs or gyro force one.");
+  b.add(
+       "max_imu_gap_s", [](auto& o) -> auto& { return o.orientation_options_.max_gap_s; }, "s",
+       "IMU samples further apart than this around a scan count as missing: the orientation is held.")
+      .range(1e-4, 100.0);
+  b.add(
+       "levelling_samples", [](auto& o) -> auto& { return o.orientation_options_.levelling_samples; }, "",
+       "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
+      .range(1, 1e9);
+  b.add(
+      "zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "",
+      "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
+  b.add(
+      "compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "",
+      "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
+      "ego-velocity.");
+}
+
+void DopplerImuOdometry::bindKeyframesAndOutput(ParamBinding<DopplerImuOdometry>& b) {
+  bindKeyframeParams(
+      b, [](auto& o) -> auto& { return o.keyframe_policy_; });
+  b.addAngle(
+       "rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
+       "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
+      .range(0.0, 100.0);
+  b.add(
+       "degraded_velocity_sigma_mps", [](auto& o) -> auto& { return o.degraded_velocity_sigma_mps_; }, "m/s",
+       "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
+      .range(1e-3, 1e3);
+  b.add(
+      "base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
+      "frame_id of the emitted inlier clouds (base frame).");
+  b.add(
+      "surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "",
+      "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
+  surface::bindSurfaceParams(
+      b, [](auto& o) -> auto& { return o.surface_options_; });
+  b.add(
+      "surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB",
+      "Power that gets zero weight in the surface points.");
+}
+
 // Every parameter but the two extrinsics (parsed lists) is bound once to the member it sets: the
 // default is the member's initial value (the option structs' defaults), and configure() reads
 // them all through the same binding (rslam/param_binding.hpp).
 const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
   static const ParamBinding<DopplerImuOdometry> bound = [] {
     ParamBinding<DopplerImuOdometry> b;
-    b.add(
-         "doppler_sign", [](auto& o) -> auto& { return o.ego_options_.doppler_sign; }, "",
-         "+1 when the cloud's doppler_mps is positive for points moving away (the SDK convention), "
-         "-1 for a sensor with the opposite convention.")
-        .range(-1, 1);
-    b.add(
-        "min_power_db", [](auto& o) -> auto& { return o.ego_options_.min_power_db; }, "dB",
-        "Points with a weaker return are ignored by the ego-velocity estimator.");
-    b.addAngle(
-         "max_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.max_azimuth_rad; },
-         "Points farther off boresight in azimuth are ignored.")
-        .range(0.0, 180.0);
-    b.addAngle(
-         "max_elevation_deg", [](auto& o) -> auto& { return o.ego_options_.max_elevation_rad; },
-         "Points farther off the horizontal plane are ignored.")
-        .range(0.0, 90.0);
-    b.addAngle(
-         "boresight_azimuth_deg", [](auto& o) -> auto& { return o.ego_options_.boresight_azimuth_rad; },
-         "Azimuth of the sensor's boresight in the cloud frame (90 for a y-forward frame such as the "
-         "raw Sensrad Hugin).")
-        .range(-180.0, 180.0);
-    b.add(
-         "min_range_m", [](auto& o) -> auto& { return o.ego_options_.min_range_m; }, "m",
-         "Closer points are ignored (near-field clutter).")
-        .range(0.0, 1e4);
-    b.add(
-         "max_range_m", [](auto& o) -> auto& { return o.ego_options_.max_range_m; }, "m", "Farther points are ignored.")
-        .range(0.01, 1e5);
-    b.add(
-         "ransac_inlier_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.inlier_threshold_mps; }, "m/s",
-         "A point is static (inlier) when its Doppler differs from the model by less than this.")
-        .range(1e-3, 100.0);
-    b.add(
-         "ransac_outlier_probability", [](auto& o) -> auto& { return o.ego_options_.outlier_probability; }, "",
-         "Prior outlier fraction; sets the minimum RANSAC iteration count.")
-        .range(0.0, 0.99);
-    b.add(
-         "ransac_success_probability", [](auto& o) -> auto& { return o.ego_options_.success_probability; }, "",
-         "Probability of drawing at least one outlier-free sample; sets the adaptive iteration count.")
-        .range(0.5, 0.999999);
-    b.add(
-         "ransac_max_iterations", [](auto& o) -> auto& { return o.ego_options_.max_iterations; }, "",
-         "Cap on RANSAC hypotheses per scan (bounds run time).")
-        .range(1, 1e6);
-    b.add(
-         "ransac_min_inliers", [](auto& o) -> auto& { return o.ego_options_.min_inliers; }, "",
-         "Fewer inliers than this mark the scan degraded (no consensus).")
-        .range(3, 1e9);
-    b.add(
-         "ransac_min_inlier_fraction", [](auto& o) -> auto& { return o.ego_options_.min_inlier_fraction; }, "",
-         "A consensus must also hold this fraction of the filtered points, else the scan is degraded.")
-        .range(0.0, 1.0);
-    b.add(
-        "motion_prior", [](auto& o) -> auto& { return o.motion_prior_; }, "",
-        "Prefer, when RANSAC's winner is outside the gate, the consensus around the last good velocity "
-        "(if it holds enough inliers): a close object moving slowly relative to the radar (a person "
-        "walking just ahead) can outvote the static world and imply an impossible velocity jump.");
-    b.add(
-         "motion_prior_gate_mps", [](auto& o) -> auto& { return o.motion_prior_gate_mps_; }, "m/s",
-         "Gate of the motion prior around the last good velocity, plus motion_prior_max_accel_mps2 x time since it.")
-        .range(1e-3, 100.0);
-    b.add(
-         "motion_prior_max_accel_mps2", [](auto& o) -> auto& { return o.motion_prior_max_accel_mps2_; }, "m/s^2",
-         "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
-        .range(0.0, 1000.0);
-    b.add(
-         "zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; },
-         "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
-        .range(0.0, 100.0);
-    b.add(
-         "min_velocity_sigma_mps", [](auto& o) -> auto& { return o.ego_options_.min_sigma_mps; }, "m/s",
-         "Floor of the Doppler residual standard deviation used for the velocity covariance.")
-        .range(1e-6, 100.0);
-    b.addChoice(
-        "orientation_source", [](auto& o) -> auto& { return o.orientation_options_.source; },
-        std::vector<std::pair<std::string, OrientationSource>>{
-            {"auto", OrientationSource::Auto}, {"ahrs", OrientationSource::Ahrs}, {"gyro", OrientationSource::Gyro}},
-        "auto: the IMU's AHRS orientation if its first sample has one, else gyro integration; "
-        "ahrs or gyro force one.");
-    b.add(
-         "max_imu_gap_s", [](auto& o) -> auto& { return o.orientation_options_.max_gap_s; }, "s",
-         "IMU samples further apart than this around a scan count as missing: the orientation is held.")
-        .range(1e-4, 100.0);
-    b.add(
-         "levelling_samples", [](auto& o) -> auto& { return o.orientation_options_.levelling_samples; }, "",
-         "Gyro mode: accelerometer samples averaged at the start for the initial roll and pitch.")
-        .range(1, 1e9);
-    b.add(
-        "zero_initial_yaw", [](auto& o) -> auto& { return o.orientation_options_.zero_initial_yaw; }, "",
-        "Rotate the world frame about z so that the trajectory starts with zero yaw (AHRS yaw is arbitrary).");
-    b.add(
-        "compensate_lever_arm", [](auto& o) -> auto& { return o.compensate_lever_arm_; }, "",
-        "Subtract the rotation-induced radar velocity (gyro × lever arm of T_base_radar) from the "
-        "ego-velocity.");
-    bindKeyframeParams(
-        b, [](auto& o) -> auto& { return o.keyframe_policy_; });
-    b.addAngle(
-         "rotation_sigma_deg_per_sqrt_s", [](auto& o) -> auto& { return o.rotation_sigma_rad_per_sqrt_s_; },
-         "Orientation random walk used for the rotation part of the pose and keyframe covariances.", "deg/sqrt(s)")
-        .range(0.0, 100.0);
-    b.add(
-         "degraded_velocity_sigma_mps", [](auto& o) -> auto& { return o.degraded_velocity_sigma_mps_; }, "m/s",
-         "Velocity standard deviation assumed on a degraded scan (velocity held from the previous scan).")
-        .range(1e-3, 1e3);
-    b.add(
-        "base_frame_id", [](auto& o) -> auto& { return o.base_frame_id_; }, "",
-        "frame_id of the emitted inlier clouds (base frame).");
-    b.add(
-        "surface_points", [](auto& o) -> auto& { return o.surface_points_enabled_; }, "",
-        "Attach CFEAR oriented surface points of the inlier cloud to each keyframe (normals towards the radar).");
-    surface::bindSurfaceParams(
-        b, [](auto& o) -> auto& { return o.surface_options_; });
-    b.add(
-        "surface_intensity_min", [](auto& o) -> auto& { return o.surface_options_.intensity_min; }, "dB",
-        "Power that gets zero weight in the surface points.");
+    // The schema lists the parameters in this order (docs/config-reference.md).
+    bindDetectionFilter(b);
+    bindRansac(b);
+    bindOrientation(b);
+    bindKeyframesAndOutput(b);
     return b;
   }();
   return bound;
@@ -246,15 +263,10 @@ void DopplerImuOdometry::processReadyScans(StampNs now_ns, bool flush, Emitter& 
   if (!flush) orientation_.pruneBefore(pending_.empty() ? now_ns : std::min(now_ns, pending_.front().stamp_ns));
 }
 
-void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
-  const StampNs t_ns = scan.stamp_ns;
+bool DopplerImuOdometry::updateOrientation(StampNs t_ns, Eigen::Vector3d& gyro_base_radps) {
   Context& ctx = *context_;
-  ctx.count("scans");
-
-  // Orientation at the scan: interpolated from the IMU, or held from the previous scan.
   const OrientationQuery q = orientation_.query(t_ns);
   bool rate_known = false;
-  Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();
   if (q.status == OrientationStatus::Ok && q.q_world_base.coeffs().allFinite()) {
     q_world_base_ = q.q_world_base;
     gyro_base_radps = q.gyro_base_radps;
@@ -283,7 +295,12 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
     }
   }
   if (q.status == OrientationStatus::Ok) in_imu_gap_ = false;
+  return rate_known;
+}
 
+EgoVelocityResult DopplerImuOdometry::egoVelocityOf(const PendingScan& scan) {
+  Context& ctx = *context_;
+  const StampNs t_ns = scan.stamp_ns;
   const std::uint64_t seed = mixSeed(ctx.seed() + scan_index_);
   ++scan_index_;
   // Motion prior: the last good velocity in the radar frame (what RANSAC estimates), the gate
@@ -303,18 +320,24 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
     ctx.log(LogLevel::Warn, std::string("scan skipped: ") + e.what());
     ego = EgoVelocityResult{};
   }
+  return ego;
+}
 
+DopplerImuOdometry::BaseVelocity DopplerImuOdometry::baseVelocityOf(const EgoVelocityResult& ego, StampNs t_ns,
+                                                                    bool rate_known,
+                                                                    const Eigen::Vector3d& gyro_base_radps) {
+  Context& ctx = *context_;
   const Eigen::Matrix3d R_base_radar = T_base_radar_.linear();
-  bool degraded = !ego.ok();
-  Eigen::Vector3d velocity_base_mps = velocity_base_mps_;
-  Eigen::Matrix3d velocity_cov_base =
-      Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
-  if (!degraded) {
+  BaseVelocity v;
+  v.degraded = !ego.ok();
+  v.velocity_mps = velocity_base_mps_;
+  v.covariance = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
+  if (!v.degraded) {
     // v_radar = v_base + ω × t_base_radar (all in base), so the base velocity subtracts the
     // rotation-induced part seen by an off-centre radar.
-    velocity_base_mps = R_base_radar * ego.velocity_mps;
-    if (compensate_lever_arm_ && rate_known) velocity_base_mps -= gyro_base_radps.cross(T_base_radar_.translation());
-    velocity_cov_base = R_base_radar * ego.covariance * R_base_radar.transpose();
+    v.velocity_mps = R_base_radar * ego.velocity_mps;
+    if (compensate_lever_arm_ && rate_known) v.velocity_mps -= gyro_base_radps.cross(T_base_radar_.translation());
+    v.covariance = R_base_radar * ego.covariance * R_base_radar.transpose();
     if (ego.status == EgoVelocityStatus::ZeroVelocity) ctx.count("zero_velocity_scans");
     if (ego.prior_overrode_consensus) ctx.count("motion_prior_overrides");
     if (ego.velocity_mps.allFinite()) {
@@ -323,22 +346,24 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
       good_velocity_radar_mps_ = ego.velocity_mps;
     }
   }
-  if (!velocity_base_mps.allFinite() || !velocity_cov_base.allFinite()) {
-    degraded = true;
-    velocity_base_mps = velocity_base_mps_.allFinite() ? velocity_base_mps_ : Eigen::Vector3d::Zero();
-    velocity_cov_base = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
+  if (!v.velocity_mps.allFinite() || !v.covariance.allFinite()) {
+    v.degraded = true;
+    v.velocity_mps = velocity_base_mps_.allFinite() ? velocity_base_mps_ : Eigen::Vector3d::Zero();
+    v.covariance = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
   }
-  if (degraded) ctx.count("degraded_scans");
+  if (v.degraded) ctx.count("degraded_scans");
+  return v;
+}
 
-  const Eigen::Matrix3d R_world_base = q_world_base_.toRotationMatrix();
-  const Eigen::Vector3d velocity_world_mps = R_world_base * velocity_base_mps;
+void DopplerImuOdometry::integrate(StampNs t_ns, const Eigen::Matrix3d& R_world_base, const BaseVelocity& v,
+                                   const Eigen::Vector3d& velocity_world_mps) {
   if (have_pose_) {
     // Out-of-order or duplicate stamps integrate nothing rather than moving backwards.
     const double dt_s = std::max(0.0, nsToSeconds(t_ns - last_stamp_ns_));
     const Eigen::Vector3d step_m = 0.5 * (velocity_world_mps_ + velocity_world_mps) * dt_s;
     position_world_m_ += step_m;
     distance_travelled_m_ += step_m.norm();
-    const Eigen::Matrix3d cov_world = R_world_base * velocity_cov_base * R_world_base.transpose();
+    const Eigen::Matrix3d cov_world = R_world_base * v.covariance * R_world_base.transpose();
     position_covariance_world_ += dt_s * dt_s * cov_world;
     const double rotation_var = rotation_sigma_rad_per_sqrt_s_ * rotation_sigma_rad_per_sqrt_s_ * dt_s;
     rotation_variance_rad2_ += rotation_var;
@@ -348,8 +373,48 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
   }
   have_pose_ = true;
   last_stamp_ns_ = t_ns;
-  velocity_base_mps_ = velocity_base_mps;
+  velocity_base_mps_ = v.velocity_mps;
   velocity_world_mps_ = velocity_world_mps;
+}
+
+void DopplerImuOdometry::addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_world_base,
+                                     const Eigen::Matrix3d& R_world_base, const std::shared_ptr<RadarCloud>& inliers,
+                                     Emitter& out) {
+  Keyframe kf;
+  kf.id = next_keyframe_id_++;
+  kf.stamp_ns = t_ns;
+  kf.T_world_base = T_world_base;
+  if (have_keyframe_) {
+    kf.T_prev_this = T_world_keyframe_.inverse() * T_world_base;
+    // A small floor keeps the covariance invertible when the segment is very short.
+    kf.covariance_prev_this = covariance_since_keyframe_ + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
+  }
+  kf.distance_travelled_m = distance_travelled_m_;
+  kf.levelling = levellingOf(R_world_base);
+  kf.cloud = inliers;
+  if (surface_points_enabled_)
+    kf.surface_points = surface::computeSurfacePoints3d(*inliers, T_base_radar_.translation(), surface_options_);
+  out.emit(kKeyframeOut, makeMessage(t_ns, std::move(kf)));
+  context_->count("keyframes");
+  have_keyframe_ = true;
+  T_world_keyframe_ = T_world_base;
+  covariance_since_keyframe_.setZero();
+}
+
+void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
+  const StampNs t_ns = scan.stamp_ns;
+  context_->count("scans");
+
+  // Orientation at the scan: interpolated from the IMU, or held from the previous scan.
+  Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();
+  const bool rate_known = updateOrientation(t_ns, gyro_base_radps);
+
+  const EgoVelocityResult ego = egoVelocityOf(scan);
+  const BaseVelocity v = baseVelocityOf(ego, t_ns, rate_known, gyro_base_radps);
+
+  const Eigen::Matrix3d R_world_base = q_world_base_.toRotationMatrix();
+  const Eigen::Vector3d velocity_world_mps = R_world_base * v.velocity_mps;
+  integrate(t_ns, R_world_base, v, velocity_world_mps);
 
   PoseEstimate pose;
   pose.stamp_ns = t_ns;
@@ -358,35 +423,16 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
   pose.covariance.setZero();
   pose.covariance.topLeftCorner<3, 3>() = R_world_base.transpose() * position_covariance_world_ * R_world_base;
   pose.covariance.bottomRightCorner<3, 3>() = rotation_variance_rad2_ * Eigen::Matrix3d::Identity();
-  pose.velocity_base_mps = velocity_base_mps;
-  pose.degraded = degraded;
+  pose.velocity_base_mps = v.velocity_mps;
+  pose.degraded = v.degraded;
   out.emit(kPoseOut, makeMessage(t_ns, pose));
 
-  if (degraded) return;  // no trustworthy inlier set: no inlier cloud, no keyframe from this scan
+  if (v.degraded) return;  // no trustworthy inlier set: no inlier cloud, no keyframe from this scan
   auto inliers = inlierCloudInBase(*scan.cloud, ego);
   out.emit(kInliersOut, makeMessage<RadarCloud>(t_ns, std::shared_ptr<const RadarCloud>(inliers)));
   // A keyframe due on a degraded scan is taken on the next good one.
-  if (!have_keyframe_ || keyframe_policy_.isNewKeyframe(T_world_keyframe_, pose.T_world_base)) {
-    Keyframe kf;
-    kf.id = next_keyframe_id_++;
-    kf.stamp_ns = t_ns;
-    kf.T_world_base = pose.T_world_base;
-    if (have_keyframe_) {
-      kf.T_prev_this = T_world_keyframe_.inverse() * pose.T_world_base;
-      // A small floor keeps the covariance invertible when the segment is very short.
-      kf.covariance_prev_this = covariance_since_keyframe_ + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
-    }
-    kf.distance_travelled_m = distance_travelled_m_;
-    kf.levelling = levellingOf(R_world_base);
-    kf.cloud = inliers;
-    if (surface_points_enabled_)
-      kf.surface_points = surface::computeSurfacePoints3d(*inliers, T_base_radar_.translation(), surface_options_);
-    out.emit(kKeyframeOut, makeMessage(t_ns, std::move(kf)));
-    ctx.count("keyframes");
-    have_keyframe_ = true;
-    T_world_keyframe_ = pose.T_world_base;
-    covariance_since_keyframe_.setZero();
-  }
+  if (!have_keyframe_ || keyframe_policy_.isNewKeyframe(T_world_keyframe_, pose.T_world_base))
+    addKeyframe(t_ns, pose.T_world_base, R_world_base, inliers, out);
 }
 
 std::shared_ptr<RadarCloud> DopplerImuOdometry::inlierCloudInBase(const RadarCloud& cloud,

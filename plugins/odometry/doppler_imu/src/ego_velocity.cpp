@@ -172,6 +172,125 @@ std::vector<std::uint32_t> toCloudIndices(const Rays& rays, const std::vector<st
   return out;
 }
 
+// Standing still: most points (the static world) show no radial velocity. Checked before
+// RANSAC because a zero-velocity model makes every hypothesis fit the noise equally well.
+bool standingStill(const Rays& rays, const EgoVelocityOptions& o, std::vector<float>& abs_vr,
+                   std::vector<std::uint32_t>& all, EgoVelocityResult& result) {
+  const std::size_t n = rays.size();
+  abs_vr.resize(n);
+  for (std::size_t i = 0; i < n; ++i) abs_vr[i] = std::abs(rays.vr_mps[i]);
+  auto mid = abs_vr.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(abs_vr.begin(), mid, abs_vr.end());
+  if (!(static_cast<double>(*mid) < o.zero_velocity_threshold_mps)) return false;
+  all.resize(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::uint32_t>(i);
+  result.status = EgoVelocityStatus::ZeroVelocity;
+  result.velocity_mps.setZero();
+  result.inliers = toCloudIndices(rays, all);
+  Fit zero = leastSquares(rays, all);
+  zero.velocity_mps.setZero();
+  if (zero.valid)
+    fillCovariance(rays, all, zero, o, result);
+  else
+    result.sigma_mps = o.min_sigma_mps;
+  return true;
+}
+
+struct Consensus {
+  std::size_t count = 0;
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  int iterations = 0;
+};
+
+// Adaptive RANSAC over minimal samples of three rays, at least the iterations the prior outlier
+// fraction asks for.
+Consensus ransac(const Rays& rays, const EgoVelocityOptions& o, std::uint64_t seed) {
+  const std::size_t n = rays.size();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  const float threshold = static_cast<float>(o.inlier_threshold_mps);
+  const int min_iterations =
+      ransacIterations(1.0 - o.outlier_probability, o.success_probability, kSampleSize, o.max_iterations);
+  int required = o.max_iterations;
+  Consensus best;
+  int k = 0;
+  while (k < required) {
+    ++k;
+    const std::size_t a = pick(rng);
+    std::size_t b = pick(rng);
+    while (b == a) b = pick(rng);
+    std::size_t c = pick(rng);
+    while (c == a || c == b) c = pick(rng);
+    Eigen::Matrix3d D;
+    D.row(0) = rays.direction(a).transpose();
+    D.row(1) = rays.direction(b).transpose();
+    D.row(2) = rays.direction(c).transpose();
+    // Nearly coplanar directions leave one velocity component to the noise: skip the sample (it
+    // still counts as an iteration so that a degenerate scan terminates).
+    if (std::abs(D.determinant()) < 1e-3) continue;
+    const Eigen::Vector3d b_vec(rays.vr_mps[a], rays.vr_mps[b], rays.vr_mps[c]);
+    const Eigen::Vector3d v = (-D).inverse() * b_vec;
+    if (!v.allFinite()) continue;
+    const std::size_t count = countInliers(rays, v, threshold);
+    if (count > best.count) {
+      best.count = count;
+      best.velocity_mps = v;
+      const double fraction = static_cast<double>(count) / static_cast<double>(n);
+      required =
+          std::max(min_iterations, ransacIterations(fraction, o.success_probability, kSampleSize, o.max_iterations));
+    }
+  }
+  best.iterations = k;
+  return best;
+}
+
+bool enoughInliers(const EgoVelocityOptions& o, std::size_t n, std::size_t count) {
+  return count >= static_cast<std::size_t>(o.min_inliers) &&
+         static_cast<double>(count) >= o.min_inlier_fraction * static_cast<double>(n);
+}
+
+// Refit on the consensus set, then re-select the inliers under the refined model once: the
+// minimal-sample model is noisy, so points near the threshold move in or out.
+Fit refine(const Rays& rays, const EgoVelocityOptions& o, const Eigen::Vector3d& v0, std::vector<std::uint32_t>& ids,
+           std::vector<std::uint32_t>& scratch) {
+  const std::size_t n = rays.size();
+  collectInliers(rays, v0, o.inlier_threshold_mps, ids);
+  Fit fit = leastSquares(rays, ids);
+  if (fit.valid) {
+    collectInliers(rays, fit.velocity_mps, o.inlier_threshold_mps, scratch);
+    if (scratch != ids && enoughInliers(o, n, scratch.size())) {
+      Fit refit = leastSquares(rays, scratch);
+      if (refit.valid) {
+        ids.swap(scratch);
+        fit = refit;
+      }
+    }
+  }
+  if (!enoughInliers(o, n, ids.size())) fit.valid = false;
+  return fit;
+}
+
+bool inGate(const Fit& f, const VelocityPrior& prior) {
+  return f.valid && (f.velocity_mps - prior.velocity_mps).norm() <= prior.gate_mps;
+}
+
+// When the consensus contradicts the motion prior (or there is none): the static world seen
+// from the predicted velocity, refined like a RANSAC winner, if it is an acceptable consensus
+// that stays inside the gate.
+void preferPrior(const Rays& rays, const EgoVelocityOptions& o, const VelocityPrior& prior, Fit& fit,
+                 std::vector<std::uint32_t>& ray_ids, std::vector<std::uint32_t>& prior_ids,
+                 std::vector<std::uint32_t>& scratch, EgoVelocityResult& result) {
+  if (inGate(fit, prior)) return;
+  Fit prior_fit = refine(rays, o, prior.velocity_mps, prior_ids, scratch);
+  if (inGate(prior_fit, prior)) {
+    fit = prior_fit;
+    ray_ids.swap(prior_ids);
+    result.prior_overrode_consensus = true;
+  } else {
+    result.prior_gate_empty = true;
+  }
+}
+
 }  // namespace
 
 void validate(const EgoVelocityOptions& o) {
@@ -235,112 +354,14 @@ EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::u
     return result;
   }
 
-  // Standing still: most points (the static world) show no radial velocity. Checked before
-  // RANSAC because a zero-velocity model makes every hypothesis fit the noise equally well.
-  {
-    std::vector<float>& abs_vr = w.abs_vr;
-    abs_vr.resize(n);
-    for (std::size_t i = 0; i < n; ++i) abs_vr[i] = std::abs(rays.vr_mps[i]);
-    auto mid = abs_vr.begin() + static_cast<std::ptrdiff_t>(n / 2);
-    std::nth_element(abs_vr.begin(), mid, abs_vr.end());
-    if (static_cast<double>(*mid) < o.zero_velocity_threshold_mps) {
-      std::vector<std::uint32_t>& all = w.ray_ids;
-      all.resize(n);
-      for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::uint32_t>(i);
-      result.status = EgoVelocityStatus::ZeroVelocity;
-      result.velocity_mps.setZero();
-      result.inliers = toCloudIndices(rays, all);
-      Fit zero = leastSquares(rays, all);
-      zero.velocity_mps.setZero();
-      if (zero.valid)
-        fillCovariance(rays, all, zero, o, result);
-      else
-        result.sigma_mps = o.min_sigma_mps;
-      return result;
-    }
-  }
+  if (standingStill(rays, o, w.abs_vr, w.ray_ids, result)) return result;
 
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
-  const float threshold = static_cast<float>(o.inlier_threshold_mps);
-  const int min_iterations =
-      ransacIterations(1.0 - o.outlier_probability, o.success_probability, kSampleSize, o.max_iterations);
-  int required = o.max_iterations;
-  std::size_t best_count = 0;
-  Eigen::Vector3d best_velocity = Eigen::Vector3d::Zero();
-  int k = 0;
-  while (k < required) {
-    ++k;
-    const std::size_t a = pick(rng);
-    std::size_t b = pick(rng);
-    while (b == a) b = pick(rng);
-    std::size_t c = pick(rng);
-    while (c == a || c == b) c = pick(rng);
-    Eigen::Matrix3d D;
-    D.row(0) = rays.direction(a).transpose();
-    D.row(1) = rays.direction(b).transpose();
-    D.row(2) = rays.direction(c).transpose();
-    // Nearly coplanar directions leave one velocity component to the noise: skip the sample (it
-    // still counts as an iteration so that a degenerate scan terminates).
-    if (std::abs(D.determinant()) < 1e-3) continue;
-    const Eigen::Vector3d b_vec(rays.vr_mps[a], rays.vr_mps[b], rays.vr_mps[c]);
-    const Eigen::Vector3d v = (-D).inverse() * b_vec;
-    if (!v.allFinite()) continue;
-    const std::size_t count = countInliers(rays, v, threshold);
-    if (count > best_count) {
-      best_count = count;
-      best_velocity = v;
-      const double fraction = static_cast<double>(count) / static_cast<double>(n);
-      required =
-          std::max(min_iterations, ransacIterations(fraction, o.success_probability, kSampleSize, o.max_iterations));
-    }
-  }
-  result.iterations = k;
-
-  const auto enough = [&](std::size_t count) {
-    return count >= static_cast<std::size_t>(o.min_inliers) &&
-           static_cast<double>(count) >= o.min_inlier_fraction * static_cast<double>(n);
-  };
-  // Refit on the consensus set, then re-select the inliers under the refined model once: the
-  // minimal-sample model is noisy, so points near the threshold move in or out.
-  const auto refine = [&](const Eigen::Vector3d& v0, std::vector<std::uint32_t>& ids,
-                          std::vector<std::uint32_t>& scratch) {
-    collectInliers(rays, v0, o.inlier_threshold_mps, ids);
-    Fit fit = leastSquares(rays, ids);
-    if (fit.valid) {
-      collectInliers(rays, fit.velocity_mps, o.inlier_threshold_mps, scratch);
-      if (scratch != ids && enough(scratch.size())) {
-        Fit refit = leastSquares(rays, scratch);
-        if (refit.valid) {
-          ids.swap(scratch);
-          fit = refit;
-        }
-      }
-    }
-    if (!enough(ids.size())) fit.valid = false;
-    return fit;
-  };
+  const Consensus best = ransac(rays, o, seed);
+  result.iterations = best.iterations;
   std::vector<std::uint32_t>& ray_ids = w.ray_ids;
   Fit fit;
-  if (enough(best_count)) fit = refine(best_velocity, ray_ids, w.refined);
-  if (prior) {
-    const auto in_gate = [&](const Fit& f) {
-      return f.valid && (f.velocity_mps - prior->velocity_mps).norm() <= prior->gate_mps;
-    };
-    if (!in_gate(fit)) {
-      // The consensus contradicts the motion prior (or there is none): the static world seen
-      // from the predicted velocity, refined like a RANSAC winner, if it is an acceptable
-      // consensus that stays inside the gate.
-      Fit prior_fit = refine(prior->velocity_mps, w.prior_ids, w.refined);
-      if (in_gate(prior_fit)) {
-        fit = prior_fit;
-        ray_ids.swap(w.prior_ids);
-        result.prior_overrode_consensus = true;
-      } else {
-        result.prior_gate_empty = true;
-      }
-    }
-  }
+  if (enoughInliers(o, n, best.count)) fit = refine(rays, o, best.velocity_mps, ray_ids, w.refined);
+  if (prior) preferPrior(rays, o, *prior, fit, ray_ids, w.prior_ids, w.refined, result);
   if (!fit.valid) {
     result.status = EgoVelocityStatus::NoConsensus;
     return result;

@@ -38,12 +38,31 @@ class DopplerImuOdometry : public Odometry {
     StampNs stamp_ns = 0;
     std::shared_ptr<const RadarCloud> cloud;
   };
+  // A scan's ego-velocity in the base frame; degraded when held from the previous scan.
+  struct BaseVelocity {
+    Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    bool degraded = false;
+  };
   void processReadyScans(StampNs now_ns, bool flush, Emitter& out);
   void processScan(const PendingScan& scan, Emitter& out);
+  // Returns whether the gyro rate at t is known (then in gyro_base_radps).
+  bool updateOrientation(StampNs t_ns, Eigen::Vector3d& gyro_base_radps);
+  EgoVelocityResult egoVelocityOf(const PendingScan& scan);
+  BaseVelocity baseVelocityOf(const EgoVelocityResult& ego, StampNs t_ns, bool rate_known,
+                              const Eigen::Vector3d& gyro_base_radps);
+  void integrate(StampNs t_ns, const Eigen::Matrix3d& R_world_base, const BaseVelocity& v,
+                 const Eigen::Vector3d& velocity_world_mps);
+  void addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_world_base, const Eigen::Matrix3d& R_world_base,
+                   const std::shared_ptr<RadarCloud>& inliers, Emitter& out);
   std::shared_ptr<RadarCloud> inlierCloudInBase(const RadarCloud& cloud, const EgoVelocityResult& ego) const;
 
   // The parameters bound to the members below (one declaration each; doppler_imu_odometry.cpp).
   static const ParamBinding<DopplerImuOdometry>& binding();
+  static void bindDetectionFilter(ParamBinding<DopplerImuOdometry>& b);
+  static void bindRansac(ParamBinding<DopplerImuOdometry>& b);
+  static void bindOrientation(ParamBinding<DopplerImuOdometry>& b);
+  static void bindKeyframesAndOutput(ParamBinding<DopplerImuOdometry>& b);
 
   Context* context_ = nullptr;
   // Configuration (from the schema; the initial values are the parameters' defaults).
