@@ -6,13 +6,8 @@ namespace rslam::sim {
 
 namespace {
 
-// One list of parameters, walked by two visitors: one writes the schema, one reads Params.
 template <typename V>
-void visitParams(SimConfig& c, V& v) {
-  WorldConfig& w = c.world;
-  v.num("duration_s", c.duration_s, "s",
-        "Stop the simulation after this time (0: drive the whole route); shortens runs without changing any model.",
-        0.0, 1e6);
+void visitWorldParams(WorldConfig& w, V& v) {
   v.num("route_length_scale", w.route_length_scale, "",
         "Scales all route lengths (loop perimeter, tunnel lengths); densities, widths and sensors are unchanged.", 0.05,
         10.0);
@@ -58,8 +53,10 @@ void visitParams(SimConfig& c, V& v) {
   v.num("tunnel_ring_spacing_m", w.tunnel_ring_spacing_m, "m", "Mesh resolution along the tunnels.", 0.1, 5.0);
   v.integer("moving_objects", w.moving_objects, "",
             "People (forest) or vehicles and people (mine) moving back and forth along the route.", 0, 100);
+}
 
-  VehicleConfig& ve = c.vehicle;
+template <typename V>
+void visitVehicleParams(VehicleConfig& ve, V& v) {
   v.num("cruise_speed_mps", ve.cruise_speed_mps, "m/s", "Nominal driving speed.", 0.1, 20.0);
   v.num("speed_variation_mps", ve.speed_variation_mps, "m/s", "Slow variation of the cruise speed along the route.",
         0.0, 10.0);
@@ -78,8 +75,10 @@ void visitParams(SimConfig& c, V& v) {
   v.num("start_still_s", ve.start_still_s, "s", "Standstill before driving off.", 0.0, 600.0);
   v.num("end_still_s", ve.end_still_s, "s", "Standstill after arriving.", 0.0, 600.0);
   v.num("corner_smoothing_m", ve.corner_smoothing_m, "m", "How much the driver cuts corners at junctions.", 0.5, 50.0);
+}
 
-  RadarConfig& r = c.radar;
+template <typename V>
+void visitRadarParams(RadarConfig& r, V& v) {
   v.num("radar_rate_hz", r.rate_hz, "Hz", "4D radar scan rate.", 0.5, 100.0);
   v.deg("radar_azimuth_fov_deg", r.azimuth_fov_rad, "Total azimuth field of view (±half).", 1.0, 360.0);
   v.deg("radar_elevation_fov_deg", r.elevation_fov_rad, "Total elevation field of view (±half).", 1.0, 180.0);
@@ -139,8 +138,10 @@ void visitParams(SimConfig& c, V& v) {
          "Add extra[\"label\"] per point: 0 static, 1 moving, 2 ghost, 3 clutter (ground truth; for evaluation only).");
   v.flag("radar_emit_angles", r.emit_angles,
          "Add extra[\"azimuth\"] and extra[\"elevation\"] in radians (another Hugin driver's fields).");
+}
 
-  ImuConfig& i = c.imu;
+template <typename V>
+void visitImuParams(ImuConfig& i, V& v) {
   v.num("imu_rate_hz", i.rate_hz, "Hz", "IMU sample rate.", 1.0, 2000.0);
   v.num("gyro_noise_density_dps_per_sqrt_hz", i.gyro_noise_density_dps_per_sqrt_hz, "deg/s/sqrt(Hz)",
         "Gyro white noise density.", 0.0, 10.0);
@@ -167,8 +168,10 @@ void visitParams(SimConfig& c, V& v) {
   v.vec3("imu_mount_xyz_m", i.mount_xyz_m, "m", "IMU position in the base frame.");
   v.vec3deg("imu_mount_rpy_deg", i.mount_rpy_rad,
             "IMU roll, pitch, yaw in the base frame (the real rig: [0, 0, -90]).");
+}
 
-  SpinningConfig& s = c.spinning;
+template <typename V>
+void visitSpinningParams(SpinningConfig& s, V& v) {
   v.flag("spinning", s.enabled, "Also simulate a Navtech-like spinning radar on port `polar`.");
   v.num("spinning_rate_hz", s.rate_hz, "Hz", "Revolutions per second.", 0.5, 50.0);
   v.integer("spinning_azimuths", s.azimuths, "", "Azimuth rows per revolution.", 8, 10000);
@@ -184,6 +187,20 @@ void visitParams(SimConfig& c, V& v) {
   v.num("spinning_multipath_probability", s.multipath_probability, "",
         "Probability that a return also produces a traced multipath echo.", 0.0, 1.0);
   v.vec3("spinning_mount_xyz_m", s.mount_xyz_m, "m", "Spinning radar position in the base frame.");
+}
+
+// One list of parameters, walked by two visitors: one writes the schema, one reads Params. The
+// order here is the schema's (docs/config-reference.md).
+template <typename V>
+void visitParams(SimConfig& c, V& v) {
+  v.num("duration_s", c.duration_s, "s",
+        "Stop the simulation after this time (0: drive the whole route); shortens runs without changing any model.",
+        0.0, 1e6);
+  visitWorldParams(c.world, v);
+  visitVehicleParams(c.vehicle, v);
+  visitRadarParams(c.radar, v);
+  visitImuParams(c.imu, v);
+  visitSpinningParams(c.spinning, v);
 }
 
 struct SchemaWriter {

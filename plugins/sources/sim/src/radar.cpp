@@ -50,6 +50,191 @@ struct RawPoint {
   double true_range_m;
 };
 
+using Uniform = std::uniform_real_distribution<double>;
+// One object for the whole scan: it keeps the second value of each pair it draws.
+using Normal = std::normal_distribution<double>;
+
+struct RayFan {
+  std::vector<Eigen::Vector3f> dirs;  // world frame
+  std::vector<float> az, el;          // sensor frame
+};
+
+// Stratified jittered directions: dense and even like a real beam pattern, never a lattice.
+RayFan jitteredRays(const RadarConfig& c, const Eigen::Matrix3d& R_ws, std::mt19937_64& rng, Uniform& U01) {
+  const int na = c.azimuth_rays, ne = c.elevation_rays;
+  RayFan fan;
+  fan.dirs.resize(static_cast<std::size_t>(na) * ne);
+  fan.az.resize(fan.dirs.size());
+  fan.el.resize(fan.dirs.size());
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < ne; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i) * ne + j;
+      const double az = c.azimuth_fov_rad * ((i + U01(rng)) / na - 0.5);
+      const double el = c.elevation_fov_rad * ((j + U01(rng)) / ne - 0.5);
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      fan.dirs[k] = (R_ws * d).cast<float>();
+      fan.az[k] = static_cast<float>(az);
+      fan.el[k] = static_cast<float>(el);
+    }
+  return fan;
+}
+
+double powerOf(const RadarConfig& c, Material m, double cos_inc, double range) {
+  const double e = isRough(m) ? c.power_ground_incidence_exponent : c.power_incidence_exponent;
+  return materialPower(c, m) + 10.0 * e * std::log10(std::max(cos_inc, 1e-3)) -
+         c.range_loss_db_per_decade * std::log10(std::max(range, 1.0));
+}
+
+// Where the sensor is and how it moves during the scan (world frame).
+struct SensorMotion {
+  Eigen::Vector3d S, v_s;
+  double t_s;
+};
+
+struct GhostSeed {
+  Eigen::Vector3d P1, n;
+  double r1;
+  float az, el;
+};
+
+// The detections of a scan, and the first bounces of those that send a multipath ghost.
+struct Detections {
+  std::vector<RawPoint> pts;
+  std::vector<Eigen::Vector3f> ghost_org, ghost_dir;
+  std::vector<GhostSeed> ghosts;
+  std::size_t nhit = 0;
+};
+
+void detectHits(const RadarConfig& c, const RayCaster& caster, const SensorMotion& s, const RayFan& fan,
+                const std::vector<RayHit>& hits, std::mt19937_64& rng, Uniform& U01, Detections& det) {
+  const double range_cap = c.max_range_m;
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    const RayHit& h = hits[k];
+    // Drawn for every ray, hit or not: a ray that grazes an edge differently (e.g. in a rotated
+    // world) must not shift the random numbers of all the rays after it.
+    const double u_det = U01(rng), u_ghost = U01(rng);
+    if (!h.hit) continue;
+    ++det.nhit;
+    const Eigen::Vector3d d = fan.dirs[k].cast<double>();
+    const Eigen::Vector3d n = h.normal.cast<double>();
+    const double cos_inc = std::min(1.0, std::abs(d.dot(n)));
+    const double r = h.range_m;
+    const double ed = isRough(h.material) ? c.detection_ground_incidence_exponent : c.detection_incidence_exponent;
+    const double falloff = 1.0 - c.detection_range_falloff * (r / range_cap) * (r / range_cap);
+    const double pd = c.detection_probability * std::pow(cos_inc, ed) * std::max(0.0, falloff);
+    if (u_det >= pd) continue;
+    Eigen::Vector3d v_pt = Eigen::Vector3d::Zero();
+    if (h.mover >= 0) {
+      Eigen::Isometry3d T;
+      caster.moverState(h.mover, s.t_s, T, v_pt);
+    }
+    RawPoint p;
+    p.true_range_m = r;
+    p.range_m = r;
+    p.az_rad = fan.az[k];
+    p.el_rad = fan.el[k];
+    p.doppler_mps = d.dot(v_pt - s.v_s);  // d(range)/dt: positive when moving away
+    p.power_db = powerOf(c, h.material, cos_inc, r);
+    p.label = h.mover >= 0 ? PointLabel::Moving : PointLabel::Static;
+    p.material = h.material;
+    det.pts.push_back(p);
+    if (u_ghost < c.ghost_probability) {
+      const Eigen::Vector3d P1 = s.S + r * d;
+      const Eigen::Vector3d d2 = d - 2.0 * d.dot(n) * n;
+      det.ghost_org.push_back((P1 + 1e-3 * n).cast<float>());
+      det.ghost_dir.push_back(d2.normalized().cast<float>());
+      det.ghosts.push_back({P1, n, r, fan.az[k], fan.el[k]});
+    }
+  }
+}
+
+// Multipath: the specular bounce off the first surface is traced to a second one, whose echo
+// returns straight to the sensor (sensor → P1 → P2 → sensor). The radar reports it along the
+// first leg's direction at half the path length, i.e. behind the true surface, and with the
+// path's Doppler, which disagrees with that direction's static-world Doppler.
+void traceGhosts(const RadarConfig& c, const RayCaster& caster, const SensorMotion& s, std::mt19937_64& rng,
+                 Normal& N01, Detections& det) {
+  std::vector<RayHit> g;
+  caster.cast(det.ghost_org, det.ghost_dir, 0.0f, static_cast<float>(c.max_range_m), g);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (!g[k].hit) continue;
+    const GhostSeed& gs = det.ghosts[k];
+    const Eigen::Vector3d d2 = det.ghost_dir[k].cast<double>();
+    const Eigen::Vector3d P2 = gs.P1 + static_cast<double>(g[k].range_m) * d2;
+    const double r3 = (P2 - s.S).norm();
+    const double R = 0.5 * (gs.r1 + g[k].range_m + r3);
+    if (R > c.max_range_m || r3 < 1e-3) continue;
+    Eigen::Vector3d v2 = Eigen::Vector3d::Zero();
+    if (g[k].mover >= 0) {
+      Eigen::Isometry3d T;
+      caster.moverState(g[k].mover, s.t_s, T, v2);
+    }
+    const Eigen::Vector3d d1 = (gs.P1 - s.S) / gs.r1, d3 = (P2 - s.S) / r3;
+    RawPoint p;
+    p.true_range_m = R;
+    p.range_m = R;
+    p.az_rad = gs.az;
+    p.el_rad = gs.el;
+    p.doppler_mps = 0.5 * (-d1.dot(s.v_s) + d2.dot(v2) + d3.dot(v2 - s.v_s)) + c.ghost_doppler_spread_mps * N01(rng);
+    const double cos2 = std::min(1.0, static_cast<double>(std::abs(det.ghost_dir[k].dot(g[k].normal))));
+    p.power_db = powerOf(c, g[k].material, cos2, R) - c.ghost_loss_db;
+    p.label = PointLabel::Ghost;
+    p.material = g[k].material;
+    det.pts.push_back(p);
+  }
+}
+
+// Clutter: receiver/processing false alarms anywhere in the field of view.
+void addClutter(const RadarConfig& c, std::mt19937_64& rng, Uniform& U01, std::vector<RawPoint>& pts) {
+  const std::size_t ndet = pts.size();
+  if (!(c.clutter_fraction > 0 && ndet > 0)) return;
+  std::poisson_distribution<int> count(c.clutter_fraction * static_cast<double>(ndet));
+  const int nc = count(rng);
+  for (int i = 0; i < nc; ++i) {
+    RawPoint p;
+    p.range_m = p.true_range_m = c.min_range_m + (c.max_range_m - c.min_range_m) * U01(rng);
+    p.az_rad = c.azimuth_fov_rad * (U01(rng) - 0.5);
+    p.el_rad = c.elevation_fov_rad * (U01(rng) - 0.5);
+    p.doppler_mps = c.clutter_doppler_mps * (2.0 * U01(rng) - 1.0);
+    p.power_db = c.clutter_power_db;
+    p.label = PointLabel::Clutter;
+    p.material = Material::Ground;
+    pts.push_back(p);
+  }
+}
+
+// The points as the sensor reports them: measurement noise, output frame and sign, in `order`.
+void writePoints(const RadarConfig& c, const std::vector<RawPoint>& pts, const std::vector<std::size_t>& order,
+                 const Eigen::Matrix3f& R_out, std::mt19937_64& rng, Normal& N01, RadarCloud& cloud, ScanTruth* truth) {
+  cloud.reserve(pts.size());
+  auto& range_out = cloud.extra["range"];
+  range_out.reserve(pts.size());
+  std::vector<float>* label_out = c.emit_labels ? &cloud.extra["label"] : nullptr;
+  std::vector<float>* az_out = c.emit_angles ? &cloud.extra["azimuth"] : nullptr;
+  std::vector<float>* el_out = c.emit_angles ? &cloud.extra["elevation"] : nullptr;
+  for (std::size_t idx : order) {
+    const RawPoint& p = pts[idx];
+    const double r = std::max(0.05, p.range_m + c.range_noise_m * N01(rng));
+    const double az = p.az_rad + c.azimuth_noise_rad * N01(rng);
+    const double el = p.el_rad + c.elevation_noise_rad * N01(rng);
+    const double dop = (1.0 + c.doppler_scale_error) * p.doppler_mps + c.doppler_noise_mps * N01(rng);
+    const double pw = p.power_db + (p.label == PointLabel::Clutter ? 1.0 : c.power_noise_db) * N01(rng);
+    const Eigen::Vector3f xyz(static_cast<float>(r * std::cos(el) * std::cos(az)),
+                              static_cast<float>(r * std::cos(el) * std::sin(az)),
+                              static_cast<float>(r * std::sin(el)));
+    cloud.push_back(R_out * xyz, static_cast<float>(c.doppler_sign * dop), static_cast<float>(pw));
+    range_out.push_back(static_cast<float>(r));
+    if (label_out) label_out->push_back(static_cast<float>(p.label));
+    if (az_out) az_out->push_back(static_cast<float>(az));
+    if (el_out) el_out->push_back(static_cast<float>(el));
+    if (truth) {
+      truth->labels.push_back(p.label);
+      truth->materials.push_back(p.material);
+      truth->true_range_m.push_back(static_cast<float>(p.true_range_m));
+    }
+  }
+}
+
 }  // namespace
 
 RadarModel::RadarModel(const RadarConfig& config, const Trajectory& trajectory, RayCaster& caster, std::uint64_t seed)
@@ -79,185 +264,43 @@ Eigen::Matrix3d RadarModel::R_sensor_output() const {
 RadarCloud RadarModel::simulate(std::uint64_t scan_index, double t_s, StampNs stamp_ns, ScanTruth* truth) const {
   const RadarConfig& c = cfg_;
   auto rng = makeRng(seed_, "radar.scan", scan_index);
-  std::uniform_real_distribution<double> U01(0.0, 1.0);
-  std::normal_distribution<double> N01(0.0, 1.0);
+  Uniform U01(0.0, 1.0);
+  Normal N01(0.0, 1.0);
 
   const FrameKinematics kin = traj_->kinematics(t_s, T_base_sensor_true());
   const Eigen::Matrix3d R_ws = kin.T_world_frame.linear();
-  const Eigen::Vector3d S = kin.T_world_frame.translation();
-  const Eigen::Vector3d v_s = kin.velocity_world_mps;
+  const SensorMotion motion{kin.T_world_frame.translation(), kin.velocity_world_mps, t_s};
   caster_->updateMovers(t_s);
 
-  // Stratified jittered directions: dense and even like a real beam pattern, never a lattice.
-  const int na = c.azimuth_rays, ne = c.elevation_rays;
-  std::vector<Eigen::Vector3f> dirs(static_cast<std::size_t>(na) * ne);
-  std::vector<float> ray_az(dirs.size()), ray_el(dirs.size());
-  for (int i = 0; i < na; ++i)
-    for (int j = 0; j < ne; ++j) {
-      const std::size_t k = static_cast<std::size_t>(i) * ne + j;
-      const double az = c.azimuth_fov_rad * ((i + U01(rng)) / na - 0.5);
-      const double el = c.elevation_fov_rad * ((j + U01(rng)) / ne - 0.5);
-      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      dirs[k] = (R_ws * d).cast<float>();
-      ray_az[k] = static_cast<float>(az);
-      ray_el[k] = static_cast<float>(el);
-    }
+  const RayFan fan = jitteredRays(c, R_ws, rng, U01);
   std::vector<RayHit> hits;
-  caster_->cast(S.cast<float>(), dirs, static_cast<float>(c.min_range_m), static_cast<float>(c.max_range_m), hits);
-
-  std::vector<RawPoint> pts;
-  pts.reserve(hits.size() + hits.size() / 4);
-  std::vector<Eigen::Vector3f> ghost_org, ghost_dir;
-  struct GhostSeed {
-    Eigen::Vector3d P1, n;
-    double r1;
-    float az, el;
-  };
-  std::vector<GhostSeed> ghosts;
-  std::size_t nhit = 0;
-  const double range_cap = c.max_range_m;
-  auto powerOf = [&](Material m, double cos_inc, double range) {
-    const double e = isRough(m) ? c.power_ground_incidence_exponent : c.power_incidence_exponent;
-    return materialPower(c, m) + 10.0 * e * std::log10(std::max(cos_inc, 1e-3)) -
-           c.range_loss_db_per_decade * std::log10(std::max(range, 1.0));
-  };
-  for (std::size_t k = 0; k < hits.size(); ++k) {
-    const RayHit& h = hits[k];
-    // Drawn for every ray, hit or not: a ray that grazes an edge differently (e.g. in a rotated
-    // world) must not shift the random numbers of all the rays after it.
-    const double u_det = U01(rng), u_ghost = U01(rng);
-    if (!h.hit) continue;
-    ++nhit;
-    const Eigen::Vector3d d = dirs[k].cast<double>();
-    const Eigen::Vector3d n = h.normal.cast<double>();
-    const double cos_inc = std::min(1.0, std::abs(d.dot(n)));
-    const double r = h.range_m;
-    const double ed = isRough(h.material) ? c.detection_ground_incidence_exponent : c.detection_incidence_exponent;
-    const double falloff = 1.0 - c.detection_range_falloff * (r / range_cap) * (r / range_cap);
-    const double pd = c.detection_probability * std::pow(cos_inc, ed) * std::max(0.0, falloff);
-    if (u_det >= pd) continue;
-    Eigen::Vector3d v_pt = Eigen::Vector3d::Zero();
-    if (h.mover >= 0) {
-      Eigen::Isometry3d T;
-      caster_->moverState(h.mover, t_s, T, v_pt);
-    }
-    RawPoint p;
-    p.true_range_m = r;
-    p.range_m = r;
-    p.az_rad = ray_az[k];
-    p.el_rad = ray_el[k];
-    p.doppler_mps = d.dot(v_pt - v_s);  // d(range)/dt: positive when moving away
-    p.power_db = powerOf(h.material, cos_inc, r);
-    p.label = h.mover >= 0 ? PointLabel::Moving : PointLabel::Static;
-    p.material = h.material;
-    pts.push_back(p);
-    if (u_ghost < c.ghost_probability) {
-      const Eigen::Vector3d P1 = S + r * d;
-      const Eigen::Vector3d d2 = d - 2.0 * d.dot(n) * n;
-      ghost_org.push_back((P1 + 1e-3 * n).cast<float>());
-      ghost_dir.push_back(d2.normalized().cast<float>());
-      ghosts.push_back({P1, n, r, ray_az[k], ray_el[k]});
-    }
-  }
-
-  // Multipath: the specular bounce off the first surface is traced to a second one, whose echo
-  // returns straight to the sensor (sensor → P1 → P2 → sensor). The radar reports it along the
-  // first leg's direction at half the path length, i.e. behind the true surface, and with the
-  // path's Doppler, which disagrees with that direction's static-world Doppler.
-  if (!ghosts.empty()) {
-    std::vector<RayHit> g;
-    caster_->cast(ghost_org, ghost_dir, 0.0f, static_cast<float>(c.max_range_m), g);
-    for (std::size_t k = 0; k < g.size(); ++k) {
-      if (!g[k].hit) continue;
-      const GhostSeed& gs = ghosts[k];
-      const Eigen::Vector3d d2 = ghost_dir[k].cast<double>();
-      const Eigen::Vector3d P2 = gs.P1 + static_cast<double>(g[k].range_m) * d2;
-      const double r3 = (P2 - S).norm();
-      const double R = 0.5 * (gs.r1 + g[k].range_m + r3);
-      if (R > c.max_range_m || r3 < 1e-3) continue;
-      Eigen::Vector3d v2 = Eigen::Vector3d::Zero();
-      if (g[k].mover >= 0) {
-        Eigen::Isometry3d T;
-        caster_->moverState(g[k].mover, t_s, T, v2);
-      }
-      const Eigen::Vector3d d1 = (gs.P1 - S) / gs.r1, d3 = (P2 - S) / r3;
-      RawPoint p;
-      p.true_range_m = R;
-      p.range_m = R;
-      p.az_rad = gs.az;
-      p.el_rad = gs.el;
-      p.doppler_mps = 0.5 * (-d1.dot(v_s) + d2.dot(v2) + d3.dot(v2 - v_s)) + c.ghost_doppler_spread_mps * N01(rng);
-      const double cos2 = std::min(1.0, static_cast<double>(std::abs(ghost_dir[k].dot(g[k].normal))));
-      p.power_db = powerOf(g[k].material, cos2, R) - c.ghost_loss_db;
-      p.label = PointLabel::Ghost;
-      p.material = g[k].material;
-      pts.push_back(p);
-    }
-  }
-
-  // Clutter: receiver/processing false alarms anywhere in the field of view.
-  const std::size_t ndet = pts.size();
-  if (c.clutter_fraction > 0 && ndet > 0) {
-    std::poisson_distribution<int> count(c.clutter_fraction * static_cast<double>(ndet));
-    const int nc = count(rng);
-    for (int i = 0; i < nc; ++i) {
-      RawPoint p;
-      p.range_m = p.true_range_m = c.min_range_m + (c.max_range_m - c.min_range_m) * U01(rng);
-      p.az_rad = c.azimuth_fov_rad * (U01(rng) - 0.5);
-      p.el_rad = c.elevation_fov_rad * (U01(rng) - 0.5);
-      p.doppler_mps = c.clutter_doppler_mps * (2.0 * U01(rng) - 1.0);
-      p.power_db = c.clutter_power_db;
-      p.label = PointLabel::Clutter;
-      p.material = Material::Ground;
-      pts.push_back(p);
-    }
-  }
+  caster_->cast(motion.S.cast<float>(), fan.dirs, static_cast<float>(c.min_range_m), static_cast<float>(c.max_range_m),
+                hits);
+  Detections det;
+  det.pts.reserve(hits.size() + hits.size() / 4);
+  detectHits(c, *caster_, motion, fan, hits, rng, U01, det);
+  if (!det.ghosts.empty()) traceGhosts(c, *caster_, motion, rng, N01, det);
+  addClutter(c, rng, U01, det.pts);
 
   // Sensor output order carries no information about the point's origin.
-  std::vector<std::size_t> order(pts.size());
+  std::vector<std::size_t> order(det.pts.size());
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
 
   RadarCloud cloud;
   cloud.stamp_ns = stamp_ns;
   cloud.frame_id = frameId();
-  cloud.reserve(pts.size());
-  auto& range_out = cloud.extra["range"];
-  range_out.reserve(pts.size());
-  std::vector<float>* label_out = c.emit_labels ? &cloud.extra["label"] : nullptr;
-  std::vector<float>* az_out = c.emit_angles ? &cloud.extra["azimuth"] : nullptr;
-  std::vector<float>* el_out = c.emit_angles ? &cloud.extra["elevation"] : nullptr;
   const Eigen::Matrix3f R_out = R_sensor_output().transpose().cast<float>();  // output ← std
   if (truth) {
     truth->labels.clear();
     truth->materials.clear();
     truth->true_range_m.clear();
     truth->sensor = kin;
-    truth->velocity_sensor_mps = R_ws.transpose() * v_s;
-    truth->rays = dirs.size();
-    truth->hits = nhit;
+    truth->velocity_sensor_mps = R_ws.transpose() * motion.v_s;
+    truth->rays = fan.dirs.size();
+    truth->hits = det.nhit;
   }
-  for (std::size_t idx : order) {
-    const RawPoint& p = pts[idx];
-    const double r = std::max(0.05, p.range_m + c.range_noise_m * N01(rng));
-    const double az = p.az_rad + c.azimuth_noise_rad * N01(rng);
-    const double el = p.el_rad + c.elevation_noise_rad * N01(rng);
-    const double dop = (1.0 + c.doppler_scale_error) * p.doppler_mps + c.doppler_noise_mps * N01(rng);
-    const double pw = p.power_db + (p.label == PointLabel::Clutter ? 1.0 : c.power_noise_db) * N01(rng);
-    const Eigen::Vector3f xyz(static_cast<float>(r * std::cos(el) * std::cos(az)),
-                              static_cast<float>(r * std::cos(el) * std::sin(az)),
-                              static_cast<float>(r * std::sin(el)));
-    cloud.push_back(R_out * xyz, static_cast<float>(c.doppler_sign * dop), static_cast<float>(pw));
-    range_out.push_back(static_cast<float>(r));
-    if (label_out) label_out->push_back(static_cast<float>(p.label));
-    if (az_out) az_out->push_back(static_cast<float>(az));
-    if (el_out) el_out->push_back(static_cast<float>(el));
-    if (truth) {
-      truth->labels.push_back(p.label);
-      truth->materials.push_back(p.material);
-      truth->true_range_m.push_back(static_cast<float>(p.true_range_m));
-    }
-  }
+  writePoints(c, det.pts, order, R_out, rng, N01, cloud, truth);
   return cloud;
 }
 

@@ -34,6 +34,115 @@ struct RayCaster::Impl {
     if (dynamic_scene) rtcReleaseScene(dynamic_scene);
     if (device) rtcReleaseDevice(device);
   }
+
+  // The rays of one cast() call and where their hits go. Pass 0 is the static scene, pass 1 the
+  // movers.
+  struct Batch {
+    const std::vector<Eigen::Vector3f>& origins;
+    const std::vector<Eigen::Vector3f>& dirs;
+    float tnear, tfar;
+    int passes;
+    std::vector<RayHit>& hits;
+
+    const Eigen::Vector3f& origin(std::size_t i) const { return origins.size() == 1 ? origins[0] : origins[i]; }
+    // Second pass (movers) only needs to beat the static hit.
+    float farOf(std::size_t i, int pass) const { return (pass == 1 && hits[i].hit) ? hits[i].range_m : tfar; }
+  };
+
+  void record(Batch& b, std::size_t i, unsigned geom, unsigned prim, float t, float nx, float ny, float nz,
+              int pass) const {
+    if (geom == RTC_INVALID_GEOMETRY_ID) return;
+    RayHit& h = b.hits[i];
+    h.hit = true;
+    h.range_m = t;
+    Eigen::Vector3f ng(nx, ny, nz);
+    const float len = ng.norm();
+    ng = len > 0 ? Eigen::Vector3f(ng / len) : Eigen::Vector3f::UnitZ();
+    if (ng.dot(b.dirs[i]) > 0) ng = -ng;
+    h.normal = ng;
+    if (pass == 0) {
+      h.material = materials[prim];
+      h.mover = -1;
+    } else {
+      h.mover = static_cast<int>(prim / kBoxTriangles);
+      h.material = world->movers[static_cast<std::size_t>(h.mover)].material;
+    }
+  }
+
+  void castPacket16(Batch& b, RTCIntersectContext& ctx) const {
+    const std::size_t n = b.dirs.size();
+    RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (std::size_t base = 0; base < n; base += 16) {
+      const std::size_t m = std::min<std::size_t>(16, n - base);
+      for (int pass = 0; pass < b.passes; ++pass) {
+        for (std::size_t k = 0; k < 16; ++k) {
+          const std::size_t i = base + std::min(k, m - 1);
+          valid[k] = k < m ? -1 : 0;
+          const Eigen::Vector3f& o = b.origin(i);
+          const Eigen::Vector3f& d = b.dirs[i];
+          rh.ray.org_x[k] = o.x();
+          rh.ray.org_y[k] = o.y();
+          rh.ray.org_z[k] = o.z();
+          rh.ray.dir_x[k] = d.x();
+          rh.ray.dir_y[k] = d.y();
+          rh.ray.dir_z[k] = d.z();
+          rh.ray.tnear[k] = b.tnear;
+          rh.ray.tfar[k] = b.farOf(i, pass);
+          rh.ray.time[k] = 0.0f;
+          rh.ray.mask[k] = 0xFFFFFFFFu;
+          rh.ray.id[k] = static_cast<unsigned>(k);
+          rh.ray.flags[k] = 0;
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, pass == 0 ? static_scene : dynamic_scene, &ctx, &rh);
+        for (std::size_t k = 0; k < m; ++k)
+          record(b, base + k, rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k], rh.hit.Ng_x[k], rh.hit.Ng_y[k],
+                 rh.hit.Ng_z[k], pass);
+      }
+    }
+  }
+
+  // Stream: chunks of rays through rtcIntersect1M; otherwise one ray at a time.
+  void castRays(Batch& b, bool stream, RTCIntersectContext& ctx) const {
+    const std::size_t n = b.dirs.size();
+    constexpr std::size_t kChunk = 256;
+    std::vector<RTCRayHit> rh(stream ? kChunk : 1);
+    const std::size_t chunk = rh.size();
+    for (std::size_t base = 0; base < n; base += chunk) {
+      const std::size_t m = std::min(chunk, n - base);
+      for (int pass = 0; pass < b.passes; ++pass) {
+        for (std::size_t k = 0; k < m; ++k) {
+          const Eigen::Vector3f& o = b.origin(base + k);
+          const Eigen::Vector3f& d = b.dirs[base + k];
+          RTCRay& r = rh[k].ray;
+          r.org_x = o.x();
+          r.org_y = o.y();
+          r.org_z = o.z();
+          r.dir_x = d.x();
+          r.dir_y = d.y();
+          r.dir_z = d.z();
+          r.tnear = b.tnear;
+          r.tfar = b.farOf(base + k, pass);
+          r.time = 0.0f;
+          r.mask = 0xFFFFFFFFu;
+          r.id = static_cast<unsigned>(k);
+          r.flags = 0;
+          rh[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        }
+        RTCScene scene = pass == 0 ? static_scene : dynamic_scene;
+        if (stream)
+          rtcIntersect1M(scene, &ctx, rh.data(), static_cast<unsigned>(m), sizeof(RTCRayHit));
+        else
+          rtcIntersect1(scene, &ctx, rh.data());
+        for (std::size_t k = 0; k < m; ++k)
+          record(b, base + k, rh[k].hit.geomID, rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.Ng_x, rh[k].hit.Ng_y,
+                 rh[k].hit.Ng_z, pass);
+      }
+    }
+  }
 };
 
 RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
@@ -122,104 +231,15 @@ void RayCaster::cast(const std::vector<Eigen::Vector3f>& origins, const std::vec
                      float tfar, std::vector<RayHit>& hits) const {
   const auto& I = *impl_;
   if (!I.movers_placed && I.movers > 0) const_cast<RayCaster*>(this)->updateMovers(0.0);
-  const std::size_t n = dirs.size();
-  hits.assign(n, RayHit{});
-  auto origin = [&](std::size_t i) -> const Eigen::Vector3f& { return origins.size() == 1 ? origins[0] : origins[i]; };
-  auto record = [&](std::size_t i, unsigned geom, unsigned prim, float t, float nx, float ny, float nz, int pass) {
-    if (geom == RTC_INVALID_GEOMETRY_ID) return;
-    RayHit& h = hits[i];
-    h.hit = true;
-    h.range_m = t;
-    Eigen::Vector3f ng(nx, ny, nz);
-    const float len = ng.norm();
-    ng = len > 0 ? Eigen::Vector3f(ng / len) : Eigen::Vector3f::UnitZ();
-    if (ng.dot(dirs[i]) > 0) ng = -ng;
-    h.normal = ng;
-    if (pass == 0) {
-      h.material = I.materials[prim];
-      h.mover = -1;
-    } else {
-      h.mover = static_cast<int>(prim / kBoxTriangles);
-      h.material = I.world->movers[static_cast<std::size_t>(h.mover)].material;
-    }
-  };
-  // Second pass (movers) only needs to beat the static hit.
-  auto farOf = [&](std::size_t i, int pass) { return (pass == 1 && hits[i].hit) ? hits[i].range_m : tfar; };
-  const int passes = I.movers > 0 ? 2 : 1;
+  hits.assign(dirs.size(), RayHit{});
+  Impl::Batch batch{origins, dirs, tnear, tfar, I.movers > 0 ? 2 : 1, hits};
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-
-  if (mode_ == CastMode::Packet16) {
-    RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    for (std::size_t base = 0; base < n; base += 16) {
-      const std::size_t m = std::min<std::size_t>(16, n - base);
-      for (int pass = 0; pass < passes; ++pass) {
-        for (std::size_t k = 0; k < 16; ++k) {
-          const std::size_t i = base + std::min(k, m - 1);
-          valid[k] = k < m ? -1 : 0;
-          const Eigen::Vector3f& o = origin(i);
-          const Eigen::Vector3f& d = dirs[i];
-          rh.ray.org_x[k] = o.x();
-          rh.ray.org_y[k] = o.y();
-          rh.ray.org_z[k] = o.z();
-          rh.ray.dir_x[k] = d.x();
-          rh.ray.dir_y[k] = d.y();
-          rh.ray.dir_z[k] = d.z();
-          rh.ray.tnear[k] = tnear;
-          rh.ray.tfar[k] = farOf(i, pass);
-          rh.ray.time[k] = 0.0f;
-          rh.ray.mask[k] = 0xFFFFFFFFu;
-          rh.ray.id[k] = static_cast<unsigned>(k);
-          rh.ray.flags[k] = 0;
-          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect16(valid, pass == 0 ? I.static_scene : I.dynamic_scene, &ctx, &rh);
-        for (std::size_t k = 0; k < m; ++k)
-          record(base + k, rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k], rh.hit.Ng_x[k], rh.hit.Ng_y[k],
-                 rh.hit.Ng_z[k], pass);
-      }
-    }
-    return;
-  }
-
-  constexpr std::size_t kChunk = 256;
-  std::vector<RTCRayHit> rh(mode_ == CastMode::Stream ? kChunk : 1);
-  const std::size_t chunk = rh.size();
-  for (std::size_t base = 0; base < n; base += chunk) {
-    const std::size_t m = std::min(chunk, n - base);
-    for (int pass = 0; pass < passes; ++pass) {
-      for (std::size_t k = 0; k < m; ++k) {
-        const Eigen::Vector3f& o = origin(base + k);
-        const Eigen::Vector3f& d = dirs[base + k];
-        RTCRay& r = rh[k].ray;
-        r.org_x = o.x();
-        r.org_y = o.y();
-        r.org_z = o.z();
-        r.dir_x = d.x();
-        r.dir_y = d.y();
-        r.dir_z = d.z();
-        r.tnear = tnear;
-        r.tfar = farOf(base + k, pass);
-        r.time = 0.0f;
-        r.mask = 0xFFFFFFFFu;
-        r.id = static_cast<unsigned>(k);
-        r.flags = 0;
-        rh[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      }
-      RTCScene scene = pass == 0 ? I.static_scene : I.dynamic_scene;
-      if (mode_ == CastMode::Stream)
-        rtcIntersect1M(scene, &ctx, rh.data(), static_cast<unsigned>(m), sizeof(RTCRayHit));
-      else
-        rtcIntersect1(scene, &ctx, rh.data());
-      for (std::size_t k = 0; k < m; ++k)
-        record(base + k, rh[k].hit.geomID, rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.Ng_x, rh[k].hit.Ng_y,
-               rh[k].hit.Ng_z, pass);
-    }
-  }
+  if (mode_ == CastMode::Packet16)
+    I.castPacket16(batch, ctx);
+  else
+    I.castRays(batch, mode_ == CastMode::Stream, ctx);
 }
 
 }  // namespace rslam::sim

@@ -119,6 +119,111 @@ std::vector<Eigen::Vector3d> makeLoop(double perimeter_m, bool small, std::mt199
   return resamplePolyline(unit, 0.25);
 }
 
+// Ground height field, only where the radar can see it from the route.
+void addGround(World& w, const WorldConfig& cfg, const DistanceGrid& dist, double extent, std::uint64_t seed) {
+  const double c = cfg.ground_cell_m;
+  const int nx = static_cast<int>(dist.nx * dist.cell / c), ny = static_cast<int>(dist.ny * dist.cell / c);
+  std::vector<int> vid(static_cast<std::size_t>(nx + 1) * (ny + 1), -1);
+  const std::uint64_t rough_seed = streamSeed(seed, "forest.ground_rough");
+  auto vertex = [&](int i, int j) {
+    int& v = vid[static_cast<std::size_t>(j) * (nx + 1) + i];
+    if (v < 0) {
+      const double x = dist.x0 + i * c, y = dist.y0 + j * c;
+      const double rough = cfg.ground_roughness_m * latticeValue(rough_seed, i, j, 0) * 1.7320508;  // unit variance
+      v = w.mesh.addVertex(Eigen::Vector3d(x, y, w.terrain.height(x, y) + rough));
+    }
+    return v;
+  };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double cx = dist.x0 + (i + 0.5) * c, cy = dist.y0 + (j + 0.5) * c;
+      if (dist.at(cx, cy) > extent + 2.0) continue;
+      const int a = vertex(i, j), b = vertex(i + 1, j), cc = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+      // Alternate the diagonal so the triangulation has no preferred direction.
+      if ((i + j) & 1)
+        w.mesh.addQuad(a, b, cc, d, Material::Ground);
+      else {
+        w.mesh.addTriangle(a, b, d, Material::Ground);
+        w.mesh.addTriangle(b, cc, d, Material::Ground);
+      }
+    }
+}
+
+// Where scatterers may stand: off the track by their largest radius, within the extent.
+struct ScatterArea {
+  const DistanceGrid& dist;
+  const RouteIndex& near;
+  double extent;
+  double half_track;
+};
+
+// Poisson per 2 m cell of the distance grid; emit(x, y, u) builds one scatterer.
+template <class Emit>
+void placeScatterers(const ScatterArea& area, double density, double radius_max, std::mt19937_64& rng,
+                     std::uniform_real_distribution<double>& U01, Emit&& emit) {
+  const DistanceGrid& dist = area.dist;
+  std::poisson_distribution<int> count(density * dist.cell * dist.cell);
+  for (int j = 0; j < dist.ny; ++j)
+    for (int i = 0; i < dist.nx; ++i) {
+      const double cx0 = dist.x0 + i * dist.cell, cy0 = dist.y0 + j * dist.cell;
+      const int n = count(rng);
+      for (int k = 0; k < n; ++k) {
+        const double x = cx0 + dist.cell * U01(rng), y = cy0 + dist.cell * U01(rng);
+        const double r = U01(rng);  // drawn always, so densities do not shift each other's streams
+        if (dist.at(x, y) > area.extent) continue;
+        if (area.near.distance(x, y) < area.half_track + radius_max) continue;
+        emit(x, y, r);
+      }
+    }
+}
+
+// Scatterers: trunks, rocks, undergrowth.
+void addScatterers(World& w, const WorldConfig& cfg, const ScatterArea& area, std::mt19937_64& rng_trees,
+                   std::uniform_real_distribution<double>& U01) {
+  const int sides = 8;
+  placeScatterers(
+      area, cfg.tree_density_per_m2, cfg.trunk_radius_max_m, rng_trees, U01, [&](double x, double y, double u) {
+        const double radius = cfg.trunk_radius_min_m + u * (cfg.trunk_radius_max_m - cfg.trunk_radius_min_m);
+        const double height = 6.0 + 14.0 * U01(rng_trees);
+        const double lean_x = 0.3 * (U01(rng_trees) - 0.5), lean_y = 0.3 * (U01(rng_trees) - 0.5);
+        const double z0 = w.terrain.height(x, y) - 0.3;
+        const double rot = 2.0 * kPi * U01(rng_trees);
+        int base[sides], top[sides];
+        for (int s = 0; s < sides; ++s) {
+          const double a = rot + 2.0 * kPi * s / sides;
+          base[s] = w.mesh.addVertex(Eigen::Vector3d(x + radius * std::cos(a), y + radius * std::sin(a), z0));
+          top[s] = w.mesh.addVertex(Eigen::Vector3d(x + lean_x + 0.6 * radius * std::cos(a),
+                                                    y + lean_y + 0.6 * radius * std::sin(a), z0 + height));
+        }
+        for (int s = 0; s < sides; ++s)
+          w.mesh.addQuad(base[s], base[(s + 1) % sides], top[(s + 1) % sides], top[s], Material::Trunk);
+      });
+  placeScatterers(area, cfg.rock_density_per_m2, 0.8, rng_trees, U01, [&](double x, double y, double u) {
+    const double size = 0.2 + 0.6 * u;
+    const Eigen::Vector3d h(size * (0.7 + 0.6 * U01(rng_trees)), size * (0.7 + 0.6 * U01(rng_trees)), 0.6 * size);
+    addBlob(w.mesh, Eigen::Vector3d(x, y, w.terrain.height(x, y)), h, 0.3, rng_trees, Material::Rock);
+  });
+  placeScatterers(area, cfg.undergrowth_density_per_m2, 0.5, rng_trees, U01, [&](double x, double y, double u) {
+    const double size = 0.15 + 0.35 * u;
+    const Eigen::Vector3d h(size, size, size * (0.8 + 0.8 * U01(rng_trees)));
+    addBlob(w.mesh, Eigen::Vector3d(x, y, w.terrain.height(x, y) + 0.6 * h.z()), h, 0.45, rng_trees,
+            Material::Vegetation);
+  });
+}
+
+// People walking on the track, ping-pong along 40 m stretches spread around the loop.
+void addWalkers(World& w, const WorldConfig& cfg, const std::vector<Eigen::Vector3d>& loop, std::mt19937_64& rng_movers,
+                std::uniform_real_distribution<double>& U01) {
+  const double loop_len = polylineLength(loop);
+  for (int k = 0; k < cfg.moving_objects; ++k) {
+    const double len = std::min(40.0, 0.3 * loop_len);
+    const double s0 = (k + 0.25 + 0.5 * U01(rng_movers)) / std::max(1, cfg.moving_objects) * (loop_len - len);
+    const double lateral = (k % 2 ? 1.0 : -1.0) * (0.9 + 0.4 * U01(rng_movers));
+    w.movers.push_back(makeMover(loop, s0, len, lateral, Material::Person, Eigen::Vector3d(0.4, 0.5, 1.8),
+                                 0.8 + 0.7 * U01(rng_movers), 2.0 * len * U01(rng_movers), w.terrain));
+  }
+}
+
 }  // namespace
 
 World buildForest(const WorldConfig& cfg, std::uint64_t seed, bool small) {
@@ -150,91 +255,10 @@ World buildForest(const WorldConfig& cfg, std::uint64_t seed, bool small) {
   const RouteIndex near(resamplePolyline(loop, 0.5), 4.0);
   const double half_track = 0.5 * cfg.track_width_m;
 
-  // Ground height field, only where the radar can see it from the route.
-  {
-    const double c = cfg.ground_cell_m;
-    const int nx = static_cast<int>(dist.nx * dist.cell / c), ny = static_cast<int>(dist.ny * dist.cell / c);
-    std::vector<int> vid(static_cast<std::size_t>(nx + 1) * (ny + 1), -1);
-    const std::uint64_t rough_seed = streamSeed(seed, "forest.ground_rough");
-    auto vertex = [&](int i, int j) {
-      int& v = vid[static_cast<std::size_t>(j) * (nx + 1) + i];
-      if (v < 0) {
-        const double x = dist.x0 + i * c, y = dist.y0 + j * c;
-        const double rough = cfg.ground_roughness_m * latticeValue(rough_seed, i, j, 0) * 1.7320508;  // unit variance
-        v = w.mesh.addVertex(Eigen::Vector3d(x, y, w.terrain.height(x, y) + rough));
-      }
-      return v;
-    };
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double cx = dist.x0 + (i + 0.5) * c, cy = dist.y0 + (j + 0.5) * c;
-        if (dist.at(cx, cy) > extent + 2.0) continue;
-        const int a = vertex(i, j), b = vertex(i + 1, j), cc = vertex(i + 1, j + 1), d = vertex(i, j + 1);
-        // Alternate the diagonal so the triangulation has no preferred direction.
-        if ((i + j) & 1)
-          w.mesh.addQuad(a, b, cc, d, Material::Ground);
-        else {
-          w.mesh.addTriangle(a, b, d, Material::Ground);
-          w.mesh.addTriangle(b, cc, d, Material::Ground);
-        }
-      }
-  }
-
-  // Scatterers: trunks, rocks, undergrowth. Poisson per 2 m cell of the distance grid.
+  addGround(w, cfg, dist, extent, seed);
   std::uniform_real_distribution<double> U01(0.0, 1.0);
-  auto place = [&](double density, double radius_max, auto&& emit) {
-    std::poisson_distribution<int> count(density * dist.cell * dist.cell);
-    for (int j = 0; j < dist.ny; ++j)
-      for (int i = 0; i < dist.nx; ++i) {
-        const double cx0 = dist.x0 + i * dist.cell, cy0 = dist.y0 + j * dist.cell;
-        const int n = count(rng_trees);
-        for (int k = 0; k < n; ++k) {
-          const double x = cx0 + dist.cell * U01(rng_trees), y = cy0 + dist.cell * U01(rng_trees);
-          const double r = U01(rng_trees);  // drawn always, so densities do not shift each other's streams
-          if (dist.at(x, y) > extent) continue;
-          if (near.distance(x, y) < half_track + radius_max) continue;
-          emit(x, y, r);
-        }
-      }
-  };
-  const int sides = 8;
-  place(cfg.tree_density_per_m2, cfg.trunk_radius_max_m, [&](double x, double y, double u) {
-    const double radius = cfg.trunk_radius_min_m + u * (cfg.trunk_radius_max_m - cfg.trunk_radius_min_m);
-    const double height = 6.0 + 14.0 * U01(rng_trees);
-    const double lean_x = 0.3 * (U01(rng_trees) - 0.5), lean_y = 0.3 * (U01(rng_trees) - 0.5);
-    const double z0 = w.terrain.height(x, y) - 0.3;
-    const double rot = 2.0 * kPi * U01(rng_trees);
-    int base[sides], top[sides];
-    for (int s = 0; s < sides; ++s) {
-      const double a = rot + 2.0 * kPi * s / sides;
-      base[s] = w.mesh.addVertex(Eigen::Vector3d(x + radius * std::cos(a), y + radius * std::sin(a), z0));
-      top[s] = w.mesh.addVertex(Eigen::Vector3d(x + lean_x + 0.6 * radius * std::cos(a),
-                                                y + lean_y + 0.6 * radius * std::sin(a), z0 + height));
-    }
-    for (int s = 0; s < sides; ++s)
-      w.mesh.addQuad(base[s], base[(s + 1) % sides], top[(s + 1) % sides], top[s], Material::Trunk);
-  });
-  place(cfg.rock_density_per_m2, 0.8, [&](double x, double y, double u) {
-    const double size = 0.2 + 0.6 * u;
-    const Eigen::Vector3d h(size * (0.7 + 0.6 * U01(rng_trees)), size * (0.7 + 0.6 * U01(rng_trees)), 0.6 * size);
-    addBlob(w.mesh, Eigen::Vector3d(x, y, w.terrain.height(x, y)), h, 0.3, rng_trees, Material::Rock);
-  });
-  place(cfg.undergrowth_density_per_m2, 0.5, [&](double x, double y, double u) {
-    const double size = 0.15 + 0.35 * u;
-    const Eigen::Vector3d h(size, size, size * (0.8 + 0.8 * U01(rng_trees)));
-    addBlob(w.mesh, Eigen::Vector3d(x, y, w.terrain.height(x, y) + 0.6 * h.z()), h, 0.45, rng_trees,
-            Material::Vegetation);
-  });
-
-  // People walking on the track, ping-pong along 40 m stretches spread around the loop.
-  const double loop_len = polylineLength(loop);
-  for (int k = 0; k < cfg.moving_objects; ++k) {
-    const double len = std::min(40.0, 0.3 * loop_len);
-    const double s0 = (k + 0.25 + 0.5 * U01(rng_movers)) / std::max(1, cfg.moving_objects) * (loop_len - len);
-    const double lateral = (k % 2 ? 1.0 : -1.0) * (0.9 + 0.4 * U01(rng_movers));
-    w.movers.push_back(makeMover(loop, s0, len, lateral, Material::Person, Eigen::Vector3d(0.4, 0.5, 1.8),
-                                 0.8 + 0.7 * U01(rng_movers), 2.0 * len * U01(rng_movers), w.terrain));
-  }
+  addScatterers(w, cfg, ScatterArea{dist, near, extent, half_track}, rng_trees, U01);
+  addWalkers(w, cfg, loop, rng_movers, U01);
   return w;
 }
 
