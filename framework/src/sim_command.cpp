@@ -25,98 +25,117 @@ namespace fs = boost::filesystem;
 
 namespace rslam {
 
+namespace {
+
+// Where a sim folder's files go.
+struct SimPaths {
+  fs::path dir;
+  std::string bag, config, oxford;
+};
+
+// sim.yaml: the pipeline that writes the sequence, kept beside it so that it can be rerun.
+void writeSimConfig(const SimArgs& args, const SimPaths& p) {
+  std::ofstream f(p.config);
+  f << "# written by rslam sim; rerun with: rslam run " << p.config << "\n"
+    << "rslam: 1\npipeline: sim_" << args.world << "\nnodes:\n"
+    << "  - name: data\n    plugin: source.sim\n    params: { world: " << args.world << ", seed: " << args.seed
+    << ", hugin_frame: true, imu_mount_rpy_deg: [0, 0, -90]" << (args.spinning ? ", spinning: true" : "") << " }\n"
+    << "  - name: bag\n    plugin: sink.rosbag_writer\n    inputs: [data.radar, data.imu, data.ground_truth]\n"
+    << "    params: { path: \"" << p.bag << "\", ground_truth_csv: \"" << (p.dir / "ground_truth.csv").string()
+    << "\" }\n";
+  if (args.spinning)
+    f << "  - name: oxford\n    plugin: sink.oxford_polar_writer\n    inputs: [data.polar, data.ground_truth]\n"
+      << "    params: { folder: \"" << p.oxford << "\" }\n";
+  f.close();
+  if (!f) throw std::runtime_error("cannot write '" + p.config + "': " + std::strerror(errno));
+}
+
+// A run that did not complete: the INCOMPLETE marker and the exit code.
+int reportIncomplete(const RunResult& r, const SimPaths& p, std::ostream& err) {
+  // Interrupted cleanly: the nodes finished, so the bag is closed and indexed.
+  const bool clean_interrupt = r.signal != 0 && r.error == "interrupted by " + r.signal_name;
+  const std::string marker = (p.dir / "INCOMPLETE").string();
+  std::ofstream m(marker);
+  if (clean_interrupt)
+    m << "rslam sim was interrupted by " << r.signal_name << " after " << r.data_duration_s
+      << " s of simulated data: " << p.bag << " is a valid, indexed bag of what was generated, and "
+      << "ground_truth.tum / ground_truth.csv hold its ground truth; the sequence is shorter than asked.\n";
+  else
+    m << "rslam sim failed: " << r.error << "\nThe files here are partial and may be unreadable.\n";
+  m.close();
+  if (clean_interrupt) {
+    err << "rslam: sim interrupted by " << r.signal_name << " after " << r.data_duration_s << " s: " << p.bag
+        << " is a valid, indexed bag of what was generated, with its ground truth; marked incomplete by " << marker
+        << (m ? "" : " (which could not be written: " + std::string(std::strerror(errno)) + ")") << "\n";
+    return 128 + r.signal;
+  }
+  err << "rslam: sim failed: " << r.error << "\nrslam: the partial output in " << p.dir.string() << " is marked by "
+      << marker << "\n";
+  return r.output_folder_error ? 2 : 1;
+}
+
+void printSummary(const SimArgs& args, const RunResult& r, const SimPaths& p, std::ostream& out) {
+  auto counter = [&](const char* node, const char* name) {
+    const auto n = r.counters.find(node);
+    if (n == r.counters.end()) return 0.0;
+    const auto c = n->second.find(name);
+    return c == n->second.end() ? 0.0 : c->second;
+  };
+  out << "simulated " << args.world << " (seed " << args.seed << "): " << counter("bag", "radar_messages")
+      << " radar scans, "
+      << (args.spinning ? std::to_string(static_cast<long long>(counter("oxford", "scans"))) + " spinning-radar scans, "
+                        : std::string())
+      << r.data_duration_s << " s\nbag          " << p.bag << "\nground truth " << (p.dir / "ground_truth.tum").string()
+      << ", " << (p.dir / "ground_truth.csv").string()
+      << "\nread it with source.rosbag; at the simulator's default mounts (radar_mount_xyz_m, "
+      << "imu_mount_xyz_m) with Hugin axes and the IMU turned -90 deg:\n"
+      << "  T_base_radar: [0.35, 0, 0.75, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
+      << "  T_base_imu:   [0.25, 0, 0.6, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
+      << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n";
+  if (args.spinning)
+    out << "oxford       " << p.oxford << " (radar/*.png, radar.timestamps, gt/radar_odometry.csv; read it with "
+        << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder="
+        << p.oxford << ")\n";
+}
+
+}  // namespace
+
 int commandSim(const SimArgs& args, std::ostream& out, std::ostream& err) {
   std::string written_config;  // sim.yaml, removed again when the configuration is refused
   try {
     OutputFolderRules rules;
     rules.what = "sim folder";
     rules.markers = {"sim.yaml"};
-    fs::path dir;
+    SimPaths p;
     try {
-      dir = prepareOutputFolder(args.out_dir, args.overwrite, rules);
+      p.dir = prepareOutputFolder(args.out_dir, args.overwrite, rules);
     } catch (const OutputFolderError& e) {
       err << "rslam: sim: " << e.what() << "\n";
       return 2;
     }
-    const std::string bag = (dir / (args.world + ".bag")).string();
-    const std::string config = (dir / "sim.yaml").string();
-    const std::string oxford = (dir / "oxford").string();
-    written_config = config;
-    {
-      std::ofstream f(config);
-      f << "# written by rslam sim; rerun with: rslam run " << config << "\n"
-        << "rslam: 1\npipeline: sim_" << args.world << "\nnodes:\n"
-        << "  - name: data\n    plugin: source.sim\n    params: { world: " << args.world << ", seed: " << args.seed
-        << ", hugin_frame: true, imu_mount_rpy_deg: [0, 0, -90]" << (args.spinning ? ", spinning: true" : "") << " }\n"
-        << "  - name: bag\n    plugin: sink.rosbag_writer\n    inputs: [data.radar, data.imu, data.ground_truth]\n"
-        << "    params: { path: \"" << bag << "\", ground_truth_csv: \"" << (dir / "ground_truth.csv").string()
-        << "\" }\n";
-      if (args.spinning)
-        f << "  - name: oxford\n    plugin: sink.oxford_polar_writer\n    inputs: [data.polar, data.ground_truth]\n"
-          << "    params: { folder: \"" << oxford << "\" }\n";
-      f.close();
-      if (!f) throw std::runtime_error("cannot write '" + config + "': " + std::strerror(errno));
-    }
-    ConfigNode root = loadConfigFile(config);
+    p.bag = (p.dir / (args.world + ".bag")).string();
+    p.config = (p.dir / "sim.yaml").string();
+    p.oxford = (p.dir / "oxford").string();
+    written_config = p.config;
+    writeSimConfig(args, p);
+    ConfigNode root = loadConfigFile(p.config);
     for (const auto& o : args.overrides) applyOverride(root, "nodes.data.params." + o);
     PluginRegistry registry(PluginRegistry::defaultSearchPath());
-    PipelineSpec spec = buildPipeline(root, config, registry);
+    PipelineSpec spec = buildPipeline(root, p.config, registry);
     written_config.clear();  // valid: it stays beside the output it made
     RunOptions options;
-    options.out_dir = (dir / "run").string();
+    options.out_dir = (p.dir / "run").string();
     options.quiet = args.quiet;
     const RunResult r = runPipeline(spec, registry, options);
     boost::system::error_code copy_ec;
     if (!r.run_dir.empty())
-      fs::copy_file(dir / "run" / "ground_truth.tum", dir / "ground_truth.tum", fs::copy_options::overwrite_existing,
-                    copy_ec);
-    // Interrupted cleanly: the nodes finished, so the bag is closed and indexed.
-    const bool clean_interrupt = r.signal != 0 && r.error == "interrupted by " + r.signal_name;
-    if (!r.ok) {
-      const std::string marker = (dir / "INCOMPLETE").string();
-      std::ofstream m(marker);
-      if (clean_interrupt)
-        m << "rslam sim was interrupted by " << r.signal_name << " after " << r.data_duration_s
-          << " s of simulated data: " << bag << " is a valid, indexed bag of what was generated, and "
-          << "ground_truth.tum / ground_truth.csv hold its ground truth; the sequence is shorter than asked.\n";
-      else
-        m << "rslam sim failed: " << r.error << "\nThe files here are partial and may be unreadable.\n";
-      m.close();
-      if (clean_interrupt) {
-        err << "rslam: sim interrupted by " << r.signal_name << " after " << r.data_duration_s << " s: " << bag
-            << " is a valid, indexed bag of what was generated, with its ground truth; marked incomplete by " << marker
-            << (m ? "" : " (which could not be written: " + std::string(std::strerror(errno)) + ")") << "\n";
-        return 128 + r.signal;
-      }
-      err << "rslam: sim failed: " << r.error << "\nrslam: the partial output in " << dir.string() << " is marked by "
-          << marker << "\n";
-      return r.output_folder_error ? 2 : 1;
-    }
+      fs::copy_file(p.dir / "run" / "ground_truth.tum", p.dir / "ground_truth.tum",
+                    fs::copy_options::overwrite_existing, copy_ec);
+    if (!r.ok) return reportIncomplete(r, p, err);
     if (copy_ec)
-      throw std::runtime_error("cannot copy '" + (dir / "run" / "ground_truth.tum").string() + "' to '" +
-                               (dir / "ground_truth.tum").string() + "': " + copy_ec.message());
-    auto counter = [&](const char* node, const char* name) {
-      const auto n = r.counters.find(node);
-      if (n == r.counters.end()) return 0.0;
-      const auto c = n->second.find(name);
-      return c == n->second.end() ? 0.0 : c->second;
-    };
-    out << "simulated " << args.world << " (seed " << args.seed << "): " << counter("bag", "radar_messages")
-        << " radar scans, "
-        << (args.spinning
-                ? std::to_string(static_cast<long long>(counter("oxford", "scans"))) + " spinning-radar scans, "
-                : std::string())
-        << r.data_duration_s << " s\nbag          " << bag << "\nground truth " << (dir / "ground_truth.tum").string()
-        << ", " << (dir / "ground_truth.csv").string()
-        << "\nread it with source.rosbag; at the simulator's default mounts (radar_mount_xyz_m, "
-        << "imu_mount_xyz_m) with Hugin axes and the IMU turned -90 deg:\n"
-        << "  T_base_radar: [0.35, 0, 0.75, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
-        << "  T_base_imu:   [0.25, 0, 0.6, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
-        << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n";
-    if (args.spinning)
-      out << "oxford       " << oxford << " (radar/*.png, radar.timestamps, gt/radar_odometry.csv; read it with "
-          << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder="
-          << oxford << ")\n";
+      throw std::runtime_error("cannot copy '" + (p.dir / "run" / "ground_truth.tum").string() + "' to '" +
+                               (p.dir / "ground_truth.tum").string() + "': " + copy_ec.message());
+    printSummary(args, r, p, out);
     return 0;
   } catch (const ConfigError& e) {
     err << "rslam: sim:\n";
