@@ -70,6 +70,104 @@ bool close(double a, double b, double scale) {
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b), scale});
 }
 
+// Throws on unusable training data; returns the number of positive samples.
+std::size_t checkTrainingData(const std::vector<std::string>& feature_names, const std::vector<std::vector<double>>& X,
+                              const std::vector<int>& labels, const TrainingOptions& opt) {
+  const std::size_t d = feature_names.size();
+  const std::size_t n = X.size();
+  if (d == 0) throw std::invalid_argument("logistic regression: no feature names");
+  if (labels.size() != n)
+    throw std::invalid_argument("logistic regression: " + std::to_string(n) + " feature rows but " +
+                                std::to_string(labels.size()) + " labels");
+  if (!(opt.l2 >= 0.0) || opt.max_iterations < 1)
+    throw std::invalid_argument("logistic regression: l2 must be >= 0 and max_iterations >= 1");
+  std::size_t positives = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (X[i].size() != d)
+      throw std::invalid_argument("logistic regression: sample " + std::to_string(i) + " has " +
+                                  std::to_string(X[i].size()) + " features, expected " + std::to_string(d) + " " +
+                                  formatNames(feature_names));
+    for (std::size_t j = 0; j < d; ++j)
+      if (!std::isfinite(X[i][j]))
+        throw std::invalid_argument("logistic regression: sample " + std::to_string(i) + " feature '" +
+                                    feature_names[j] + "' is not finite");
+    if (labels[i] != 0 && labels[i] != 1)
+      throw std::invalid_argument("logistic regression: label of sample " + std::to_string(i) + " is " +
+                                  std::to_string(labels[i]) + ", expected 0 or 1");
+    positives += static_cast<std::size_t>(labels[i]);
+  }
+  const std::size_t negatives = n - positives;
+  if (positives == 0 || negatives == 0)
+    throw std::invalid_argument("logistic regression: training needs both classes, got " + std::to_string(positives) +
+                                " positives and " + std::to_string(negatives) + " negatives");
+  return positives;
+}
+
+// The weighted, L2-penalised mean logistic loss over the standardised design matrix.
+struct Problem {
+  Eigen::MatrixXd A;  // [1, standardised features]
+  Eigen::VectorXd y, w, penalty;
+  double inv_n = 0.0;
+
+  double objective(const Eigen::VectorXd& theta) const {
+    const Eigen::VectorXd z = A * theta;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < A.rows(); ++i) sum += w(i) * (softplus(z(i)) - y(i) * z(i));
+    return sum * inv_n + 0.5 * (penalty.array() * theta.array().square()).sum();
+  }
+};
+
+// Newton's method (IRLS) from θ = 0 with backtracking; the report gets the iterations, whether it
+// converged and the final objective.
+Eigen::VectorXd newtonFit(const Problem& p, const TrainingOptions& opt, TrainingReport& rep) {
+  const Eigen::MatrixXd& A = p.A;
+  const Eigen::Index ni = A.rows();
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(A.cols());
+  double J = p.objective(theta);
+  for (int it = 1; it <= opt.max_iterations; ++it) {
+    rep.iterations = it;
+    const Eigen::VectorXd z = A * theta;
+    Eigen::VectorXd r(ni), h(ni);
+    for (Eigen::Index i = 0; i < ni; ++i) {
+      const double prob = sigmoid(z(i));
+      r(i) = p.w(i) * (prob - p.y(i));
+      h(i) = p.w(i) * prob * (1.0 - prob);
+    }
+    const Eigen::VectorXd g = p.inv_n * (A.transpose() * r) + p.penalty.cwiseProduct(theta);
+    Eigen::MatrixXd H = p.inv_n * (A.transpose() * h.asDiagonal() * A);
+    H.diagonal() += p.penalty;
+    // Without L2 the Hessian becomes singular on separable data or constant features: a tiny
+    // ridge keeps the solve defined without noticeably changing a well-posed problem.
+    H.diagonal().array() += 1e-12;
+    const Eigen::VectorXd step = H.ldlt().solve(g);
+    if (!step.allFinite()) break;
+    // Backtracking (Armijo) keeps every iterate finite and J non-increasing, which plain Newton
+    // does not guarantee far from the optimum.
+    double t = 1.0;
+    const double decrease = g.dot(step);
+    Eigen::VectorXd next = theta - step;
+    double J_next = p.objective(next);
+    for (int k = 0; k < 40 && !(J_next <= J - 1e-4 * t * decrease); ++k) {
+      t *= 0.5;
+      next = theta - t * step;
+      J_next = p.objective(next);
+    }
+    if (!(J_next <= J)) {  // no descent possible any more: at the optimum within rounding
+      rep.converged = step.cwiseAbs().maxCoeff() < std::sqrt(opt.tolerance);
+      break;
+    }
+    const double moved = (t * step).cwiseAbs().maxCoeff();
+    theta = next;
+    J = J_next;
+    if (moved < opt.tolerance) {
+      rep.converged = true;
+      break;
+    }
+  }
+  rep.objective = J;
+  return theta;
+}
+
 }  // namespace
 
 double sigmoid(double z) {
@@ -107,31 +205,8 @@ LogisticRegressionModel LogisticRegressionModel::train(std::vector<std::string> 
                                                        TrainingReport* report) {
   const std::size_t d = feature_names.size();
   const std::size_t n = X.size();
-  if (d == 0) throw std::invalid_argument("logistic regression: no feature names");
-  if (labels.size() != n)
-    throw std::invalid_argument("logistic regression: " + std::to_string(n) + " feature rows but " +
-                                std::to_string(labels.size()) + " labels");
-  if (!(opt.l2 >= 0.0) || opt.max_iterations < 1)
-    throw std::invalid_argument("logistic regression: l2 must be >= 0 and max_iterations >= 1");
-  std::size_t positives = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (X[i].size() != d)
-      throw std::invalid_argument("logistic regression: sample " + std::to_string(i) + " has " +
-                                  std::to_string(X[i].size()) + " features, expected " + std::to_string(d) + " " +
-                                  formatNames(feature_names));
-    for (std::size_t j = 0; j < d; ++j)
-      if (!std::isfinite(X[i][j]))
-        throw std::invalid_argument("logistic regression: sample " + std::to_string(i) + " feature '" +
-                                    feature_names[j] + "' is not finite");
-    if (labels[i] != 0 && labels[i] != 1)
-      throw std::invalid_argument("logistic regression: label of sample " + std::to_string(i) + " is " +
-                                  std::to_string(labels[i]) + ", expected 0 or 1");
-    positives += static_cast<std::size_t>(labels[i]);
-  }
+  const std::size_t positives = checkTrainingData(feature_names, X, labels, opt);
   const std::size_t negatives = n - positives;
-  if (positives == 0 || negatives == 0)
-    throw std::invalid_argument("logistic regression: training needs both classes, got " + std::to_string(positives) +
-                                " positives and " + std::to_string(negatives) + " negatives");
 
   const auto di = static_cast<Eigen::Index>(d);
   const auto ni = static_cast<Eigen::Index>(n);
@@ -150,73 +225,27 @@ LogisticRegressionModel LogisticRegressionModel::train(std::vector<std::string> 
     m.std_(j) = s > 1e-12 * std::max(1.0, std::abs(m.mean_(j))) ? s : 1.0;
   }
 
+  Problem problem;
   // Design matrix: [1, standardised features].
-  Eigen::MatrixXd A(ni, di + 1);
+  Eigen::MatrixXd& A = problem.A;
+  A.resize(ni, di + 1);
   A.col(0).setOnes();
   A.rightCols(di) = (raw.rowwise() - m.mean_.transpose()).array().rowwise() / m.std_.transpose().array();
-  Eigen::VectorXd y(ni), w(ni);
+  problem.y.resize(ni);
+  problem.w.resize(ni);
   const double w_pos = opt.balance_classes ? static_cast<double>(n) / (2.0 * static_cast<double>(positives)) : 1.0;
   const double w_neg = opt.balance_classes ? static_cast<double>(n) / (2.0 * static_cast<double>(negatives)) : 1.0;
   for (Eigen::Index i = 0; i < ni; ++i) {
-    y(i) = labels[static_cast<std::size_t>(i)];
-    w(i) = y(i) > 0.5 ? w_pos : w_neg;
+    problem.y(i) = labels[static_cast<std::size_t>(i)];
+    problem.w(i) = problem.y(i) > 0.5 ? w_pos : w_neg;
   }
   // Penalty matrix: L2 on the coefficients, never on the intercept.
-  Eigen::VectorXd penalty = Eigen::VectorXd::Constant(di + 1, opt.l2);
-  penalty(0) = 0.0;
+  problem.penalty = Eigen::VectorXd::Constant(di + 1, opt.l2);
+  problem.penalty(0) = 0.0;
+  problem.inv_n = 1.0 / static_cast<double>(n);
 
-  const double inv_n = 1.0 / static_cast<double>(n);
-  auto objective = [&](const Eigen::VectorXd& theta) {
-    const Eigen::VectorXd z = A * theta;
-    double sum = 0.0;
-    for (Eigen::Index i = 0; i < ni; ++i) sum += w(i) * (softplus(z(i)) - y(i) * z(i));
-    return sum * inv_n + 0.5 * (penalty.array() * theta.array().square()).sum();
-  };
-
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(di + 1);
-  double J = objective(theta);
   TrainingReport rep;
-  for (int it = 1; it <= opt.max_iterations; ++it) {
-    rep.iterations = it;
-    const Eigen::VectorXd z = A * theta;
-    Eigen::VectorXd r(ni), h(ni);
-    for (Eigen::Index i = 0; i < ni; ++i) {
-      const double p = sigmoid(z(i));
-      r(i) = w(i) * (p - y(i));
-      h(i) = w(i) * p * (1.0 - p);
-    }
-    const Eigen::VectorXd g = inv_n * (A.transpose() * r) + penalty.cwiseProduct(theta);
-    Eigen::MatrixXd H = inv_n * (A.transpose() * h.asDiagonal() * A);
-    H.diagonal() += penalty;
-    // Without L2 the Hessian becomes singular on separable data or constant features: a tiny
-    // ridge keeps the solve defined without noticeably changing a well-posed problem.
-    H.diagonal().array() += 1e-12;
-    const Eigen::VectorXd step = H.ldlt().solve(g);
-    if (!step.allFinite()) break;
-    // Backtracking (Armijo) keeps every iterate finite and J non-increasing, which plain Newton
-    // does not guarantee far from the optimum.
-    double t = 1.0;
-    const double decrease = g.dot(step);
-    Eigen::VectorXd next = theta - step;
-    double J_next = objective(next);
-    for (int k = 0; k < 40 && !(J_next <= J - 1e-4 * t * decrease); ++k) {
-      t *= 0.5;
-      next = theta - t * step;
-      J_next = objective(next);
-    }
-    if (!(J_next <= J)) {  // no descent possible any more: at the optimum within rounding
-      rep.converged = step.cwiseAbs().maxCoeff() < std::sqrt(opt.tolerance);
-      break;
-    }
-    const double moved = (t * step).cwiseAbs().maxCoeff();
-    theta = next;
-    J = J_next;
-    if (moved < opt.tolerance) {
-      rep.converged = true;
-      break;
-    }
-  }
-  rep.objective = J;
+  const Eigen::VectorXd theta = newtonFit(problem, opt, rep);
   if (report) *report = rep;
 
   m.intercept_std_ = theta(0);

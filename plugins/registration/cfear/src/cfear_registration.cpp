@@ -337,6 +337,73 @@ class Solver {
   std::vector<SourcePoint> source_;
 };
 
+// The estimate the outer iterations carry from one to the next.
+struct OuterState {
+  Eigen::Isometry3d T;
+  std::vector<Correspondence> accepted;
+  double prev_cost = std::numeric_limits<double>::infinity();
+  double prev_compared = std::numeric_limits<double>::infinity();
+  bool have_estimate = false;
+  bool remapped = false;
+};
+
+// One outer iteration: re-associate at the current estimate, solve, accept or revert. False when
+// the iterations stop here (out.stop_reason says why).
+bool outerIteration(int it, const Solver& solver, const RegistrationOptions& o, const Eigen::Isometry3d& guess,
+                    int min_corr, const MotionPrior* prior, OuterState& st, CfearResult& out) {
+  OuterIteration rec;
+  rec.association_radius_m = it == 0 ? o.first_association_radius_m : o.association_radius_m;
+  std::vector<Correspondence> corr = solver.associate(st.T, rec.association_radius_m);
+  rec.correspondences = static_cast<int>(corr.size());
+  if (rec.correspondences < min_corr) {
+    // Before any estimate: nothing to register. Later: keep the last estimate.
+    out.trace.push_back(rec);
+    out.stop_reason = st.have_estimate ? "too_few_correspondences" : "no_correspondences";
+    return false;
+  }
+  const auto step = solver.solve(st.T, corr, prior);
+  rec.cost = step.cost;
+  rec.inner_iterations = step.iterations;
+  out.inner_iterations += step.iterations;
+  if (!step.usable) {
+    out.trace.push_back(rec);
+    out.stop_reason = "solver_failed";
+    return false;
+  }
+  rec.compared_cost = o.normalise_outer_cost ? step.cost / rec.correspondences : step.cost;
+  if (st.have_estimate && rec.compared_cost > st.prev_compared) {
+    // The re-association made things worse: keep the previous estimate (CFEAR's revert).
+    rec.reverted = true;
+    out.trace.push_back(rec);
+    out.reverted = true;
+    out.stop_reason = "cost_rose";
+    return false;
+  }
+  const double relative = st.have_estimate ? (st.prev_compared - rec.compared_cost) /
+                                                 std::max(st.prev_compared, std::numeric_limits<double>::min())
+                                           : 1.0;
+  st.T = step.T;
+  if (o.degeneracy.remap) {
+    // Solution remapping: along what these correspondences cannot observe, keep the guess.
+    const Conditioning c = solver.conditioning(st.T, corr);
+    if (c.degenerate()) {
+      st.T = remapToObservable(c, guess, st.T);
+      if (o.dof == 2) st.T = toPlanar(st.T);
+      st.remapped = true;
+    }
+  }
+  st.prev_cost = step.cost;
+  st.prev_compared = rec.compared_cost;
+  st.accepted = std::move(corr);
+  st.have_estimate = true;
+  out.trace.push_back(rec);
+  if (relative < o.min_relative_improvement) {
+    out.stop_reason = "converged";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& source,
@@ -367,79 +434,25 @@ CfearResult CfearRegistration::alignToTargets(const std::vector<SurfacePoint>& s
     return out;
   }
 
-  Eigen::Isometry3d T = guess;
-  std::vector<Correspondence> accepted;
-  double prev_cost = std::numeric_limits<double>::infinity();
-  double prev_compared = prev_cost;
-  bool have_estimate = false;
-  bool remapped = false;
+  OuterState st;
+  st.T = guess;
   out.stop_reason = "max_outer_iterations";
-  for (int it = 0; it < options_.outer_iterations; ++it) {
-    OuterIteration rec;
-    rec.association_radius_m = it == 0 ? options_.first_association_radius_m : options_.association_radius_m;
-    std::vector<Correspondence> corr = solver.associate(T, rec.association_radius_m);
-    rec.correspondences = static_cast<int>(corr.size());
-    if (rec.correspondences < min_corr) {
-      // Before any estimate: nothing to register. Later: keep the last estimate.
-      out.trace.push_back(rec);
-      out.stop_reason = have_estimate ? "too_few_correspondences" : "no_correspondences";
-      break;
-    }
-    const auto step = solver.solve(T, corr, prior);
-    rec.cost = step.cost;
-    rec.inner_iterations = step.iterations;
-    out.inner_iterations += step.iterations;
-    if (!step.usable) {
-      out.trace.push_back(rec);
-      out.stop_reason = "solver_failed";
-      break;
-    }
-    rec.compared_cost = options_.normalise_outer_cost ? step.cost / rec.correspondences : step.cost;
-    if (have_estimate && rec.compared_cost > prev_compared) {
-      // The re-association made things worse: keep the previous estimate (CFEAR's revert).
-      rec.reverted = true;
-      out.trace.push_back(rec);
-      out.reverted = true;
-      out.stop_reason = "cost_rose";
-      break;
-    }
-    const double relative = have_estimate ? (prev_compared - rec.compared_cost) /
-                                                std::max(prev_compared, std::numeric_limits<double>::min())
-                                          : 1.0;
-    T = step.T;
-    if (options_.degeneracy.remap) {
-      // Solution remapping: along what these correspondences cannot observe, keep the guess.
-      const Conditioning c = solver.conditioning(T, corr);
-      if (c.degenerate()) {
-        T = remapToObservable(c, guess, T);
-        if (planar) T = toPlanar(T);
-        remapped = true;
-      }
-    }
-    prev_cost = step.cost;
-    prev_compared = rec.compared_cost;
-    accepted = std::move(corr);
-    have_estimate = true;
-    out.trace.push_back(rec);
-    if (relative < options_.min_relative_improvement) {
-      out.stop_reason = "converged";
-      break;
-    }
-  }
+  for (int it = 0; it < options_.outer_iterations; ++it)
+    if (!outerIteration(it, solver, options_, guess, min_corr, prior, st, out)) break;
 
   out.result.iterations = static_cast<int>(out.trace.size());
-  if (!have_estimate) {
+  if (!st.have_estimate) {
     // Nothing usable: the guess is returned unchanged, flagged as not converged.
     out.result.correspondences = 0;
     return out;
   }
-  out.result.T_target_source = T;
-  out.result.final_cost = prev_cost;
-  out.result.correspondences = static_cast<int>(accepted.size());
-  out.result.conditioning = solver.conditioning(T, accepted);
-  out.result.conditioning.remapped = remapped && out.result.conditioning.degenerate();
+  out.result.T_target_source = st.T;
+  out.result.final_cost = st.prev_cost;
+  out.result.correspondences = static_cast<int>(st.accepted.size());
+  out.result.conditioning = solver.conditioning(st.T, st.accepted);
+  out.result.conditioning.remapped = st.remapped && out.result.conditioning.degenerate();
   // The information a pose-graph edge may use: none along what the geometry does not observe.
-  out.result.information = observableInformation(out.result.conditioning, solver.information(T, accepted));
+  out.result.information = observableInformation(out.result.conditioning, solver.information(st.T, st.accepted));
   out.result.converged = out.result.information.allFinite();
   if (!out.result.converged) out.result.information = Mat6::Zero();
   return out;

@@ -160,6 +160,15 @@ struct BagReader::Impl {
   }
 
   void open() {
+    openBag();
+    takeInventory();
+    if (recovered_from_truncated) describeRecovery();
+    openWindow();
+  }
+
+  // Refuses what is not a readable bag, naming why; a bag without an index is reindexed into a
+  // copy and that is opened instead.
+  void openBag() {
     std::error_code ec;
     const fs::path p(path);
     if (!fs::exists(p, ec))
@@ -194,8 +203,10 @@ struct BagReader::Impl {
       stats.recovered_copy = recovered;
       recovered_from_truncated = true;
     }
+  }
 
-    // Inventory of the whole bag, for error messages and for the window's origin.
+  // Inventory of the whole bag, for error messages and for the window's origin.
+  void takeInventory() {
     rosbag::View all(bag);
     std::map<std::string, TopicInfo> by_topic;
     for (const rosbag::ConnectionInfo* c : all.getConnections()) {
@@ -215,27 +226,29 @@ struct BagReader::Impl {
       bag_begin_ns = toNs(all.getBeginTime());
       bag_end_ns = toNs(all.getEndTime());
     }
+  }
 
-    if (recovered_from_truncated) {
-      const std::size_t radar_messages = [&] {
-        for (const auto& t : topics)
-          if (t.topic == opt.radar_topic) return t.messages;
-        return std::size_t{0};
-      }();
-      // Delivered after the intact part (next()), as for a damaged chunk: the run keeps its data.
-      stats.corrupt = true;
-      std::ostringstream os;
-      os << "rosbag source: '" << path << "' is truncated: it has no index (a cut copy or an interrupted "
-         << "recording). `" << opt.reindex_tool << " reindex` recovered its intact chunks into '"
-         << stats.recovered_copy << "': " << radar_messages << " messages on " << opt.radar_topic << ", " << std::fixed
-         << std::setprecision(3) << static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9
-         << " s; everything after the cut is lost.";
-      stats.corrupt_message = os.str();
-      if (radar_messages == 0)
-        throw std::runtime_error(stats.corrupt_message + " Nothing of " + opt.radar_topic +
-                                 " survived: copy the bag again.");
-    }
+  // Delivered after the intact part (next()), as for a damaged chunk: the run keeps its data.
+  void describeRecovery() {
+    const std::size_t radar_messages = [&] {
+      for (const auto& t : topics)
+        if (t.topic == opt.radar_topic) return t.messages;
+      return std::size_t{0};
+    }();
+    stats.corrupt = true;
+    std::ostringstream os;
+    os << "rosbag source: '" << path << "' is truncated: it has no index (a cut copy or an interrupted "
+       << "recording). `" << opt.reindex_tool << " reindex` recovered its intact chunks into '" << stats.recovered_copy
+       << "': " << radar_messages << " messages on " << opt.radar_topic << ", " << std::fixed << std::setprecision(3)
+       << static_cast<double>(bag_end_ns - bag_begin_ns) * 1e-9 << " s; everything after the cut is lost.";
+    stats.corrupt_message = os.str();
+    if (radar_messages == 0)
+      throw std::runtime_error(stats.corrupt_message + " Nothing of " + opt.radar_topic +
+                               " survived: copy the bag again.");
+  }
 
+  // The topics read and the time window, checked against the inventory; the view over them.
+  void openWindow() {
     requireTopic(opt.radar_topic, kCloudType, "radar_topic");
     if (!opt.imu_topic.empty()) requireTopic(opt.imu_topic, kImuType, "imu_topic");
     std::vector<std::string> wanted{opt.radar_topic};
