@@ -142,6 +142,86 @@ void writeTrajectory(io::JsonWriter& j, const char* key, const TrajectoryMetrics
   j.endObject();
 }
 
+// Outcome classes of every judged candidate under the distance rule; the queries of the accepted
+// candidates within 6 m go to found_queries.
+void judgeCandidatesByDistance(const RunResult& r, const std::vector<StampedPose>& gt, RunMetrics& m,
+                               std::set<std::int64_t>& found_queries) {
+  eval::LoopOutcomeCounts counts;
+  bool all_known = true;
+  for (const auto& [node, c] : r.loop_candidates) {
+    const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
+    if (!d) {
+      all_known = false;
+      continue;
+    }
+    const bool truth = distanceRuleTruth(r, gt, c, *d);
+    counts.add(eval::classifyLoop(truth, c.accepted));
+    // Recall stays the pure 6 m rule in numerator and denominator (the opportunities below);
+    // loops.by_direction has the direction-aware recall.
+    if (*d < kLoopTruthDistanceM && c.accepted) found_queries.insert(c.query_id);
+  }
+  if (all_known) {
+    m.dangerous_failures = counts.dangerous_failure;
+    m.safe_failures_false_rejected = counts.safe_failure_false_rejected;
+    m.safe_failures_true_rejected = counts.safe_failure_true_rejected;
+    m.successes = counts.success;
+  }
+}
+
+void judgeCandidatesByOverlap(const RunResult& r, const std::vector<StampedPose>& gt, RunMetrics& m) {
+  std::size_t otp = 0, ofp = 0, odanger = 0;
+  for (const auto& [node, c] : r.loop_candidates) {
+    const auto o = gtOverlap(r, gt, c);
+    if (!o) return;  // unknown for one: no overlap-rule figures at all
+    const bool truth = *o >= kOverlapThreshold;
+    if (c.accepted) (truth ? otp : ofp)++;
+    if (c.accepted && !truth) ++odanger;
+  }
+  m.overlap_true_positive = otp;
+  m.overlap_false_positive = ofp;
+  m.overlap_dangerous_failures = odanger;
+  if (otp + ofp > 0) m.overlap_precision = static_cast<double>(otp) / static_cast<double>(otp + ofp);
+}
+
+// A loop opportunity: a keyframe with an earlier keyframe, at least 10 m back along the odometry
+// path, within 6 m in ground truth.
+std::size_t loopOpportunities(const RunResult& r, const std::vector<StampedPose>& gt) {
+  std::vector<std::pair<const Keyframe*, Eigen::Vector3d>> kfs;
+  for (const auto& kf : r.keyframes)
+    if (auto p = gtPositionAt(gt, kf.stamp_ns)) kfs.emplace_back(&kf, *p);
+  std::size_t opportunities = 0;
+  for (std::size_t q = 0; q < kfs.size(); ++q) {
+    for (std::size_t c = 0; c < q; ++c) {
+      if (kfs[q].first->distance_travelled_m - kfs[c].first->distance_travelled_m < kLoopOpportunityMinTravelM) break;
+      if ((kfs[q].second - kfs[c].second).norm() < kLoopTruthDistanceM) {
+        ++opportunities;
+        break;
+      }
+    }
+  }
+  return opportunities;
+}
+
+void judgeAcceptedLoops(const RunResult& r, const std::vector<StampedPose>& gt, RunMetrics& m) {
+  std::map<std::int64_t, StampNs> kf_stamp;
+  for (const auto& kf : r.keyframes) kf_stamp[kf.id] = kf.stamp_ns;
+  std::size_t tp = 0, fp = 0;
+  for (const auto& l : r.loops) {
+    // from = the query keyframe, to = the candidate.
+    auto a = kf_stamp.find(l.from_id), b = kf_stamp.find(l.to_id);
+    std::optional<Eigen::Vector3d> pa, pb;
+    if (a != kf_stamp.end()) pa = gtPositionAt(gt, a->second);
+    if (b != kf_stamp.end()) pb = gtPositionAt(gt, b->second);
+    if (!pa || !pb) return;  // unknown for one: no precision at all
+    const bool truth = distanceRuleTruth((*pa - *pb).norm(), gtDirection(gt, a->second, b->second),
+                                         [&] { return gtOverlap(r, gt, l.from_id, a->second, l.to_id, b->second); });
+    (truth ? tp : fp)++;
+  }
+  m.loops_true_positive = tp;
+  m.loops_false_positive = fp;
+  m.loop_precision = static_cast<double>(tp) / static_cast<double>(tp + fp);
+}
+
 }  // namespace
 
 RunMetrics computeRunMetrics(const RunResult& r) {
@@ -160,90 +240,15 @@ RunMetrics computeRunMetrics(const RunResult& r) {
 
   // Outcome classes of every judged candidate, and recall over loop opportunities.
   if (!gt.empty() && !r.loop_candidates.empty()) {
-    eval::LoopOutcomeCounts counts;
-    bool all_known = true;
     std::set<std::int64_t> found_queries;
-    for (const auto& [node, c] : r.loop_candidates) {
-      const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
-      if (!d) {
-        all_known = false;
-        continue;
-      }
-      const bool truth = distanceRuleTruth(r, gt, c, *d);
-      counts.add(eval::classifyLoop(truth, c.accepted));
-      // Recall stays the pure 6 m rule in numerator and denominator (the opportunities below);
-      // loops.by_direction has the direction-aware recall.
-      if (*d < kLoopTruthDistanceM && c.accepted) found_queries.insert(c.query_id);
-    }
-    // The overlap rule on the same candidates.
-    std::size_t otp = 0, ofp = 0, odanger = 0;
-    bool overlap_known = true;
-    for (const auto& [node, c] : r.loop_candidates) {
-      const auto o = gtOverlap(r, gt, c);
-      if (!o) {
-        overlap_known = false;
-        continue;
-      }
-      const bool truth = *o >= kOverlapThreshold;
-      if (c.accepted) (truth ? otp : ofp)++;
-      if (c.accepted && !truth) ++odanger;
-    }
-    if (overlap_known) {
-      m.overlap_true_positive = otp;
-      m.overlap_false_positive = ofp;
-      m.overlap_dangerous_failures = odanger;
-      if (otp + ofp > 0) m.overlap_precision = static_cast<double>(otp) / static_cast<double>(otp + ofp);
-    }
-    if (all_known) {
-      m.dangerous_failures = counts.dangerous_failure;
-      m.safe_failures_false_rejected = counts.safe_failure_false_rejected;
-      m.safe_failures_true_rejected = counts.safe_failure_true_rejected;
-      m.successes = counts.success;
-    }
-    // A loop opportunity: a keyframe with an earlier keyframe, at least 10 m back along the
-    // odometry path, within 6 m in ground truth.
-    std::vector<std::pair<const Keyframe*, Eigen::Vector3d>> kfs;
-    for (const auto& kf : r.keyframes)
-      if (auto p = gtPositionAt(gt, kf.stamp_ns)) kfs.emplace_back(&kf, *p);
-    std::size_t opportunities = 0;
-    for (std::size_t q = 0; q < kfs.size(); ++q) {
-      for (std::size_t c = 0; c < q; ++c) {
-        if (kfs[q].first->distance_travelled_m - kfs[c].first->distance_travelled_m < kLoopOpportunityMinTravelM) break;
-        if ((kfs[q].second - kfs[c].second).norm() < kLoopTruthDistanceM) {
-          ++opportunities;
-          break;
-        }
-      }
-    }
+    judgeCandidatesByDistance(r, gt, m, found_queries);
+    judgeCandidatesByOverlap(r, gt, m);
+    const std::size_t opportunities = loopOpportunities(r, gt);
     m.loop_opportunities = opportunities;
     if (opportunities > 0)
       m.loop_recall = static_cast<double>(found_queries.size()) / static_cast<double>(opportunities);
   }
-  if (!gt.empty() && !r.loops.empty()) {
-    std::map<std::int64_t, StampNs> kf_stamp;
-    for (const auto& kf : r.keyframes) kf_stamp[kf.id] = kf.stamp_ns;
-    std::size_t tp = 0, fp = 0;
-    bool all_known = true;
-    for (const auto& l : r.loops) {
-      // from = the query keyframe, to = the candidate.
-      auto a = kf_stamp.find(l.from_id), b = kf_stamp.find(l.to_id);
-      std::optional<Eigen::Vector3d> pa, pb;
-      if (a != kf_stamp.end()) pa = gtPositionAt(gt, a->second);
-      if (b != kf_stamp.end()) pb = gtPositionAt(gt, b->second);
-      if (!pa || !pb) {
-        all_known = false;
-        continue;
-      }
-      const bool truth = distanceRuleTruth((*pa - *pb).norm(), gtDirection(gt, a->second, b->second),
-                                           [&] { return gtOverlap(r, gt, l.from_id, a->second, l.to_id, b->second); });
-      (truth ? tp : fp)++;
-    }
-    if (all_known) {
-      m.loops_true_positive = tp;
-      m.loops_false_positive = fp;
-      m.loop_precision = static_cast<double>(tp) / static_cast<double>(tp + fp);
-    }
-  }
+  if (!gt.empty() && !r.loops.empty()) judgeAcceptedLoops(r, gt, m);
   return m;
 }
 
@@ -340,19 +345,9 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
   return m;
 }
 
-std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const std::string& status) {
-  const RunMetrics& m = r.metrics;
-  io::JsonWriter j(2);
-  j.beginObject();
-  j.key("status").value(status);
-  if (!r.signal_name.empty()) j.key("signal").value(r.signal_name);
-  if (!r.ok && !r.error.empty()) {
-    j.key("error").value(r.error);
-    if (!r.failed_node.empty()) j.key("failed_node").value(r.failed_node);
-  }
-  j.key("pipeline").value(spec.name);
-  j.key("config").value(spec.config_path);
-  j.key("seed").value(static_cast<double>(spec.seed));
+namespace {
+
+void writePlugins(io::JsonWriter& j, const PipelineSpec& spec) {
   j.key("plugins").beginObject();  // which library ran each plugin
   for (const auto& p : spec.plugins) {
     j.key(p.name).beginObject();
@@ -366,34 +361,66 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
     j.endObject();
   }
   j.endObject();
-  writeTrajectory(j, "odometry", m.odometry);
-  writeTrajectory(j, "slam", m.slam);
+}
+
+void writeCount(io::JsonWriter& j, const char* key, const std::optional<std::size_t>& v) {
+  if (v)
+    j.key(key).value(static_cast<double>(*v));
+  else
+    j.key(key).value(std::optional<double>());
+}
+
+void writeLoopsByDirection(io::JsonWriter& j, const RunResult& r) {
+  const LoopDirectionMetrics dm = computeLoopDirectionMetrics(r);
+  j.key("by_direction").beginObject();
+  for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
+    const LoopDirectionStats& s = dm.of(d);
+    auto count = [&](const char* k, std::size_t v) {
+      if (dm.available)
+        j.key(k).value(static_cast<double>(v));
+      else
+        j.key(k).value(std::optional<double>());
+    };
+    j.key(toString(d)).beginObject();
+    count("candidates", s.candidates);
+    count("opportunities", s.opportunities);
+    count("accepted_true", s.accepted_true);
+    count("accepted_false", s.accepted_false);
+    j.key("recall").value(s.recall);
+    j.endObject();
+  }
+  j.key("definition")
+      .value(
+          "direction: opposite when |ground-truth relative yaw| > 90 deg, else same; truth: the overlap rule; "
+          "opportunity: a keyframe with an earlier keyframe >= 10 m + the largest point range back along the path (a "
+          "revisit, not the same pass), of that direction, "
+          "overlapping under the overlap rule; recall: opportunity keyframes with an accepted true loop of "
+          "that direction / opportunities");
+  j.endObject();
+}
+
+void writeLoops(io::JsonWriter& j, const RunResult& r) {
+  const RunMetrics& m = r.metrics;
   j.key("loops").beginObject();
   j.key("candidates").value(static_cast<double>(m.loop_candidates));
   j.key("accepted").value(static_cast<double>(m.loops_accepted));
-  auto optCount = [&](const char* k, const std::optional<std::size_t>& v) {
-    if (v)
-      j.key(k).value(static_cast<double>(*v));
-    else
-      j.key(k).value(std::optional<double>());
-  };
-  optCount("true_positive", m.loops_true_positive);
-  optCount("false_positive", m.loops_false_positive);
+  writeCount(j, "true_positive", m.loops_true_positive);
+  writeCount(j, "false_positive", m.loops_false_positive);
   j.key("precision").value(m.loop_precision);
   j.key("recall").value(m.loop_recall);
-  optCount("opportunities", m.loop_opportunities);
-  optCount("dangerous_failures", m.dangerous_failures);
-  optCount("safe_failures_false_rejected", m.safe_failures_false_rejected);
-  optCount("safe_failures_true_rejected", m.safe_failures_true_rejected);
-  optCount("successes", m.successes);
+  writeCount(j, "opportunities", m.loop_opportunities);
+  writeCount(j, "dangerous_failures", m.dangerous_failures);
+  writeCount(j, "safe_failures_false_rejected", m.safe_failures_false_rejected);
+  writeCount(j, "safe_failures_true_rejected", m.safe_failures_true_rejected);
+  writeCount(j, "successes", m.successes);
   j.key("truth_rule")
       .value(
           "ground-truth distance < 6 m; an opposite-direction pair (|ground-truth relative yaw| > 90 deg) is "
           "also true when the overlap rule says true");
   j.key("overlap_rule").beginObject();
-  optCount("true_positive", m.overlap_true_positive);
-  optCount("false_positive", m.overlap_false_positive);
-  optCount("dangerous_failures", m.overlap_dangerous_failures);
+  writeCount(j, "true_positive", m.overlap_true_positive);
+  writeCount(j, "false_positive", m.overlap_false_positive);
+  writeCount(j, "dangerous_failures", m.overlap_dangerous_failures);
   j.key("precision").value(m.overlap_precision);
   j.key("definition")
       .value(
@@ -404,38 +431,14 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
       .value(
           "accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
           "along the path within 6 m in ground truth");
-  {
-    const LoopDirectionMetrics dm = computeLoopDirectionMetrics(r);
-    j.key("by_direction").beginObject();
-    for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
-      const LoopDirectionStats& s = dm.of(d);
-      auto count = [&](const char* k, std::size_t v) {
-        if (dm.available)
-          j.key(k).value(static_cast<double>(v));
-        else
-          j.key(k).value(std::optional<double>());
-      };
-      j.key(toString(d)).beginObject();
-      count("candidates", s.candidates);
-      count("opportunities", s.opportunities);
-      count("accepted_true", s.accepted_true);
-      count("accepted_false", s.accepted_false);
-      j.key("recall").value(s.recall);
-      j.endObject();
-    }
-    j.key("definition")
-        .value(
-            "direction: opposite when |ground-truth relative yaw| > 90 deg, else same; truth: the overlap rule; "
-            "opportunity: a keyframe with an earlier keyframe >= 10 m + the largest point range back along the path (a "
-            "revisit, not the same pass), of that direction, "
-            "overlapping under the overlap rule; recall: opportunity keyframes with an accepted true loop of "
-            "that direction / opportunities");
-    j.endObject();
-  }
+  writeLoopsByDirection(j, r);
   j.endObject();
+}
+
+void writeTiming(io::JsonWriter& j, const RunResult& r, const PipelineSpec& spec) {
   j.key("timing").beginObject();
   j.key("total_s").value(r.total_s);
-  j.key("realtime_factor").value(m.realtime_factor);
+  j.key("realtime_factor").value(r.metrics.realtime_factor);
   j.key("per_node_ms").beginObject();
   for (const auto& n : spec.nodes) {
     auto it = r.timing.find(n.name);
@@ -449,9 +452,12 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   }
   j.endObject();
   j.endObject();
+}
+
+void writeDataAndCounters(io::JsonWriter& j, const RunResult& r) {
   j.key("data").beginObject();
   j.key("duration_s").value(r.data_duration_s);
-  j.key("distance_m").value(m.distance_m);
+  j.key("distance_m").value(r.metrics.distance_m);
   j.key("scans").value(static_cast<double>(r.scans));
   j.key("messages").value(static_cast<double>(r.messages));
   j.endObject();
@@ -462,6 +468,28 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
     j.endObject();
   }
   j.endObject();
+}
+
+}  // namespace
+
+std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const std::string& status) {
+  io::JsonWriter j(2);
+  j.beginObject();
+  j.key("status").value(status);
+  if (!r.signal_name.empty()) j.key("signal").value(r.signal_name);
+  if (!r.ok && !r.error.empty()) {
+    j.key("error").value(r.error);
+    if (!r.failed_node.empty()) j.key("failed_node").value(r.failed_node);
+  }
+  j.key("pipeline").value(spec.name);
+  j.key("config").value(spec.config_path);
+  j.key("seed").value(static_cast<double>(spec.seed));
+  writePlugins(j, spec);
+  writeTrajectory(j, "odometry", r.metrics.odometry);
+  writeTrajectory(j, "slam", r.metrics.slam);
+  writeLoops(j, r);
+  writeTiming(j, r, spec);
+  writeDataAndCounters(j, r);
   j.endObject();
   return j.str() + "\n";
 }
