@@ -2,6 +2,7 @@
 // Odometry edges chain consecutive keyframes (T_prev_this); loop edges come from the loop node.
 // batch: one optimisation at the end (TBV offline). incremental: re-optimise when a loop arrived
 // and at least `incremental_period_s` of data time passed, so the online estimate improves.
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include <sstream>
@@ -12,50 +13,35 @@ namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
+// Every parameter, bound once: the defaults are these initial values.
+struct Options {
+  rslam::pose_graph::Options solver;  // dof (planar), loop_loss, loop_loss_scale, max_iterations
+  bool incremental = false;
+  double incremental_period_s = 1.0;
+  std::vector<double> odometry_information{100, 100, 100, 1000, 1000, 1000};
+  bool odometry_information_from_keyframes = false;
+  double loop_information_scale = 2e-6;
+  bool measured_loop_information = false;
+};
+
 class CeresPoseGraph : public rslam::Optimizer {
  public:
   static rslam::ParamSchema schema() {
     rslam::ParamSchema s;
-    s.add("dof", "se3", "", "se3: 6-DoF poses (4D radar); se2: x, y, yaw (spinning radar).").choices({"se3", "se2"});
-    s.add("mode", "batch", "", "batch: optimise once at the end; incremental: also while running.")
-        .choices({"batch", "incremental"});
-    s.add("incremental_period_s", 1.0, "s", "Least data time between two online optimisations.").min(0.0);
-    s.add("odometry_information", std::vector<double>{100, 100, 100, 1000, 1000, 1000}, "",
-          "Diagonal information of odometry edges over [x y z, rot_x rot_y rot_z] (TBV's 2D radar used "
-          "[100, 100, 1, 1, 1, 1000]).")
-        .min(1e-12);
-    s.add("odometry_information_from_keyframes", false, "",
-          "Use the inverse of each keyframe's odometry covariance instead of odometry_information.");
-    s.add("loop_information_scale", 2e-6, "",
-          "Loop edge information = odometry (or measured) information × this (TBV's published 1/500000 down-weights "
-          "loops).")
-        .min(0.0);
-    s.add("loop_information", "scaled_odometry", "",
-          "scaled_odometry: odometry information x loop_information_scale (TBV); measured: the information the "
-          "loop's registration measured (none along its unobservable directions) x loop_information_scale.")
-        .choices({"scaled_odometry", "measured"});
-    s.add("loop_loss", "cauchy", "", "Robust loss on loop edges.").choices({"cauchy", "huber", "none"});
-    s.add("loop_loss_scale", 0.1, "", "Scale of the robust loss on the whitened loop residual.").min(1e-9);
-    s.add("max_iterations", 200, "", "Ceres iterations per optimisation.").range(1, 100000);
+    const Options defaults;
+    binding().declare(s, defaults);
     return s;
   }
 
   void configure(const rslam::Params& p, rslam::Context& ctx) override {
     ctx_ = &ctx;
-    options_.planar = p.getString("dof") == "se2";
-    options_.loop_loss = p.getString("loop_loss");
-    options_.loop_loss_scale = p.getDouble("loop_loss_scale");
-    options_.max_iterations = p.getInt("max_iterations");
-    incremental_ = p.getString("mode") == "incremental";
-    period_ns_ = rslam::secondsToNs(p.getDouble("incremental_period_s"));
-    const auto diag = p.get<std::vector<double>>("odometry_information");
+    binding().readInto(p, o_);
+    const auto& diag = o_.odometry_information;
     if (diag.size() != 6)
       throw std::invalid_argument("odometry_information needs 6 values [x y z rot_x rot_y rot_z], got " +
                                   std::to_string(diag.size()));
     odom_info_ = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(diag.data()).asDiagonal();
-    from_keyframes_ = p.getBool("odometry_information_from_keyframes");
-    loop_scale_ = p.getDouble("loop_information_scale");
-    measured_loop_information_ = p.getString("loop_information") == "measured";
+    period_ns_ = rslam::secondsToNs(o_.incremental_period_s);
   }
 
   std::vector<rslam::PortSpec> inputs() const override {
@@ -72,7 +58,7 @@ class CeresPoseGraph : public rslam::Optimizer {
       addKeyframe(*msg.get<rslam::Keyframe>(), out);
     else
       addLoop(*msg.get<rslam::LoopConstraint>());
-    if (incremental_ && pending_loops_ && msg.stamp_ns - last_optimised_ns_ >= period_ns_) {
+    if (o_.incremental && pending_loops_ && msg.stamp_ns - last_optimised_ns_ >= period_ns_) {
       solve();
       last_optimised_ns_ = msg.stamp_ns;
     }
@@ -104,7 +90,7 @@ class CeresPoseGraph : public rslam::Optimizer {
       graph_.edges.push_back(e);
     }
     graph_.nodes.push_back(node);
-    if (incremental_) {
+    if (o_.incremental) {
       rslam::PoseEstimate est;
       est.stamp_ns = kf.stamp_ns;
       est.T_world_base = node.T_world_node;
@@ -113,7 +99,7 @@ class CeresPoseGraph : public rslam::Optimizer {
   }
 
   Mat6 odomInformation(const rslam::Keyframe& kf) const {
-    if (!from_keyframes_) return odom_info_;
+    if (!o_.odometry_information_from_keyframes) return odom_info_;
     Eigen::LDLT<Mat6> ldlt(kf.covariance_prev_this);
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
       ctx_->count("keyframes_with_unusable_covariance");
@@ -128,15 +114,15 @@ class CeresPoseGraph : public rslam::Optimizer {
     e.from_id = l.from_id;
     e.to_id = l.to_id;
     e.T_from_to = l.T_from_to;
-    if (measured_loop_information_) {
+    if (o_.measured_loop_information) {
       if (!l.information.allFinite() || l.information.isZero(0.0)) {
         // A loop without measured information cannot be weighted by it: say so and skip it.
         ctx_->count("loops_without_measured_information");
         return;
       }
-      e.information = 0.5 * (l.information + l.information.transpose()) * loop_scale_;
+      e.information = 0.5 * (l.information + l.information.transpose()) * o_.loop_information_scale;
     } else {
-      e.information = odom_info_ * loop_scale_;
+      e.information = odom_info_ * o_.loop_information_scale;
     }
     graph_.edges.push_back(e);
     pending_loops_ = true;
@@ -145,7 +131,7 @@ class CeresPoseGraph : public rslam::Optimizer {
 
   void solve() {
     if (graph_.edges.empty()) return;
-    const auto s = rslam::pose_graph::optimize(graph_, options_);
+    const auto s = rslam::pose_graph::optimize(graph_, o_.solver);
     ctx_->count("optimisations");
     if (!s.usable) {
       ctx_->count("failed_optimisations");
@@ -154,11 +140,60 @@ class CeresPoseGraph : public rslam::Optimizer {
     pending_loops_ = false;
   }
 
+  static const rslam::ParamBinding<Options>& binding() {
+    static const rslam::ParamBinding<Options> bound = [] {
+      rslam::ParamBinding<Options> b;
+      b.addChoice(
+          "dof", [](auto& o) -> auto& { return o.solver.planar; },
+          std::vector<std::pair<std::string, bool>>{{"se3", false}, {"se2", true}},
+          "se3: 6-DoF poses (4D radar); se2: x, y, yaw (spinning radar).");
+      b.addChoice(
+          "mode", [](auto& o) -> auto& { return o.incremental; },
+          std::vector<std::pair<std::string, bool>>{{"batch", false}, {"incremental", true}},
+          "batch: optimise once at the end; incremental: also while running.");
+      b.add(
+           "incremental_period_s", [](auto& o) -> auto& { return o.incremental_period_s; }, "s",
+           "Least data time between two online optimisations.")
+          .min(0.0);
+      b.add(
+           "odometry_information", [](auto& o) -> auto& { return o.odometry_information; }, "",
+           "Diagonal information of odometry edges over [x y z, rot_x rot_y rot_z] (TBV's 2D radar used "
+           "[100, 100, 1, 1, 1, 1000]).")
+          .min(1e-12);
+      b.add(
+          "odometry_information_from_keyframes", [](auto& o) -> auto& { return o.odometry_information_from_keyframes; },
+          "", "Use the inverse of each keyframe's odometry covariance instead of odometry_information.");
+      b.add(
+           "loop_information_scale", [](auto& o) -> auto& { return o.loop_information_scale; }, "",
+           "Loop edge information = odometry (or measured) information × this (TBV's published 1/500000 "
+           "down-weights loops).")
+          .min(0.0);
+      b.addChoice(
+          "loop_information", [](auto& o) -> auto& { return o.measured_loop_information; },
+          std::vector<std::pair<std::string, bool>>{{"scaled_odometry", false}, {"measured", true}},
+          "scaled_odometry: odometry information x loop_information_scale (TBV); measured: the information the "
+          "loop's registration measured (none along its unobservable directions) x loop_information_scale.");
+      b.addChoice(
+          "loop_loss", [](auto& o) -> auto& { return o.solver.loop_loss; },
+          std::vector<std::pair<std::string, std::string>>{{"cauchy", "cauchy"}, {"huber", "huber"}, {"none", "none"}},
+          "Robust loss on loop edges.");
+      b.add(
+           "loop_loss_scale", [](auto& o) -> auto& { return o.solver.loop_loss_scale; }, "",
+           "Scale of the robust loss on the whitened loop residual.")
+          .min(1e-9);
+      b.add(
+           "max_iterations", [](auto& o) -> auto& { return o.solver.max_iterations; }, "",
+           "Ceres iterations per optimisation.")
+          .range(1, 100000);
+      return b;
+    }();
+    return bound;
+  }
+
   rslam::PoseGraph graph_;
-  rslam::pose_graph::Options options_;
+  Options o_;
   Mat6 odom_info_ = Mat6::Identity();
-  bool from_keyframes_ = false, incremental_ = false, pending_loops_ = false, measured_loop_information_ = false;
-  double loop_scale_ = 2e-6;
+  bool pending_loops_ = false;
   rslam::StampNs period_ns_ = 0, last_optimised_ns_ = 0;
   rslam::Context* ctx_ = nullptr;
 };
