@@ -14,6 +14,7 @@
 //     yaw resolution is finer than one sector.
 // The key (pre-filter) is each ring's mean, |F_r(0)| / S: yaw invariant, one value per ring.
 // Yaw convention (rslam::Descriptor::Match): yaw of T_candidate_query.
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include <algorithm>
@@ -44,34 +45,13 @@ struct Spectrum {
 class PolarFourier : public Descriptor {
  public:
   static ParamSchema schema() {
-    const Options d;
     ParamSchema s;
-    s.add("rings", d.rings, "", "Range bins of the polar grid.").range(1, 1000);
-    s.add("sectors", d.sectors, "", "Azimuth bins over 360 deg (the yaw is estimated below one sector).")
-        .range(4, 3600);
-    s.add("harmonics", d.harmonics, "",
-          "Fourier magnitudes per ring kept in the descriptor (k = 0 .. harmonics-1; at most sectors/2 + 1). Low "
-          "frequencies are the coarse layout around the vehicle, robust to a few metres of offset.")
-        .range(1, 1801);
-    s.add("max_range_m", d.max_range_m, "m", "Points farther than this (planar range) are ignored.").range(0.1, 1000.0);
-    s.add("encoding", d.encoding, "",
-          "Cell value: sum_intensity = sum of intensity / intensity_divider (as TBV's ScanContext); occupancy = "
-          "log(1 + points in the cell); max_height = highest point above the sensor + 10 m (0 when empty).")
-        .choices({"sum_intensity", "occupancy", "max_height"});
-    s.add("intensity_divider", d.intensity_divider, "", "Divider of sum_intensity.").min(1e-12);
-    s.add("intensity_field", d.intensity_field, "",
-          "Per-point intensity: power_db or the name of an extra cloud field such as snr_db.");
+    binding().declare(s);
     return s;
   }
 
   void configure(const Params& p, Context& /*context*/) override {
-    o_.rings = p.getInt("rings");
-    o_.sectors = p.getInt("sectors");
-    o_.harmonics = p.getInt("harmonics");
-    o_.max_range_m = p.getDouble("max_range_m");
-    o_.encoding = p.getString("encoding");
-    o_.intensity_divider = p.getDouble("intensity_divider");
-    o_.intensity_field = p.getString("intensity_field");
+    binding().readInto(p, o_);
     if (o_.harmonics > o_.sectors / 2 + 1)
       throw std::invalid_argument("harmonics " + std::to_string(o_.harmonics) +
                                   " exceeds sectors/2 + 1 = " + std::to_string(o_.sectors / 2 + 1) +
@@ -180,6 +160,43 @@ class PolarFourier : public Descriptor {
   }
 
  private:
+  // Every parameter, bound once to Options (defaults: its initial values).
+  static const ParamBinding<Options>& binding() {
+    static const ParamBinding<Options> bound = [] {
+      ParamBinding<Options> b;
+      b.add(
+           "rings", [](auto& o) -> auto& { return o.rings; }, "", "Range bins of the polar grid.")
+          .range(1, 1000);
+      b.add(
+           "sectors", [](auto& o) -> auto& { return o.sectors; }, "",
+           "Azimuth bins over 360 deg (the yaw is estimated below one sector).")
+          .range(4, 3600);
+      b.add(
+           "harmonics", [](auto& o) -> auto& { return o.harmonics; }, "",
+           "Fourier magnitudes per ring kept in the descriptor (k = 0 .. harmonics-1; at most sectors/2 + 1). Low "
+           "frequencies are the coarse layout around the vehicle, robust to a few metres of offset.")
+          .range(1, 1801);
+      b.add(
+           "max_range_m", [](auto& o) -> auto& { return o.max_range_m; }, "m",
+           "Points farther than this (planar range) are ignored.")
+          .range(0.1, 1000.0);
+      b.addChoice(
+          "encoding", [](auto& o) -> auto& { return o.encoding; },
+          std::vector<std::pair<std::string, std::string>>{
+              {"sum_intensity", "sum_intensity"}, {"occupancy", "occupancy"}, {"max_height", "max_height"}},
+          "Cell value: sum_intensity = sum of intensity / intensity_divider (as TBV's ScanContext); occupancy = "
+          "log(1 + points in the cell); max_height = highest point above the sensor + 10 m (0 when empty).");
+      b.add(
+           "intensity_divider", [](auto& o) -> auto& { return o.intensity_divider; }, "", "Divider of sum_intensity.")
+          .min(1e-12);
+      b.add(
+          "intensity_field", [](auto& o) -> auto& { return o.intensity_field; }, "",
+          "Per-point intensity: power_db or the name of an extra cloud field such as snr_db.");
+      return b;
+    }();
+    return bound;
+  }
+
   // The spectrum attached by this object's compute(), or rebuilt from the cells.
   const Spectrum& spectrumOf(const PlaceDescriptor& d, Spectrum& storage) const {
     if (d.prepared && d.prepared_by == this) return *std::static_pointer_cast<const Spectrum>(d.prepared);
