@@ -1,5 +1,7 @@
 #include "rslam/quality/cfear_quality.hpp"
 
+#include <rslam/param_binding.hpp>
+
 #include <cmath>
 
 #include "kdtree.hpp"
@@ -61,29 +63,46 @@ QualityMeasures evaluateCfearQuality(const std::vector<SurfacePoint>& source, co
   return m;
 }
 
-ParamSchema CfearQuality::schema() {
-  const CfearQualityOptions d;
-  ParamSchema s;
-  s.add("association_radius_m", d.association_radius_m, "m",
-        "A source surface point pairs with its nearest target surface point only within this distance.")
-      .range(1e-3, 100.0);
-  s.add("use_normal_check", d.use_normal_check, "",
+namespace {
+
+// The measure's parameters, bound once to CfearQualityOptions (defaults: its initial values).
+const ParamBinding<CfearQualityOptions>& cfearQualityBinding() {
+  static const ParamBinding<CfearQualityOptions> bound = [] {
+    ParamBinding<CfearQualityOptions> b;
+    b.add(
+         "association_radius_m", [](auto& o) -> auto& { return o.association_radius_m; }, "m",
+         "A source surface point pairs with its nearest target surface point only within this distance.")
+        .range(1e-3, 100.0);
+    b.add(
+        "use_normal_check", [](auto& o) -> auto& { return o.use_normal_check; }, "",
         "Reject correspondences whose normals differ by more than max_normal_angle_deg.");
-  s.add("max_normal_angle_deg", 30.0, "deg", "Largest angle between corresponding normals.").range(0.0, 180.0);
-  s.add("normal_ignore_sign", d.normal_ignore_sign, "",
+    b.addAngle(
+         "max_normal_angle_deg", [](auto& o) -> auto& { return o.max_normal_angle_rad; },
+         "Largest angle between corresponding normals.")
+        .range(0.0, 180.0);
+    b.add(
+        "normal_ignore_sign", [](auto& o) -> auto& { return o.normal_ignore_sign; }, "",
         "Compare normals up to sign (surfaces seen from opposite sides still match).");
-  s.add("huber_delta", d.huber_delta, "m", "Huber loss scale on the point-to-line residual (TBV: 0.3).")
-      .range(1e-6, 100.0);
+    b.add(
+         "huber_delta", [](auto& o) -> auto& { return o.huber_delta; }, "m",
+         "Huber loss scale on the point-to-line residual (TBV: 0.3).")
+        .range(1e-6, 100.0);
+    return b;
+  }();
+  return bound;
+}
+
+}  // namespace
+
+ParamSchema CfearQuality::schema() {
+  ParamSchema s;
+  cfearQualityBinding().declare(s);
   return s;
 }
 
 CfearQualityOptions CfearQuality::optionsFrom(const Params& p) {
   CfearQualityOptions o;
-  o.association_radius_m = p.getDouble("association_radius_m");
-  o.use_normal_check = p.getBool("use_normal_check");
-  o.max_normal_angle_rad = p.getAngleRad("max_normal_angle_deg");
-  o.normal_ignore_sign = p.getBool("normal_ignore_sign");
-  o.huber_delta = p.getDouble("huber_delta");
+  cfearQualityBinding().readInto(p, o);
   return o;
 }
 

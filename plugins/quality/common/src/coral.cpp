@@ -1,5 +1,6 @@
 #include "rslam/quality/coral.hpp"
 #include <rslam/geometry.hpp>
+#include <rslam/param_binding.hpp>
 
 #include <Eigen/LU>
 
@@ -234,32 +235,53 @@ QualityMeasures evaluateCoral(const RadarCloud* source, const RadarCloud* target
   throw std::invalid_argument("CorAl: dimension must be 2 or 3, got " + std::to_string(options.dimension));
 }
 
+namespace {
+
+// CorAl's parameters, bound once to CoralOptions (defaults: its initial values).
+const ParamBinding<CoralOptions>& coralBinding() {
+  static const ParamBinding<CoralOptions> bound = [] {
+    ParamBinding<CoralOptions> b;
+    b.add(
+         "radius_m", [](auto& o) -> auto& { return o.radius_m; }, "m",
+         "Neighbourhood radius (1.0 for radar, 0.3-0.5 for lidar).")
+        .range(1e-3, 100.0);
+    b.add(
+         "min_points", [](auto& o) -> auto& { return o.min_points; }, "",
+         "Points of a point's own cloud needed within the radius for a covariance.")
+        .range(2, 1000);
+    b.add(
+         "min_other_neighbours", [](auto& o) -> auto& { return o.min_other_neighbours; }, "",
+         "Neighbours from the other cloud needed for a point to count as overlapping.")
+        .range(1, 1000);
+    b.add(
+         "epsilon", [](auto& o) -> auto& { return o.epsilon_m2; }, "m^2",
+         "Added to the covariance diagonal before the entropy: a variance floor (~3 cm std) that keeps "
+         "collinear/coplanar neighbourhoods finite; 0 disables it (singular neighbourhoods are then dropped).")
+        .range(0.0, 1.0);
+    b.add(
+         "dimension", [](auto& o) -> auto& { return o.dimension; }, "",
+         "2: entropies of x, y only (spinning radar); 3: x, y, z (4D radar).")
+        .range(2, 3);
+    b.add(
+         "min_overlap", [](auto& o) -> auto& { return o.min_overlap; }, "",
+         "Pairs whose overlap H_o is below this are flagged invalid.")
+        .range(0.0, 1.0);
+    return b;
+  }();
+  return bound;
+}
+
+}  // namespace
+
 ParamSchema CoralQuality::schema() {
-  const CoralOptions d;
   ParamSchema s;
-  s.add("radius_m", d.radius_m, "m", "Neighbourhood radius (1.0 for radar, 0.3-0.5 for lidar).").range(1e-3, 100.0);
-  s.add("min_points", d.min_points, "", "Points of a point's own cloud needed within the radius for a covariance.")
-      .range(2, 1000);
-  s.add("min_other_neighbours", d.min_other_neighbours, "",
-        "Neighbours from the other cloud needed for a point to count as overlapping.")
-      .range(1, 1000);
-  s.add("epsilon", d.epsilon_m2, "m^2",
-        "Added to the covariance diagonal before the entropy: a variance floor (~3 cm std) that keeps "
-        "collinear/coplanar neighbourhoods finite; 0 disables it (singular neighbourhoods are then dropped).")
-      .range(0.0, 1.0);
-  s.add("dimension", d.dimension, "", "2: entropies of x, y only (spinning radar); 3: x, y, z (4D radar).").range(2, 3);
-  s.add("min_overlap", d.min_overlap, "", "Pairs whose overlap H_o is below this are flagged invalid.").range(0.0, 1.0);
+  coralBinding().declare(s);
   return s;
 }
 
 CoralOptions CoralQuality::optionsFrom(const Params& p) {
   CoralOptions o;
-  o.radius_m = p.getDouble("radius_m");
-  o.min_points = p.getInt("min_points");
-  o.min_other_neighbours = p.getInt("min_other_neighbours");
-  o.epsilon_m2 = p.getDouble("epsilon");
-  o.dimension = p.getInt("dimension");
-  o.min_overlap = p.getDouble("min_overlap");
+  coralBinding().readInto(p, o);
   if (o.dimension != 2 && o.dimension != 3)
     throw std::invalid_argument("quality.coral: dimension must be 2 or 3, got " + std::to_string(o.dimension));
   return o;
