@@ -1,31 +1,31 @@
 // features.kstrongest: polar_scan → radar_cloud (the CFEAR k-strongest filter). Motion
 // compensation is left to the consumer (odometry.cfear does it with its velocity estimate); the
 // cloud carries each point's capture-time offset in extra["time_offset_s"] for that.
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include "rslam/features/kstrongest.hpp"
 
 namespace {
 
+// Every parameter, bound once: the defaults are these initial values.
+struct Options {
+  rslam::features::KStrongestOptions filter;
+  std::string frame_id;
+};
+
 class KStrongestNode : public rslam::Features {
  public:
   static rslam::ParamSchema schema() {
     rslam::ParamSchema s;
-    s.add("k", 12, "", "Strongest bins kept per azimuth row (CFEAR-3: 40).").range(1, 100000);
-    s.add("z_min", 60.0, "", "Least bin power kept, in the image's unit.");
-    s.add("min_distance_m", 2.5, "m", "Bins closer than this are dropped (antenna near field).").min(0.0);
-    s.add("max_distance_m", 0.0, "m", "Bins farther than this are dropped (0: no limit).").min(0.0);
-    s.add("frame_id", "", "", "frame_id of the output cloud (empty: none).");
+    const Options defaults;
+    binding().declare(s, defaults);
     return s;
   }
 
   void configure(const rslam::Params& p, rslam::Context&) override {
-    o_.k = p.getInt("k");
-    o_.z_min = p.getDouble("z_min");
-    o_.min_distance_m = p.getDouble("min_distance_m");
-    o_.max_distance_m = p.getDouble("max_distance_m");
-    rslam::features::validate(o_);
-    frame_id_ = p.getString("frame_id");
+    binding().readInto(p, o_);
+    rslam::features::validate(o_.filter);
   }
 
   std::vector<rslam::PortSpec> inputs() const override {
@@ -38,12 +38,34 @@ class KStrongestNode : public rslam::Features {
   void process(std::size_t, const rslam::Message& msg, rslam::Emitter& out) override {
     const auto* scan = msg.get<rslam::PolarScan>();
     if (!scan) throw std::invalid_argument("features.kstrongest: expected a polar_scan message");
-    out.emit(0, rslam::makeMessage(msg.stamp_ns, rslam::features::kStrongest(*scan, o_, frame_id_)));
+    out.emit(0, rslam::makeMessage(msg.stamp_ns, rslam::features::kStrongest(*scan, o_.filter, o_.frame_id)));
   }
 
  private:
-  rslam::features::KStrongestOptions o_;
-  std::string frame_id_;
+  static const rslam::ParamBinding<Options>& binding() {
+    static const rslam::ParamBinding<Options> bound = [] {
+      rslam::ParamBinding<Options> b;
+      b.add(
+           "k", [](auto& o) -> auto& { return o.filter.k; }, "", "Strongest bins kept per azimuth row (CFEAR-3: 40).")
+          .range(1, 100000);
+      b.add(
+          "z_min", [](auto& o) -> auto& { return o.filter.z_min; }, "", "Least bin power kept, in the image's unit.");
+      b.add(
+           "min_distance_m", [](auto& o) -> auto& { return o.filter.min_distance_m; }, "m",
+           "Bins closer than this are dropped (antenna near field).")
+          .min(0.0);
+      b.add(
+           "max_distance_m", [](auto& o) -> auto& { return o.filter.max_distance_m; }, "m",
+           "Bins farther than this are dropped (0: no limit).")
+          .min(0.0);
+      b.add(
+          "frame_id", [](auto& o) -> auto& { return o.frame_id; }, "", "frame_id of the output cloud (empty: none).");
+      return b;
+    }();
+    return bound;
+  }
+
+  Options o_;
 };
 
 }  // namespace
