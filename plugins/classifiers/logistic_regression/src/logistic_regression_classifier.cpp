@@ -1,38 +1,68 @@
 #include "rslam/logreg/logistic_regression_classifier.hpp"
 
+#include <rslam/param_binding.hpp>
+
 #include <stdexcept>
 
 namespace rslam::logreg {
 
-ParamSchema LogisticRegressionClassifier::schema() {
-  const TrainingOptions d;
-  ParamSchema s;
-  s.add("model", "", "path",
+namespace {
+
+// Every parameter, bound once: the defaults are these initial values.
+struct Options {
+  std::string model;
+  std::vector<std::string> features{"C_f", "C_o", "C_a"};
+  TrainingOptions training;
+};
+
+const ParamBinding<Options>& binding() {
+  static const ParamBinding<Options> bound = [] {
+    ParamBinding<Options> b;
+    b.add(
+        "model", [](auto& o) -> auto& { return o.model; }, "path",
         "Trained model file (YAML, relative to the config file). Empty: untrained until train() is called.");
-  s.add("features", std::vector<std::string>{"C_f", "C_o", "C_a"}, "",
+    b.add(
+        "features", [](auto& o) -> auto& { return o.features; }, "",
         "Expected feature names in order, e.g. [C_f, C_o, C_a], [H_j, H_s, H_o, C_f, C_o, C_a] or "
         "[d_odom, d_sc, d_align]; a model file with other features is refused.");
-  s.add("l2", d.l2, "", "L2 penalty on the standardised coefficients (not the intercept); keeps separable data finite.")
-      .range(0.0, 1e6);
-  s.add("max_iterations", d.max_iterations, "", "Newton (IRLS) iterations at most.").range(1, 100000);
-  s.add("tolerance", d.tolerance, "", "Training stops when the largest Newton step (standardised units) is below this.")
-      .range(0.0, 1.0);
-  s.add("balance_classes", d.balance_classes, "",
+    b.add(
+         "l2", [](auto& o) -> auto& { return o.training.l2; }, "",
+         "L2 penalty on the standardised coefficients (not the intercept); keeps separable data finite.")
+        .range(0.0, 1e6);
+    b.add(
+         "max_iterations", [](auto& o) -> auto& { return o.training.max_iterations; }, "",
+         "Newton (IRLS) iterations at most.")
+        .range(1, 100000);
+    b.add(
+         "tolerance", [](auto& o) -> auto& { return o.training.tolerance; }, "",
+         "Training stops when the largest Newton step (standardised units) is below this.")
+        .range(0.0, 1.0);
+    b.add(
+        "balance_classes", [](auto& o) -> auto& { return o.training.balance_classes; }, "",
         "Weight samples by n/(2 n_class) so both classes count equally (1 aligned per 12 perturbed samples).");
+    return b;
+  }();
+  return bound;
+}
+
+}  // namespace
+
+ParamSchema LogisticRegressionClassifier::schema() {
+  ParamSchema s;
+  const Options defaults;
+  binding().declare(s, defaults);
   return s;
 }
 
 void LogisticRegressionClassifier::configure(const Params& p, Context& context) {
   context_ = &context;
-  features_ = p.get<std::vector<std::string>>("features");
+  Options o;
+  binding().readInto(p, o);
+  features_ = o.features;
   if (features_.empty()) throw std::invalid_argument("classifier.logistic_regression: 'features' must not be empty");
-  options_.l2 = p.getDouble("l2");
-  options_.max_iterations = p.getInt("max_iterations");
-  options_.tolerance = p.getDouble("tolerance");
-  options_.balance_classes = p.getBool("balance_classes");
+  options_ = o.training;
   model_ = LogisticRegressionModel();
-  const std::string model = p.getString("model");
-  if (!model.empty()) model_ = LogisticRegressionModel::load(context.resolvePath(model), features_);
+  if (!o.model.empty()) model_ = LogisticRegressionModel::load(context.resolvePath(o.model), features_);
 }
 
 const LogisticRegressionModel& LogisticRegressionClassifier::requireModel() const {
