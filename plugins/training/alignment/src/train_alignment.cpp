@@ -4,6 +4,7 @@
 // quality measures on them, and either trains the classifier and saves the model (mode train) or
 // scores a trained model on them and writes ROC/AUROC (mode evaluate: use another seed or
 // sequence than the one trained on).
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include <fstream>
@@ -18,38 +19,33 @@ using namespace rslam;
 
 class TrainAlignment : public Sink {
  public:
+  // The component lists are declared by hand (ParamBinding has no component type); the keys
+  // before and after them are bound in schema order.
   static ParamSchema schema() {
     ParamSchema s;
-    s.add("mode", "train", "", "train: fit and save the classifier; evaluate: score a trained model.")
-        .choices({"train", "evaluate"});
+    const TrainAlignment defaults;
+    modeBinding().declare(s, defaults);
     s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"},
                        "Measures computed for each sample.");
     s.addComponentList("classifiers", Role::Classifier, {"classifier.logistic_regression"},
                        "The classifiers (e.g. CorAl-only, CFEAR-only, combined): each one's `features` choose among "
                        "the measures; in evaluate mode each one's `model` is scored. All see the same samples.");
-    s.add("out", std::vector<std::string>{}, "path",
-          "One file per classifier — train: the model to write; evaluate: the JSON report (AUROC, ROC points).");
-    s.add("samples_csv", "", "path", "Also write every sample (features, label, pair, perturbation) here; empty: no.");
-    s.add("min_pair_distance_m", 0.5, "m", "Consecutive keyframes closer than this are not paired.").min(0.0);
-    s.add("provenance", "", "", "Free text stored in the model: how it was made (the command adds it).");
+    outputBinding().declare(s, defaults);
     return s;
   }
 
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
-    evaluate_ = p.getString("mode") == "evaluate";
+    modeBinding().readInto(p, *this);
     for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
     for (const auto& c : p.getComponents("classifiers"))
       classifiers_.push_back(ctx.create<Classifier>(c.plugin, c.params_yaml));
-    outs_ = p.get<std::vector<std::string>>("out");
+    outputBinding().readInto(p, *this);
     if (classifiers_.empty() || outs_.size() != classifiers_.size())
       throw std::invalid_argument("'out' needs one file per classifier: " + std::to_string(classifiers_.size()) +
                                   " classifiers, " + std::to_string(outs_.size()) + " files");
     for (auto& o : outs_) o = ctx.resolvePath(o);
-    samples_csv_ = p.getString("samples_csv");
     if (!samples_csv_.empty()) samples_csv_ = ctx.resolvePath(samples_csv_);
-    options_.min_pair_distance_m = p.getDouble("min_pair_distance_m");
-    provenance_ = p.getString("provenance");
   }
 
   std::vector<PortSpec> inputs() const override { return {{"keyframe", DataKind::Keyframe, "odometry keyframes"}}; }
@@ -138,6 +134,39 @@ class TrainAlignment : public Sink {
   }
 
  private:
+  // Bound to this plugin's members (defaults: their initial values).
+  static const ParamBinding<TrainAlignment>& modeBinding() {
+    static const ParamBinding<TrainAlignment> bound = [] {
+      ParamBinding<TrainAlignment> b;
+      b.addChoice(
+          "mode", [](auto& o) -> auto& { return o.evaluate_; },
+          std::vector<std::pair<std::string, bool>>{{"train", false}, {"evaluate", true}},
+          "train: fit and save the classifier; evaluate: score a trained model.");
+      return b;
+    }();
+    return bound;
+  }
+  static const ParamBinding<TrainAlignment>& outputBinding() {
+    static const ParamBinding<TrainAlignment> bound = [] {
+      ParamBinding<TrainAlignment> b;
+      b.add(
+          "out", [](auto& o) -> auto& { return o.outs_; }, "path",
+          "One file per classifier — train: the model to write; evaluate: the JSON report (AUROC, ROC points).");
+      b.add(
+          "samples_csv", [](auto& o) -> auto& { return o.samples_csv_; }, "path",
+          "Also write every sample (features, label, pair, perturbation) here; empty: no.");
+      b.add(
+           "min_pair_distance_m", [](auto& o) -> auto& { return o.options_.min_pair_distance_m; }, "m",
+           "Consecutive keyframes closer than this are not paired.")
+          .min(0.0);
+      b.add(
+          "provenance", [](auto& o) -> auto& { return o.provenance_; }, "",
+          "Free text stored in the model: how it was made (the command adds it).");
+      return b;
+    }();
+    return bound;
+  }
+
   Context* ctx_ = nullptr;
   bool evaluate_ = false;
   std::vector<std::shared_ptr<Quality>> qualities_;
