@@ -3,6 +3,7 @@
 // radar.timestamps, and at the end gt/radar_odometry.csv (relative poses between consecutive
 // scans, Oxford axes by default) plus gt/ground_truth.tum (absolute, rslam axes), both from the
 // ground truth interpolated at the scan stamps. source.oxford_polar reads the folder back.
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include <memory>
@@ -13,32 +14,30 @@ namespace {
 
 using namespace rslam;
 
+// Every parameter, bound once: the defaults are these initial values.
+struct Options {
+  std::string folder;
+  oxford::PolarFormat format;  // encoder_size, counter_clockwise
+  oxford::GroundTruthAxes ground_truth_axes = oxford::GroundTruthAxes::ForwardRightDown;
+  int png_compression = 1;
+};
+
 class OxfordPolarWriter : public Sink {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.add("folder", "", "path",
-          "Dataset folder to write (radar/, radar.timestamps, gt/); <timestamp_us>.png files already in radar/ are "
-          "deleted first.");
-    s.add("encoder_size", 5600, "", "Encoder ticks per revolution written in each row.").range(1, 65536);
-    s.add("counter_clockwise", false, "",
-          "Write the encoder angle of a counter-clockwise radar (the reader's parameter of the same name).");
-    s.add("ground_truth_axes", "x_forward_y_right_z_down", "",
-          "Axes of the radar_odometry.csv poses: Oxford's x forward, y right, z down, or x forward, y left, z up.")
-        .choices({"x_forward_y_right_z_down", "x_forward_y_left_z_up"});
-    s.add("png_compression", 1, "", "zlib level of the PNGs: 0 none, 1 fast (default), 9 smallest.").range(0, 9);
+    const Options defaults;
+    binding().declare(s, defaults);
     return s;
   }
 
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
-    const std::string folder = p.getString("folder");
-    if (folder.empty()) throw std::invalid_argument("'folder' is required (the dataset folder to write)");
-    oxford::PolarFormat f;
-    f.encoder_size = p.getInt("encoder_size");
-    f.counter_clockwise = p.getBool("counter_clockwise");
-    axes_ = oxford::parseGroundTruthAxes(p.getString("ground_truth_axes"));
-    writer_ = std::make_unique<oxford::FolderWriter>(ctx.resolvePath(folder), f, p.getInt("png_compression"));
+    Options o;
+    binding().readInto(p, o);
+    if (o.folder.empty()) throw std::invalid_argument("'folder' is required (the dataset folder to write)");
+    axes_ = o.ground_truth_axes;
+    writer_ = std::make_unique<oxford::FolderWriter>(ctx.resolvePath(o.folder), o.format, o.png_compression);
     if (writer_->removedStaleScans() > 0)
       ctx.log(LogLevel::Info, "removed " + std::to_string(writer_->removedStaleScans()) +
                                   " polar PNGs of an earlier sequence from '" + writer_->folder() + "/radar'");
@@ -76,6 +75,35 @@ class OxfordPolarWriter : public Sink {
   }
 
  private:
+  static const ParamBinding<Options>& binding() {
+    static const ParamBinding<Options> bound = [] {
+      ParamBinding<Options> b;
+      b.add(
+          "folder", [](auto& o) -> auto& { return o.folder; }, "path",
+          "Dataset folder to write (radar/, radar.timestamps, gt/); <timestamp_us>.png files already in radar/ are "
+          "deleted first.");
+      b.add(
+           "encoder_size", [](auto& o) -> auto& { return o.format.encoder_size; }, "",
+           "Encoder ticks per revolution written in each row.")
+          .range(1, 65536);
+      b.add(
+          "counter_clockwise", [](auto& o) -> auto& { return o.format.counter_clockwise; }, "",
+          "Write the encoder angle of a counter-clockwise radar (the reader's parameter of the same name).");
+      b.addChoice(
+          "ground_truth_axes", [](auto& o) -> auto& { return o.ground_truth_axes; },
+          std::vector<std::pair<std::string, oxford::GroundTruthAxes>>{
+              {"x_forward_y_right_z_down", oxford::GroundTruthAxes::ForwardRightDown},
+              {"x_forward_y_left_z_up", oxford::GroundTruthAxes::ForwardLeftUp}},
+          "Axes of the radar_odometry.csv poses: Oxford's x forward, y right, z down, or x forward, y left, z up.");
+      b.add(
+           "png_compression", [](auto& o) -> auto& { return o.png_compression; }, "",
+           "zlib level of the PNGs: 0 none, 1 fast (default), 9 smallest.")
+          .range(0, 9);
+      return b;
+    }();
+    return bound;
+  }
+
   Context* ctx_ = nullptr;
   std::unique_ptr<oxford::FolderWriter> writer_;
   oxford::GroundTruthAxes axes_ = oxford::GroundTruthAxes::ForwardRightDown;

@@ -2,6 +2,7 @@
 // (/hugin_raf_1/radar_data PointCloud2 with x y z doppler power range, /imu/data Imu, header
 // stamps; messages received `radar_receive_delay_s` late as on the real rig), and ground truth
 // into the dataset's CSV (seconds, nanoseconds, x, y, z, qx, qy, qz, qw).
+#include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
 #include <cerrno>
@@ -15,37 +16,33 @@ namespace {
 
 using namespace rslam;
 
+// Every parameter, bound once: the defaults are these initial values (the bag layout's own,
+// except the radar's receive delay).
+struct Options {
+  std::string path, ground_truth_csv;
+  bagio::BagWriterOptions bag;
+  Options() { bag.radar_receive_delay_s = 0.1; }  // the real rig's lateness
+};
+
 class RosbagWriter : public Sink {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.add("path", "", "path", "The bag to write (replaced if it exists).");
-    s.add("ground_truth_csv", "", "path", "Ground truth in the dataset's CSV layout; empty: not written.");
-    s.add("radar_topic", "/hugin_raf_1/radar_data", "", "Topic of the radar clouds.");
-    s.add("radar_frame", "hugin_raf_1", "", "frame_id of the radar clouds.");
-    s.add("imu_topic", "/imu/data", "", "Topic of the IMU messages.");
-    s.add("radar_receive_delay_s", 0.1, "s", "Bag receive time = header stamp + this (the real rig's lateness).")
-        .min(0.0);
-    s.add("imu_receive_delay_s", 0.0, "s", "Bag receive time of IMU messages = header stamp + this.").min(0.0);
+    const Options defaults;
+    binding().declare(s, defaults);
     return s;
   }
 
   void configure(const Params& p, Context& ctx) override {
-    const std::string path = p.getString("path");
-    if (path.empty()) throw std::invalid_argument("'path' is required (the bag to write)");
-    bagio::BagWriterOptions o;
-    o.radar_topic = p.getString("radar_topic");
-    o.radar_frame = p.getString("radar_frame");
-    o.imu_topic = p.getString("imu_topic");
-    o.radar_receive_delay_s = p.getDouble("radar_receive_delay_s");
-    o.imu_receive_delay_s = p.getDouble("imu_receive_delay_s");
-    writer_ = std::make_unique<bagio::BagWriter>(path, o);
-    path_ = path;
-    const std::string gt = p.getString("ground_truth_csv");
-    gt_path_ = gt;
-    if (!gt.empty()) {
-      gt_.open(gt);
-      if (!gt_) throw std::runtime_error("cannot write '" + gt + "'");
+    Options o;
+    binding().readInto(p, o);
+    if (o.path.empty()) throw std::invalid_argument("'path' is required (the bag to write)");
+    writer_ = std::make_unique<bagio::BagWriter>(o.path, o.bag);
+    path_ = o.path;
+    gt_path_ = o.ground_truth_csv;
+    if (!gt_path_.empty()) {
+      gt_.open(gt_path_);
+      if (!gt_) throw std::runtime_error("cannot write '" + gt_path_ + "'");
       gt_ << "seconds,nanoseconds,x,y,z,qx,qy,qz,qw\n" << std::setprecision(17);
     }
     ctx_ = &ctx;
@@ -89,6 +86,33 @@ class RosbagWriter : public Sink {
   }
 
  private:
+  static const ParamBinding<Options>& binding() {
+    static const ParamBinding<Options> bound = [] {
+      ParamBinding<Options> b;
+      b.add(
+          "path", [](auto& o) -> auto& { return o.path; }, "path", "The bag to write (replaced if it exists).");
+      b.add(
+          "ground_truth_csv", [](auto& o) -> auto& { return o.ground_truth_csv; }, "path",
+          "Ground truth in the dataset's CSV layout; empty: not written.");
+      b.add(
+          "radar_topic", [](auto& o) -> auto& { return o.bag.radar_topic; }, "", "Topic of the radar clouds.");
+      b.add(
+          "radar_frame", [](auto& o) -> auto& { return o.bag.radar_frame; }, "", "frame_id of the radar clouds.");
+      b.add(
+          "imu_topic", [](auto& o) -> auto& { return o.bag.imu_topic; }, "", "Topic of the IMU messages.");
+      b.add(
+           "radar_receive_delay_s", [](auto& o) -> auto& { return o.bag.radar_receive_delay_s; }, "s",
+           "Bag receive time = header stamp + this (the real rig's lateness).")
+          .min(0.0);
+      b.add(
+           "imu_receive_delay_s", [](auto& o) -> auto& { return o.bag.imu_receive_delay_s; }, "s",
+           "Bag receive time of IMU messages = header stamp + this.")
+          .min(0.0);
+      return b;
+    }();
+    return bound;
+  }
+
   template <typename F>
   void bagCall(F&& f) {
     if (bag_failed_) throw std::runtime_error("the bag '" + path_ + "' failed earlier");
