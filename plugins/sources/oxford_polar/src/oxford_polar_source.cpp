@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <rslam/io/trajectory_io.hpp>
+#include <rslam/param_binding.hpp>
 
 namespace rslam::oxford {
 
@@ -25,37 +26,80 @@ bool isRadarOdometryCsv(const std::string& path) {
   return line.find("source_timestamp") != std::string::npos || line.find("source_radar_timestamp") != std::string::npos;
 }
 
+// Every parameter, bound once: the defaults are these initial values.
+struct Options {
+  std::string folder;
+  PolarFormat format;  // range_resolution_m, encoder_size, counter_clockwise
+  double start_s = 0.0;
+  double end_s = 0.0;
+  int max_scans = 0;
+  double max_invalid_row_fraction = 0.5;
+  std::string ground_truth;
+  bool read_ground_truth = true;
+  GroundTruthAxes ground_truth_axes = GroundTruthAxes::ForwardRightDown;
+};
+
+const ParamBinding<Options>& binding() {
+  static const ParamBinding<Options> bound = [] {
+    ParamBinding<Options> b;
+    b.add(
+        "folder", [](auto& o) -> auto& { return o.folder; }, "path",
+        "Oxford dataset folder holding radar/<timestamp_us>.png (and radar.timestamps, gt/); relative to the file "
+        "that sets it.");
+    b.add(
+         "range_resolution_m", [](auto& o) -> auto& { return o.format.range_resolution_m; }, "m",
+         "Metres per range bin: 0.0438 as in CFEAR's configuration, 0.0432 in the dataset SDK; MulRan 0.0595.")
+        .range(1e-4, 10.0);
+    b.add(
+         "encoder_size", [](auto& o) -> auto& { return o.format.encoder_size; }, "",
+         "Encoder ticks per revolution: a row's angle is encoder / encoder_size of a full turn.")
+        .range(1, 65536);
+    b.add(
+        "counter_clockwise", [](auto& o) -> auto& { return o.format.counter_clockwise; }, "",
+        "The radar turns counter-clockwise seen from above (some datasets); Oxford's Navtech turns clockwise.");
+    b.add(
+         "start_s", [](auto& o) -> auto& { return o.start_s; }, "s",
+         "Skip the scans before this time after the first scan.")
+        .min(0.0);
+    b.add(
+         "end_s", [](auto& o) -> auto& { return o.end_s; }, "s",
+         "Stop at this time after the first scan; 0 reads to the last scan.")
+        .min(0.0);
+    b.add(
+         "max_scans", [](auto& o) -> auto& { return o.max_scans; }, "",
+         "Read at most this many scans (after start_s); 0: no limit.")
+        .min(0);
+    b.add(
+         "max_invalid_row_fraction", [](auto& o) -> auto& { return o.max_invalid_row_fraction; }, "fraction",
+         "Largest share of rows (azimuths) whose valid flag is not 255 that the run accepts, over all scans read "
+         "(checked from the 10th scan on and at the end); more is an error. Invalid rows are dropped and counted "
+         "(dropped_invalid_rows) either way; 1 accepts any number.")
+        .range(0.0, 1.0);
+    b.add(
+        "ground_truth", [](auto& o) -> auto& { return o.ground_truth; }, "path",
+        "Ground truth: an Oxford radar_odometry.csv (relative poses, chained from identity) or an absolute "
+        "trajectory (TUM, KITTI, dataset CSV); empty: <folder>/gt/radar_odometry.csv when it exists.");
+    b.add(
+        "read_ground_truth", [](auto& o) -> auto& { return o.read_ground_truth; }, "",
+        "false: emit no ground truth even when the file exists.");
+    b.addChoice(
+        "ground_truth_axes", [](auto& o) -> auto& { return o.ground_truth_axes; },
+        std::vector<std::pair<std::string, GroundTruthAxes>>{
+            {"x_forward_y_right_z_down", GroundTruthAxes::ForwardRightDown},
+            {"x_forward_y_left_z_up", GroundTruthAxes::ForwardLeftUp}},
+        "Axes of the radar_odometry.csv poses: Oxford's x forward, y right, z down, or x forward, y left, z up. "
+        "Converted to rslam's (x forward, y left, z up).");
+    return b;
+  }();
+  return bound;
+}
+
 }  // namespace
 
 ParamSchema OxfordPolarSource::schema() {
   ParamSchema s;
-  s.add("folder", "", "path",
-        "Oxford dataset folder holding radar/<timestamp_us>.png (and radar.timestamps, gt/); relative to the file "
-        "that sets it.");
-  s.add("range_resolution_m", 0.0438, "m",
-        "Metres per range bin: 0.0438 as in CFEAR's configuration, 0.0432 in the dataset SDK; MulRan 0.0595.")
-      .range(1e-4, 10.0);
-  s.add("encoder_size", 5600, "",
-        "Encoder ticks per revolution: a row's angle is encoder / encoder_size of a full turn.")
-      .range(1, 65536);
-  s.add("counter_clockwise", false, "",
-        "The radar turns counter-clockwise seen from above (some datasets); Oxford's Navtech turns clockwise.");
-  s.add("start_s", 0.0, "s", "Skip the scans before this time after the first scan.").min(0.0);
-  s.add("end_s", 0.0, "s", "Stop at this time after the first scan; 0 reads to the last scan.").min(0.0);
-  s.add("max_scans", 0, "", "Read at most this many scans (after start_s); 0: no limit.").min(0);
-  s.add("max_invalid_row_fraction", 0.5, "fraction",
-        "Largest share of rows (azimuths) whose valid flag is not 255 that the run accepts, over all scans read "
-        "(checked from the 10th scan on and at the end); more is an error. Invalid rows are dropped and counted "
-        "(dropped_invalid_rows) either way; 1 accepts any number.")
-      .range(0.0, 1.0);
-  s.add("ground_truth", "", "path",
-        "Ground truth: an Oxford radar_odometry.csv (relative poses, chained from identity) or an absolute "
-        "trajectory (TUM, KITTI, dataset CSV); empty: <folder>/gt/radar_odometry.csv when it exists.");
-  s.add("read_ground_truth", true, "", "false: emit no ground truth even when the file exists.");
-  s.add("ground_truth_axes", "x_forward_y_right_z_down", "",
-        "Axes of the radar_odometry.csv poses: Oxford's x forward, y right, z down, or x forward, y left, z up. "
-        "Converted to rslam's (x forward, y left, z up).")
-      .choices({"x_forward_y_right_z_down", "x_forward_y_left_z_up"});
+  const Options defaults;
+  binding().declare(s, defaults);
   return s;
 }
 
@@ -67,37 +111,33 @@ std::vector<PortSpec> OxfordPolarSource::outputs() const {
 
 void OxfordPolarSource::configure(const Params& p, Context& context) {
   ctx_ = &context;
-  format_.range_resolution_m = p.getDouble("range_resolution_m");
-  format_.encoder_size = p.getInt("encoder_size");
-  format_.counter_clockwise = p.getBool("counter_clockwise");
+  Options o;
+  binding().readInto(p, o);
+  format_ = o.format;
   validate(format_);
-  max_invalid_row_fraction_ = p.getDouble("max_invalid_row_fraction");
-  const std::string folder_param = p.getString("folder");
-  if (folder_param.empty())
+  max_invalid_row_fraction_ = o.max_invalid_row_fraction;
+  if (o.folder.empty())
     throw std::runtime_error(
         "source.oxford_polar: parameter 'folder' is empty; set it to the dataset folder that "
         "holds radar/<timestamp_us>.png");
-  const std::string folder = context.resolvePath(folder_param);
+  const std::string folder = context.resolvePath(o.folder);
   FolderListing listing = listDataset(folder);
 
   const std::size_t listed = listing.scans.size();
   const std::int64_t first_us = listing.scans.front().stamp_us;
-  const auto start_us = first_us + static_cast<std::int64_t>(std::llround(p.getDouble("start_s") * 1e6));
-  const double end_s = p.getDouble("end_s");
+  const auto start_us = first_us + static_cast<std::int64_t>(std::llround(o.start_s * 1e6));
   const std::int64_t end_us =
-      end_s > 0.0 ? first_us + static_cast<std::int64_t>(std::llround(end_s * 1e6)) : listing.scans.back().stamp_us;
-  const int max_scans = p.getInt("max_scans");
+      o.end_s > 0.0 ? first_us + static_cast<std::int64_t>(std::llround(o.end_s * 1e6)) : listing.scans.back().stamp_us;
   for (const auto& s : listing.scans) {
     if (s.stamp_us < start_us || s.stamp_us > end_us) continue;
-    if (max_scans > 0 && scans_.size() >= static_cast<std::size_t>(max_scans)) break;
+    if (o.max_scans > 0 && scans_.size() >= static_cast<std::size_t>(o.max_scans)) break;
     scans_.push_back(s);
   }
   if (scans_.empty())
-    throw std::runtime_error("source.oxford_polar: no scan of '" + folder + "' lies in the window start_s " +
-                             std::to_string(p.getDouble("start_s")) + " s, end_s " + std::to_string(end_s) +
-                             " s (the folder's " + std::to_string(listed) + " scans span " +
-                             std::to_string(1e-6 * static_cast<double>(listing.scans.back().stamp_us - first_us)) +
-                             " s)");
+    throw std::runtime_error(
+        "source.oxford_polar: no scan of '" + folder + "' lies in the window start_s " + std::to_string(o.start_s) +
+        " s, end_s " + std::to_string(o.end_s) + " s (the folder's " + std::to_string(listed) + " scans span " +
+        std::to_string(1e-6 * static_cast<double>(listing.scans.back().stamp_us - first_us)) + " s)");
 
   auto c = [&](const char* name, std::size_t v) { context.count(name, static_cast<double>(v)); };
   c("dropped_duplicate_stamp", listing.duplicate_stamps);
@@ -117,8 +157,8 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
                 std::to_string(listing.listed_but_missing) + " stamps of radar.timestamps have no PNG in radar/");
 
   // Ground truth.
-  if (p.getBool("read_ground_truth")) {
-    std::string gt = p.getString("ground_truth");
+  if (o.read_ground_truth) {
+    std::string gt = o.ground_truth;
     const bool explicit_gt = !gt.empty();
     if (explicit_gt)
       gt = context.resolvePath(gt);
@@ -129,7 +169,7 @@ void OxfordPolarSource::configure(const Params& p, Context& context) {
       if (!fs::exists(gt)) throw std::runtime_error("source.oxford_polar: ground_truth '" + gt + "' does not exist");
       if (isRadarOdometryCsv(gt)) {
         OdometryCsvStats st;
-        poses = readRadarOdometryCsv(gt, parseGroundTruthAxes(p.getString("ground_truth_axes")), &st);
+        poses = readRadarOdometryCsv(gt, o.ground_truth_axes, &st);
         c("ground_truth_gaps", st.gaps);
         c("ground_truth_duplicate_rows", st.duplicate_rows);
         if (st.gaps > 0)
