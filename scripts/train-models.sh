@@ -36,7 +36,9 @@ mine=models/radar4d/mine
   --set nodes.loops.params.reanchor_distance_m=10 \
   --features d_odom --features d_sc --features d_align --features reg_log_min_fraction --features reg_constrained_dof \
   --out "$mine/same_loop_verifier_conditioning.yaml" --run-dir runs/train/mine-same-loops-conditioning
+# The opposite-direction verifier pools the ten training seeds 101-110 (one collection run each,
+# ~20 min): with one seed its no-false threshold rested on a handful of false candidates.
 "$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet \
-  --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate \
-  --set nodes.loops.params.verifier=none \
+  --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none \
+  --seeds 101,102,103,104,105,106,107,108,109,110 \
   --out "$mine/opposite_loop_verifier.yaml" --run-dir runs/train/mine-opposite-loops

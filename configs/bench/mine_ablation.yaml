@@ -1,6 +1,6 @@
 # Loop closure in degenerate tunnels and opposite-direction revisits (issue #12): the parts of
 # configs/radar4d/tbv_mine.yaml switched off one at a time, on held-out seed 202 (every model
-# and threshold was chosen on seed 101). Run: rslam bench configs/bench/mine_ablation.yaml -j 2
+# and threshold was chosen on training seeds 101-110). Run: rslam bench configs/bench/mine_ablation.yaml -j 2
 rslam_suite: 1
 name: mine_ablation
 pipelines:
@@ -26,6 +26,14 @@ pipelines:
       - nodes.loops.params.verifier.params.model=models/radar4d/mine/same_loop_verifier_conditioning.yaml
       - "nodes.loops.params.verifier.params.features=[d_odom, d_sc, d_align, reg_log_min_fraction, reg_constrained_dof]"
       - nodes.loops.params.threshold=0.9  # the paper's; no false training candidate above 0.470
+  - name: no_yaw_gate
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops.params.max_yaw_disagreement_deg=0, nodes.loops_opposite.params.max_yaw_disagreement_deg=0]
+  - name: opposite_verifier_seed101  # the opposite-direction verifier of one training seed, its threshold
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops_opposite.params.verifier.params.model=models/radar4d/mine/opposite_loop_verifier_seed101.yaml
+      - nodes.loops_opposite.params.threshold=0.92
   - name: no_opposite_submaps
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops_opposite.params.threshold=1.0]

@@ -27,6 +27,11 @@ nodes:
       # The paper's y_th; no false candidate of the training seed scored above 0.332 (rslam train
       # loops prints it): the threshold is the larger of the two.
       threshold: 0.9
+      # At junctions a registration can snap to the crossing tunnel, 90 deg off the odometry's yaw
+      # (598 of the 607 false same-direction candidates of seeds 101-110 disagree by > 20 deg); the
+      # odometry's yaw drifts ~0.4 deg/100 m here, so a loop may disagree by 10 deg + 0.5 deg/100 m.
+      max_yaw_disagreement_deg: 10.0
+      yaw_drift_deg_per_100m: 0.5
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
@@ -47,8 +52,12 @@ nodes:
       verifier:
         plugin: classifier.logistic_regression
         params: { model: ../../models/radar4d/mine/opposite_loop_verifier.yaml, features: [d_odom, d_sc, d_align] }
-      # No false candidate of the training seed scored above 0.911 (> the paper's 0.9).
-      threshold: 0.92
+      # Trained on the pooled candidates of seeds 101-110 (scripts/train-models.sh); no false
+      # candidate of them scored above 0.952 (> the paper's 0.9), rounded up to three decimals.
+      threshold: 0.953
+      # The same odometry yaw gate as the same-direction node.
+      max_yaw_disagreement_deg: 10.0
+      yaw_drift_deg_per_100m: 0.5
   - name: graph
     inputs: [odom.keyframe, loops.loop, loops_opposite.loop]
     # Scale chosen on seed 101: SLAM ATE 1.174 m at 1e-2, 1.262 at 1e-3, 1.281 with TBV's odometry

@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-47.982677681605473, 3.2057244401168998, 0.19903996186419096]
-intercept: 3.4893961854259037
-mean: [0.044133279674169183, 0.14960532815195299, -15.95982863237268]
-std: [0.12610234845160892, 0.10311764449444193, 7.7397569431003435]
+coefficients: [-54.14706260012467, 6.4535588002119484, 0.25424701854994519]
+intercept: 4.1356470115200263
+mean: [0.040319479175570369, 0.14198745980114919, -15.808129725952146]
+std: [0.11314041770110492, 0.095208603651249765, 7.2491378472756285]
 standardized:
-  coefficients: [-6.0507283406470522, 0.33056675316311834, 1.5405209267927995]
-  intercept: -1.3252869737299631
+  coefficients: [-6.1262212798659812, 0.61443432194941439, 1.8430716847273965]
+  intercept: -1.1503797823586541
 training:
-  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --set nodes.data.params.seed=101 --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none (1230 candidates, 800 true; training AUROC 0.915616)"
-  samples: 1230
-  positives: 800
-  negatives: 430
-  date_utc: "2026-12-15T06:32:19Z"
+  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none --seeds 101,102,103,104,105,106,107,108,109,110 (12802 candidates, 8843 true; training AUROC 0.935363)"
+  samples: 12802
+  positives: 8843
+  negatives: 3959
+  date_utc: "2026-12-20T02:03:42Z"
