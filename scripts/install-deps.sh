@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ccache pkg-config git
   libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev
   libceres-dev libpcl-dev libopencv-dev libembree-dev libnanoflann-dev libtbb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev librcpputils-dev librcutils-dev
   libament-index-cpp-dev python3-rosbag
   python3-matplotlib

@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <fcntl.h>
-#include <yaml-cpp/yaml.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/filesystem.hpp>
@@ -16,6 +15,7 @@
 #include <iostream>
 #include <optional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "rslam/framework/commands.hpp"
@@ -69,7 +69,8 @@ bool finishedOk(const std::string& dir) {
   const fs::path m = fs::path(dir) / "metrics.json";
   if (!fs::exists(m)) return false;
   try {
-    return YAML::LoadFile(m.string())["status"].as<std::string>() == "ok";
+    const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(m.string()));
+    return metrics.value("status", std::string()) == "ok";
   } catch (...) {
     return false;
   }
@@ -93,13 +94,21 @@ pid_t spawn(const Job& job) {
   _exit(127);
 }
 
-std::optional<double> number(const YAML::Node& n) {
-  if (!n || n.IsNull()) return std::nullopt;
-  try {
-    return n.as<double>();
-  } catch (...) {
-    return std::nullopt;
-  }
+// A job's metrics.json, parsed; null when it is missing or not JSON.
+nlohmann::json readMetrics(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  nlohmann::json metrics = nlohmann::json::parse(in, nullptr, false);  // no exception on a parse error
+  return metrics.is_discarded() ? nullptr : metrics;
+}
+
+// metrics[section][key] when it is a number (null, absent or another type: no value).
+std::optional<double> number(const nlohmann::json& metrics, const char* section, const char* key) {
+  const auto s = metrics.find(section);
+  if (s == metrics.end() || !s->is_object()) return std::nullopt;
+  const auto v = s->find(key);
+  if (v == s->end() || !v->is_number()) return std::nullopt;
+  return v->get<double>();
 }
 
 // A suite file: its pipelines and sequences (every job is one of each).
@@ -247,29 +256,29 @@ int writeTable(const std::vector<Job>& jobs, const Suite& suite, const BenchArgs
   int failed = 0;
   struct Column {
     const char* header;
-    std::function<std::optional<double>(const YAML::Node&)> get;
+    std::function<std::optional<double>(const nlohmann::json&)> get;
     int precision;
   };
   const std::vector<Column> columns = {
-      {"odom t_rel %", [](const YAML::Node& m) { return number(m["odometry"]["t_rel_pct"]); }, 3},
-      {"odom r_rel deg/100m", [](const YAML::Node& m) { return number(m["odometry"]["r_rel_deg_per_100m"]); }, 3},
-      {"odom ATE m", [](const YAML::Node& m) { return number(m["odometry"]["ate_m"]); }, 3},
-      {"SLAM t_rel %", [](const YAML::Node& m) { return number(m["slam"]["t_rel_pct"]); }, 3},
-      {"SLAM r_rel deg/100m", [](const YAML::Node& m) { return number(m["slam"]["r_rel_deg_per_100m"]); }, 3},
-      {"SLAM ATE m", [](const YAML::Node& m) { return number(m["slam"]["ate_m"]); }, 3},
-      {"loop precision", [](const YAML::Node& m) { return number(m["loops"]["precision"]); }, 3},
-      {"loop recall", [](const YAML::Node& m) { return number(m["loops"]["recall"]); }, 3},
-      {"loops accepted", [](const YAML::Node& m) { return number(m["loops"]["accepted"]); }, 0},
-      {"dangerous failures", [](const YAML::Node& m) { return number(m["loops"]["dangerous_failures"]); }, 0},
+      {"odom t_rel %", [](const nlohmann::json& m) { return number(m, "odometry", "t_rel_pct"); }, 3},
+      {"odom r_rel deg/100m", [](const nlohmann::json& m) { return number(m, "odometry", "r_rel_deg_per_100m"); }, 3},
+      {"odom ATE m", [](const nlohmann::json& m) { return number(m, "odometry", "ate_m"); }, 3},
+      {"SLAM t_rel %", [](const nlohmann::json& m) { return number(m, "slam", "t_rel_pct"); }, 3},
+      {"SLAM r_rel deg/100m", [](const nlohmann::json& m) { return number(m, "slam", "r_rel_deg_per_100m"); }, 3},
+      {"SLAM ATE m", [](const nlohmann::json& m) { return number(m, "slam", "ate_m"); }, 3},
+      {"loop precision", [](const nlohmann::json& m) { return number(m, "loops", "precision"); }, 3},
+      {"loop recall", [](const nlohmann::json& m) { return number(m, "loops", "recall"); }, 3},
+      {"loops accepted", [](const nlohmann::json& m) { return number(m, "loops", "accepted"); }, 0},
+      {"dangerous failures", [](const nlohmann::json& m) { return number(m, "loops", "dangerous_failures"); }, 0},
       {"ms per scan",
-       [](const YAML::Node& m) -> std::optional<double> {
-         auto t = number(m["timing"]["total_s"]);
-         auto s = number(m["data"]["scans"]);
+       [](const nlohmann::json& m) -> std::optional<double> {
+         auto t = number(m, "timing", "total_s");
+         auto s = number(m, "data", "scans");
          if (!t || !s || *s <= 0) return std::nullopt;
          return *t * 1e3 / *s;
        },
        2},
-      {"x real time", [](const YAML::Node& m) { return number(m["timing"]["realtime_factor"]); }, 1},
+      {"x real time", [](const nlohmann::json& m) { return number(m, "timing", "realtime_factor"); }, 1},
   };
   std::ostringstream md, csv;
   md << "# " << suite.name << "\n\nGenerated by `rslam bench " << args.suite << "`. One row per pipeline × sequence; "
@@ -287,12 +296,7 @@ int writeTable(const std::vector<Job>& jobs, const Suite& suite, const BenchArgs
   for (const auto& j : jobs) {
     const bool ok = j.status == "ok" || j.status == "cached";
     failed += ok ? 0 : 1;
-    YAML::Node m;
-    if (ok) {
-      try {
-        m = YAML::LoadFile(j.dir + "/metrics.json");
-      } catch (...) {}
-    }
+    const nlohmann::json m = ok ? readMetrics(j.dir + "/metrics.json") : nlohmann::json();
     md << "| " << j.pipeline << " | " << j.sequence << " | " << (ok ? "ok" : "FAILED (see " + j.dir + "/job.log)");
     csv << j.pipeline << "," << j.sequence << "," << (ok ? "ok" : "failed");
     for (const auto& c : columns) {

@@ -1,140 +1,167 @@
+// JsonWriter over nlohmann-json: the calls build an nlohmann::ordered_json (insertion order, so
+// keys come out in the order written) while a stack of the open objects and arrays checks that
+// they nest and that every value inside an object has its key; the finished tree is dumped once.
 #include "rslam/io/json.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
-#include <system_error>
+#include <utility>
+#include <vector>
 
 namespace rslam::io {
 
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// indent_spaces ≤ 0: one line. Valid UTF-8 passes through; invalid bytes become U+FFFD rather
+// than an exception.
+std::string dump(const Json& j, int indent_spaces) {
+  return j.dump(indent_spaces > 0 ? indent_spaces : -1, ' ', false, Json::error_handler_t::replace);
+}
+
+// NaN and ±inf: null, said here rather than left to the dump. A whole number within ±2^53 (so
+// exact either way) as an integer: "1" rather than nlohmann's "1.0", so a reader that asks for an
+// integer (a seed, a count stored as a double) still gets one; -0 stays a double.
+Json numberJson(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  constexpr double kExactInteger = 9007199254740992.0;  // 2^53
+  if (value == std::trunc(value) && std::fabs(value) <= kExactInteger && !(value == 0 && std::signbit(value)))
+    return static_cast<std::int64_t>(value);
+  return value;
+}
+
+}  // namespace
+
 std::string jsonEscape(std::string_view s) {
-  static const char kHex[] = "0123456789abcdef";
-  std::string out;
-  out.reserve(s.size() + 2);
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20) {  // other control characters are not allowed raw in a JSON string
-          out += "\\u00";
-          out.push_back(kHex[c >> 4]);
-          out.push_back(kHex[c & 0xF]);
-        } else {
-          out.push_back(ch);
-        }
+  const std::string quoted = dump(Json(std::string(s)), 0);
+  return quoted.substr(1, quoted.size() - 2);
+}
+
+std::string jsonNumber(double value) { return dump(numberJson(value), 0); }
+
+struct JsonWriter::Document {
+  enum class Scope { Object, Array };
+  struct Level {
+    Json* container;  // stays valid: only the innermost open container grows
+    Scope scope;
+    std::optional<std::string> key;  // objects only: a key was written, its value is due
+  };
+
+  Json root;
+  std::vector<Level> open;
+
+  // Where the next value goes, after the checks.
+  Json& slot(bool done) {
+    if (open.empty()) {
+      if (done) throw std::logic_error("JsonWriter: a second top-level value");
+      return root;
     }
+    Level& level = open.back();
+    if (level.scope == Scope::Array) {
+      level.container->push_back(nullptr);
+      return level.container->back();
+    }
+    if (!level.key) throw std::logic_error("JsonWriter: a value inside an object needs a key first");
+    Json& target = (*level.container)[*level.key];
+    level.key.reset();
+    return target;
   }
-  return out;
-}
 
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[64];
-  // Shortest round-trip text, locale independent; its forms (-0, 1e+20, 0.1) are all valid JSON.
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  if (ec != std::errc()) throw std::logic_error("jsonNumber: to_chars failed");
-  return std::string(buffer, end);
-}
-
-void JsonWriter::newline(std::size_t depth) {
-  if (indent_spaces_ <= 0) return;
-  out_.push_back('\n');
-  out_.append(depth * static_cast<std::size_t>(indent_spaces_), ' ');
-}
-
-void JsonWriter::beforeValue() {
-  if (stack_.empty()) {
-    if (done_) throw std::logic_error("JsonWriter: a second top-level value");
-    return;
+  // A scalar value; true when it is the whole document.
+  bool put(Json value, bool done) {
+    const bool top_level = open.empty();
+    slot(done) = std::move(value);
+    return top_level;
   }
-  Level& level = stack_.back();
-  if (level.scope == Scope::Object) {
-    if (!level.has_key) throw std::logic_error("JsonWriter: a value inside an object needs a key first");
-    level.has_key = false;  // the key already wrote the comma and indentation
-    return;
+
+  void begin(Json& container, Scope scope) { open.push_back({&container, scope, std::nullopt}); }
+
+  // Closes the innermost container; true when that completed the document.
+  bool end(Scope scope, char bracket) {
+    if (open.empty() || open.back().scope != scope)
+      throw std::logic_error(std::string("JsonWriter: '") + bracket + "' does not match the open scope");
+    if (open.back().key) throw std::logic_error("JsonWriter: an object ends after a key without a value");
+    open.pop_back();
+    return open.empty();
   }
-  if (!level.empty) out_.push_back(',');
-  level.empty = false;
-  newline(stack_.size());
-}
+};
+
+JsonWriter::JsonWriter(int indent_spaces) : indent_spaces_(indent_spaces), doc_(std::make_unique<Document>()) {}
+JsonWriter::~JsonWriter() = default;
+JsonWriter::JsonWriter(JsonWriter&&) noexcept = default;
+JsonWriter& JsonWriter::operator=(JsonWriter&&) noexcept = default;
 
 JsonWriter& JsonWriter::key(std::string_view name) {
-  if (stack_.empty() || stack_.back().scope != Scope::Object)
+  if (doc_->open.empty() || doc_->open.back().scope != Document::Scope::Object)
     throw std::logic_error("JsonWriter: key \"" + std::string(name) + "\" outside an object");
-  Level& level = stack_.back();
-  if (level.has_key)
-    throw std::logic_error("JsonWriter: key \"" + std::string(name) + "\" follows a key without a value");
-  if (!level.empty) out_.push_back(',');
-  level.empty = false;
-  level.has_key = true;
-  newline(stack_.size());
-  out_.push_back('"');
-  out_ += jsonEscape(name);
-  out_ += indent_spaces_ > 0 ? "\": " : "\":";
+  Document::Level& level = doc_->open.back();
+  if (level.key) throw std::logic_error("JsonWriter: key \"" + std::string(name) + "\" follows a key without a value");
+  level.key = std::string(name);
   return *this;
 }
 
-JsonWriter& JsonWriter::raw(const std::string& text) {
-  beforeValue();
-  out_ += text;
-  if (stack_.empty()) done_ = true;
-  return *this;
+void JsonWriter::finish() {
+  out_ = dump(doc_->root, indent_spaces_);
+  done_ = true;
 }
 
 JsonWriter& JsonWriter::beginObject() {
-  beforeValue();
-  out_.push_back('{');
-  stack_.push_back({Scope::Object});
+  Json& slot = doc_->slot(done_);
+  slot = Json::object();
+  doc_->begin(slot, Document::Scope::Object);
   return *this;
 }
 
 JsonWriter& JsonWriter::beginArray() {
-  beforeValue();
-  out_.push_back('[');
-  stack_.push_back({Scope::Array});
+  Json& slot = doc_->slot(done_);
+  slot = Json::array();
+  doc_->begin(slot, Document::Scope::Array);
   return *this;
 }
 
-JsonWriter& JsonWriter::close(Scope scope, char bracket) {
-  if (stack_.empty() || stack_.back().scope != scope)
-    throw std::logic_error(std::string("JsonWriter: '") + bracket + "' does not match the open scope");
-  if (stack_.back().has_key) throw std::logic_error("JsonWriter: an object ends after a key without a value");
-  const bool empty = stack_.back().empty;
-  stack_.pop_back();
-  if (!empty) newline(stack_.size());
-  out_.push_back(bracket);
-  if (stack_.empty()) done_ = true;
+JsonWriter& JsonWriter::endObject() {
+  if (doc_->end(Document::Scope::Object, '}')) finish();
   return *this;
 }
 
-JsonWriter& JsonWriter::endObject() { return close(Scope::Object, '}'); }
-JsonWriter& JsonWriter::endArray() { return close(Scope::Array, ']'); }
+JsonWriter& JsonWriter::endArray() {
+  if (doc_->end(Document::Scope::Array, ']')) finish();
+  return *this;
+}
 
-JsonWriter& JsonWriter::value(std::string_view s) { return raw("\"" + jsonEscape(s) + "\""); }
-JsonWriter& JsonWriter::value(bool b) { return raw(b ? "true" : "false"); }
-JsonWriter& JsonWriter::value(double number) { return raw(jsonNumber(number)); }
-JsonWriter& JsonWriter::value(std::nullptr_t) { return raw("null"); }
+JsonWriter& JsonWriter::value(std::string_view s) {
+  if (doc_->put(Json(std::string(s)), done_)) finish();
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(bool b) {
+  if (doc_->put(Json(b), done_)) finish();
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(double number) {
+  if (doc_->put(numberJson(number), done_)) finish();
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(std::nullptr_t) {
+  if (doc_->put(Json(nullptr), done_)) finish();
+  return *this;
+}
+
+JsonWriter& JsonWriter::signedInteger(std::int64_t number) {
+  if (doc_->put(Json(number), done_)) finish();
+  return *this;
+}
+
+JsonWriter& JsonWriter::unsignedInteger(std::uint64_t number) {
+  if (doc_->put(Json(number), done_)) finish();
+  return *this;
+}
 
 const std::string& JsonWriter::str() const {
   if (!complete())

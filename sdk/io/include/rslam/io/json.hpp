@@ -1,8 +1,10 @@
 // A small streaming JSON writer for result files (metrics.json, `rslam eval --json`, a plugin's own
-// reports such as train.alignment's ROC). It writes valid JSON or throws: strings are escaped, doubles
-// are printed with the shortest text that reads back to the same value (full precision), NaN and
-// ±inf become null (JSON has no such numbers), and commas, nesting and key/value order are checked
-// as you go.
+// reports such as train.alignment's ROC), a thin layer over nlohmann-json: it builds an
+// nlohmann::ordered_json (so keys stay in the order written) and dumps it. It writes valid JSON or
+// throws: strings are escaped (invalid UTF-8 becomes U+FFFD), doubles are printed with the shortest
+// text that reads back to the same value (full precision), NaN and ±inf become null (JSON has no
+// such numbers), and commas, nesting and key/value order are checked as you go. A key repeated in
+// one object replaces the earlier value, in the earlier place.
 //
 //   JsonWriter w;
 //   w.beginObject().field("rmse_m", 0.25).key("lengths_m").beginArray().value(100).endArray()
@@ -10,6 +12,7 @@
 //   std::string text = w.str();
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,13 +30,16 @@ std::string jsonNumber(double value);
 class JsonWriter {
  public:
   // indent_spaces = 0 writes everything on one line; > 0 pretty-prints with that indent.
-  explicit JsonWriter(int indent_spaces = 0) : indent_spaces_(indent_spaces) {}
+  explicit JsonWriter(int indent_spaces = 0);
+  ~JsonWriter();
+  JsonWriter(JsonWriter&&) noexcept;
+  JsonWriter& operator=(JsonWriter&&) noexcept;
 
   JsonWriter& beginObject();
   JsonWriter& endObject();
   JsonWriter& beginArray();
   JsonWriter& endArray();
-  // Inside an object: the key of the next value (duplicates are the caller's business).
+  // Inside an object: the key of the next value (a repeated key replaces the earlier value).
   JsonWriter& key(std::string_view name);
 
   JsonWriter& value(std::string_view s);
@@ -43,8 +49,11 @@ class JsonWriter {
   JsonWriter& value(double number);
   JsonWriter& value(std::nullptr_t);
   template <typename T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<T, bool>, int> = 0>
-  JsonWriter& value(T integer) {
-    return raw(std::to_string(integer));
+  JsonWriter& value(T number) {
+    if constexpr (std::is_signed_v<T>)
+      return signedInteger(static_cast<std::int64_t>(number));
+    else
+      return unsignedInteger(static_cast<std::uint64_t>(number));
   }
   template <typename T>
   JsonWriter& value(const std::optional<T>& maybe) {
@@ -65,26 +74,21 @@ class JsonWriter {
   }
 
   // True once exactly one top-level value has been completed.
-  bool complete() const { return done_ && stack_.empty(); }
+  bool complete() const { return done_; }
   // The text so far; throws std::logic_error unless complete().
   const std::string& str() const;
 
  private:
-  enum class Scope { Object, Array };
-  struct Level {
-    Scope scope;
-    bool empty = true;
-    bool has_key = false;  // objects only: a key was written, its value is due
-  };
+  // The nlohmann::ordered_json being built, its open objects and arrays, a key's pending value (json.cpp).
+  struct Document;
 
-  JsonWriter& raw(const std::string& text);  // a scalar value
-  void beforeValue();                        // commas, indentation, key/value checks
-  void newline(std::size_t depth);
-  JsonWriter& close(Scope scope, char bracket);
+  JsonWriter& signedInteger(std::int64_t number);
+  JsonWriter& unsignedInteger(std::uint64_t number);
+  void finish();  // the document is complete: dump it
 
   int indent_spaces_ = 0;
-  std::string out_;
-  std::vector<Level> stack_;
+  std::unique_ptr<Document> doc_;
+  std::string out_;  // the dumped text, once the document is complete
   bool done_ = false;
 };
 
