@@ -7,16 +7,18 @@
 // [d_odom, d_sc, d_align] → the best candidate above `threshold` becomes a loop constraint.
 // Every candidate, accepted or not, is emitted on `candidates` (the runtime writes loops.csv).
 // Without a verifier nothing is accepted: that is the mode for collecting verifier training data.
+// The judging arithmetic, submaps included, is the static library rslam_loop_tbv
+// (rslam/loop/tbv_judging.hpp), tested without the runtime; this file is the node and its
+// parameters.
 #include <rslam/sdk.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <set>
 #include <deque>
 #include <map>
 
 #include "rslam/loop/place_retrieval.hpp"
+#include "rslam/loop/tbv_judging.hpp"
 #include "rslam/param_binding.hpp"
 
 namespace {
@@ -54,7 +56,7 @@ class TbvLoopNode : public LoopDetector {
     static const ParamBinding<TbvLoopNode> bound = [] {
       ParamBinding<TbvLoopNode> b;
       b.add(
-           "keyframes", [](auto& o) -> auto& { return o.submap_size_; }, "",
+           "keyframes", [](auto& o) -> auto& { return o.submap_spec_.keyframes; }, "",
            "Consecutive keyframes accumulated into one descriptor (the paper: 1 or 5).")
           .range(1, 100);
       b.add(
@@ -69,17 +71,17 @@ class TbvLoopNode : public LoopDetector {
           "Reject candidates a quality plugin flags as degenerate (CFEAR: no correspondence; CorAl: overlap below "
           "min_overlap): a zero cost over nothing must not read as a perfect alignment.");
       b.add(
-           "max_yaw_disagreement_deg", [](auto& o) -> auto& { return o.max_yaw_disagreement_deg_; }, "deg",
+           "max_yaw_disagreement_deg", [](auto& o) -> auto& { return o.gates_.max_yaw_disagreement_deg; }, "deg",
            "Odometry consistency gate (not in TBV; 0 = off): reject a candidate whose registered relative yaw differs "
            "from the odometry's by more than this plus yaw_drift_deg_per_100m per 100 m travelled between the two "
            "keyframes. The disagreement is recorded as the measure yaw_disagreement_deg either way.")
           .min(0.0);
       b.add(
-           "yaw_drift_deg_per_100m", [](auto& o) -> auto& { return o.yaw_drift_deg_per_100m_; }, "deg/100m",
+           "yaw_drift_deg_per_100m", [](auto& o) -> auto& { return o.gates_.yaw_drift_deg_per_100m; }, "deg/100m",
            "Yaw drift of the odometry the gate allows for, per 100 m travelled between query and candidate.")
           .min(0.0);
       b.add(
-           "degenerate_max_travelled_m", [](auto& o) -> auto& { return o.degenerate_max_travelled_m_; }, "m",
+           "degenerate_max_travelled_m", [](auto& o) -> auto& { return o.gates_.degenerate_max_travelled_m; }, "m",
            "0 = off. Otherwise a candidate whose registration reported a translation direction unobservable (a "
            "tunnel's axis) is rejected when query and candidate are more than this far apart along the path: along "
            "that direction only the odometry says where the two keyframes are, and it drifts with distance travelled. "
@@ -87,13 +89,13 @@ class TbvLoopNode : public LoopDetector {
            "candidates_degenerate_beyond_odometry.")
           .min(0.0);
       b.add(
-           "submap_distance_m", [](auto& o) -> auto& { return o.submap_distance_m_; }, "m",
+           "submap_distance_m", [](auto& o) -> auto& { return o.submap_spec_.distance_m; }, "m",
            "0: descriptors and registration use `keyframes` keyframes. > 0: they use every keyframe of the last this "
            "many metres travelled (a forward-looking radar's submap then reaches behind the vehicle, which is what an "
            "opposite-direction pass sees ahead).")
           .min(0.0);
       b.add(
-           "submap_voxel_m", [](auto& o) -> auto& { return o.submap_voxel_m_; }, "m",
+           "submap_voxel_m", [](auto& o) -> auto& { return o.submap_spec_.voxel_m; }, "m",
            "Submaps (submap_distance_m > 0): surface points thinned to one per voxel of this size before registration.")
           .min(0.0);
       b.addChoice(
@@ -155,7 +157,7 @@ class TbvLoopNode : public LoopDetector {
     descriptor_ = ctx.create<Descriptor>(desc.plugin, desc.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     binding().readInto(p, *this);
-    if (facing_edge_ && !(submap_distance_m_ > 0.0))
+    if (facing_edge_ && !(submap_spec_.distance_m > 0.0))
       throw std::invalid_argument(
           "opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
           "of the candidate's submap)");
@@ -184,12 +186,12 @@ class TbvLoopNode : public LoopDetector {
     auto kf = msg.share<Keyframe>();
     keyframes_[kf->id] = kf;
     submap_.push_back(kf);
-    if (submap_distance_m_ > 0.0) {
+    if (submap_spec_.distance_m > 0.0) {
       while (submap_.size() > 1 &&
-             kf->distance_travelled_m - submap_.front()->distance_travelled_m > submap_distance_m_)
+             kf->distance_travelled_m - submap_.front()->distance_travelled_m > submap_spec_.distance_m)
         submap_.pop_front();
     } else {
-      while (submap_.size() > static_cast<std::size_t>(submap_size_)) submap_.pop_front();
+      while (submap_.size() > static_cast<std::size_t>(submap_spec_.keyframes)) submap_.pop_front();
     }
     const std::vector<std::shared_ptr<const Keyframe>> submap(submap_.begin(), submap_.end());
     const Eigen::Vector3d position = kf->T_world_base.translation();
@@ -212,7 +214,8 @@ class TbvLoopNode : public LoopDetector {
         ctx_->count("candidates_other_direction");
         continue;
       }
-      if (!query_input) query_input = inputOf(*kf);  // built once per query, for every candidate
+      // Built once per query, for every candidate.
+      if (!query_input) query_input = loop::alignmentInput(keyframes_, *kf, submap_spec_);
       Judged judged = judge(*kf, *query_input, *it->second, c, rank++);
       LoopCandidate& record = judged.record;
       if (record.accepted && (!best || record.probability > best->probability)) {
@@ -237,106 +240,9 @@ class TbvLoopNode : public LoopDetector {
  private:
   enum class Direction { Any, Same, Opposite };
 
-  static double relativeYawRad(const Keyframe& a, const Keyframe& b) {
-    const Eigen::Matrix3d R = a.T_world_base.linear().transpose() * b.T_world_base.linear();
-    return std::atan2(R(1, 0), R(0, 0));
-  }
-
   bool directionSelected(const Keyframe& query, const Keyframe& candidate) const {
     if (direction_ == Direction::Any) return true;
-    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
-    return opposite == (direction_ == Direction::Opposite);
-  }
-
-  // The keyframes of the submap that ends at `newest`: the last submap_distance_m travelled, or
-  // the last `keyframes` keyframes (oldest first).
-  std::vector<std::shared_ptr<const Keyframe>> submapEndingAt(const Keyframe& newest) const {
-    std::vector<std::shared_ptr<const Keyframe>> kfs;
-    auto it = keyframes_.find(newest.id);
-    if (it == keyframes_.end()) return kfs;
-    for (;;) {
-      const auto& kf = it->second;
-      if (submap_distance_m_ > 0.0) {
-        if (!kfs.empty() && newest.distance_travelled_m - kf->distance_travelled_m > submap_distance_m_) break;
-      } else if (kfs.size() >= static_cast<std::size_t>(submap_size_)) {
-        break;
-      }
-      kfs.push_back(kf);
-      if (it == keyframes_.begin()) break;
-      --it;
-    }
-    std::reverse(kfs.begin(), kfs.end());
-    return kfs;
-  }
-
-  // Registration and quality input of a keyframe: its own points, or (submap_distance_m > 0) the
-  // surface points of its submap in its base frame, thinned to one per voxel.
-  AlignmentInput inputOf(const Keyframe& kf) const {
-    AlignmentInput in;
-    in.cloud = kf.cloud;
-    if (!(submap_distance_m_ > 0.0)) {
-      in.surface_points = kf.surface_points;
-      return in;
-    }
-    const Eigen::Isometry3d T_kf_world = kf.T_world_base.inverse();
-    std::set<std::array<std::int64_t, 3>> occupied;
-    const auto submap = submapEndingAt(kf);
-    // Newest first: where voxels collide the point seen from nearest in time wins.
-    for (auto k = submap.rbegin(); k != submap.rend(); ++k) {
-      const Eigen::Isometry3d T = T_kf_world * (*k)->T_world_base;
-      for (const auto& sp : (*k)->surface_points) {
-        SurfacePoint moved = sp;
-        moved.mean_m = T * sp.mean_m;
-        moved.normal = T.linear() * sp.normal;
-        moved.covariance = T.linear() * sp.covariance * T.linear().transpose();
-        if (submap_voxel_m_ > 0.0) {
-          const std::array<std::int64_t, 3> key{
-              static_cast<std::int64_t>(std::floor(moved.mean_m.x() / submap_voxel_m_)),
-              static_cast<std::int64_t>(std::floor(moved.mean_m.y() / submap_voxel_m_)),
-              static_cast<std::int64_t>(std::floor(moved.mean_m.z() / submap_voxel_m_))};
-          if (!occupied.insert(key).second) continue;
-        }
-        in.surface_points.push_back(moved);
-      }
-    }
-    return in;
-  }
-
-  // Fraction of the query keyframe's cloud points with a point of `other`'s cloud within
-  // facing_radius_m under T_query_other (estimated poses only; the run's overlap truth rule does
-  // the same with ground truth).
-  double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eigen::Isometry3d& T_query_other) const {
-    if (!query.cloud || !other.cloud || query.cloud->empty() || other.cloud->empty()) return 0.0;
-    const double cell = facing_radius_m_;
-    const auto keyOf = [cell](const Eigen::Vector3d& p) {
-      return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / cell)),
-                                         static_cast<std::int64_t>(std::floor(p.y() / cell)),
-                                         static_cast<std::int64_t>(std::floor(p.z() / cell))};
-    };
-    std::map<std::array<std::int64_t, 3>, std::vector<Eigen::Vector3d>> grid;
-    for (const auto& p : other.cloud->xyz_m) {
-      const Eigen::Vector3d q = T_query_other * p.cast<double>();
-      grid[keyOf(q)].push_back(q);
-    }
-    std::size_t covered = 0;
-    for (const auto& pf : query.cloud->xyz_m) {
-      const Eigen::Vector3d p = pf.cast<double>();
-      const auto k = keyOf(p);
-      bool hit = false;
-      for (int dx = -1; dx <= 1 && !hit; ++dx)
-        for (int dy = -1; dy <= 1 && !hit; ++dy)
-          for (int dz = -1; dz <= 1 && !hit; ++dz) {
-            auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-            if (it == grid.end()) continue;
-            for (const auto& q : it->second)
-              if ((q - p).squaredNorm() <= cell * cell) {
-                hit = true;
-                break;
-              }
-          }
-      covered += hit ? 1 : 0;
-    }
-    return static_cast<double>(covered) / static_cast<double>(query.cloud->size());
+    return loop::oppositeDirection(query, candidate) == (direction_ == Direction::Opposite);
   }
 
   struct Judged {
@@ -344,42 +250,9 @@ class TbvLoopNode : public LoopDetector {
     Eigen::Matrix<double, 6, 6> edge_information = Eigen::Matrix<double, 6, 6>::Zero();
   };
 
-  // Puts the loop edge on keyframe k (of the candidate's pass) instead of the candidate: its pose
-  // in the candidate's frame is the odometry's, and the registration's information moves with it
-  // (first order: that odometry is taken as exact).
-  void moveEdge(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& candidate,
-                const Keyframe& k) const {
-    const Eigen::Isometry3d T_c_k = candidate.T_world_base.inverse() * k.T_world_base;
-    judged.record.candidate_id = k.id;
-    judged.record.candidate_stamp_ns = k.stamp_ns;
-    judged.record.T_query_candidate = T_qc * T_c_k;
-    Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
-    const Eigen::Matrix3d R = T_c_k.linear().transpose();
-    const Eigen::Vector3d t = T_c_k.translation();
-    Eigen::Matrix3d skew;
-    skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-    // δ_k = Ad δ_c for right perturbations: δθ_k = Rᵀ δθ_c, δt_k = Rᵀ (δt_c + δθ_c × t).
-    Ad.topLeftCorner<3, 3>() = R;
-    Ad.topRightCorner<3, 3>() = -R * skew;
-    Ad.bottomRightCorner<3, 3>() = R;
-    const Eigen::Matrix<double, 6, 6> Ad_inv = Ad.inverse();  // H_k = Ad⁻ᵀ H_c Ad⁻¹
-    RegistrationResult moved = reg;
-    moved.information = Ad_inv.transpose() * reg.information * Ad_inv;
-    judged.edge_information = edgeInformation(moved, judged.record.T_query_candidate);
-  }
-
-  // The registration's information (right perturbation of T_query_candidate, candidate frame)
-  // expressed over the pose-graph residual of the edge (translation and rotation errors in the
-  // query frame): H_from = M H M^T with M = blockdiag(R, R), R the edge's rotation.
-  static Eigen::Matrix<double, 6, 6> edgeInformation(const RegistrationResult& reg, const Eigen::Isometry3d& T_qc) {
-    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-    M.topLeftCorner<3, 3>() = T_qc.linear();
-    M.bottomRightCorner<3, 3>() = T_qc.linear();
-    return M * reg.information * M.transpose();
-  }
-
   // Registration, measures, alignment score and verification of one candidate, then where its
-  // edge goes: judge → registrationMeasures, odometry gates, loopPose, reanchor, faceOpposite.
+  // edge goes: judge → registrationMeasures, odometry gates, loopPose, reanchor, faceOpposite
+  // (the arithmetic in rslam/loop/tbv_judging.hpp).
   Judged judge(const Keyframe& query, const AlignmentInput& tgt, const Keyframe& candidate,
                const loop::LoopCandidate& c, int rank) {
     ctx_->count("loop_candidates");
@@ -397,30 +270,30 @@ class TbvLoopNode : public LoopDetector {
     const Eigen::Isometry3d T_odom_qc = query.T_world_base.inverse() * candidate.T_world_base;
     if (odometry_translation_) guess.translation() = T_odom_qc.translation();
     if (odometry_rotation_) guess.linear() = T_odom_qc.linear();
-    const AlignmentInput src = inputOf(candidate);
+    const AlignmentInput src = loop::alignmentInput(keyframes_, candidate, submap_spec_);
     const RegistrationResult reg = registration_->align(src, tgt, guess);
     r.registration_converged = reg.converged;
     r.T_query_candidate = reg.T_target_source;
 
-    std::map<std::string, double> measures = registrationMeasures(c, reg);
+    std::map<std::string, double> measures = loop::registrationMeasures(c, reg);
     bool measures_valid = true;
     for (const auto& q : qualities_) {
       const QualityMeasures m = q->evaluate(src, tgt, reg.T_target_source);
       measures_valid = measures_valid && m.valid;
       for (const auto& [k, v] : m.values) measures[k] = v;
     }
-    measures["d_align"] = alignment_ ? alignment_->score(select(*alignment_, measures)) : 0.0;
-    if (verifier_) r.probability = verifier_->probability(select(*verifier_, measures));
+    measures["d_align"] = alignment_ ? alignment_->score(loop::classifierFeatures(*alignment_, measures)) : 0.0;
+    if (verifier_) r.probability = verifier_->probability(loop::classifierFeatures(*verifier_, measures));
     measures["measures_valid"] = measures_valid ? 1.0 : 0.0;
     const bool consistent = passesOdometryGates(query, candidate, T_odom_qc, reg, measures);
     r.accepted = verifier_ && r.probability > threshold_ && (reg.converged || !require_converged_) &&
                  (measures_valid || !require_valid_measures_) && consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (reg.conditioning.degenerate()) ctx_->count("candidates_degenerate");
-    const Eigen::Isometry3d T_qc = loopPose(reg, T_odom_qc);
+    const Eigen::Isometry3d T_qc = loop::loopPose(reg, T_odom_qc, along_axis_from_odometry_);
     r.T_query_candidate = T_qc;
-    judged.edge_information = edgeInformation(reg, T_qc);
-    const bool opposite = std::abs(relativeYawRad(query, candidate)) > 0.5 * M_PI;
+    judged.edge_information = loop::edgeInformation(reg.information, T_qc);
+    const bool opposite = loop::oppositeDirection(query, candidate);
     if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && reg.conditioning.analysed &&
         reg.conditioning.unobservable_translation > 0)
       reanchor(judged, reg, T_qc, query, candidate);
@@ -429,87 +302,36 @@ class TbvLoopNode : public LoopDetector {
     return judged;
   }
 
-  // What retrieval and registration say of a candidate, by feature name.
-  static std::map<std::string, double> registrationMeasures(const loop::LoopCandidate& c,
-                                                            const RegistrationResult& reg) {
-    std::map<std::string, double> measures;
-    measures["d_sc"] = c.d_sc;
-    measures["d_odom"] = c.d_odom;
-    measures["joint_cost"] = c.joint_cost;
-    measures["registration_cost"] = reg.final_cost;
-    measures["registration_correspondences"] = reg.correspondences;
-    // Conditioning (rslam/conditioning.hpp): how many directions the matched geometry fixes and
-    // how weak the weakest is — a tunnel loop fixes 5 of 6, a junction or a box all 6.
-    const Conditioning& cond = reg.conditioning;
-    const double min_fraction = cond.analysed ? cond.minFraction() : 0.0;
-    measures["reg_min_fraction"] = min_fraction;
-    measures["reg_log_min_fraction"] = std::log10(std::max(min_fraction, 1e-6));
-    measures["reg_constrained_dof"] = cond.analysed ? cond.constrainedDof() : 0.0;
-    measures["reg_unobservable"] = cond.analysed ? cond.unobservable() : 6.0;
-    // The unobservable translation axis (candidate frame; zero when there is none), so that
-    // training and evaluation can judge the registration only where it could observe.
-    const Eigen::Vector3d axis = cond.analysed && cond.unobservable_translation > 0
-                                     ? Eigen::Vector3d(cond.translation_eigenvectors.col(0))
-                                     : Eigen::Vector3d::Zero();
-    measures["reg_unobservable_axis_x"] = axis.x();
-    measures["reg_unobservable_axis_y"] = axis.y();
-    measures["reg_unobservable_axis_z"] = axis.z();
-    return measures;
-  }
-
-  // The two gates against the odometry (both off by default): the registered yaw must agree with
-  // the odometry's within its drift, and a registration that could not observe a translation
-  // rests on the odometry along it, trusted only over degenerate_max_travelled_m of path.
+  // The two gates against the odometry (loop::odometryGates), recorded as the measure
+  // yaw_disagreement_deg and counted.
   bool passesOdometryGates(const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_odom_qc,
                            const RegistrationResult& reg, std::map<std::string, double>& measures) {
-    // Yaw of the registered relative pose against the odometry's, about the query's z axis.
-    const Eigen::Matrix3d dR = T_odom_qc.linear().transpose() * reg.T_target_source.linear();
-    const double yaw_disagreement_deg = std::abs(std::atan2(dR(1, 0), dR(0, 0))) * 180.0 / M_PI;
-    measures["yaw_disagreement_deg"] = yaw_disagreement_deg;
     const double travelled_m = std::abs(query.distance_travelled_m - candidate.distance_travelled_m);
-    const bool odometry_consistent =
-        max_yaw_disagreement_deg_ <= 0.0 ||
-        yaw_disagreement_deg <= max_yaw_disagreement_deg_ + yaw_drift_deg_per_100m_ * travelled_m / 100.0;
-    if (!odometry_consistent) ctx_->count("candidates_inconsistent_with_odometry");
-    const Conditioning& cond = reg.conditioning;
-    const bool within_odometry_reach = degenerate_max_travelled_m_ <= 0.0 || !cond.analysed ||
-                                       cond.unobservable_translation == 0 || travelled_m <= degenerate_max_travelled_m_;
-    if (!within_odometry_reach) ctx_->count("candidates_degenerate_beyond_odometry");
-    return odometry_consistent && within_odometry_reach;
+    const loop::OdometryGateResult g = loop::odometryGates(gates_, T_odom_qc, reg, travelled_m);
+    measures["yaw_disagreement_deg"] = g.yaw_disagreement_deg;
+    if (!g.odometry_consistent) ctx_->count("candidates_inconsistent_with_odometry");
+    if (!g.within_odometry_reach) ctx_->count("candidates_degenerate_beyond_odometry");
+    return g.passed();
   }
 
-  // The loop's relative pose: the registration's, and along what it could not observe the
-  // odometry's (along_axis_from_odometry).
-  Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc) const {
-    Eigen::Isometry3d T_qc = reg.T_target_source;
-    const Conditioning& cond = reg.conditioning;
-    if (along_axis_from_odometry_ && cond.analysed && cond.unobservable_translation > 0) {
-      Eigen::Vector3d t = T_qc.translation();
-      for (int i = 0; i < cond.unobservable_translation; ++i) {
-        const Eigen::Vector3d v = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
-        t += v * v.dot(T_odom_qc.translation() - t);
-      }
-      T_qc.translation() = t;
-    }
-    return T_qc;
+  // Puts the loop edge on keyframe k (of the candidate's pass) instead of the candidate
+  // (loop::moveEdge).
+  static void moveEdge(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc,
+                       const Keyframe& candidate, const Keyframe& k) {
+    const Eigen::Isometry3d T_c_k = candidate.T_world_base.inverse() * k.T_world_base;
+    const loop::MovedEdge moved = loop::moveEdge(T_qc, reg.information, T_c_k);
+    judged.record.candidate_id = k.id;
+    judged.record.candidate_stamp_ns = k.stamp_ns;
+    judged.record.T_query_candidate = moved.T_query_keyframe;
+    judged.edge_information = moved.edge_information;
   }
 
   // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the keyframe
   // near the retrieved one that lies nearest the query under T_qc.
   void reanchor(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
                 const Keyframe& candidate) {
-    const Keyframe* nearest = &candidate;
-    double best_m = T_qc.translation().norm();
-    for (auto k = keyframes_.begin(); k != keyframes_.end(); ++k) {
-      const Keyframe& kf = *k->second;
-      if (std::abs(kf.distance_travelled_m - candidate.distance_travelled_m) > reanchor_distance_m_) continue;
-      if (std::abs(query.distance_travelled_m - kf.distance_travelled_m) < submap_distance_m_ + 10.0) continue;
-      const double d = (T_qc * candidate.T_world_base.inverse() * kf.T_world_base).translation().norm();
-      if (d < best_m) {
-        best_m = d;
-        nearest = &kf;
-      }
-    }
+    const Keyframe* nearest =
+        loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m);
     if (nearest != &candidate) {
       moveEdge(judged, reg, T_qc, candidate, *nearest);
       ctx_->count("reanchored_edges");
@@ -523,40 +345,16 @@ class TbvLoopNode : public LoopDetector {
   // enough: rejected.
   void faceOpposite(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
                     const Keyframe& candidate) {
-    const auto submap = submapEndingAt(candidate);
-    const Keyframe* facing = nullptr;
-    double best_overlap = -1.0;
-    for (const auto& k : submap) {
-      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-      const double o = estimatedOverlap(query, *k, T_q_k);
-      if (o > best_overlap) {
-        best_overlap = o;
-        facing = k.get();
-      }
-    }
-    judged.record.features.emplace_back("facing_overlap", best_overlap);
-    if (!facing || best_overlap < facing_min_overlap_) {
+    const auto submap = loop::submapEndingAt(keyframes_, candidate, submap_spec_);
+    const loop::FacingKeyframe facing = loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_);
+    judged.record.features.emplace_back("facing_overlap", facing.overlap);
+    if (!facing.keyframe || facing.overlap < facing_min_overlap_) {
       judged.record.accepted = false;
       ctx_->count("opposite_without_facing_keyframe");
     } else {
-      moveEdge(judged, reg, T_qc, candidate, *facing);
+      moveEdge(judged, reg, T_qc, candidate, *facing.keyframe);
       ctx_->count("facing_edges");
     }
-  }
-
-  // The classifier's features, by name, from the measures of this candidate.
-  static std::vector<double> select(const Classifier& classifier, const std::map<std::string, double>& measures) {
-    std::vector<double> x;
-    for (const auto& name : classifier.featureNames()) {
-      auto it = measures.find(name);
-      if (it == measures.end()) {
-        std::string have;
-        for (const auto& [k, v] : measures) have += (have.empty() ? "" : ", ") + k;
-        throw std::runtime_error("classifier feature '" + name + "' is not measured by this node; measured: " + have);
-      }
-      x.push_back(it->second);
-    }
-    return x;
   }
 
   Context* ctx_ = nullptr;
@@ -565,17 +363,13 @@ class TbvLoopNode : public LoopDetector {
   std::shared_ptr<Registration> registration_;
   std::vector<std::shared_ptr<Quality>> qualities_;
   std::shared_ptr<Classifier> alignment_, verifier_;
-  std::map<std::int64_t, std::shared_ptr<const Keyframe>> keyframes_;
+  loop::KeyframeMap keyframes_;
   std::deque<std::shared_ptr<const Keyframe>> submap_;
-  int submap_size_ = 1;
+  loop::SubmapSpec submap_spec_;  // keyframes, submap_distance_m, submap_voxel_m
   double threshold_ = 0.9;
   bool require_converged_ = true;
   bool require_valid_measures_ = true;
-  double max_yaw_disagreement_deg_ = 0.0;
-  double degenerate_max_travelled_m_ = 0.0;
-  double yaw_drift_deg_per_100m_ = 2.0;
-  double submap_distance_m_ = 0.0;
-  double submap_voxel_m_ = 1.0;
+  loop::OdometryGateConfig gates_;  // max_yaw_disagreement_deg, yaw_drift_deg_per_100m, degenerate_max_travelled_m
   Direction direction_ = Direction::Any;
   bool facing_edge_ = false;
   bool odometry_translation_ = false;

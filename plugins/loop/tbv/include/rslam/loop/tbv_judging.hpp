@@ -1,0 +1,127 @@
+// The judging step of loop.tbv without the runtime: what the node computes from a candidate's
+// registration and the keyframes' odometry, as pure functions (the node in src/plugin.cpp adds
+// the components, the counters and the records). In the order the node uses them:
+//   submaps        — the keyframes of a submap and its registration input (surface points in the
+//                    newest keyframe's frame, thinned to one per voxel);
+//   registrationMeasures — what retrieval and registration say of a candidate, by feature name;
+//   odometryGates  — the registered yaw against the odometry's within its drift, and a registration
+//                    with an unobservable translation trusted only over so much path;
+//   loopPose       — the registration's relative pose, along its unobservable axes the odometry's;
+//   reanchorTarget, facingKeyframe — which keyframe of the candidate's pass the edge goes to;
+//   moveEdge, edgeInformation — the edge's pose and information on that keyframe.
+#pragma once
+#include <rslam/roles.hpp>
+#include <rslam/types.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rslam/loop/place_retrieval.hpp"
+
+namespace rslam::loop {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using KeyframeMap = std::map<std::int64_t, std::shared_ptr<const Keyframe>>;  // by id, odometry order
+
+// Relative yaw of b seen from a (about a's z axis), radians.
+double relativeYawRad(const Keyframe& a, const Keyframe& b);
+// The odometry says the two keyframes face more than 90 deg apart.
+bool oppositeDirection(const Keyframe& a, const Keyframe& b);
+
+// Which keyframes make a submap: the last distance_m travelled (> 0), else the last `keyframes`.
+struct SubmapSpec {
+  int keyframes = 1;
+  double distance_m = 0.0;
+  double voxel_m = 1.0;  // distance_m > 0: surface points thinned to one per voxel of this size (0: all)
+};
+
+// The keyframes of the submap that ends at `newest` (oldest first); empty if `newest` is not in
+// `keyframes`.
+std::vector<std::shared_ptr<const Keyframe>> submapEndingAt(const KeyframeMap& keyframes, const Keyframe& newest,
+                                                            const SubmapSpec& spec);
+
+// Registration and quality input of a keyframe: its own points, or (spec.distance_m > 0) the
+// surface points of its submap in its base frame, thinned to one per voxel (where voxels collide
+// the point seen from nearest in time wins).
+AlignmentInput alignmentInput(const KeyframeMap& keyframes, const Keyframe& kf, const SubmapSpec& spec);
+
+// What retrieval and registration say of a candidate, by feature name.
+std::map<std::string, double> registrationMeasures(const LoopCandidate& c, const RegistrationResult& reg);
+
+// The two gates against the odometry (both off by default).
+struct OdometryGateConfig {
+  double max_yaw_disagreement_deg = 0.0;  // 0 = off
+  double yaw_drift_deg_per_100m = 2.0;
+  double degenerate_max_travelled_m = 0.0;  // 0 = off
+};
+
+struct OdometryGateResult {
+  double yaw_disagreement_deg = 0.0;  // |yaw of T_odom_qc⁻¹ · T_target_source|, degrees
+  bool odometry_consistent = true;    // the yaw gate
+  bool within_odometry_reach = true;  // the degenerate gate
+  bool passed() const { return odometry_consistent && within_odometry_reach; }
+};
+
+// The registered yaw must agree with the odometry's within max_yaw_disagreement_deg plus
+// yaw_drift_deg_per_100m per 100 m of `travelled_m` (path between query and candidate); a
+// registration that could not observe a translation rests on the odometry along it, trusted only
+// over degenerate_max_travelled_m of path.
+OdometryGateResult odometryGates(const OdometryGateConfig& config, const Eigen::Isometry3d& T_odom_qc,
+                                 const RegistrationResult& reg, double travelled_m);
+
+// The loop's relative pose: the registration's, and (along_axis_from_odometry) along what it
+// could not observe the odometry's.
+Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc,
+                           bool along_axis_from_odometry);
+
+// The registration's information (right perturbation of T_query_candidate, candidate frame)
+// expressed over the pose-graph residual of the edge (translation and rotation errors in the
+// query frame): H_from = M H M^T with M = blockdiag(R, R), R the edge's rotation.
+Matrix6d edgeInformation(const Matrix6d& information, const Eigen::Isometry3d& T_qc);
+
+// The adjoint that maps a right perturbation of T_q_c to one of T_q_k = T_q_c · T_c_k:
+// δ_k = Ad δ_c, δθ_k = Rᵀ δθ_c, δt_k = Rᵀ (δt_c + δθ_c × t) (R, t of T_c_k; [δt, δθ] order).
+Matrix6d rightPerturbationAdjoint(const Eigen::Isometry3d& T_c_k);
+
+// A loop edge put on keyframe k of the candidate's pass instead of the candidate: its pose in the
+// candidate's frame is the odometry's (T_c_k), and the registration's information moves with it
+// (first order: that odometry is taken as exact).
+struct MovedEdge {
+  Eigen::Isometry3d T_query_keyframe = Eigen::Isometry3d::Identity();
+  Matrix6d information = Matrix6d::Zero();       // H_k = Ad⁻ᵀ H_c Ad⁻¹ (right perturbation of T_query_keyframe)
+  Matrix6d edge_information = Matrix6d::Zero();  // edgeInformation(H_k, T_query_keyframe)
+};
+MovedEdge moveEdge(const Eigen::Isometry3d& T_qc, const Matrix6d& information, const Eigen::Isometry3d& T_c_k);
+
+// Fraction of the query keyframe's cloud points with a point of `other`'s cloud within radius_m
+// under T_query_other (estimated poses only; the run's overlap truth rule does the same with
+// ground truth). 0 when either cloud is missing or empty.
+double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eigen::Isometry3d& T_query_other,
+                        double radius_m);
+
+// Retrieval cannot tell neighbours along a uniform tunnel apart: the keyframe within
+// reanchor_distance_m of path of the candidate (and at least submap_distance_m + 10 m of path from
+// the query) that lies nearest the query under T_qc; the candidate itself if none is nearer.
+const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
+                               const Eigen::Isometry3d& T_qc, double reanchor_distance_m, double submap_distance_m);
+
+// The keyframe of `submap` (the candidate's) whose view overlaps the query's most under T_qc (its
+// pose in the candidate's frame is the odometry's), and that overlap; null and -1 for an empty
+// submap.
+struct FacingKeyframe {
+  const Keyframe* keyframe = nullptr;
+  double overlap = -1.0;
+};
+FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
+                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m);
+
+// The classifier's features, by name, from the measures of a candidate; throws
+// std::runtime_error naming what is measured when a feature is not.
+std::vector<double> classifierFeatures(const Classifier& classifier, const std::map<std::string, double>& measures);
+
+}  // namespace rslam::loop

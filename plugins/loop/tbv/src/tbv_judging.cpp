@@ -1,0 +1,232 @@
+#include "rslam/loop/tbv_judging.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace rslam::loop {
+
+double relativeYawRad(const Keyframe& a, const Keyframe& b) {
+  const Eigen::Matrix3d R = a.T_world_base.linear().transpose() * b.T_world_base.linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+bool oppositeDirection(const Keyframe& a, const Keyframe& b) { return std::abs(relativeYawRad(a, b)) > 0.5 * M_PI; }
+
+std::vector<std::shared_ptr<const Keyframe>> submapEndingAt(const KeyframeMap& keyframes, const Keyframe& newest,
+                                                            const SubmapSpec& spec) {
+  std::vector<std::shared_ptr<const Keyframe>> kfs;
+  auto it = keyframes.find(newest.id);
+  if (it == keyframes.end()) return kfs;
+  for (;;) {
+    const auto& kf = it->second;
+    if (spec.distance_m > 0.0) {
+      if (!kfs.empty() && newest.distance_travelled_m - kf->distance_travelled_m > spec.distance_m) break;
+    } else if (kfs.size() >= static_cast<std::size_t>(spec.keyframes)) {
+      break;
+    }
+    kfs.push_back(kf);
+    if (it == keyframes.begin()) break;
+    --it;
+  }
+  std::reverse(kfs.begin(), kfs.end());
+  return kfs;
+}
+
+AlignmentInput alignmentInput(const KeyframeMap& keyframes, const Keyframe& kf, const SubmapSpec& spec) {
+  AlignmentInput in;
+  in.cloud = kf.cloud;
+  if (!(spec.distance_m > 0.0)) {
+    in.surface_points = kf.surface_points;
+    return in;
+  }
+  const Eigen::Isometry3d T_kf_world = kf.T_world_base.inverse();
+  std::set<std::array<std::int64_t, 3>> occupied;
+  const auto submap = submapEndingAt(keyframes, kf, spec);
+  // Newest first: where voxels collide the point seen from nearest in time wins.
+  for (auto k = submap.rbegin(); k != submap.rend(); ++k) {
+    const Eigen::Isometry3d T = T_kf_world * (*k)->T_world_base;
+    for (const auto& sp : (*k)->surface_points) {
+      SurfacePoint moved = sp;
+      moved.mean_m = T * sp.mean_m;
+      moved.normal = T.linear() * sp.normal;
+      moved.covariance = T.linear() * sp.covariance * T.linear().transpose();
+      if (spec.voxel_m > 0.0) {
+        const std::array<std::int64_t, 3> key{static_cast<std::int64_t>(std::floor(moved.mean_m.x() / spec.voxel_m)),
+                                              static_cast<std::int64_t>(std::floor(moved.mean_m.y() / spec.voxel_m)),
+                                              static_cast<std::int64_t>(std::floor(moved.mean_m.z() / spec.voxel_m))};
+        if (!occupied.insert(key).second) continue;
+      }
+      in.surface_points.push_back(moved);
+    }
+  }
+  return in;
+}
+
+std::map<std::string, double> registrationMeasures(const LoopCandidate& c, const RegistrationResult& reg) {
+  std::map<std::string, double> measures;
+  measures["d_sc"] = c.d_sc;
+  measures["d_odom"] = c.d_odom;
+  measures["joint_cost"] = c.joint_cost;
+  measures["registration_cost"] = reg.final_cost;
+  measures["registration_correspondences"] = reg.correspondences;
+  // Conditioning (rslam/conditioning.hpp): how many directions the matched geometry fixes and
+  // how weak the weakest is — a tunnel loop fixes 5 of 6, a junction or a box all 6.
+  const Conditioning& cond = reg.conditioning;
+  const double min_fraction = cond.analysed ? cond.minFraction() : 0.0;
+  measures["reg_min_fraction"] = min_fraction;
+  measures["reg_log_min_fraction"] = std::log10(std::max(min_fraction, 1e-6));
+  measures["reg_constrained_dof"] = cond.analysed ? cond.constrainedDof() : 0.0;
+  measures["reg_unobservable"] = cond.analysed ? cond.unobservable() : 6.0;
+  // The unobservable translation axis (candidate frame; zero when there is none), so that
+  // training and evaluation can judge the registration only where it could observe.
+  const Eigen::Vector3d axis = cond.analysed && cond.unobservable_translation > 0
+                                   ? Eigen::Vector3d(cond.translation_eigenvectors.col(0))
+                                   : Eigen::Vector3d::Zero();
+  measures["reg_unobservable_axis_x"] = axis.x();
+  measures["reg_unobservable_axis_y"] = axis.y();
+  measures["reg_unobservable_axis_z"] = axis.z();
+  return measures;
+}
+
+OdometryGateResult odometryGates(const OdometryGateConfig& config, const Eigen::Isometry3d& T_odom_qc,
+                                 const RegistrationResult& reg, double travelled_m) {
+  OdometryGateResult g;
+  // Yaw of the registered relative pose against the odometry's, about the query's z axis.
+  const Eigen::Matrix3d dR = T_odom_qc.linear().transpose() * reg.T_target_source.linear();
+  g.yaw_disagreement_deg = std::abs(std::atan2(dR(1, 0), dR(0, 0))) * 180.0 / M_PI;
+  g.odometry_consistent =
+      config.max_yaw_disagreement_deg <= 0.0 ||
+      g.yaw_disagreement_deg <= config.max_yaw_disagreement_deg + config.yaw_drift_deg_per_100m * travelled_m / 100.0;
+  const Conditioning& cond = reg.conditioning;
+  g.within_odometry_reach = config.degenerate_max_travelled_m <= 0.0 || !cond.analysed ||
+                            cond.unobservable_translation == 0 || travelled_m <= config.degenerate_max_travelled_m;
+  return g;
+}
+
+Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc,
+                           bool along_axis_from_odometry) {
+  Eigen::Isometry3d T_qc = reg.T_target_source;
+  const Conditioning& cond = reg.conditioning;
+  if (along_axis_from_odometry && cond.analysed && cond.unobservable_translation > 0) {
+    Eigen::Vector3d t = T_qc.translation();
+    for (int i = 0; i < cond.unobservable_translation; ++i) {
+      const Eigen::Vector3d v = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
+      t += v * v.dot(T_odom_qc.translation() - t);
+    }
+    T_qc.translation() = t;
+  }
+  return T_qc;
+}
+
+Matrix6d edgeInformation(const Matrix6d& information, const Eigen::Isometry3d& T_qc) {
+  Matrix6d M = Matrix6d::Zero();
+  M.topLeftCorner<3, 3>() = T_qc.linear();
+  M.bottomRightCorner<3, 3>() = T_qc.linear();
+  return M * information * M.transpose();
+}
+
+Matrix6d rightPerturbationAdjoint(const Eigen::Isometry3d& T_c_k) {
+  Matrix6d Ad = Matrix6d::Zero();
+  const Eigen::Matrix3d R = T_c_k.linear().transpose();
+  const Eigen::Vector3d t = T_c_k.translation();
+  Eigen::Matrix3d skew;
+  skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  Ad.topLeftCorner<3, 3>() = R;
+  Ad.topRightCorner<3, 3>() = -R * skew;
+  Ad.bottomRightCorner<3, 3>() = R;
+  return Ad;
+}
+
+MovedEdge moveEdge(const Eigen::Isometry3d& T_qc, const Matrix6d& information, const Eigen::Isometry3d& T_c_k) {
+  MovedEdge e;
+  e.T_query_keyframe = T_qc * T_c_k;
+  const Matrix6d Ad_inv = rightPerturbationAdjoint(T_c_k).inverse();  // H_k = Ad⁻ᵀ H_c Ad⁻¹
+  e.information = Ad_inv.transpose() * information * Ad_inv;
+  e.edge_information = edgeInformation(e.information, e.T_query_keyframe);
+  return e;
+}
+
+double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eigen::Isometry3d& T_query_other,
+                        double radius_m) {
+  if (!query.cloud || !other.cloud || query.cloud->empty() || other.cloud->empty()) return 0.0;
+  const double cell = radius_m;
+  const auto keyOf = [cell](const Eigen::Vector3d& p) {
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                                       static_cast<std::int64_t>(std::floor(p.y() / cell)),
+                                       static_cast<std::int64_t>(std::floor(p.z() / cell))};
+  };
+  std::map<std::array<std::int64_t, 3>, std::vector<Eigen::Vector3d>> grid;
+  for (const auto& p : other.cloud->xyz_m) {
+    const Eigen::Vector3d q = T_query_other * p.cast<double>();
+    grid[keyOf(q)].push_back(q);
+  }
+  std::size_t covered = 0;
+  for (const auto& pf : query.cloud->xyz_m) {
+    const Eigen::Vector3d p = pf.cast<double>();
+    const auto k = keyOf(p);
+    bool hit = false;
+    for (int dx = -1; dx <= 1 && !hit; ++dx)
+      for (int dy = -1; dy <= 1 && !hit; ++dy)
+        for (int dz = -1; dz <= 1 && !hit; ++dz) {
+          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (const auto& q : it->second)
+            if ((q - p).squaredNorm() <= cell * cell) {
+              hit = true;
+              break;
+            }
+        }
+    covered += hit ? 1 : 0;
+  }
+  return static_cast<double>(covered) / static_cast<double>(query.cloud->size());
+}
+
+const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
+                               const Eigen::Isometry3d& T_qc, double reanchor_distance_m, double submap_distance_m) {
+  const Keyframe* nearest = &candidate;
+  double best_m = T_qc.translation().norm();
+  for (auto k = keyframes.begin(); k != keyframes.end(); ++k) {
+    const Keyframe& kf = *k->second;
+    if (std::abs(kf.distance_travelled_m - candidate.distance_travelled_m) > reanchor_distance_m) continue;
+    if (std::abs(query.distance_travelled_m - kf.distance_travelled_m) < submap_distance_m + 10.0) continue;
+    const double d = (T_qc * candidate.T_world_base.inverse() * kf.T_world_base).translation().norm();
+    if (d < best_m) {
+      best_m = d;
+      nearest = &kf;
+    }
+  }
+  return nearest;
+}
+
+FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
+                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m) {
+  FacingKeyframe best;
+  for (const auto& k : submap) {
+    const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
+    const double o = estimatedOverlap(query, *k, T_q_k, radius_m);
+    if (o > best.overlap) {
+      best.overlap = o;
+      best.keyframe = k.get();
+    }
+  }
+  return best;
+}
+
+std::vector<double> classifierFeatures(const Classifier& classifier, const std::map<std::string, double>& measures) {
+  std::vector<double> x;
+  for (const auto& name : classifier.featureNames()) {
+    auto it = measures.find(name);
+    if (it == measures.end()) {
+      std::string have;
+      for (const auto& [k, v] : measures) have += (have.empty() ? "" : ", ") + k;
+      throw std::runtime_error("classifier feature '" + name + "' is not measured by this node; measured: " + have);
+    }
+    x.push_back(it->second);
+  }
+  return x;
+}
+
+}  // namespace rslam::loop
