@@ -1,0 +1,309 @@
+// loop.tbv's judging step (rslam/loop/tbv_judging.hpp) on constructed registrations and
+// keyframes: the loop pose along an unobservable axis, the two odometry gates at their limits,
+// and an edge moved to another keyframe keeping the uncertainty it claims of the world.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rslam/loop/tbv_judging.hpp"
+
+namespace {
+
+using namespace rslam;
+using loop::Matrix6d;
+
+Eigen::Isometry3d pose(double x, double y, double z, double yaw_deg, double roll_deg = 0.0) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(roll_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+// A registration whose conditioning reports `axis` (candidate frame) as its one unobservable
+// translation direction.
+RegistrationResult degenerateAlong(const Eigen::Isometry3d& T_target_source, const Eigen::Vector3d& axis) {
+  RegistrationResult reg;
+  reg.converged = true;
+  reg.T_target_source = T_target_source;
+  reg.conditioning.analysed = true;
+  reg.conditioning.unobservable_translation = 1;
+  const Eigen::Vector3d a = axis.normalized();
+  const Eigen::Vector3d b = a.unitOrthogonal();
+  reg.conditioning.translation_eigenvectors.col(0) = a;
+  reg.conditioning.translation_eigenvectors.col(1) = b;
+  reg.conditioning.translation_eigenvectors.col(2) = a.cross(b);
+  return reg;
+}
+
+RegistrationResult wellConditioned(const Eigen::Isometry3d& T_target_source) {
+  RegistrationResult reg;
+  reg.converged = true;
+  reg.T_target_source = T_target_source;
+  reg.conditioning.analysed = true;
+  return reg;
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+// Covariance of the query-frame position of a point fixed at p in the frame of T_q_x, for a right
+// perturbation [δt, δθ] of T_q_x with covariance `cov`: x = T_q_x (p + δt + δθ × p).
+Eigen::Matrix3d pointCovariance(const Eigen::Isometry3d& T_q_x, const Matrix6d& cov, const Eigen::Vector3d& p) {
+  Eigen::Matrix<double, 3, 6> J;
+  J.leftCols<3>() = T_q_x.linear();
+  J.rightCols<3>() = -T_q_x.linear() * skew(p);
+  return J * cov * J.transpose();
+}
+
+// --- loopPose -------------------------------------------------------------------------------
+
+TEST(TbvLoopJudging, LoopPoseTakesTheOdometryAlongTheUnobservableAxisOnly) {
+  // Registered: 30 deg yaw, at (4, 1, 0.5). The tunnel's axis is the candidate's x axis, i.e.
+  // (cos 30, sin 30, 0) in the query frame. The odometry says (10, -2, 0.3).
+  const Eigen::Isometry3d T_reg = pose(4.0, 1.0, 0.5, 30.0);
+  const Eigen::Isometry3d T_odom = pose(10.0, -2.0, 0.3, 25.0);
+  const RegistrationResult reg = degenerateAlong(T_reg, Eigen::Vector3d::UnitX());
+  const Eigen::Isometry3d T = loop::loopPose(reg, T_odom, true);
+
+  const Eigen::Vector3d v = T_reg.linear() * Eigen::Vector3d::UnitX();  // the axis, query frame
+  // Along the axis: the odometry's position.
+  EXPECT_NEAR(v.dot(T.translation()), v.dot(T_odom.translation()), 1e-12);
+  // Across it: the registration's, in both directions.
+  const Eigen::Vector3d across1 = T_reg.linear() * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d across2 = T_reg.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(across1.dot(T.translation()), across1.dot(T_reg.translation()), 1e-12);
+  EXPECT_NEAR(across2.dot(T.translation()), across2.dot(T_reg.translation()), 1e-12);
+  // The rotation stays the registration's.
+  EXPECT_TRUE(T.linear().isApprox(T_reg.linear(), 1e-15));
+  // The change is large enough that a wrong frame for the axis would show.
+  EXPECT_GT((T.translation() - T_reg.translation()).norm(), 1.0);
+}
+
+TEST(TbvLoopJudging, LoopPoseIsTheRegistrationsWhenOffOrObservable) {
+  const Eigen::Isometry3d T_reg = pose(4.0, 1.0, 0.5, 30.0);
+  const Eigen::Isometry3d T_odom = pose(10.0, -2.0, 0.3, 25.0);
+  const RegistrationResult degenerate = degenerateAlong(T_reg, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(loop::loopPose(degenerate, T_odom, false).isApprox(T_reg, 0.0));
+  EXPECT_TRUE(loop::loopPose(wellConditioned(T_reg), T_odom, true).isApprox(T_reg, 0.0));
+  RegistrationResult not_analysed = degenerate;
+  not_analysed.conditioning.analysed = false;
+  EXPECT_TRUE(loop::loopPose(not_analysed, T_odom, true).isApprox(T_reg, 0.0));
+}
+
+// --- odometryGates --------------------------------------------------------------------------
+
+TEST(TbvLoopJudging, YawGateAcceptsUpToItsDriftAllowanceAndRejectsBeyond) {
+  loop::OdometryGateConfig config;
+  config.max_yaw_disagreement_deg = 5.0;
+  config.yaw_drift_deg_per_100m = 2.0;
+  const double travelled_m = 150.0;
+  const double limit_deg = 5.0 + 2.0 * travelled_m / 100.0;  // 8 deg
+  const double eps_deg = 1e-6;
+  const Eigen::Isometry3d T_odom = pose(3.0, 0.0, 0.0, 10.0);
+  for (const double sign : {1.0, -1.0}) {
+    const RegistrationResult inside = wellConditioned(pose(3.0, 0.0, 0.0, 10.0 + sign * (limit_deg - eps_deg)));
+    const RegistrationResult outside = wellConditioned(pose(3.0, 0.0, 0.0, 10.0 + sign * (limit_deg + eps_deg)));
+    const loop::OdometryGateResult in = loop::odometryGates(config, T_odom, inside, travelled_m);
+    const loop::OdometryGateResult out = loop::odometryGates(config, T_odom, outside, travelled_m);
+    EXPECT_NEAR(in.yaw_disagreement_deg, limit_deg - eps_deg, 1e-9);
+    EXPECT_NEAR(out.yaw_disagreement_deg, limit_deg + eps_deg, 1e-9);
+    EXPECT_TRUE(in.odometry_consistent);
+    EXPECT_TRUE(in.passed());
+    EXPECT_FALSE(out.odometry_consistent);
+    EXPECT_FALSE(out.passed());
+    EXPECT_TRUE(out.within_odometry_reach);  // the other gate is off
+  }
+  // The allowance grows with the path: 100 m more allows the 8 + ε deg disagreement.
+  const RegistrationResult outside = wellConditioned(pose(3.0, 0.0, 0.0, 10.0 + limit_deg + eps_deg));
+  EXPECT_TRUE(loop::odometryGates(config, T_odom, outside, travelled_m + 100.0).passed());
+  // Off (0): any disagreement passes, and it is still measured.
+  config.max_yaw_disagreement_deg = 0.0;
+  const loop::OdometryGateResult off =
+      loop::odometryGates(config, T_odom, wellConditioned(pose(3.0, 0.0, 0.0, 150.0)), travelled_m);
+  EXPECT_TRUE(off.passed());
+  EXPECT_NEAR(off.yaw_disagreement_deg, 140.0, 1e-9);
+}
+
+TEST(TbvLoopJudging, DegenerateGateRejectsOnlyDegenerateRegistrationsBeyondItsPath) {
+  loop::OdometryGateConfig config;
+  config.degenerate_max_travelled_m = 50.0;
+  const Eigen::Isometry3d T = pose(3.0, 1.0, 0.0, 20.0);
+  const RegistrationResult degenerate = degenerateAlong(T, Eigen::Vector3d::UnitX());
+  const RegistrationResult observable = wellConditioned(T);
+  RegistrationResult not_analysed = degenerate;
+  not_analysed.conditioning.analysed = false;
+
+  EXPECT_TRUE(loop::odometryGates(config, T, degenerate, 49.9).passed());
+  EXPECT_TRUE(loop::odometryGates(config, T, degenerate, 50.0).passed());
+  const loop::OdometryGateResult beyond = loop::odometryGates(config, T, degenerate, 50.1);
+  EXPECT_FALSE(beyond.within_odometry_reach);
+  EXPECT_FALSE(beyond.passed());
+  EXPECT_TRUE(beyond.odometry_consistent);  // the yaw gate is off
+  EXPECT_TRUE(loop::odometryGates(config, T, observable, 500.0).passed());
+  EXPECT_TRUE(loop::odometryGates(config, T, not_analysed, 500.0).passed());
+  // Off (0): degenerate registrations pass at any distance.
+  config.degenerate_max_travelled_m = 0.0;
+  EXPECT_TRUE(loop::odometryGates(config, T, degenerate, 500.0).passed());
+}
+
+// --- registrationMeasures -------------------------------------------------------------------
+
+TEST(TbvLoopJudging, RegistrationMeasuresReportTheUnobservableAxis) {
+  loop::LoopCandidate c;
+  c.d_sc = 0.25;
+  c.d_odom = 0.125;
+  c.joint_cost = 0.375;
+  RegistrationResult reg = degenerateAlong(pose(1, 2, 3, 40), Eigen::Vector3d(0.6, 0.8, 0.0));
+  reg.final_cost = 7.5;
+  reg.correspondences = 42;
+  auto m = loop::registrationMeasures(c, reg);
+  EXPECT_EQ(m.at("d_sc"), 0.25);
+  EXPECT_EQ(m.at("d_odom"), 0.125);
+  EXPECT_EQ(m.at("joint_cost"), 0.375);
+  EXPECT_EQ(m.at("registration_cost"), 7.5);
+  EXPECT_EQ(m.at("registration_correspondences"), 42.0);
+  EXPECT_NEAR(m.at("reg_unobservable_axis_x"), 0.6, 1e-15);
+  EXPECT_NEAR(m.at("reg_unobservable_axis_y"), 0.8, 1e-15);
+  EXPECT_EQ(m.at("reg_unobservable_axis_z"), 0.0);
+  EXPECT_EQ(m.at("reg_unobservable"), 1.0);
+  m = loop::registrationMeasures(c, wellConditioned(pose(1, 2, 3, 40)));
+  EXPECT_EQ(m.at("reg_unobservable_axis_x"), 0.0);
+  EXPECT_EQ(m.at("reg_unobservable_axis_y"), 0.0);
+  EXPECT_EQ(m.at("reg_unobservable"), 0.0);
+}
+
+// --- moveEdge -------------------------------------------------------------------------------
+
+// A full-rank information over [δt, δθ] with correlations between all entries.
+Matrix6d correlatedInformation() {
+  Eigen::Matrix<double, 6, 6> A;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) A(i, j) = std::sin(1.0 + 3.0 * i + 7.0 * j);
+  return A * A.transpose() + 0.5 * Matrix6d::Identity();
+}
+
+TEST(TbvLoopJudging, MovedEdgeClaimsTheSameUncertaintyOfAFixedWorldPoint) {
+  const Eigen::Isometry3d T_qc = pose(2.0, -1.0, 0.4, 170.0, 3.0);
+  const Eigen::Isometry3d T_c_k = pose(-12.0, 1.5, 0.2, -8.0, 2.0);  // k: 12 m behind the candidate
+  const Matrix6d H_c = correlatedInformation();
+  const loop::MovedEdge moved = loop::moveEdge(T_qc, H_c, T_c_k);
+  const Eigen::Isometry3d T_qk = T_qc * T_c_k;
+  EXPECT_TRUE(moved.T_query_keyframe.isApprox(T_qk, 1e-15));
+  EXPECT_TRUE(moved.edge_information.isApprox(loop::edgeInformation(moved.information, T_qk), 1e-15));
+
+  const Matrix6d cov_c = H_c.inverse();
+  const Matrix6d cov_k = moved.information.inverse();
+  // Points fixed in the world, given in k's frame: the origin of k, the candidate's, a wall point.
+  for (const Eigen::Vector3d& p_k : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(T_c_k.inverse().translation()),
+                                     Eigen::Vector3d(3.0, 4.0, 1.0)}) {
+    const Eigen::Vector3d p_c = T_c_k * p_k;
+    const Eigen::Matrix3d via_candidate = pointCovariance(T_qc, cov_c, p_c);
+    const Eigen::Matrix3d via_keyframe = pointCovariance(T_qk, cov_k, p_k);
+    EXPECT_LT((via_keyframe - via_candidate).norm(), 1e-9 * via_candidate.norm())
+        << "p_k = " << p_k.transpose() << "\nvia candidate\n"
+        << via_candidate << "\nvia keyframe\n"
+        << via_keyframe;
+  }
+}
+
+TEST(TbvLoopJudging, AdjointMapsAPerturbationOfTheCandidateEdgeToTheKeyframeEdge) {
+  // T_qc·Exp(δ_c)·T_ck = T_qk·Exp(Ad δ_c) to first order in δ.
+  const Eigen::Isometry3d T_qc = pose(2.0, -1.0, 0.4, 170.0, 3.0);
+  const Eigen::Isometry3d T_c_k = pose(-12.0, 1.5, 0.2, -8.0, 2.0);
+  const Matrix6d Ad = loop::rightPerturbationAdjoint(T_c_k);
+  const double s = 1e-6;
+  for (int i = 0; i < 6; ++i) {
+    Eigen::Matrix<double, 6, 1> d_c = Eigen::Matrix<double, 6, 1>::Zero();
+    d_c(i) = s;
+    Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+    E.translation() = d_c.head<3>();
+    if (i >= 3) E.linear() = Eigen::AngleAxisd(s, d_c.tail<3>() / s).toRotationMatrix();
+    const Eigen::Isometry3d D = (T_qc * T_c_k).inverse() * (T_qc * E * T_c_k);  // Exp(δ_k)
+    Eigen::Matrix<double, 6, 1> d_k;
+    d_k.head<3>() = D.translation();
+    const Eigen::AngleAxisd aa(D.linear());
+    d_k.tail<3>() = aa.angle() * aa.axis();
+    EXPECT_LT((d_k - Ad * d_c).norm(), 1e-4 * s)
+        << "perturbation " << i << ": " << d_k.transpose() << " vs " << (Ad * d_c).transpose();
+  }
+}
+
+// --- submaps and the facing keyframe ------------------------------------------------------------
+
+std::shared_ptr<Keyframe> keyframeAt(std::int64_t id, double travelled_m, const Eigen::Isometry3d& T_world_base) {
+  auto kf = std::make_shared<Keyframe>();
+  kf->id = id;
+  kf->distance_travelled_m = travelled_m;
+  kf->T_world_base = T_world_base;
+  return kf;
+}
+
+TEST(TbvLoopJudging, SubmapEndsAtTheNewestKeyframeByCountOrDistance) {
+  loop::KeyframeMap kfs;
+  for (int i = 0; i < 6; ++i) kfs[i] = keyframeAt(i, 4.0 * i, pose(4.0 * i, 0, 0, 0));
+  loop::SubmapSpec spec;
+  spec.keyframes = 3;
+  auto sub = loop::submapEndingAt(kfs, *kfs.at(4), spec);
+  ASSERT_EQ(sub.size(), 3u);
+  EXPECT_EQ(sub.front()->id, 2);
+  EXPECT_EQ(sub.back()->id, 4);
+  spec.distance_m = 8.0;  // 16 m back to 8 m (inclusive), not 4 m
+  sub = loop::submapEndingAt(kfs, *kfs.at(4), spec);
+  ASSERT_EQ(sub.size(), 3u);
+  EXPECT_EQ(sub.front()->id, 2);
+  spec.distance_m = 7.9;
+  EXPECT_EQ(loop::submapEndingAt(kfs, *kfs.at(4), spec).size(), 2u);
+}
+
+TEST(TbvLoopJudging, ReanchorTargetIsTheNearestKeyframeWithinReachOfTheCandidate) {
+  // A straight pass along x, one keyframe every 2 m; the candidate is at x = 10, the loop says
+  // the query is 6 m ahead of it (the keyframe at x = 16 is where the query is).
+  loop::KeyframeMap kfs;
+  for (int i = 0; i <= 20; ++i) kfs[i] = keyframeAt(i, 2.0 * i, pose(2.0 * i, 0, 0, 0));
+  const Keyframe& candidate = *kfs.at(5);
+  const auto query = keyframeAt(1000, 500.0, pose(16.0, 0.3, 0, 0));
+  const Eigen::Isometry3d T_qc = pose(-6.0, -0.3, 0, 0);
+  EXPECT_EQ(loop::reanchorTarget(kfs, *query, candidate, T_qc, 8.0, 0.0)->id, 8);
+  EXPECT_EQ(loop::reanchorTarget(kfs, *query, candidate, T_qc, 4.0, 0.0)->id, 7);  // x = 14: as far as reach goes
+  EXPECT_EQ(loop::reanchorTarget(kfs, *query, candidate, T_qc, 0.5, 0.0), &candidate);
+  // Keyframes within submap_distance_m + 10 m of the query's path are not loop partners.
+  const auto near_query = keyframeAt(1001, 25.0, pose(16.0, 0.3, 0, 0));
+  EXPECT_EQ(loop::reanchorTarget(kfs, *near_query, candidate, T_qc, 8.0, 0.0)->id, 7);  // 16 m (x = 16) excluded
+}
+
+TEST(TbvLoopJudging, FacingKeyframeIsTheOneWhoseCloudOverlapsTheQuerys) {
+  // The query sees a wall 10 m ahead; of the candidate's submap only keyframe 2 (10 m further
+  // along the candidate's x axis) sees the same wall.
+  auto wall = std::make_shared<RadarCloud>();
+  for (int j = -5; j <= 5; ++j) wall->push_back(Eigen::Vector3f(10.0f, static_cast<float>(j), 0.0f), 0.0f, 0.0f);
+  auto elsewhere = std::make_shared<RadarCloud>();
+  for (int j = -5; j <= 5; ++j) elsewhere->push_back(Eigen::Vector3f(-30.0f, static_cast<float>(j), 0.0f), 0.0f, 0.0f);
+  auto query = keyframeAt(100, 500.0, pose(0, 0, 0, 0));
+  query->cloud = wall;
+  std::vector<std::shared_ptr<const Keyframe>> submap;
+  for (int i = 0; i < 4; ++i) {
+    auto k = keyframeAt(i, 5.0 * i, pose(5.0 * i, 0, 0, 0));
+    // Keyframe 2 at x = 10 sees the wall at its own x = 0.6: within the 1 m radius of the query's.
+    if (i == 2) {
+      auto own = std::make_shared<RadarCloud>();
+      for (int j = -5; j <= 5; ++j) own->push_back(Eigen::Vector3f(0.6f, static_cast<float>(j), 0.0f), 0.0f, 0.0f);
+      k->cloud = own;
+    } else {
+      k->cloud = elsewhere;
+    }
+    submap.push_back(k);
+  }
+  const Keyframe& candidate = *submap.front();  // co-located with the query
+  const loop::FacingKeyframe f = loop::facingKeyframe(submap, *query, candidate, Eigen::Isometry3d::Identity(), 1.0);
+  ASSERT_NE(f.keyframe, nullptr);
+  EXPECT_EQ(f.keyframe->id, 2);
+  EXPECT_DOUBLE_EQ(f.overlap, 1.0);
+  EXPECT_DOUBLE_EQ(loop::estimatedOverlap(*query, *submap[1], Eigen::Isometry3d::Identity(), 1.0), 0.0);
+}
+
+}  // namespace
