@@ -79,6 +79,10 @@ void pruneTo(ConfigNode& root, const PipelineSpec& spec, const std::string& keep
 std::string provenanceOf(const TrainArgs& a) {
   std::ostringstream os;
   os << "rslam train " << a.kind << " " << a.config;
+  // Everything that changes what is trained, so that the recorded command remakes the model.
+  if (!a.node.empty()) os << " --node " << a.node;
+  if (a.kind == "loops" && a.features != std::vector<std::string>{"d_odom", "d_sc", "d_align"})
+    for (const auto& f : a.features) os << " --features " << f;
   for (const auto& o : a.overrides) os << " --set " << o;
   for (std::size_t i = 0; i < a.seeds.size(); ++i) os << (i ? "," : " --seeds ") << a.seeds[i];
   return os.str();

@@ -78,12 +78,15 @@ TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
   const std::string dir = tmp("train-loops-seeds");
   const int rc = rslamCli("train loops " + kSrc +
                               "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
-                              "--seeds 13,14 --out " +
+                              "--node loops --features d_odom --features d_sc --seeds 13,14 --out " +
                               dir + "/verifier.yaml --run-dir " + dir + "/runs",
                           dir + ".log");
   ASSERT_EQ(rc, 0);
   const YAML::Node model = YAML::LoadFile(dir + "/verifier.yaml");
-  EXPECT_NE(model["training"]["origin"].as<std::string>().find("--seeds 13,14"), std::string::npos);
+  // The recorded command remakes the model: node and features are part of it.
+  const std::string origin = model["training"]["origin"].as<std::string>();
+  EXPECT_NE(origin.find("--seeds 13,14"), std::string::npos) << origin;
+  EXPECT_NE(origin.find("--node loops --features d_odom --features d_sc"), std::string::npos) << origin;
   std::size_t rows[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     const std::string run = dir + "/runs/seed-" + std::to_string(13 + k);
