@@ -1,5 +1,6 @@
 # The paper's 4D radar SLAM in the simulated mine, in one command, with the mine's own models
-# (trained on seed 101 by scripts/train-models.sh; this file runs held-out seed 202):
+# (trained on seed 101, the opposite-direction verifier on seeds 101-110, by scripts/train-models.sh;
+# this file runs held-out seed 202; docs/results.md has all ten held-out seeds 201-210):
 #   build/bin/rslam run configs/radar4d/tbv_mine.yaml --out runs/mine
 # Two loop nodes feed one pose graph:
 # - loops: the paper's single-keyframe loop closure for same-direction revisits, with a
@@ -61,5 +62,6 @@ nodes:
   - name: graph
     inputs: [odom.keyframe, loops.loop, loops_opposite.loop]
     # Scale chosen on seed 101: SLAM ATE 1.174 m at 1e-2, 1.262 at 1e-3, 1.281 with TBV's odometry
-    # information × 2e-6.
+    # information × 2e-6; rechecked on seeds 101-110 with this file's loop nodes: SLAM / odometry ATE
+    # median 45.6 % measured, 49.8 % TBV's.
     params: { loop_information: measured, loop_information_scale: 1.0e-2 }
