@@ -157,7 +157,7 @@ int commandValidate(const RunArgs& args, bool print_resolved, std::ostream& out,
     for (const auto& e : spec.edges) {
       if (spec.nodes[e.consumer].name != n.name) continue;
       out << (first ? " <- " : ", ") << spec.nodes[e.producer].name << "."
-          << spec.nodes[e.producer].outputs[e.output].name;
+          << spec.nodes[e.producer].outputs[e.output].name << (e.feedback ? " (feedback)" : "");
       first = false;
     }
     out << "\n";

@@ -30,7 +30,7 @@ const std::vector<TopLevelKey>& pipelineKeys() {
       {"seed", "run seed (non-negative integer); every node derives its random stream from it and its name"},
       {"plugin_paths", "extra folders to search for plugin libraries, relative to this file"},
       {"include", "fragment files merged before this file (relative to this file)"},
-      {"nodes", "the list of nodes: {name, plugin, params, inputs}"},
+      {"nodes", "the list of nodes: {name, plugin, params, inputs, feedback}"},
   };
   return keys;
 }
@@ -256,7 +256,7 @@ class PipelineBuilder {
 
   // One node: name, plugin, parameters, an instance and its ports.
   void addNode(const ConfigNode& n) {
-    static const std::vector<std::string> node_keys = {"name", "plugin", "params", "inputs"};
+    static const std::vector<std::string> node_keys = {"name", "plugin", "params", "inputs", "feedback"};
     if (!n.isMap()) {
       problems_.push_back(where(n) + ": each node must be a map {name, plugin, params, inputs}, found " + n.typeName());
       return;
@@ -332,6 +332,7 @@ class PipelineBuilder {
     by_name_[pn.name] = spec_.nodes.size();
     spec_.nodes.push_back(std::move(pn));
     input_nodes_.push_back(n.find("inputs"));
+    feedback_nodes_.push_back(n.find("feedback"));
   }
 
   // The inputs of node c, each bound to a producer's output by port name or by kind.
@@ -341,27 +342,12 @@ class PipelineBuilder {
     std::vector<bool> bound(consumer.inputs.size(), false);
     bool depends_on_invalid = false;
     // (reference text, target port name or "" to bind by kind, location)
-    std::vector<std::tuple<std::string, std::string, const ConfigNode*>> refs;
-    if (const ConfigNode* in = input_nodes_[c]) {
-      if (in->isSequence()) {
-        for (const auto& r : in->items)
-          if (r.isScalar())
-            refs.emplace_back(r.scalar, "", &r);
-          else
-            problems_.push_back(where(r) + ": " + ctx + ": each input is 'node.port', found " + r.typeName());
-      } else if (in->isMap()) {
-        for (const auto& [port, r] : in->entries)
-          if (r.isScalar())
-            refs.emplace_back(r.scalar, port, &r);
-          else
-            problems_.push_back(where(r) + ": " + ctx + ": input '" + port + "' must be 'node.port'");
-      } else if (in->isScalar()) {
-        refs.emplace_back(in->scalar, "", in);
-      } else {
-        problems_.push_back(where(*in) + ": " + ctx + ": 'inputs' must be a list of 'node.port'");
-      }
-    }
-    for (const auto& [ref, target, loc] : refs) connect(c, ref, target, loc, bound, depends_on_invalid);
+    for (const auto& [ref, target, loc] : inputRefs(input_nodes_[c], "inputs", ctx))
+      connect(c, ref, target, loc, bound, depends_on_invalid, false);
+    // Feedback: a later node's output delivered back (e.g. the pose graph's current estimate to a
+    // loop detector); bound like an input, left out of the node order, so it may close a cycle.
+    for (const auto& [ref, target, loc] : inputRefs(feedback_nodes_[c], "feedback", ctx))
+      connect(c, ref, target, loc, bound, depends_on_invalid, true);
     for (std::size_t i = 0; i < consumer.inputs.size() && !depends_on_invalid; ++i) {
       if (bound[i] || consumer.inputs[i].optional) continue;
       std::vector<std::string> producers;
@@ -374,9 +360,34 @@ class PipelineBuilder {
     }
   }
 
+  // The references of an 'inputs' or 'feedback' entry: a list of 'node.port', a map from input
+  // port name to 'node.port', or one 'node.port'.
+  std::vector<InputRef> inputRefs(const ConfigNode* in, const char* key, const std::string& ctx) {
+    std::vector<InputRef> refs;
+    if (!in) return refs;
+    if (in->isSequence()) {
+      for (const auto& r : in->items)
+        if (r.isScalar())
+          refs.emplace_back(r.scalar, "", &r);
+        else
+          problems_.push_back(where(r) + ": " + ctx + ": each of '" + key + "' is 'node.port', found " + r.typeName());
+    } else if (in->isMap()) {
+      for (const auto& [port, r] : in->entries)
+        if (r.isScalar())
+          refs.emplace_back(r.scalar, port, &r);
+        else
+          problems_.push_back(where(r) + ": " + ctx + ": input '" + port + "' must be 'node.port'");
+    } else if (in->isScalar()) {
+      refs.emplace_back(in->scalar, "", in);
+    } else {
+      problems_.push_back(where(*in) + ": " + ctx + ": '" + key + "' must be a list of 'node.port'");
+    }
+    return refs;
+  }
+
   // One input reference of node c.
   void connect(std::size_t c, const std::string& ref, const std::string& target, const ConfigNode* loc,
-               std::vector<bool>& bound, bool& depends_on_invalid) {
+               std::vector<bool>& bound, bool& depends_on_invalid, bool feedback) {
     PipelineNode& consumer = spec_.nodes[c];
     const std::string ctx = "node '" + consumer.name + "' (" + consumer.plugin + ")";
     const auto [pname, port] = splitRef(ref);
@@ -452,15 +463,20 @@ class PipelineBuilder {
                           "' is connected twice");
       return;
     }
+    if (feedback && pit->second == c) {
+      problems_.push_back(where(*loc) + ": " + ctx + ": feedback '" + ref + "' is the node's own output");
+      return;
+    }
     bound[in_index] = true;
-    spec_.edges.push_back({pit->second, out_index, c, in_index});
+    spec_.edges.push_back({pit->second, out_index, c, in_index, feedback});
   }
 
   void orderNodes() {
     if (problems_.empty()) {
       const std::size_t n = spec_.nodes.size();
       std::vector<std::size_t> indegree(n, 0);
-      for (const auto& e : spec_.edges) ++indegree[e.consumer];
+      for (const auto& e : spec_.edges)
+        if (!e.feedback) ++indegree[e.consumer];
       std::vector<std::size_t> order;
       std::vector<bool> done(n, false);
       while (order.size() < n) {
@@ -471,14 +487,15 @@ class PipelineBuilder {
         done[pick] = true;
         order.push_back(pick);
         for (const auto& e : spec_.edges)
-          if (e.producer == pick) --indegree[e.consumer];
+          if (e.producer == pick && !e.feedback) --indegree[e.consumer];
       }
       if (order.size() < n) {
         std::vector<std::string> cyc;
         for (std::size_t i = 0; i < n; ++i)
           if (!done[i]) cyc.push_back(spec_.nodes[i].name);
         problems_.push_back(file_ + ": the graph has a cycle through the nodes " + joinQuoted(cyc) +
-                            "; a node cannot consume its own output, directly or through others");
+                            "; a node cannot consume its own output, directly or through others (unless it is "
+                            "declared as 'feedback')");
       } else {
         std::vector<std::size_t> position(n);
         for (std::size_t i = 0; i < n; ++i) position[order[i]] = i;
@@ -505,6 +522,7 @@ class PipelineBuilder {
   std::map<std::string, std::size_t> by_name_;
   std::set<std::string> invalid_names_;  // nodes already reported: edges to them are not reported again
   std::vector<const ConfigNode*> input_nodes_;
+  std::vector<const ConfigNode*> feedback_nodes_;
   std::vector<std::string> all_names_;
 };
 

@@ -8,6 +8,7 @@
 //               reported unobservable, if any) and 2.5° of the true relative
 //               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved. With
 //               --seeds the collection runs once per seed (the source's seed) and all are pooled.
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <iomanip>
@@ -66,13 +67,19 @@ void pruneTo(ConfigNode& root, const PipelineSpec& spec, const std::string& keep
   std::set<std::string> needed{keep};
   for (auto it = spec.nodes.rbegin(); it != spec.nodes.rend(); ++it) {
     if (!needed.count(it->name)) continue;
+    // A feedback edge (e.g. the pose graph's estimate) is not a dependency: the node runs without it.
     for (const auto& e : spec.edges)
-      if (spec.nodes[e.consumer].name == it->name) needed.insert(spec.nodes[e.producer].name);
+      if (!e.feedback && spec.nodes[e.consumer].name == it->name) needed.insert(spec.nodes[e.producer].name);
   }
   ConfigNode* nodes = root.find("nodes");
   std::vector<ConfigNode> kept;
   for (const auto& n : nodes->items)
     if (n.find("name") && needed.count(n.find("name")->scalar)) kept.push_back(n);
+  for (auto& n : kept) {
+    auto& entries = n.entries;
+    entries.erase(std::remove_if(entries.begin(), entries.end(), [](const auto& kv) { return kv.first == "feedback"; }),
+                  entries.end());
+  }
   nodes->items = kept;
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "rslam/framework/config.hpp"
+#include "rslam/framework/error.hpp"
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"
 
@@ -139,6 +140,54 @@ TEST(LoopClosure, ADescriptorPluginReplacesScanContextInTheLoopNode) {
       << "the polar Fourier run judged ScanContext's candidates with ScanContext's distances";
   ASSERT_TRUE(pf.metrics.dangerous_failures.has_value());
   EXPECT_EQ(*pf.metrics.dangerous_failures, 0u);
+}
+
+// Feedback (issue #12): an incremental pose graph feeds its current estimate back to the loop
+// node (`feedback: [graph.estimate]`, a cycle the pipeline accepts only when declared so), which
+// takes the relative pose along unobservable directions and its reanchoring from it. The
+// registration guesses and measures stay the odometry's, so every candidate is judged exactly as
+// without feedback; the estimate reached the node (its counter), the graph optimised while
+// running, and the run stays as safe.
+TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged) {
+  const std::string flag_many = "nodes.loops.params.registration.params.degeneracy_threshold=0.3";
+  const std::vector<std::string> feedback = {
+      flag_many, "nodes.graph.params.mode=incremental", "nodes.loops.feedback=[graph.estimate]",
+      "nodes.loops.params.along_axis_from_odometry=true", "nodes.loops.params.along_axis_prior=estimate"};
+  {
+    ConfigNode root = loadConfigFile(kConfig);
+    for (const auto& o : feedback) applyOverride(root, o);
+    PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, kConfig)));
+    const PipelineSpec spec = buildPipeline(root, kConfig, registry);
+    const auto fed = std::count_if(spec.edges.begin(), spec.edges.end(), [&](const PipelineEdge& e) {
+      return e.feedback && spec.nodes[e.producer].name == "graph" && spec.nodes[e.consumer].name == "loops";
+    });
+    EXPECT_EQ(fed, 1);
+    // Without the declaration the same edge is a cycle.
+    ConfigNode cyclic = loadConfigFile(kConfig);
+    applyOverride(cyclic, "nodes.loops.inputs=[odom.keyframe, graph.estimate]");
+    EXPECT_THROW(buildPipeline(cyclic, kConfig, registry), ConfigError);
+  }
+  const RunResult plain = runSmall({flag_many, "nodes.loops.params.along_axis_from_odometry=true"});
+  const RunResult fed = runSmall(feedback);
+  ASSERT_TRUE(plain.ok && fed.ok) << plain.error << fed.error;
+  ASSERT_GT(plain.metrics.loops_accepted, 0u);
+  ASSERT_EQ(fed.loop_candidates.size(), plain.loop_candidates.size());
+  std::size_t moved = 0;  // loop poses the estimate changed (along an unobservable direction)
+  for (std::size_t i = 0; i < fed.loop_candidates.size(); ++i) {
+    const LoopCandidate &a = plain.loop_candidates[i].second, &b = fed.loop_candidates[i].second;
+    EXPECT_EQ(a.query_id, b.query_id);
+    EXPECT_EQ(a.rank, b.rank);
+    EXPECT_EQ(a.accepted, b.accepted) << a.query_id;
+    EXPECT_DOUBLE_EQ(a.probability, b.probability) << a.query_id;
+    moved += (a.T_query_candidate.translation() - b.T_query_candidate.translation()).norm() > 1e-3;
+  }
+  EXPECT_GT(moved, 0u) << "the fed-back estimate changed no loop pose: it was not used";
+  EXPECT_GT(fed.counters.at("loops").at("priors_from_estimate"), 0.0);
+  EXPECT_GT(fed.counters.at("graph").at("optimisations"), 1.0);
+  EXPECT_EQ(plain.counters.at("loops").count("priors_from_estimate"), 0u);
+  ASSERT_TRUE(fed.metrics.slam.ate_m && fed.metrics.odometry.ate_m && fed.metrics.dangerous_failures);
+  EXPECT_LT(*fed.metrics.slam.ate_m, *fed.metrics.odometry.ate_m);
+  EXPECT_EQ(*fed.metrics.dangerous_failures, 0u);
 }
 
 TEST(Odometry, DopplerImuDriftOnTheSmallWorldStaysWithinABound) {

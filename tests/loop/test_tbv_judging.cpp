@@ -306,4 +306,34 @@ TEST(TbvLoopJudging, FacingKeyframeIsTheOneWhoseCloudOverlapsTheQuerys) {
   EXPECT_DOUBLE_EQ(loop::estimatedOverlap(*query, *submap[1], Eigen::Isometry3d::Identity(), 1.0), 0.0);
 }
 
+TEST(TbvLoopJudging, FacingKeyframeWithAnAxisMarginIsTheOneWhoseOverlapSurvivesTheShift) {
+  // A tunnel wall along x. Keyframe A saw exactly the query's stretch (x = 10..20), keyframe B a
+  // longer one (x = 0..30): both overlap the query fully under T_qc, A comes first. Moved 4 m
+  // along the axis A keeps 8 of 11 points, B all: with the margin B is chosen.
+  auto wallFrom = [](int from_m, int to_m) {
+    auto c = std::make_shared<RadarCloud>();
+    for (int x = from_m; x <= to_m; ++x) c->push_back(Eigen::Vector3f(static_cast<float>(x), 2.0f, 0.0f), 0.0f, 0.0f);
+    return c;
+  };
+  auto query = keyframeAt(100, 500.0, pose(0, 0, 0, 0));
+  query->cloud = wallFrom(10, 20);
+  auto a = keyframeAt(1, 0.0, pose(0, 0, 0, 0));
+  a->cloud = wallFrom(10, 20);
+  auto b = keyframeAt(2, 1.0, pose(0, 0, 0, 0));
+  b->cloud = wallFrom(0, 30);
+  const std::vector<std::shared_ptr<const Keyframe>> submap{a, b};
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const loop::FacingKeyframe plain = loop::facingKeyframe(submap, *query, *a, I, 1.0);
+  ASSERT_NE(plain.keyframe, nullptr);
+  EXPECT_EQ(plain.keyframe->id, 1);
+  const std::vector<Eigen::Vector3d> shifts{Eigen::Vector3d(4, 0, 0), Eigen::Vector3d(-4, 0, 0)};
+  const loop::FacingKeyframe robust = loop::facingKeyframe(submap, *query, *a, I, 1.0, shifts);
+  ASSERT_NE(robust.keyframe, nullptr);
+  EXPECT_EQ(robust.keyframe->id, 2);
+  EXPECT_DOUBLE_EQ(robust.overlap, 1.0);
+  // A alone: its overlap is the least over the shifts, 8 of 11.
+  const loop::FacingKeyframe only_a = loop::facingKeyframe({a}, *query, *a, I, 1.0, shifts);
+  EXPECT_NEAR(only_a.overlap, 8.0 / 11.0, 1e-12);
+}
+
 }  // namespace

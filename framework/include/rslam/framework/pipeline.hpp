@@ -32,6 +32,9 @@ struct PipelineEdge {
   std::size_t output = 0;    // index into the producer's outputs
   std::size_t consumer = 0;
   std::size_t input = 0;
+  // Declared under 'feedback': delivered like any edge, but left out of the node order (it may
+  // close a cycle: a node downstream feeding its estimate back).
+  bool feedback = false;
 };
 
 // A plugin a pipeline uses (as a node or a component), recorded with the run: which library ran.

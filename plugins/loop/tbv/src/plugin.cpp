@@ -16,6 +16,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 
 #include "rslam/loop/place_retrieval.hpp"
 #include "rslam/loop/tbv_judging.hpp"
@@ -111,6 +112,13 @@ class TbvLoopNode : public LoopDetector {
            "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
           .range(0.0, 1.0);
       b.add(
+           "facing_axis_margin_m", [](auto& o) -> auto& { return o.facing_axis_margin_m_; }, "m",
+           "opposite_edge: facing — 0 = off. Otherwise, when the registration had an unobservable translation, each "
+           "keyframe's overlap is also estimated with the query moved this far either way along it, and the least of "
+           "the three counts: the edge goes to the keyframe whose shared view survives that much error of the loop's "
+           "position along the axis (which only the odometry or the estimate knows).")
+          .min(0.0);
+      b.add(
            "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
            "opposite_edge: facing — neighbour radius of that overlap estimate.")
           .min(0.01);
@@ -119,6 +127,23 @@ class TbvLoopNode : public LoopDetector {
           "Along the translation directions the registration reported unobservable (a tunnel's axis) the loop's "
           "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
           "uniform tunnel the system has.");
+      b.addChoice(
+          "along_axis_prior", [](auto& o) -> auto& { return o.prior_from_estimate_; },
+          std::vector<std::pair<std::string, bool>>{{"odometry", false}, {"estimate", true}},
+          "Where the relative pose of query and candidate comes from along the unobservable directions "
+          "(along_axis_from_odometry) and for reanchoring: odometry (the keyframes' odometry poses: over a long loop "
+          "the odometry's drift along a tunnel, 1-2 % of the path) or estimate (the poses on the `estimate` input, "
+          "fed back from an incremental pose graph (optimizer.ceres_pose_graph mode: incremental, `feedback: "
+          "[graph.estimate]`), which earlier loops corrected; the query and keyframes newer than the last estimate "
+          "are chained onto it by odometry; without any estimate yet: odometry, counted as "
+          "priors_from_odometry). Registration guesses and measures stay the odometry's either way, so verifier "
+          "models trained without feedback still apply.");
+      b.add(
+          "reanchor_opposite", [](auto& o) -> auto& { return o.reanchor_opposite_; }, "",
+          "opposite_edge: facing — reanchor an opposite-direction loop too (reanchor_distance_m > 0): the facing "
+          "keyframe is searched in the submap ending at the keyframe nearest the query instead of at the retrieved "
+          "one. Meant with along_axis_prior: estimate; with the odometry's prior it only moves the edge by the "
+          "odometry's drift.");
       b.add(
            "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
            "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
@@ -175,16 +200,26 @@ class TbvLoopNode : public LoopDetector {
   }
 
   std::vector<PortSpec> inputs() const override {
-    return {{"keyframe", DataKind::Keyframe, "odometry keyframes with their cloud and surface points"}};
+    return {{"keyframe", DataKind::Keyframe, "odometry keyframes with their cloud and surface points"},
+            {"estimate", DataKind::Pose,
+             "optional feedback: current optimised keyframe poses (along_axis_prior: estimate), e.g. "
+             "`feedback: [graph.estimate]`",
+             true}};
   }
   std::vector<PortSpec> outputs() const override {
     return {{"loop", DataKind::Loop, "accepted loop constraints (at most one per keyframe)"},
             {"candidates", DataKind::LoopCandidate, "every candidate judged, with its features and decision"}};
   }
 
-  void process(std::size_t, const Message& msg, Emitter& out) override {
+  void process(std::size_t port, const Message& msg, Emitter& out) override {
+    if (port == 1) {
+      const PoseEstimate& e = *msg.get<PoseEstimate>();
+      estimates_[e.stamp_ns] = e.T_world_base;
+      return;
+    }
     auto kf = msg.share<Keyframe>();
     keyframes_[kf->id] = kf;
+    by_stamp_[kf->stamp_ns] = kf.get();
     submap_.push_back(kf);
     if (submap_spec_.distance_m > 0.0) {
       while (submap_.size() > 1 &&
@@ -290,16 +325,47 @@ class TbvLoopNode : public LoopDetector {
                  (measures_valid || !require_valid_measures_) && consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (reg.conditioning.degenerate()) ctx_->count("candidates_degenerate");
-    const Eigen::Isometry3d T_qc = loop::loopPose(reg, T_odom_qc, along_axis_from_odometry_);
+    const Eigen::Isometry3d T_qc =
+        loop::loopPose(reg, priorRelativePose(query, candidate, T_odom_qc), along_axis_from_odometry_);
     r.T_query_candidate = T_qc;
     judged.edge_information = loop::edgeInformation(reg.information, T_qc);
     const bool opposite = loop::oppositeDirection(query, candidate);
-    if (reanchor_distance_m_ > 0.0 && !(facing_edge_ && opposite) && reg.conditioning.analysed &&
-        reg.conditioning.unobservable_translation > 0)
-      reanchor(judged, reg, T_qc, query, candidate);
-    if (facing_edge_ && r.accepted && opposite) faceOpposite(judged, reg, T_qc, query, candidate);
+    const bool slides =
+        reanchor_distance_m_ > 0.0 && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
+    if (slides && !(facing_edge_ && opposite)) reanchor(judged, reg, T_qc, query, candidate);
+    if (facing_edge_ && r.accepted && opposite) {
+      const Keyframe* root = &candidate;
+      if (slides && reanchor_opposite_)
+        root = loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m);
+      faceOpposite(judged, reg, T_qc, query, candidate, *root);
+    }
     for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
     return judged;
+  }
+
+  // T_query_candidate from the prior along_axis_prior names: the odometry's, or the fed-back estimate's.
+  Eigen::Isometry3d priorRelativePose(const Keyframe& query, const Keyframe& candidate,
+                                      const Eigen::Isometry3d& T_odom_qc) {
+    if (!prior_from_estimate_) return T_odom_qc;
+    const auto Eq = estimatedPose(query), Ec = estimatedPose(candidate);
+    if (!Eq || !Ec) {
+      ctx_->count("priors_from_odometry");
+      return T_odom_qc;
+    }
+    ctx_->count("priors_from_estimate");
+    return Eq->inverse() * *Ec;
+  }
+
+  // A keyframe's pose in the fed-back estimate: its own, or the newest estimated keyframe before it
+  // with the odometry from there (the graph chains new keyframes the same way).
+  std::optional<Eigen::Isometry3d> estimatedPose(const Keyframe& kf) const {
+    auto it = estimates_.upper_bound(kf.stamp_ns);
+    if (it == estimates_.begin()) return std::nullopt;
+    --it;
+    if (it->first == kf.stamp_ns) return it->second;
+    auto base = by_stamp_.find(it->first);
+    if (base == by_stamp_.end()) return std::nullopt;
+    return it->second * base->second->T_world_base.inverse() * kf.T_world_base;
   }
 
   // The two gates against the odometry (loop::odometryGates), recorded as the measure
@@ -343,10 +409,20 @@ class TbvLoopNode : public LoopDetector {
   // facing it): a co-located keyframe facing away shares no view with the query. Its pose in the
   // candidate's frame is the odometry's over at most submap_distance_m. No keyframe overlapping
   // enough: rejected.
+  // The search runs over the submap ending at `root` (the candidate, or with reanchor_opposite the
+  // keyframe nearest the query).
   void faceOpposite(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
-                    const Keyframe& candidate) {
-    const auto submap = loop::submapEndingAt(keyframes_, candidate, submap_spec_);
-    const loop::FacingKeyframe facing = loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_);
+                    const Keyframe& candidate, const Keyframe& root) {
+    const auto submap = loop::submapEndingAt(keyframes_, root, submap_spec_);
+    std::vector<Eigen::Vector3d> shifts;
+    const Conditioning& cond = reg.conditioning;
+    if (facing_axis_margin_m_ > 0.0 && cond.analysed)
+      for (int i = 0; i < cond.unobservable_translation; ++i) {
+        const Eigen::Vector3d axis = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
+        shifts.push_back(facing_axis_margin_m_ * axis);
+        shifts.push_back(-facing_axis_margin_m_ * axis);
+      }
+    const loop::FacingKeyframe facing = loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_, shifts);
     judged.record.features.emplace_back("facing_overlap", facing.overlap);
     if (!facing.keyframe || facing.overlap < facing_min_overlap_) {
       judged.record.accepted = false;
@@ -376,11 +452,16 @@ class TbvLoopNode : public LoopDetector {
   bool odometry_rotation_ = false;
   double facing_min_overlap_ = 0.3;
   double facing_radius_m_ = 1.0;
+  double facing_axis_margin_m_ = 0.0;
   bool along_axis_from_odometry_ = false;
   double reanchor_distance_m_ = 0.0;
+  bool prior_from_estimate_ = false;
+  bool reanchor_opposite_ = false;
+  std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp
+  std::map<StampNs, const Keyframe*> by_stamp_;     // keyframes_ by stamp (they live there)
 };
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.1.0",
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.2.0",
              "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")

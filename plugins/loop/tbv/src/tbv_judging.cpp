@@ -202,11 +202,16 @@ const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& que
 }
 
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
-                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m) {
+                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
+                              const std::vector<Eigen::Vector3d>& shifts) {
   FacingKeyframe best;
   for (const auto& k : submap) {
     const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-    const double o = estimatedOverlap(query, *k, T_q_k, radius_m);
+    double o = estimatedOverlap(query, *k, T_q_k, radius_m);
+    for (const auto& s : shifts) {
+      if (o <= best.overlap) break;  // cannot win any more
+      o = std::min(o, estimatedOverlap(query, *k, Eigen::Translation3d(s) * T_q_k, radius_m));
+    }
     if (o > best.overlap) {
       best.overlap = o;
       best.keyframe = k.get();

@@ -1,7 +1,11 @@
 // optimizer.ceres_pose_graph: keyframes + loop constraints → optimised keyframe poses.
 // Odometry edges chain consecutive keyframes (T_prev_this); loop edges come from the loop node.
 // batch: one optimisation at the end (TBV offline). incremental: re-optimise when a loop arrived
-// and at least `incremental_period_s` of data time passed, so the online estimate improves.
+// and at least `incremental_period_s` of data time passed, so the online estimate improves; after
+// each such optimisation every keyframe's current pose goes out on `estimate`, which a loop
+// detector can take as feedback (a position along a tunnel's axis that the loops have corrected).
+// Optimisations happen on keyframes only: a loop detector's edge to keyframe k reaches the graph
+// before k itself (the detector runs first), so solving on the loop would name a missing node.
 #include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
@@ -50,17 +54,21 @@ class CeresPoseGraph : public rslam::Optimizer {
         {"loop", rslam::DataKind::Loop, "verified loop constraints (from one or several loop detectors)", true, true}};
   }
   std::vector<rslam::PortSpec> outputs() const override {
-    return {{"pose", rslam::DataKind::Pose, "optimised keyframe poses (world <- base)"}};
+    return {{"pose", rslam::DataKind::Pose, "optimised keyframe poses (world <- base)"},
+            {"estimate", rslam::DataKind::Pose,
+             "mode incremental: after each online optimisation, every keyframe's current pose (world <- base)"}};
   }
 
   void process(std::size_t port, const rslam::Message& msg, rslam::Emitter& out) override {
-    if (port == 0)
-      addKeyframe(*msg.get<rslam::Keyframe>(), out);
-    else
+    if (port != 0) {
       addLoop(*msg.get<rslam::LoopConstraint>());
+      return;
+    }
+    addKeyframe(*msg.get<rslam::Keyframe>(), out);
     if (o_.incremental && pending_loops_ && msg.stamp_ns - last_optimised_ns_ >= period_ns_) {
       solve();
       last_optimised_ns_ = msg.stamp_ns;
+      emitEstimate(out);
     }
   }
 
@@ -95,6 +103,15 @@ class CeresPoseGraph : public rslam::Optimizer {
       est.stamp_ns = kf.stamp_ns;
       est.T_world_base = node.T_world_node;
       out.emit(0, rslam::makeMessage(kf.stamp_ns, est));
+    }
+  }
+
+  void emitEstimate(rslam::Emitter& out) const {
+    for (const auto& n : graph_.nodes) {
+      rslam::PoseEstimate e;
+      e.stamp_ns = n.stamp_ns;
+      e.T_world_base = n.T_world_node;
+      out.emit(1, rslam::makeMessage(n.stamp_ns, e));
     }
   }
 
@@ -200,5 +217,5 @@ class CeresPoseGraph : public rslam::Optimizer {
 
 }  // namespace
 
-RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.0.0",
+RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.1.0",
              "Ceres pose graph (SE(3) or SE(2)) over odometry keyframes and loop constraints")

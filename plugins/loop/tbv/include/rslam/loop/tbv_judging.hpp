@@ -112,13 +112,16 @@ const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& que
 
 // The keyframe of `submap` (the candidate's) whose view overlaps the query's most under T_qc (its
 // pose in the candidate's frame is the odometry's), and that overlap; null and -1 for an empty
-// submap.
+// submap. With `shifts` (translations in the query frame, e.g. ± a margin along a tunnel's
+// unobservable axis), a keyframe's overlap is the least over T_qc and T_qc moved by each shift:
+// the pair whose shared view survives the error the loop's pose may have there.
 struct FacingKeyframe {
   const Keyframe* keyframe = nullptr;
   double overlap = -1.0;
 };
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
-                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m);
+                              const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
+                              const std::vector<Eigen::Vector3d>& shifts = {});
 
 // The classifier's features, by name, from the measures of a candidate; throws
 // std::runtime_error naming what is measured when a feature is not.
