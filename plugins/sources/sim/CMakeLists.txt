@@ -18,4 +18,4 @@ target_link_libraries(rslam_sim PUBLIC rslam_sdk PRIVATE embree)
 set_target_properties(rslam_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 rslam_warnings(rslam_sim)
 
-rslam_add_plugin(source_sim SOURCES plugin/sim_source.cpp LINK rslam_sim)
+rslam_add_plugin(source_sim SOURCES src/plugin.cpp LINK rslam_sim)
