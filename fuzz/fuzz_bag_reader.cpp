@@ -3,7 +3,7 @@
 // trigger stamping (the shared real bag's layout) and with the Mine-and-Forest defaults and header
 // stamps, so seeds of either kind reach the message decoding. Reindexing is off: it would spawn
 // `rosbag reindex` per input. std::exception is the expected failure for a damaged bag.
-#include <rslam/rosbag/bag_reader.hpp>
+#include <rslam/bagio/bag_reader.hpp>
 
 #include <cstddef>
 #include <cstdint>

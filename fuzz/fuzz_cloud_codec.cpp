@@ -7,7 +7,7 @@
 // loop instead of failing the name lookup. The header is the layout an attacker controls in a
 // bag; make_seeds writes valid clouds in this format.
 #include <fuzzer/FuzzedDataProvider.h>
-#include <rslam/rosbag/cloud_codec.hpp>
+#include <rslam/bagio/cloud_codec.hpp>
 
 #include <cstddef>
 #include <cstdint>

@@ -4,8 +4,8 @@
 // time (fuzz/CMakeLists.txt); nothing binary is committed.
 #include <rslam/io/trajectory_io.hpp>
 #include <rslam/oxford/polar_png.hpp>
-#include <rslam/rosbag/bag_writer.hpp>
-#include <rslam/rosbag/cloud_codec.hpp>
+#include <rslam/bagio/bag_writer.hpp>
+#include <rslam/bagio/cloud_codec.hpp>
 
 #include <cmath>
 #include <cstdint>

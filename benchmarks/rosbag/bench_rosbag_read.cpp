@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "rslam/rosbag/bag_reader.hpp"
-#include "rslam/rosbag/bag_writer.hpp"
+#include "rslam/bagio/bag_reader.hpp"
+#include "rslam/bagio/bag_writer.hpp"
 
 using namespace rslam;
 using namespace rslam::bagio;

@@ -25,7 +25,7 @@
 #include <vector>
 
 #if RSLAM_BAD_INPUT_HAVE_ROSBAG
-#include "rslam/rosbag/bag_writer.hpp"
+#include "rslam/bagio/bag_writer.hpp"
 #endif
 #if RSLAM_BAD_INPUT_HAVE_OXFORD
 #include "rslam/oxford/polar_png.hpp"

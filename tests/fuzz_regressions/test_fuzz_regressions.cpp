@@ -3,8 +3,8 @@
 // is why they also run under make test-sanitize.
 #include <gtest/gtest.h>
 #include <rslam/oxford/polar_png.hpp>
-#include <rslam/rosbag/bag_reader.hpp>
-#include <rslam/rosbag/cloud_codec.hpp>
+#include <rslam/bagio/bag_reader.hpp>
+#include <rslam/bagio/cloud_codec.hpp>
 #include <unistd.h>
 
 #include <cstdint>

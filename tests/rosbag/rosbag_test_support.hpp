@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "rslam/rosbag/bag_reader.hpp"
+#include "rslam/bagio/bag_reader.hpp"
 #include <rslam/testing.hpp>
 #include "rslam/testing/scratch.hpp"
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "rosbag_test_support.hpp"
-#include "rslam/rosbag/bag_writer.hpp"
+#include "rslam/bagio/bag_writer.hpp"
 
 using namespace rslam;
 using namespace rslam::bagio;

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "rosbag_test_support.hpp"
-#include "rslam/rosbag/bag_writer.hpp"
-#include "rslam/rosbag/rosbag_source.hpp"
+#include "rslam/bagio/bag_writer.hpp"
+#include "rslam/bagio/rosbag_source.hpp"
 
 using namespace rslam;
 using namespace rslam::bagio;

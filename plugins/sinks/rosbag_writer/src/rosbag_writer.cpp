@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "rslam/rosbag/bag_writer.hpp"
+#include "rslam/bagio/bag_writer.hpp"
 
 namespace {
 

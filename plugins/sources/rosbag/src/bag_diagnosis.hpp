@@ -11,7 +11,7 @@
 #include <mutex>
 #include <string>
 
-#include "rslam/rosbag/bag_reader.hpp"
+#include "rslam/bagio/bag_reader.hpp"
 
 namespace rslam::bagio::detail {
 

@@ -1,4 +1,4 @@
-#include "rslam/rosbag/bag_reader.hpp"
+#include "rslam/bagio/bag_reader.hpp"
 
 #include "bag_diagnosis.hpp"
 

@@ -1,4 +1,4 @@
-#include "rslam/rosbag/bag_writer.hpp"
+#include "rslam/bagio/bag_writer.hpp"
 
 #include <rosbag/bag.h>
 #include <sensor_msgs/Imu.h>

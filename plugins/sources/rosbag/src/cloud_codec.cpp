@@ -1,4 +1,4 @@
-#include "rslam/rosbag/cloud_codec.hpp"
+#include "rslam/bagio/cloud_codec.hpp"
 
 #include <algorithm>
 #include <cmath>

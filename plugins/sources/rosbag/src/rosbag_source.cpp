@@ -1,4 +1,4 @@
-#include "rslam/rosbag/rosbag_source.hpp"
+#include "rslam/bagio/rosbag_source.hpp"
 
 #include <algorithm>
 #include <sstream>

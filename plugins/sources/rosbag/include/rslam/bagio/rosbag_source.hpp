@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "rslam/rosbag/bag_reader.hpp"
+#include "rslam/bagio/bag_reader.hpp"
 
 namespace rslam::bagio {
 

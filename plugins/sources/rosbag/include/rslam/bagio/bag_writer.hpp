@@ -15,7 +15,7 @@
 #include <optional>
 #include <string>
 
-#include "rslam/rosbag/cloud_codec.hpp"
+#include "rslam/bagio/cloud_codec.hpp"
 
 namespace rslam::bagio {
 

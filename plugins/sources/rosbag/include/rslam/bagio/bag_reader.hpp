@@ -42,7 +42,7 @@
 #include <string>
 #include <vector>
 
-#include "rslam/rosbag/cloud_codec.hpp"
+#include "rslam/bagio/cloud_codec.hpp"
 
 namespace rslam::bagio {
 
