@@ -1,3 +1,2 @@
 # CorAl + CFEAR features for one candidate pair of 4D-radar-sized keyframes.
 rslam_add_benchmark(quality SOURCES bench_quality.cpp LINK rslam_quality)
-target_include_directories(bench_quality PRIVATE ${PROJECT_SOURCE_DIR}/tests/quality)

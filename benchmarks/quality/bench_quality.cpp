@@ -4,7 +4,7 @@
 // for the median.
 #include <benchmark/benchmark.h>
 
-#include "quality_test_support.hpp"
+#include "rslam/testing/quality_test_support.hpp"
 #include "rslam/quality/cfear_quality.hpp"
 #include "rslam/quality/coral.hpp"
 

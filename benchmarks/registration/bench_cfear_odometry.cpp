@@ -1,11 +1,11 @@
 // odometry.cfear per-scan throughput on the synthetic sequence of
-// tests/cfear_odometry/synthetic_polar.hpp (400 azimuths × 200 bins, k = 12 → ~4800 points per
+// tests/plugins/odometry/cfear/synthetic_polar.hpp (400 azimuths × 200 bins, k = 12 → ~4800 points per
 // scan): k-strongest, compensation, 2D surface points, registration to the 4-keyframe window.
 // One iteration = the whole 32-scan sequence through a fresh node; items/s = scans/s.
 //   bench_cfear_odometry --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "../../tests/cfear_odometry/synthetic_polar.hpp"
+#include "../../tests/plugins/odometry/cfear/synthetic_polar.hpp"
 #include "rslam/cfear/cfear_odometry.hpp"
 #include <rslam/testing.hpp>
 

@@ -1,4 +1,5 @@
-// CFEAR registration throughput on synthetic surface points (tests/registration/synthetic_surfaces.hpp):
+// CFEAR registration throughput on synthetic surface points
+// (tests/support/rslam/testing/synthetic_surfaces.hpp):
 //  - 2D: a scan of ~300 surface points against a window of 4 keyframes (~300 each) in the world
 //    frame, from a constant-velocity-like guess (5 cm, 0.3° off) — scans/s (CFEAR: 55 Hz, up to
 //    160 Hz). Keyframe target sets are prepared once, as the odometry does; a second case also
@@ -7,7 +8,7 @@
 // Medians over repetitions: bench_registration --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "../../tests/registration/synthetic_surfaces.hpp"
+#include "rslam/testing/synthetic_surfaces.hpp"
 #include "rslam/registration/cfear_registration.hpp"
 
 using namespace rslam;

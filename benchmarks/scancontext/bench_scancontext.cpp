@@ -1,4 +1,4 @@
-// ScanContext timings on a procedural world (tests/scancontext/sc_world.hpp):
+// ScanContext timings on a procedural world (tests/support/rslam/testing/sc_world.hpp):
 //   descriptor of a 5-keyframe submap of ~50 000 points (target ≤ 1 ms),
 //   one retrieval query against 10 000 keyframes (key search + top-10 distances, target ≤ 1 ms),
 //   ring-key search, KD-tree vs brute force, over database sizes (the `kd_min_size` crossover),
@@ -17,7 +17,7 @@
 #include "rslam/loop/place_retrieval.hpp"
 #include "rslam/scancontext/descriptor.hpp"
 #include "rslam/scancontext/place_descriptor.hpp"
-#include "sc_world.hpp"
+#include "rslam/testing/sc_world.hpp"
 
 namespace sc = rslam::scancontext;
 namespace lp = rslam::loop;

@@ -10,7 +10,7 @@ rslam_warnings(rslam_loop_retrieval)
 
 # rslam_loop_tbv: the judging step without the runtime (submaps, registration measures, odometry
 # gates, loop pose, moving an edge and its information; rslam/loop/tbv_judging.hpp), unit-tested
-# in tests/loop. src/plugin.cpp is the node: parameters, components, counters, records.
+# in tests/plugins/loop/tbv. src/plugin.cpp is the node: parameters, components, counters, records.
 add_library(rslam_loop_tbv STATIC src/tbv_judging.cpp)
 target_include_directories(rslam_loop_tbv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rslam_loop_tbv PUBLIC rslam_loop_retrieval rslam_sdk)

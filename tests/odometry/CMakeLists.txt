@@ -1,4 +1,0 @@
-rslam_add_test(test_ego_velocity SOURCES test_ego_velocity.cpp LINK rslam_doppler)
-rslam_add_test(test_doppler_imu_odometry SOURCES test_doppler_imu_odometry.cpp LINK rslam_doppler_imu_odometry)
-rslam_add_test(test_surface_points SOURCES test_surface_points.cpp LINK rslam_surface_points)
-rslam_add_test(test_ego_velocity_sim SOURCES test_ego_velocity_sim.cpp LINK rslam_doppler rslam_sim)

@@ -1,0 +1,1 @@
+rslam_add_test(test_surface_points SOURCES test_surface_points.cpp LINK rslam_surface_points)
