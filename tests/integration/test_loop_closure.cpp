@@ -190,6 +190,21 @@ TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged
   EXPECT_EQ(*fed.metrics.dangerous_failures, 0u);
 }
 
+// An incremental pose graph optimises while running (for feedback) but, by default, solves the
+// final problem from the odometry like batch mode: with the same loops it ends where batch ends.
+TEST(LoopClosure, IncrementalGraphEndsWhereBatchEndsForTheSameLoops) {
+  const RunResult batch = runSmall({});
+  const RunResult incremental = runSmall({"nodes.graph.params.mode=incremental"});
+  ASSERT_TRUE(batch.ok && incremental.ok) << batch.error << incremental.error;
+  ASSERT_GT(batch.metrics.loops_accepted, 0u);
+  EXPECT_GT(incremental.counters.at("graph").at("optimisations"), 1.0);
+  ASSERT_EQ(incremental.slam.size(), batch.slam.size());
+  for (std::size_t i = 0; i < batch.slam.size(); ++i) {
+    EXPECT_EQ(incremental.slam[i].stamp_ns, batch.slam[i].stamp_ns);
+    EXPECT_LT((incremental.slam[i].T_world_base.translation() - batch.slam[i].T_world_base.translation()).norm(), 1e-9);
+  }
+}
+
 TEST(Odometry, DopplerImuDriftOnTheSmallWorldStaysWithinABound) {
   const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/odometry.yaml";
   std::vector<double> drift_pct;

@@ -22,6 +22,7 @@ struct Options {
   rslam::pose_graph::Options solver;  // dof (planar), loop_loss, loop_loss_scale, max_iterations
   bool incremental = false;
   double incremental_period_s = 1.0;
+  bool final_from_odometry = true;
   std::vector<double> odometry_information{100, 100, 100, 1000, 1000, 1000};
   bool odometry_information_from_keyframes = false;
   double loop_information_scale = 2e-6;
@@ -73,6 +74,10 @@ class CeresPoseGraph : public rslam::Optimizer {
   }
 
   void finish(rslam::Emitter& out) override {
+    // With a robust loop loss the problem is not convex: solved from the online state the final
+    // answer can land in another minimum than batch mode's (one mine seed: 1.16 vs 2.08 m ATE).
+    if (o_.incremental && o_.final_from_odometry)
+      for (std::size_t i = 0; i < graph_.nodes.size(); ++i) graph_.nodes[i].T_world_node = odometry_chain_[i];
     solve();
     for (const auto& n : graph_.nodes) {
       rslam::PoseEstimate e;
@@ -98,6 +103,9 @@ class CeresPoseGraph : public rslam::Optimizer {
       graph_.edges.push_back(e);
     }
     graph_.nodes.push_back(node);
+    if (o_.incremental) {
+      odometry_chain_.push_back(odometry_chain_.empty() ? kf.T_world_base : odometry_chain_.back() * kf.T_prev_this);
+    }
     if (o_.incremental) {
       rslam::PoseEstimate est;
       est.stamp_ns = kf.stamp_ns;
@@ -168,6 +176,12 @@ class CeresPoseGraph : public rslam::Optimizer {
           "mode", [](auto& o) -> auto& { return o.incremental; },
           std::vector<std::pair<std::string, bool>>{{"batch", false}, {"incremental", true}},
           "batch: optimise once at the end; incremental: also while running.");
+      b.addChoice(
+          "final_initialisation", [](auto& o) -> auto& { return o.final_from_odometry; },
+          std::vector<std::pair<std::string, bool>>{{"odometry", true}, {"online", false}},
+          "mode incremental: the final optimisation starts from the odometry (odometry: the result equals batch "
+          "mode's for the same loops, however the online optimisations went) or from the last online estimate "
+          "(online).");
       b.add(
            "incremental_period_s", [](auto& o) -> auto& { return o.incremental_period_s; }, "s",
            "Least data time between two online optimisations.")
@@ -212,6 +226,7 @@ class CeresPoseGraph : public rslam::Optimizer {
   Mat6 odom_info_ = Mat6::Identity();
   bool pending_loops_ = false;
   rslam::StampNs period_ns_ = 0, last_optimised_ns_ = 0;
+  std::vector<Eigen::Isometry3d> odometry_chain_;  // mode incremental: each node's pose chained by odometry alone
   rslam::Context* ctx_ = nullptr;
 };
 
