@@ -5,4 +5,4 @@ target_link_libraries(rslam_surface_points PUBLIC rslam_sdk)
 set_target_properties(rslam_surface_points PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rslam_warnings(rslam_surface_points)
 
-rslam_add_plugin(features_surface_points_3d SOURCES src/surface_points_3d_node.cpp LINK rslam_surface_points)
+rslam_add_plugin(features_surface_points_3d SOURCES src/plugin.cpp LINK rslam_surface_points)
