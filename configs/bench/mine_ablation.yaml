@@ -17,6 +17,12 @@ pipelines:
       - nodes.loops.params.reanchor_distance_m=0
       - nodes.loops_opposite.params.along_axis_from_odometry=false
       - nodes.loops_opposite.params.reanchor_distance_m=0
+  - name: no_estimate_feedback  # along the axis the odometry's position (session 7's full)
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops.params.along_axis_prior=odometry, nodes.graph.params.mode=batch]
+  - name: no_facing_margin
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops_opposite.params.facing_axis_margin_m=0]
   - name: tbv_loop_information
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6]

@@ -5,23 +5,28 @@
 # Two loop nodes feed one pose graph:
 # - loops: the paper's single-keyframe loop closure for same-direction revisits, with a
 #   registration that keeps its initial guess along a tunnel's unobservable axis; along that axis
-#   the loop takes the odometry's position and goes to the keyframe nearest the query
-#   (re-anchoring), and its edge claims no information there;
+#   the loop takes the position the pose graph currently estimates (fed back from the graph,
+#   which optimises while running; the odometry's until the first optimisation) and goes to the
+#   keyframe nearest the query (re-anchoring), and its edge claims no information there;
 # - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
 #   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
 #   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
 #   the guess's rotation is the odometry's (a straight tunnel's descriptor cannot tell its two
 #   ends apart), and the edge goes to the candidate-submap keyframe that faces the query (the
-#   pair whose own views overlap).
+#   pair whose own views overlap, also with the query moved 4 m either way along the axis).
+# Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
+# 101-110 (docs/results.md, "Along the axis from the pose graph").
 include: tbv.yaml
 pipeline: radar4d_tbv_mine
 nodes:
   - name: data
     params: { world: mine, seed: 202 }
   - name: loops
+    feedback: [graph.estimate]
     params:
       direction: same
       along_axis_from_odometry: true
+      along_axis_prior: estimate
       reanchor_distance_m: 10.0
       alignment_classifier: { params: { model: ../../models/radar4d/mine/alignment_cfear.yaml } }
       verifier: { params: { model: ../../models/radar4d/mine/same_loop_verifier.yaml } }
@@ -45,6 +50,10 @@ nodes:
       along_axis_from_odometry: true
       reanchor_distance_m: 10.0
       opposite_edge: facing
+      # Facing edges at 12-14 m are true by overlap, beyond ~15 m they fall below 30 % (training
+      # seeds); along the axis the position is the odometry's, a few metres off: choose the
+      # keyframe whose overlap survives 4 m either way (8 m: 22 / 28 dangerous, 4 m: 14 / 20).
+      facing_axis_margin_m: 4.0
       registration: { plugin: registration.cfear, params: { dof: 3, cost: p2d } }
       quality: [quality.cfear]
       alignment_classifier:
@@ -64,4 +73,6 @@ nodes:
     # Scale chosen on seed 101: SLAM ATE 1.174 m at 1e-2, 1.262 at 1e-3, 1.281 with TBV's odometry
     # information × 2e-6; rechecked on seeds 101-110 with this file's loop nodes: SLAM / odometry ATE
     # median 45.6 % measured, 49.8 % TBV's.
-    params: { loop_information: measured, loop_information_scale: 1.0e-2 }
+    # mode incremental: optimised every 5 s of data (~7 m) after a loop, the estimate fed back to
+    # the same-direction loop node.
+    params: { loop_information: measured, loop_information_scale: 1.0e-2, mode: incremental, incremental_period_s: 5.0 }

@@ -327,6 +327,59 @@ cases:
   exit: 2
   message:
   - ground_truth
+- name: config_graph_cycle_without_feedback
+  make:
+  - file: c.yaml
+    text: |
+      rslam: 1
+      pipeline: p
+      nodes:
+        - name: data
+          plugin: source.sim
+          params: { world: small, seed: 1 }
+        - name: odom
+          plugin: odometry.doppler_imu
+          inputs: [data.radar, data.imu]
+        - name: loops
+          plugin: loop.tbv
+          inputs: [odom.keyframe, graph.estimate]
+        - name: graph
+          plugin: optimizer.ceres_pose_graph
+          inputs: [odom.keyframe, loops.loop]
+  args:
+  - validate
+  - c.yaml
+  exit: 2
+  message:
+  - the graph has a cycle through the nodes 'loops', 'graph'
+  - "declared as 'feedback'"
+- name: config_feedback_from_misspelt_node
+  make:
+  - file: c.yaml
+    text: |
+      rslam: 1
+      pipeline: p
+      nodes:
+        - name: data
+          plugin: source.sim
+          params: { world: small, seed: 1 }
+        - name: odom
+          plugin: odometry.doppler_imu
+          inputs: [data.radar, data.imu]
+        - name: loops
+          plugin: loop.tbv
+          inputs: [odom.keyframe]
+          feedback: [grph.estimate]
+        - name: graph
+          plugin: optimizer.ceres_pose_graph
+          inputs: [odom.keyframe, loops.loop]
+  args:
+  - validate
+  - c.yaml
+  exit: 2
+  message:
+  - "c.yaml:13:16"
+  - "no node named 'grph'; did you mean 'graph'?"
 - name: config_include_missing
   make:
   - file: c.yaml
