@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -447,6 +448,14 @@ TEST(SimSchema, EveryParameterDocumentedAndDefaultsValid) {
   EXPECT_DOUBLE_EQ(c.imu.rate_hz, 200.0);
   EXPECT_FALSE(c.radar.hugin_frame);
   EXPECT_FALSE(c.spinning.enabled);
+  // Mounts: list parameters (degrees for *_rpy_deg) read into SimConfig's vectors, 3 values each.
+  EXPECT_EQ(c.radar.mount_xyz_m, SimConfig{}.radar.mount_xyz_m);
+  EXPECT_EQ(c.spinning.mount_xyz_m, SimConfig{}.spinning.mount_xyz_m);
+  p = simDefaultParams();
+  p.set("imu_mount_rpy_deg", std::vector<double>{0.0, 0.0, -90.0});
+  EXPECT_NEAR(simConfigFromParams(p, 0).imu.mount_rpy_rad.z(), -kPi / 2.0, 1e-12);
+  p.set("spinning_mount_xyz_m", std::vector<double>{1.0, 2.0});
+  EXPECT_THROW(simConfigFromParams(p, 0), std::invalid_argument);
 }
 
 TEST(SimRadar, HuginFrameIsYForward) {

@@ -1,5 +1,6 @@
-// The simulator's parameter schema (what `source.sim` declares) and its conversion to SimConfig.
-// Defaults come from a default-constructed SimConfig, so code and documentation agree.
+// The simulator's parameter schema (what `source.sim` declares) and its conversion to SimConfig,
+// both from one rslam::ParamBinding entry per parameter (src/params.cpp). Defaults come from a
+// default-constructed SimConfig, so code and documentation agree.
 #pragma once
 #include <cstdint>
 
