@@ -32,475 +32,507 @@ struct SimParams {
   std::vector<double> spinning_mount_xyz_m = toList(config.spinning.mount_xyz_m);
 };
 
+// What every world shares: which world, seed, stamps, duration.
+void addRunParams(ParamBinding<SimParams>& b) {
+  b.addChoice(
+      "world", [](auto& o) -> auto& { return o.config.world.kind; },
+      std::vector<std::pair<std::string, WorldKind>>{
+          {"forest", WorldKind::Forest}, {"mine", WorldKind::Mine}, {"small", WorldKind::Small}},
+      "Which procedural world to drive: forest (900 m loop driven twice), mine (tunnel network, ~1.8 km with same- "
+      "and opposite-direction revisits) or small (100 m loop, fast tests).");
+  b.add(
+       "seed", [](auto& o) -> auto& { return o.seed; }, "",
+       "Seed of world, route and all sensor noise; -1 derives it from the run's seed.")
+      .min(-1.0);
+  b.add(
+      "start_time_ns", [](auto& o) -> auto& { return o.config.start_time_ns; }, "ns",
+      "Stamp of the first sample (int64 nanoseconds since the epoch).");
+  b.addChoice(
+      "ground_truth_at", [](auto& o) -> auto& { return o.config.ground_truth_at; },
+      std::vector<std::pair<std::string, std::string>>{{"radar", "radar"}, {"imu", "imu"}, {"both", "both"}},
+      "Stamps at which ground-truth base poses are emitted: every radar scan, every IMU sample, or both.");
+  b.add(
+       "duration_s", [](auto& o) -> auto& { return o.config.duration_s; }, "s",
+       "Stop the simulation after this time (0: drive the whole route); shortens runs without changing any model.")
+      .range(0.0, 1e6);
+}
+
+// The route and the forest.
+void addRouteAndForestParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "route_length_scale", [](auto& o) -> auto& { return o.config.world.route_length_scale; }, "",
+       "Scales all route lengths (loop perimeter, tunnel lengths); densities, widths and sensors are unchanged.")
+      .range(0.05, 10.0);
+  b.add(
+       "laps", [](auto& o) -> auto& { return o.config.world.laps; }, "",
+       "Forest/small: times the loop is driven (same direction). Mine: 1 = outer loop, 2 = plus the return leg with "
+       "opposite-direction revisits, >2 = extra outer loops.")
+      .range(1, 20);
+  b.addAngle(
+       "world_yaw_deg", [](auto& o) -> auto& { return o.config.world.world_yaw_rad; },
+       "Rotates the whole world and route about the vertical axis (nothing should depend on it).")
+      .range(-360.0, 360.0);
+  b.add(
+       "forest_loop_length_m", [](auto& o) -> auto& { return o.config.world.forest_loop_length_m; }, "m",
+       "Perimeter of the forest loop.")
+      .range(50.0, 20000.0);
+  b.add(
+       "small_loop_length_m", [](auto& o) -> auto& { return o.config.world.small_loop_length_m; }, "m",
+       "Perimeter of the small test loop.")
+      .range(20.0, 2000.0);
+  b.add(
+       "tree_density_per_m2", [](auto& o) -> auto& { return o.config.world.tree_density_per_m2; }, "1/m^2",
+       "Tree trunks per square metre off the track.")
+      .range(0.0, 1.0);
+  b.add(
+       "trunk_radius_min_m", [](auto& o) -> auto& { return o.config.world.trunk_radius_min_m; }, "m",
+       "Smallest trunk radius.")
+      .range(0.02, 2.0);
+  b.add(
+       "trunk_radius_max_m", [](auto& o) -> auto& { return o.config.world.trunk_radius_max_m; }, "m",
+       "Largest trunk radius.")
+      .range(0.02, 2.0);
+  b.add(
+       "track_width_m", [](auto& o) -> auto& { return o.config.world.track_width_m; }, "m",
+       "Width of the forest track kept clear of trunks, rocks and undergrowth.")
+      .range(1.0, 20.0);
+  b.add(
+       "rock_density_per_m2", [](auto& o) -> auto& { return o.config.world.rock_density_per_m2; }, "1/m^2",
+       "Rocks per square metre.")
+      .range(0.0, 1.0);
+  b.add(
+       "undergrowth_density_per_m2", [](auto& o) -> auto& { return o.config.world.undergrowth_density_per_m2; },
+       "1/m^2", "Bushes/undergrowth scatterers per square metre.")
+      .range(0.0, 2.0);
+  b.add(
+       "forest_extent_m", [](auto& o) -> auto& { return o.config.world.forest_extent_m; }, "m",
+       "Geometry is generated up to this distance from the route.")
+      .range(10.0, 500.0);
+  b.add(
+       "ground_cell_m", [](auto& o) -> auto& { return o.config.world.ground_cell_m; }, "m",
+       "Grid size of the ground mesh.")
+      .range(0.2, 5.0);
+  b.add(
+       "hill_amplitude_m", [](auto& o) -> auto& { return o.config.world.hill_amplitude_m; }, "m",
+       "Amplitude of the rolling terrain (forest).")
+      .range(0.0, 50.0);
+  b.add(
+       "hill_wavelength_m", [](auto& o) -> auto& { return o.config.world.hill_wavelength_m; }, "m",
+       "Feature size of the rolling terrain.")
+      .range(5.0, 1000.0);
+}
+
+// The ground, the mine, moving objects.
+void addGroundAndMineParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "bump_amplitude_m", [](auto& o) -> auto& { return o.config.world.bump_amplitude_m; }, "m",
+       "Amplitude of the small bumps that shake roll and pitch.")
+      .range(0.0, 1.0);
+  b.add(
+       "bump_wavelength_m", [](auto& o) -> auto& { return o.config.world.bump_wavelength_m; }, "m",
+       "Feature size of the bumps.")
+      .range(0.5, 20.0);
+  b.add(
+       "ground_roughness_m", [](auto& o) -> auto& { return o.config.world.ground_roughness_m; }, "m",
+       "RMS per-vertex roughness of the ground seen by the radar (not by the wheels).")
+      .range(0.0, 1.0);
+  b.add(
+       "mine_drift_length_m", [](auto& o) -> auto& { return o.config.world.mine_drift_length_m; }, "m",
+       "Length of each long drift section between main junctions (uniform tunnel).")
+      .range(20.0, 5000.0);
+  b.add(
+       "mine_crosscut_length_m", [](auto& o) -> auto& { return o.config.world.mine_crosscut_length_m; }, "m",
+       "Length of the ramped cross-cuts between the two drifts.")
+      .range(20.0, 5000.0);
+  b.add(
+       "tunnel_width_min_m", [](auto& o) -> auto& { return o.config.world.tunnel_width_min_m; }, "m",
+       "Smallest tunnel width (drawn per tunnel).")
+      .range(2.0, 20.0);
+  b.add(
+       "tunnel_width_max_m", [](auto& o) -> auto& { return o.config.world.tunnel_width_max_m; }, "m",
+       "Largest tunnel width.")
+      .range(2.0, 20.0);
+  b.add(
+       "tunnel_height_min_m", [](auto& o) -> auto& { return o.config.world.tunnel_height_min_m; }, "m",
+       "Smallest tunnel height.")
+      .range(2.5, 20.0);
+  b.add(
+       "tunnel_height_max_m", [](auto& o) -> auto& { return o.config.world.tunnel_height_max_m; }, "m",
+       "Largest tunnel height.")
+      .range(2.5, 20.0);
+  b.add(
+       "wall_roughness_m", [](auto& o) -> auto& { return o.config.world.wall_roughness_m; }, "m",
+       "Peak displacement of the rough tunnel walls.")
+      .range(0.0, 1.0);
+  b.add(
+       "mine_ramp_rise_m", [](auto& o) -> auto& { return o.config.world.mine_ramp_rise_m; }, "m",
+       "Height gained along each cross-cut ramp.")
+      .range(0.0, 50.0);
+  b.add(
+       "mine_meander_m", [](auto& o) -> auto& { return o.config.world.mine_meander_m; }, "m",
+       "Lateral bend amplitude of the drifts.")
+      .range(0.0, 50.0);
+  b.add(
+       "mine_fixture_spacing_m", [](auto& o) -> auto& { return o.config.world.mine_fixture_spacing_m; }, "m",
+       "Mean spacing of wall fixtures (cabinets, niches); 0 disables them.")
+      .range(0.0, 10000.0);
+  b.add(
+       "tunnel_ring_spacing_m", [](auto& o) -> auto& { return o.config.world.tunnel_ring_spacing_m; }, "m",
+       "Mesh resolution along the tunnels.")
+      .range(0.1, 5.0);
+  b.add(
+       "moving_objects", [](auto& o) -> auto& { return o.config.world.moving_objects; }, "",
+       "People (forest) or vehicles and people (mine) moving back and forth along the route.")
+      .range(0, 100);
+}
+
+// Vehicle.
+void addVehicleParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "cruise_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.cruise_speed_mps; }, "m/s",
+       "Nominal driving speed.")
+      .range(0.1, 20.0);
+  b.add(
+       "speed_variation_mps", [](auto& o) -> auto& { return o.config.vehicle.speed_variation_mps; }, "m/s",
+       "Slow variation of the cruise speed along the route.")
+      .range(0.0, 10.0);
+  b.add(
+       "min_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.min_speed_mps; }, "m/s",
+       "Lower clamp of the cruise speed (curves may be slower).")
+      .range(0.05, 20.0);
+  b.add(
+       "max_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.max_speed_mps; }, "m/s",
+       "Upper clamp of the cruise speed.")
+      .range(0.1, 30.0);
+  b.add(
+       "max_longitudinal_accel_mps2", [](auto& o) -> auto& { return o.config.vehicle.max_longitudinal_accel_mps2; },
+       "m/s^2", "Acceleration and braking limit.")
+      .range(0.01, 10.0);
+  b.add(
+       "max_lateral_accel_mps2", [](auto& o) -> auto& { return o.config.vehicle.max_lateral_accel_mps2; }, "m/s^2",
+       "Lateral acceleration limit that slows the vehicle in curves.")
+      .range(0.01, 10.0);
+  b.add(
+       "lateral_wander_m", [](auto& o) -> auto& { return o.config.vehicle.lateral_wander_m; }, "m",
+       "Amplitude of the slow weaving around the route centre line.")
+      .range(0.0, 5.0);
+  b.add(
+       "wheelbase_m", [](auto& o) -> auto& { return o.config.vehicle.wheelbase_m; }, "m",
+       "Distance between front and rear wheel contacts (pitch from terrain).")
+      .range(0.1, 10.0);
+  b.add(
+       "track_m", [](auto& o) -> auto& { return o.config.vehicle.track_m; }, "m",
+       "Distance between left and right wheel contacts (roll from terrain).")
+      .range(0.1, 10.0);
+  b.add(
+       "start_still_s", [](auto& o) -> auto& { return o.config.vehicle.start_still_s; }, "s",
+       "Standstill before driving off.")
+      .range(0.0, 600.0);
+  b.add(
+       "end_still_s", [](auto& o) -> auto& { return o.config.vehicle.end_still_s; }, "s", "Standstill after arriving.")
+      .range(0.0, 600.0);
+  b.add(
+       "corner_smoothing_m", [](auto& o) -> auto& { return o.config.vehicle.corner_smoothing_m; }, "m",
+       "How much the driver cuts corners at junctions.")
+      .range(0.5, 50.0);
+}
+
+// 4D radar: rate, field of view, noise, detection.
+void addRadarGeometryParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "radar_rate_hz", [](auto& o) -> auto& { return o.config.radar.rate_hz; }, "Hz", "4D radar scan rate.")
+      .range(0.5, 100.0);
+  b.addAngle(
+       "radar_azimuth_fov_deg", [](auto& o) -> auto& { return o.config.radar.azimuth_fov_rad; },
+       "Total azimuth field of view (±half).")
+      .range(1.0, 360.0);
+  b.addAngle(
+       "radar_elevation_fov_deg", [](auto& o) -> auto& { return o.config.radar.elevation_fov_rad; },
+       "Total elevation field of view (±half).")
+      .range(1.0, 180.0);
+  b.add(
+       "radar_min_range_m", [](auto& o) -> auto& { return o.config.radar.min_range_m; }, "m",
+       "Closest detectable range.")
+      .range(0.0, 100.0);
+  b.add(
+       "radar_max_range_m", [](auto& o) -> auto& { return o.config.radar.max_range_m; }, "m",
+       "Farthest detectable range (short-range profile).")
+      .range(1.0, 1000.0);
+  b.add(
+       "radar_azimuth_rays", [](auto& o) -> auto& { return o.config.radar.azimuth_rays; }, "",
+       "Rays across azimuth per scan (the point density).")
+      .range(1, 4096);
+  b.add(
+       "radar_elevation_rays", [](auto& o) -> auto& { return o.config.radar.elevation_rays; }, "",
+       "Rays across elevation per scan.")
+      .range(1, 1024);
+  b.add(
+       "radar_range_noise_m", [](auto& o) -> auto& { return o.config.radar.range_noise_m; }, "m", "Range noise sigma.")
+      .range(0.0, 10.0);
+  b.addAngle(
+       "radar_azimuth_noise_deg", [](auto& o) -> auto& { return o.config.radar.azimuth_noise_rad; },
+       "Azimuth noise sigma.")
+      .range(0.0, 30.0);
+  b.addAngle(
+       "radar_elevation_noise_deg", [](auto& o) -> auto& { return o.config.radar.elevation_noise_rad; },
+       "Elevation noise sigma.")
+      .range(0.0, 30.0);
+  b.add(
+       "radar_doppler_noise_mps", [](auto& o) -> auto& { return o.config.radar.doppler_noise_mps; }, "m/s",
+       "Doppler noise sigma.")
+      .range(0.0, 10.0);
+  b.add(
+       "radar_detection_probability", [](auto& o) -> auto& { return o.config.radar.detection_probability; }, "",
+       "Detection probability at normal incidence and short range.")
+      .range(0.0, 1.0);
+  b.add(
+       "radar_detection_incidence_exponent",
+       [](auto& o) -> auto& { return o.config.radar.detection_incidence_exponent; }, "",
+       "pd *= cos(incidence)^e on hard surfaces.")
+      .range(0.0, 10.0);
+  b.add(
+       "radar_detection_ground_incidence_exponent",
+       [](auto& o) -> auto& { return o.config.radar.detection_ground_incidence_exponent; }, "",
+       "pd *= cos(incidence)^e on ground and vegetation (diffuse scatterers).")
+      .range(0.0, 10.0);
+  b.add(
+       "radar_detection_range_falloff", [](auto& o) -> auto& { return o.config.radar.detection_range_falloff; }, "",
+       "pd *= 1 - falloff * (range / max_range)^2.")
+      .range(0.0, 1.0);
+  b.add(
+       "radar_power_noise_db", [](auto& o) -> auto& { return o.config.radar.power_noise_db; }, "dB",
+       "Power noise sigma (fluctuating RCS).")
+      .range(0.0, 30.0);
+  b.add(
+       "radar_range_loss_db_per_decade", [](auto& o) -> auto& { return o.config.radar.range_loss_db_per_decade; }, "dB",
+       "Power loss per tenfold range.")
+      .range(0.0, 60.0);
+  b.add(
+       "radar_power_incidence_exponent", [](auto& o) -> auto& { return o.config.radar.power_incidence_exponent; }, "",
+       "Power += 10 e log10(cos(incidence)) on hard surfaces.")
+      .range(0.0, 10.0);
+  b.add(
+       "radar_power_ground_incidence_exponent",
+       [](auto& o) -> auto& { return o.config.radar.power_ground_incidence_exponent; }, "",
+       "Same on ground and vegetation.")
+      .range(0.0, 10.0);
+}
+
+// 4D radar: returned power, ghosts, clutter.
+void addRadarPowerParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "radar_power_ground_db", [](auto& o) -> auto& { return o.config.radar.power_ground_db; }, "dB",
+       "Return power of ground at 1 m, normal incidence (as strong as other targets).")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_trunk_db", [](auto& o) -> auto& { return o.config.radar.power_trunk_db; }, "dB",
+       "Return power of tree trunks.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_rock_db", [](auto& o) -> auto& { return o.config.radar.power_rock_db; }, "dB",
+       "Return power of rocks.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_vegetation_db", [](auto& o) -> auto& { return o.config.radar.power_vegetation_db; }, "dB",
+       "Return power of undergrowth.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_wall_db", [](auto& o) -> auto& { return o.config.radar.power_wall_db; }, "dB",
+       "Return power of tunnel walls.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_fixture_db", [](auto& o) -> auto& { return o.config.radar.power_fixture_db; }, "dB",
+       "Return power of wall fixtures (metal cabinets).")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_vehicle_db", [](auto& o) -> auto& { return o.config.radar.power_vehicle_db; }, "dB",
+       "Return power of vehicles.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_power_person_db", [](auto& o) -> auto& { return o.config.radar.power_person_db; }, "dB",
+       "Return power of people.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_ghost_probability", [](auto& o) -> auto& { return o.config.radar.ghost_probability; }, "",
+       "Probability that a detection's specular bounce (traced) produces a multipath ghost behind the surface.")
+      .range(0.0, 1.0);
+  b.add(
+       "radar_ghost_loss_db", [](auto& o) -> auto& { return o.config.radar.ghost_loss_db; }, "dB",
+       "Extra loss of a multipath ghost.")
+      .range(0.0, 60.0);
+  b.add(
+       "radar_ghost_doppler_spread_mps", [](auto& o) -> auto& { return o.config.radar.ghost_doppler_spread_mps; },
+       "m/s", "Sigma of extra Doppler spread of ghosts beyond their traced path's Doppler.")
+      .range(0.0, 20.0);
+  b.add(
+       "radar_clutter_fraction", [](auto& o) -> auto& { return o.config.radar.clutter_fraction; }, "",
+       "Clutter false alarms per detection (uniform in the field of view, random Doppler).")
+      .range(0.0, 1.0);
+  b.add(
+       "radar_clutter_power_db", [](auto& o) -> auto& { return o.config.radar.clutter_power_db; }, "dB",
+       "Power of clutter points.")
+      .range(-50.0, 150.0);
+  b.add(
+       "radar_clutter_doppler_mps", [](auto& o) -> auto& { return o.config.radar.clutter_doppler_mps; }, "m/s",
+       "Clutter Doppler is uniform in ±this.")
+      .range(0.0, 100.0);
+  b.add(
+       "radar_doppler_sign", [](auto& o) -> auto& { return o.config.radar.doppler_sign; }, "",
+       "+1: SDK convention (positive = moving away); -1: a sensor reporting approach as positive.")
+      .range(-1.0, 1.0);
+  b.add(
+       "radar_doppler_scale_error", [](auto& o) -> auto& { return o.config.radar.doppler_scale_error; }, "",
+       "Relative Doppler scale error (calibration error, e.g. 0.005 = 0.5 %).")
+      .range(-0.5, 0.5);
+  b.addAngle(
+       "radar_yaw_misalignment_deg", [](auto& o) -> auto& { return o.config.radar.yaw_misalignment_rad; },
+       "Unknown yaw error of the real radar mount against the configured one (radar-to-IMU misalignment).")
+      .range(-45.0, 45.0);
+  b.add(
+      "radar_mount_xyz_m", [](auto& o) -> auto& { return o.radar_mount_xyz_m; }, "m",
+      "Nominal radar position in the base frame.");
+  b.add(
+       "radar_mount_rpy_deg", [](auto& o) -> auto& { return o.radar_mount_rpy_deg; }, "deg",
+       "Nominal radar roll, pitch, yaw in the base frame.")
+      .range(-360.0, 360.0);
+  b.add(
+      "hugin_frame", [](auto& o) -> auto& { return o.config.radar.hugin_frame; }, "",
+      "Emit points in the Hugin frame (y forward, x right) instead of x forward.");
+  b.add(
+      "radar_emit_labels", [](auto& o) -> auto& { return o.config.radar.emit_labels; }, "",
+      "Add extra[\"label\"] per point: 0 static, 1 moving, 2 ghost, 3 clutter (ground truth; for evaluation only).");
+  b.add(
+      "radar_emit_angles", [](auto& o) -> auto& { return o.config.radar.emit_angles; }, "",
+      "Add extra[\"azimuth\"] and extra[\"elevation\"] in radians (another Hugin driver's fields).");
+}
+
+// IMU and AHRS.
+void addImuAndAhrsParams(ParamBinding<SimParams>& b) {
+  b.add(
+       "imu_rate_hz", [](auto& o) -> auto& { return o.config.imu.rate_hz; }, "Hz", "IMU sample rate.")
+      .range(1.0, 2000.0);
+  b.add(
+       "gyro_noise_density_dps_per_sqrt_hz",
+       [](auto& o) -> auto& { return o.config.imu.gyro_noise_density_dps_per_sqrt_hz; }, "deg/s/sqrt(Hz)",
+       "Gyro white noise density.")
+      .range(0.0, 10.0);
+  b.add(
+       "gyro_bias_stability_deg_per_h", [](auto& o) -> auto& { return o.config.imu.gyro_bias_stability_deg_per_h; },
+       "deg/h", "Gyro in-run bias stability (sigma of the Gauss-Markov bias).")
+      .range(0.0, 10000.0);
+  b.add(
+       "gyro_bias_correlation_s", [](auto& o) -> auto& { return o.config.imu.gyro_bias_correlation_s; }, "s",
+       "Correlation time of the gyro bias.")
+      .range(0.1, 1e6);
+  b.add(
+       "gyro_initial_bias_dps", [](auto& o) -> auto& { return o.config.imu.gyro_initial_bias_dps; }, "deg/s",
+       "Sigma of a constant turn-on gyro bias (0: compensated by the AHRS).")
+      .range(0.0, 10.0);
+  b.add(
+       "accel_noise_density_ug_per_sqrt_hz",
+       [](auto& o) -> auto& { return o.config.imu.accel_noise_density_ug_per_sqrt_hz; }, "ug/sqrt(Hz)",
+       "Accelerometer white noise density.")
+      .range(0.0, 10000.0);
+  b.add(
+       "accel_bias_stability_ug", [](auto& o) -> auto& { return o.config.imu.accel_bias_stability_ug; }, "ug",
+       "Accelerometer in-run bias stability.")
+      .range(0.0, 100000.0);
+  b.add(
+       "accel_bias_correlation_s", [](auto& o) -> auto& { return o.config.imu.accel_bias_correlation_s; }, "s",
+       "Correlation time of the accelerometer bias.")
+      .range(0.1, 1e6);
+  b.add(
+      "ahrs", [](auto& o) -> auto& { return o.config.imu.ahrs; }, "",
+      "Emit the AHRS orientation with each IMU sample.");
+  b.addAngle(
+       "ahrs_roll_pitch_error_deg", [](auto& o) -> auto& { return o.config.imu.ahrs_roll_pitch_error_rad; },
+       "Sigma of the AHRS roll and pitch errors.")
+      .range(0.0, 30.0);
+  b.add(
+       "ahrs_roll_pitch_correlation_s", [](auto& o) -> auto& { return o.config.imu.ahrs_roll_pitch_correlation_s; },
+       "s", "Correlation time of the roll/pitch errors.")
+      .range(0.1, 1e6);
+  b.add(
+       "ahrs_yaw_random_walk_deg_per_sqrt_s",
+       [](auto& o) -> auto& { return o.config.imu.ahrs_yaw_random_walk_deg_per_sqrt_s; }, "deg/sqrt(s)",
+       "AHRS yaw random walk on top of the integrated gyro bias (unreferenced heading).")
+      .range(0.0, 10.0);
+  b.addAngle(
+       "ahrs_yaw_offset_deg", [](auto& o) -> auto& { return o.config.imu.ahrs_yaw_offset_rad; },
+       "AHRS yaw zero relative to the ground-truth world frame.")
+      .range(-360.0, 360.0);
+  b.add(
+      "imu_mount_xyz_m", [](auto& o) -> auto& { return o.imu_mount_xyz_m; }, "m", "IMU position in the base frame.");
+  b.add(
+       "imu_mount_rpy_deg", [](auto& o) -> auto& { return o.imu_mount_rpy_deg; }, "deg",
+       "IMU roll, pitch, yaw in the base frame (the real rig: [0, 0, -90]).")
+      .range(-360.0, 360.0);
+}
+
+// Spinning radar.
+void addSpinningRadarParams(ParamBinding<SimParams>& b) {
+  b.add(
+      "spinning", [](auto& o) -> auto& { return o.config.spinning.enabled; }, "",
+      "Also simulate a Navtech-like spinning radar on port `polar`.");
+  b.add(
+       "spinning_rate_hz", [](auto& o) -> auto& { return o.config.spinning.rate_hz; }, "Hz", "Revolutions per second.")
+      .range(0.5, 50.0);
+  b.add(
+       "spinning_azimuths", [](auto& o) -> auto& { return o.config.spinning.azimuths; }, "",
+       "Azimuth rows per revolution.")
+      .range(8, 10000);
+  b.add(
+       "spinning_range_resolution_m", [](auto& o) -> auto& { return o.config.spinning.range_resolution_m; }, "m",
+       "Range bin size.")
+      .range(0.005, 5.0);
+  b.add(
+       "spinning_bins", [](auto& o) -> auto& { return o.config.spinning.bins; }, "", "Range bins per azimuth.")
+      .range(16, 20000);
+  b.add(
+      "spinning_counter_clockwise", [](auto& o) -> auto& { return o.config.spinning.counter_clockwise; }, "",
+      "Rotate counter-clockwise (some datasets) instead of clockwise.");
+  b.add(
+       "spinning_noise_floor_db", [](auto& o) -> auto& { return o.config.spinning.noise_floor_db; }, "dB",
+       "Mean receiver noise floor.")
+      .range(-50.0, 100.0);
+  b.addAngle(
+       "spinning_beam_width_deg", [](auto& o) -> auto& { return o.config.spinning.beam_width_rad; },
+       "Horizontal beam width.")
+      .range(0.1, 20.0);
+  b.add(
+       "spinning_beam_rays", [](auto& o) -> auto& { return o.config.spinning.beam_rays; }, "",
+       "Rays across the beam width per azimuth.")
+      .range(1, 64);
+  b.add(
+       "spinning_elevation_rays", [](auto& o) -> auto& { return o.config.spinning.elevation_rays; }, "",
+       "Rays across the vertical beam per azimuth.")
+      .range(1, 64);
+  b.addAngle(
+       "spinning_elevation_fov_deg", [](auto& o) -> auto& { return o.config.spinning.elevation_fov_rad; },
+       "Vertical beam width.")
+      .range(0.1, 90.0);
+  b.add(
+       "spinning_multipath_probability", [](auto& o) -> auto& { return o.config.spinning.multipath_probability; }, "",
+       "Probability that a return also produces a traced multipath echo.")
+      .range(0.0, 1.0);
+  b.add(
+      "spinning_mount_xyz_m", [](auto& o) -> auto& { return o.spinning_mount_xyz_m; }, "m",
+      "Spinning radar position in the base frame.");
+}
+
 // Every parameter of source.sim, declared once; the order here is the schema's
 // (docs/config-reference.md).
 const ParamBinding<SimParams>& binding() {
   static const ParamBinding<SimParams> bound = [] {
     ParamBinding<SimParams> b;
-    b.addChoice(
-        "world", [](auto& o) -> auto& { return o.config.world.kind; },
-        std::vector<std::pair<std::string, WorldKind>>{
-            {"forest", WorldKind::Forest}, {"mine", WorldKind::Mine}, {"small", WorldKind::Small}},
-        "Which procedural world to drive: forest (900 m loop driven twice), mine (tunnel network, ~1.8 km with same- "
-        "and opposite-direction revisits) or small (100 m loop, fast tests).");
-    b.add(
-         "seed", [](auto& o) -> auto& { return o.seed; }, "",
-         "Seed of world, route and all sensor noise; -1 derives it from the run's seed.")
-        .min(-1.0);
-    b.add(
-        "start_time_ns", [](auto& o) -> auto& { return o.config.start_time_ns; }, "ns",
-        "Stamp of the first sample (int64 nanoseconds since the epoch).");
-    b.addChoice(
-        "ground_truth_at", [](auto& o) -> auto& { return o.config.ground_truth_at; },
-        std::vector<std::pair<std::string, std::string>>{{"radar", "radar"}, {"imu", "imu"}, {"both", "both"}},
-        "Stamps at which ground-truth base poses are emitted: every radar scan, every IMU sample, or both.");
-    b.add(
-         "duration_s", [](auto& o) -> auto& { return o.config.duration_s; }, "s",
-         "Stop the simulation after this time (0: drive the whole route); shortens runs without changing any model.")
-        .range(0.0, 1e6);
-    // World.
-    b.add(
-         "route_length_scale", [](auto& o) -> auto& { return o.config.world.route_length_scale; }, "",
-         "Scales all route lengths (loop perimeter, tunnel lengths); densities, widths and sensors are unchanged.")
-        .range(0.05, 10.0);
-    b.add(
-         "laps", [](auto& o) -> auto& { return o.config.world.laps; }, "",
-         "Forest/small: times the loop is driven (same direction). Mine: 1 = outer loop, 2 = plus the return leg with "
-         "opposite-direction revisits, >2 = extra outer loops.")
-        .range(1, 20);
-    b.addAngle(
-         "world_yaw_deg", [](auto& o) -> auto& { return o.config.world.world_yaw_rad; },
-         "Rotates the whole world and route about the vertical axis (nothing should depend on it).")
-        .range(-360.0, 360.0);
-    b.add(
-         "forest_loop_length_m", [](auto& o) -> auto& { return o.config.world.forest_loop_length_m; }, "m",
-         "Perimeter of the forest loop.")
-        .range(50.0, 20000.0);
-    b.add(
-         "small_loop_length_m", [](auto& o) -> auto& { return o.config.world.small_loop_length_m; }, "m",
-         "Perimeter of the small test loop.")
-        .range(20.0, 2000.0);
-    b.add(
-         "tree_density_per_m2", [](auto& o) -> auto& { return o.config.world.tree_density_per_m2; }, "1/m^2",
-         "Tree trunks per square metre off the track.")
-        .range(0.0, 1.0);
-    b.add(
-         "trunk_radius_min_m", [](auto& o) -> auto& { return o.config.world.trunk_radius_min_m; }, "m",
-         "Smallest trunk radius.")
-        .range(0.02, 2.0);
-    b.add(
-         "trunk_radius_max_m", [](auto& o) -> auto& { return o.config.world.trunk_radius_max_m; }, "m",
-         "Largest trunk radius.")
-        .range(0.02, 2.0);
-    b.add(
-         "track_width_m", [](auto& o) -> auto& { return o.config.world.track_width_m; }, "m",
-         "Width of the forest track kept clear of trunks, rocks and undergrowth.")
-        .range(1.0, 20.0);
-    b.add(
-         "rock_density_per_m2", [](auto& o) -> auto& { return o.config.world.rock_density_per_m2; }, "1/m^2",
-         "Rocks per square metre.")
-        .range(0.0, 1.0);
-    b.add(
-         "undergrowth_density_per_m2", [](auto& o) -> auto& { return o.config.world.undergrowth_density_per_m2; },
-         "1/m^2", "Bushes/undergrowth scatterers per square metre.")
-        .range(0.0, 2.0);
-    b.add(
-         "forest_extent_m", [](auto& o) -> auto& { return o.config.world.forest_extent_m; }, "m",
-         "Geometry is generated up to this distance from the route.")
-        .range(10.0, 500.0);
-    b.add(
-         "ground_cell_m", [](auto& o) -> auto& { return o.config.world.ground_cell_m; }, "m",
-         "Grid size of the ground mesh.")
-        .range(0.2, 5.0);
-    b.add(
-         "hill_amplitude_m", [](auto& o) -> auto& { return o.config.world.hill_amplitude_m; }, "m",
-         "Amplitude of the rolling terrain (forest).")
-        .range(0.0, 50.0);
-    b.add(
-         "hill_wavelength_m", [](auto& o) -> auto& { return o.config.world.hill_wavelength_m; }, "m",
-         "Feature size of the rolling terrain.")
-        .range(5.0, 1000.0);
-    b.add(
-         "bump_amplitude_m", [](auto& o) -> auto& { return o.config.world.bump_amplitude_m; }, "m",
-         "Amplitude of the small bumps that shake roll and pitch.")
-        .range(0.0, 1.0);
-    b.add(
-         "bump_wavelength_m", [](auto& o) -> auto& { return o.config.world.bump_wavelength_m; }, "m",
-         "Feature size of the bumps.")
-        .range(0.5, 20.0);
-    b.add(
-         "ground_roughness_m", [](auto& o) -> auto& { return o.config.world.ground_roughness_m; }, "m",
-         "RMS per-vertex roughness of the ground seen by the radar (not by the wheels).")
-        .range(0.0, 1.0);
-    b.add(
-         "mine_drift_length_m", [](auto& o) -> auto& { return o.config.world.mine_drift_length_m; }, "m",
-         "Length of each long drift section between main junctions (uniform tunnel).")
-        .range(20.0, 5000.0);
-    b.add(
-         "mine_crosscut_length_m", [](auto& o) -> auto& { return o.config.world.mine_crosscut_length_m; }, "m",
-         "Length of the ramped cross-cuts between the two drifts.")
-        .range(20.0, 5000.0);
-    b.add(
-         "tunnel_width_min_m", [](auto& o) -> auto& { return o.config.world.tunnel_width_min_m; }, "m",
-         "Smallest tunnel width (drawn per tunnel).")
-        .range(2.0, 20.0);
-    b.add(
-         "tunnel_width_max_m", [](auto& o) -> auto& { return o.config.world.tunnel_width_max_m; }, "m",
-         "Largest tunnel width.")
-        .range(2.0, 20.0);
-    b.add(
-         "tunnel_height_min_m", [](auto& o) -> auto& { return o.config.world.tunnel_height_min_m; }, "m",
-         "Smallest tunnel height.")
-        .range(2.5, 20.0);
-    b.add(
-         "tunnel_height_max_m", [](auto& o) -> auto& { return o.config.world.tunnel_height_max_m; }, "m",
-         "Largest tunnel height.")
-        .range(2.5, 20.0);
-    b.add(
-         "wall_roughness_m", [](auto& o) -> auto& { return o.config.world.wall_roughness_m; }, "m",
-         "Peak displacement of the rough tunnel walls.")
-        .range(0.0, 1.0);
-    b.add(
-         "mine_ramp_rise_m", [](auto& o) -> auto& { return o.config.world.mine_ramp_rise_m; }, "m",
-         "Height gained along each cross-cut ramp.")
-        .range(0.0, 50.0);
-    b.add(
-         "mine_meander_m", [](auto& o) -> auto& { return o.config.world.mine_meander_m; }, "m",
-         "Lateral bend amplitude of the drifts.")
-        .range(0.0, 50.0);
-    b.add(
-         "mine_fixture_spacing_m", [](auto& o) -> auto& { return o.config.world.mine_fixture_spacing_m; }, "m",
-         "Mean spacing of wall fixtures (cabinets, niches); 0 disables them.")
-        .range(0.0, 10000.0);
-    b.add(
-         "tunnel_ring_spacing_m", [](auto& o) -> auto& { return o.config.world.tunnel_ring_spacing_m; }, "m",
-         "Mesh resolution along the tunnels.")
-        .range(0.1, 5.0);
-    b.add(
-         "moving_objects", [](auto& o) -> auto& { return o.config.world.moving_objects; }, "",
-         "People (forest) or vehicles and people (mine) moving back and forth along the route.")
-        .range(0, 100);
-    // Vehicle.
-    b.add(
-         "cruise_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.cruise_speed_mps; }, "m/s",
-         "Nominal driving speed.")
-        .range(0.1, 20.0);
-    b.add(
-         "speed_variation_mps", [](auto& o) -> auto& { return o.config.vehicle.speed_variation_mps; }, "m/s",
-         "Slow variation of the cruise speed along the route.")
-        .range(0.0, 10.0);
-    b.add(
-         "min_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.min_speed_mps; }, "m/s",
-         "Lower clamp of the cruise speed (curves may be slower).")
-        .range(0.05, 20.0);
-    b.add(
-         "max_speed_mps", [](auto& o) -> auto& { return o.config.vehicle.max_speed_mps; }, "m/s",
-         "Upper clamp of the cruise speed.")
-        .range(0.1, 30.0);
-    b.add(
-         "max_longitudinal_accel_mps2", [](auto& o) -> auto& { return o.config.vehicle.max_longitudinal_accel_mps2; },
-         "m/s^2", "Acceleration and braking limit.")
-        .range(0.01, 10.0);
-    b.add(
-         "max_lateral_accel_mps2", [](auto& o) -> auto& { return o.config.vehicle.max_lateral_accel_mps2; }, "m/s^2",
-         "Lateral acceleration limit that slows the vehicle in curves.")
-        .range(0.01, 10.0);
-    b.add(
-         "lateral_wander_m", [](auto& o) -> auto& { return o.config.vehicle.lateral_wander_m; }, "m",
-         "Amplitude of the slow weaving around the route centre line.")
-        .range(0.0, 5.0);
-    b.add(
-         "wheelbase_m", [](auto& o) -> auto& { return o.config.vehicle.wheelbase_m; }, "m",
-         "Distance between front and rear wheel contacts (pitch from terrain).")
-        .range(0.1, 10.0);
-    b.add(
-         "track_m", [](auto& o) -> auto& { return o.config.vehicle.track_m; }, "m",
-         "Distance between left and right wheel contacts (roll from terrain).")
-        .range(0.1, 10.0);
-    b.add(
-         "start_still_s", [](auto& o) -> auto& { return o.config.vehicle.start_still_s; }, "s",
-         "Standstill before driving off.")
-        .range(0.0, 600.0);
-    b.add(
-         "end_still_s", [](auto& o) -> auto& { return o.config.vehicle.end_still_s; }, "s",
-         "Standstill after arriving.")
-        .range(0.0, 600.0);
-    b.add(
-         "corner_smoothing_m", [](auto& o) -> auto& { return o.config.vehicle.corner_smoothing_m; }, "m",
-         "How much the driver cuts corners at junctions.")
-        .range(0.5, 50.0);
-    // 4D radar.
-    b.add(
-         "radar_rate_hz", [](auto& o) -> auto& { return o.config.radar.rate_hz; }, "Hz", "4D radar scan rate.")
-        .range(0.5, 100.0);
-    b.addAngle(
-         "radar_azimuth_fov_deg", [](auto& o) -> auto& { return o.config.radar.azimuth_fov_rad; },
-         "Total azimuth field of view (±half).")
-        .range(1.0, 360.0);
-    b.addAngle(
-         "radar_elevation_fov_deg", [](auto& o) -> auto& { return o.config.radar.elevation_fov_rad; },
-         "Total elevation field of view (±half).")
-        .range(1.0, 180.0);
-    b.add(
-         "radar_min_range_m", [](auto& o) -> auto& { return o.config.radar.min_range_m; }, "m",
-         "Closest detectable range.")
-        .range(0.0, 100.0);
-    b.add(
-         "radar_max_range_m", [](auto& o) -> auto& { return o.config.radar.max_range_m; }, "m",
-         "Farthest detectable range (short-range profile).")
-        .range(1.0, 1000.0);
-    b.add(
-         "radar_azimuth_rays", [](auto& o) -> auto& { return o.config.radar.azimuth_rays; }, "",
-         "Rays across azimuth per scan (the point density).")
-        .range(1, 4096);
-    b.add(
-         "radar_elevation_rays", [](auto& o) -> auto& { return o.config.radar.elevation_rays; }, "",
-         "Rays across elevation per scan.")
-        .range(1, 1024);
-    b.add(
-         "radar_range_noise_m", [](auto& o) -> auto& { return o.config.radar.range_noise_m; }, "m",
-         "Range noise sigma.")
-        .range(0.0, 10.0);
-    b.addAngle(
-         "radar_azimuth_noise_deg", [](auto& o) -> auto& { return o.config.radar.azimuth_noise_rad; },
-         "Azimuth noise sigma.")
-        .range(0.0, 30.0);
-    b.addAngle(
-         "radar_elevation_noise_deg", [](auto& o) -> auto& { return o.config.radar.elevation_noise_rad; },
-         "Elevation noise sigma.")
-        .range(0.0, 30.0);
-    b.add(
-         "radar_doppler_noise_mps", [](auto& o) -> auto& { return o.config.radar.doppler_noise_mps; }, "m/s",
-         "Doppler noise sigma.")
-        .range(0.0, 10.0);
-    b.add(
-         "radar_detection_probability", [](auto& o) -> auto& { return o.config.radar.detection_probability; }, "",
-         "Detection probability at normal incidence and short range.")
-        .range(0.0, 1.0);
-    b.add(
-         "radar_detection_incidence_exponent",
-         [](auto& o) -> auto& { return o.config.radar.detection_incidence_exponent; }, "",
-         "pd *= cos(incidence)^e on hard surfaces.")
-        .range(0.0, 10.0);
-    b.add(
-         "radar_detection_ground_incidence_exponent",
-         [](auto& o) -> auto& { return o.config.radar.detection_ground_incidence_exponent; }, "",
-         "pd *= cos(incidence)^e on ground and vegetation (diffuse scatterers).")
-        .range(0.0, 10.0);
-    b.add(
-         "radar_detection_range_falloff", [](auto& o) -> auto& { return o.config.radar.detection_range_falloff; }, "",
-         "pd *= 1 - falloff * (range / max_range)^2.")
-        .range(0.0, 1.0);
-    b.add(
-         "radar_power_noise_db", [](auto& o) -> auto& { return o.config.radar.power_noise_db; }, "dB",
-         "Power noise sigma (fluctuating RCS).")
-        .range(0.0, 30.0);
-    b.add(
-         "radar_range_loss_db_per_decade", [](auto& o) -> auto& { return o.config.radar.range_loss_db_per_decade; },
-         "dB", "Power loss per tenfold range.")
-        .range(0.0, 60.0);
-    b.add(
-         "radar_power_incidence_exponent", [](auto& o) -> auto& { return o.config.radar.power_incidence_exponent; }, "",
-         "Power += 10 e log10(cos(incidence)) on hard surfaces.")
-        .range(0.0, 10.0);
-    b.add(
-         "radar_power_ground_incidence_exponent",
-         [](auto& o) -> auto& { return o.config.radar.power_ground_incidence_exponent; }, "",
-         "Same on ground and vegetation.")
-        .range(0.0, 10.0);
-    b.add(
-         "radar_power_ground_db", [](auto& o) -> auto& { return o.config.radar.power_ground_db; }, "dB",
-         "Return power of ground at 1 m, normal incidence (as strong as other targets).")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_trunk_db", [](auto& o) -> auto& { return o.config.radar.power_trunk_db; }, "dB",
-         "Return power of tree trunks.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_rock_db", [](auto& o) -> auto& { return o.config.radar.power_rock_db; }, "dB",
-         "Return power of rocks.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_vegetation_db", [](auto& o) -> auto& { return o.config.radar.power_vegetation_db; }, "dB",
-         "Return power of undergrowth.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_wall_db", [](auto& o) -> auto& { return o.config.radar.power_wall_db; }, "dB",
-         "Return power of tunnel walls.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_fixture_db", [](auto& o) -> auto& { return o.config.radar.power_fixture_db; }, "dB",
-         "Return power of wall fixtures (metal cabinets).")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_vehicle_db", [](auto& o) -> auto& { return o.config.radar.power_vehicle_db; }, "dB",
-         "Return power of vehicles.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_power_person_db", [](auto& o) -> auto& { return o.config.radar.power_person_db; }, "dB",
-         "Return power of people.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_ghost_probability", [](auto& o) -> auto& { return o.config.radar.ghost_probability; }, "",
-         "Probability that a detection's specular bounce (traced) produces a multipath ghost behind the surface.")
-        .range(0.0, 1.0);
-    b.add(
-         "radar_ghost_loss_db", [](auto& o) -> auto& { return o.config.radar.ghost_loss_db; }, "dB",
-         "Extra loss of a multipath ghost.")
-        .range(0.0, 60.0);
-    b.add(
-         "radar_ghost_doppler_spread_mps", [](auto& o) -> auto& { return o.config.radar.ghost_doppler_spread_mps; },
-         "m/s", "Sigma of extra Doppler spread of ghosts beyond their traced path's Doppler.")
-        .range(0.0, 20.0);
-    b.add(
-         "radar_clutter_fraction", [](auto& o) -> auto& { return o.config.radar.clutter_fraction; }, "",
-         "Clutter false alarms per detection (uniform in the field of view, random Doppler).")
-        .range(0.0, 1.0);
-    b.add(
-         "radar_clutter_power_db", [](auto& o) -> auto& { return o.config.radar.clutter_power_db; }, "dB",
-         "Power of clutter points.")
-        .range(-50.0, 150.0);
-    b.add(
-         "radar_clutter_doppler_mps", [](auto& o) -> auto& { return o.config.radar.clutter_doppler_mps; }, "m/s",
-         "Clutter Doppler is uniform in ±this.")
-        .range(0.0, 100.0);
-    b.add(
-         "radar_doppler_sign", [](auto& o) -> auto& { return o.config.radar.doppler_sign; }, "",
-         "+1: SDK convention (positive = moving away); -1: a sensor reporting approach as positive.")
-        .range(-1.0, 1.0);
-    b.add(
-         "radar_doppler_scale_error", [](auto& o) -> auto& { return o.config.radar.doppler_scale_error; }, "",
-         "Relative Doppler scale error (calibration error, e.g. 0.005 = 0.5 %).")
-        .range(-0.5, 0.5);
-    b.addAngle(
-         "radar_yaw_misalignment_deg", [](auto& o) -> auto& { return o.config.radar.yaw_misalignment_rad; },
-         "Unknown yaw error of the real radar mount against the configured one (radar-to-IMU misalignment).")
-        .range(-45.0, 45.0);
-    b.add(
-        "radar_mount_xyz_m", [](auto& o) -> auto& { return o.radar_mount_xyz_m; }, "m",
-        "Nominal radar position in the base frame.");
-    b.add(
-         "radar_mount_rpy_deg", [](auto& o) -> auto& { return o.radar_mount_rpy_deg; }, "deg",
-         "Nominal radar roll, pitch, yaw in the base frame.")
-        .range(-360.0, 360.0);
-    b.add(
-        "hugin_frame", [](auto& o) -> auto& { return o.config.radar.hugin_frame; }, "",
-        "Emit points in the Hugin frame (y forward, x right) instead of x forward.");
-    b.add(
-        "radar_emit_labels", [](auto& o) -> auto& { return o.config.radar.emit_labels; }, "",
-        "Add extra[\"label\"] per point: 0 static, 1 moving, 2 ghost, 3 clutter (ground truth; for evaluation only).");
-    b.add(
-        "radar_emit_angles", [](auto& o) -> auto& { return o.config.radar.emit_angles; }, "",
-        "Add extra[\"azimuth\"] and extra[\"elevation\"] in radians (another Hugin driver's fields).");
-    // IMU and AHRS.
-    b.add(
-         "imu_rate_hz", [](auto& o) -> auto& { return o.config.imu.rate_hz; }, "Hz", "IMU sample rate.")
-        .range(1.0, 2000.0);
-    b.add(
-         "gyro_noise_density_dps_per_sqrt_hz",
-         [](auto& o) -> auto& { return o.config.imu.gyro_noise_density_dps_per_sqrt_hz; }, "deg/s/sqrt(Hz)",
-         "Gyro white noise density.")
-        .range(0.0, 10.0);
-    b.add(
-         "gyro_bias_stability_deg_per_h", [](auto& o) -> auto& { return o.config.imu.gyro_bias_stability_deg_per_h; },
-         "deg/h", "Gyro in-run bias stability (sigma of the Gauss-Markov bias).")
-        .range(0.0, 10000.0);
-    b.add(
-         "gyro_bias_correlation_s", [](auto& o) -> auto& { return o.config.imu.gyro_bias_correlation_s; }, "s",
-         "Correlation time of the gyro bias.")
-        .range(0.1, 1e6);
-    b.add(
-         "gyro_initial_bias_dps", [](auto& o) -> auto& { return o.config.imu.gyro_initial_bias_dps; }, "deg/s",
-         "Sigma of a constant turn-on gyro bias (0: compensated by the AHRS).")
-        .range(0.0, 10.0);
-    b.add(
-         "accel_noise_density_ug_per_sqrt_hz",
-         [](auto& o) -> auto& { return o.config.imu.accel_noise_density_ug_per_sqrt_hz; }, "ug/sqrt(Hz)",
-         "Accelerometer white noise density.")
-        .range(0.0, 10000.0);
-    b.add(
-         "accel_bias_stability_ug", [](auto& o) -> auto& { return o.config.imu.accel_bias_stability_ug; }, "ug",
-         "Accelerometer in-run bias stability.")
-        .range(0.0, 100000.0);
-    b.add(
-         "accel_bias_correlation_s", [](auto& o) -> auto& { return o.config.imu.accel_bias_correlation_s; }, "s",
-         "Correlation time of the accelerometer bias.")
-        .range(0.1, 1e6);
-    b.add(
-        "ahrs", [](auto& o) -> auto& { return o.config.imu.ahrs; }, "",
-        "Emit the AHRS orientation with each IMU sample.");
-    b.addAngle(
-         "ahrs_roll_pitch_error_deg", [](auto& o) -> auto& { return o.config.imu.ahrs_roll_pitch_error_rad; },
-         "Sigma of the AHRS roll and pitch errors.")
-        .range(0.0, 30.0);
-    b.add(
-         "ahrs_roll_pitch_correlation_s", [](auto& o) -> auto& { return o.config.imu.ahrs_roll_pitch_correlation_s; },
-         "s", "Correlation time of the roll/pitch errors.")
-        .range(0.1, 1e6);
-    b.add(
-         "ahrs_yaw_random_walk_deg_per_sqrt_s",
-         [](auto& o) -> auto& { return o.config.imu.ahrs_yaw_random_walk_deg_per_sqrt_s; }, "deg/sqrt(s)",
-         "AHRS yaw random walk on top of the integrated gyro bias (unreferenced heading).")
-        .range(0.0, 10.0);
-    b.addAngle(
-         "ahrs_yaw_offset_deg", [](auto& o) -> auto& { return o.config.imu.ahrs_yaw_offset_rad; },
-         "AHRS yaw zero relative to the ground-truth world frame.")
-        .range(-360.0, 360.0);
-    b.add(
-        "imu_mount_xyz_m", [](auto& o) -> auto& { return o.imu_mount_xyz_m; }, "m", "IMU position in the base frame.");
-    b.add(
-         "imu_mount_rpy_deg", [](auto& o) -> auto& { return o.imu_mount_rpy_deg; }, "deg",
-         "IMU roll, pitch, yaw in the base frame (the real rig: [0, 0, -90]).")
-        .range(-360.0, 360.0);
-    // Spinning radar.
-    b.add(
-        "spinning", [](auto& o) -> auto& { return o.config.spinning.enabled; }, "",
-        "Also simulate a Navtech-like spinning radar on port `polar`.");
-    b.add(
-         "spinning_rate_hz", [](auto& o) -> auto& { return o.config.spinning.rate_hz; }, "Hz",
-         "Revolutions per second.")
-        .range(0.5, 50.0);
-    b.add(
-         "spinning_azimuths", [](auto& o) -> auto& { return o.config.spinning.azimuths; }, "",
-         "Azimuth rows per revolution.")
-        .range(8, 10000);
-    b.add(
-         "spinning_range_resolution_m", [](auto& o) -> auto& { return o.config.spinning.range_resolution_m; }, "m",
-         "Range bin size.")
-        .range(0.005, 5.0);
-    b.add(
-         "spinning_bins", [](auto& o) -> auto& { return o.config.spinning.bins; }, "", "Range bins per azimuth.")
-        .range(16, 20000);
-    b.add(
-        "spinning_counter_clockwise", [](auto& o) -> auto& { return o.config.spinning.counter_clockwise; }, "",
-        "Rotate counter-clockwise (some datasets) instead of clockwise.");
-    b.add(
-         "spinning_noise_floor_db", [](auto& o) -> auto& { return o.config.spinning.noise_floor_db; }, "dB",
-         "Mean receiver noise floor.")
-        .range(-50.0, 100.0);
-    b.addAngle(
-         "spinning_beam_width_deg", [](auto& o) -> auto& { return o.config.spinning.beam_width_rad; },
-         "Horizontal beam width.")
-        .range(0.1, 20.0);
-    b.add(
-         "spinning_beam_rays", [](auto& o) -> auto& { return o.config.spinning.beam_rays; }, "",
-         "Rays across the beam width per azimuth.")
-        .range(1, 64);
-    b.add(
-         "spinning_elevation_rays", [](auto& o) -> auto& { return o.config.spinning.elevation_rays; }, "",
-         "Rays across the vertical beam per azimuth.")
-        .range(1, 64);
-    b.addAngle(
-         "spinning_elevation_fov_deg", [](auto& o) -> auto& { return o.config.spinning.elevation_fov_rad; },
-         "Vertical beam width.")
-        .range(0.1, 90.0);
-    b.add(
-         "spinning_multipath_probability", [](auto& o) -> auto& { return o.config.spinning.multipath_probability; }, "",
-         "Probability that a return also produces a traced multipath echo.")
-        .range(0.0, 1.0);
-    b.add(
-        "spinning_mount_xyz_m", [](auto& o) -> auto& { return o.spinning_mount_xyz_m; }, "m",
-        "Spinning radar position in the base frame.");
+    addRunParams(b);
+    addRouteAndForestParams(b);
+    addGroundAndMineParams(b);
+    addVehicleParams(b);
+    addRadarGeometryParams(b);
+    addRadarPowerParams(b);
+    addImuAndAhrsParams(b);
+    addSpinningRadarParams(b);
     return b;
   }();
   return bound;
