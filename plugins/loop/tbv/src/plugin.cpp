@@ -99,80 +99,86 @@ class TbvLoopNode : public LoopDetector {
            "submap_voxel_m", [](auto& o) -> auto& { return o.submap_spec_.voxel_m; }, "m",
            "Submaps (submap_distance_m > 0): surface points thinned to one per voxel of this size before registration.")
           .min(0.0);
-      b.addChoice(
-          "direction", [](auto& o) -> auto& { return o.direction_; },
-          std::vector<std::pair<std::string, Direction>>{
-              {"any", Direction::Any}, {"same", Direction::Same}, {"opposite", Direction::Opposite}},
-          "Which candidates are judged, by the odometry's relative yaw between query and candidate: any; same (below "
-          "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
-          "revisits.");
-      b.add(
-           "facing_min_overlap", [](auto& o) -> auto& { return o.facing_min_overlap_; }, "",
-           "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
-           "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
-          .range(0.0, 1.0);
-      b.add(
-           "facing_axis_margin_m", [](auto& o) -> auto& { return o.facing_axis_margin_m_; }, "m",
-           "opposite_edge: facing — 0 = off. Otherwise, when the registration had an unobservable translation, each "
-           "keyframe's overlap is also estimated with the query moved this far either way along it, and the least of "
-           "the three counts: the edge goes to the keyframe whose shared view survives that much error of the loop's "
-           "position along the axis (which only the odometry or the estimate knows).")
-          .min(0.0);
-      b.add(
-           "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
-           "opposite_edge: facing — neighbour radius of that overlap estimate.")
-          .min(0.01);
-      b.add(
-          "along_axis_from_odometry", [](auto& o) -> auto& { return o.along_axis_from_odometry_; }, "",
-          "Along the translation directions the registration reported unobservable (a tunnel's axis) the loop's "
-          "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
-          "uniform tunnel the system has.");
-      b.addChoice(
-          "along_axis_prior", [](auto& o) -> auto& { return o.prior_from_estimate_; },
-          std::vector<std::pair<std::string, bool>>{{"odometry", false}, {"estimate", true}},
-          "Where the relative pose of query and candidate comes from along the unobservable directions "
-          "(along_axis_from_odometry) and for reanchoring: odometry (the keyframes' odometry poses: over a long loop "
-          "the odometry's drift along a tunnel, 1-2 % of the path) or estimate (the poses on the `estimate` input, "
-          "fed back from an incremental pose graph (optimizer.ceres_pose_graph mode: incremental, `feedback: "
-          "[graph.estimate]`), which earlier loops corrected; the query and keyframes newer than the last estimate "
-          "are chained onto it by odometry; without any estimate yet: odometry, counted as "
-          "priors_from_odometry). Registration guesses and measures stay the odometry's either way, so verifier "
-          "models trained without feedback still apply.");
-      b.add(
-          "reanchor_opposite", [](auto& o) -> auto& { return o.reanchor_opposite_; }, "",
-          "opposite_edge: facing — reanchor an opposite-direction loop too (reanchor_distance_m > 0): the facing "
-          "keyframe is searched in the submap ending at the keyframe nearest the query instead of at the retrieved "
-          "one. Meant with along_axis_prior: estimate; with the odometry's prior it only moves the edge by the "
-          "odometry's drift.");
-      b.add(
-           "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
-           "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
-           "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
-           "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
-          .min(0.0);
-      b.addChoice(
-          "initial_translation", [](auto& o) -> auto& { return o.odometry_translation_; },
-          std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
-          "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
-          "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
-          "where the registration keeps its guess).");
-      b.addChoice(
-          "initial_rotation", [](auto& o) -> auto& { return o.odometry_rotation_; },
-          std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
-          "Rotation of the registration's initial guess: descriptor (ScanContext's yaw, levelled; TBV) or odometry "
-          "(the "
-          "odometry's relative rotation of the two keyframes). A straight tunnel looks alike from both ends: the "
-          "descriptor's best shift is as often 0 as 180 deg (measured in the simulated mine), the odometry's yaw "
-          "drift is a few degrees.");
-      b.addChoice(
-          "opposite_edge", [](auto& o) -> auto& { return o.facing_edge_; },
-          std::vector<std::pair<std::string, bool>>{{"candidate", false}, {"facing", true}},
-          "Which keyframe of an accepted opposite-direction candidate's submap the loop edge goes to: candidate (the "
-          "retrieved keyframe, beside the query but facing away) or facing (the keyframe of the candidate's submap "
-          "whose view overlaps the query's most under the registered pose: ahead of the query, facing it).");
+      addEdgeParams(b);
       return b;
     }();
     return bound;
+  }
+
+  // Which candidates a node judges and where an accepted loop's edge goes (direction, guesses,
+  // along-axis prior, re-anchoring, facing edges).
+  static void addEdgeParams(ParamBinding<TbvLoopNode>& b) {
+    b.addChoice(
+        "direction", [](auto& o) -> auto& { return o.direction_; },
+        std::vector<std::pair<std::string, Direction>>{
+            {"any", Direction::Any}, {"same", Direction::Same}, {"opposite", Direction::Opposite}},
+        "Which candidates are judged, by the odometry's relative yaw between query and candidate: any; same (below "
+        "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
+        "revisits.");
+    b.add(
+         "facing_min_overlap", [](auto& o) -> auto& { return o.facing_min_overlap_; }, "",
+         "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
+         "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
+        .range(0.0, 1.0);
+    b.add(
+         "facing_axis_margin_m", [](auto& o) -> auto& { return o.facing_axis_margin_m_; }, "m",
+         "opposite_edge: facing — 0 = off. Otherwise, when the registration had an unobservable translation, each "
+         "keyframe's overlap is also estimated with the query moved this far either way along it, and the least of "
+         "the three counts: the edge goes to the keyframe whose shared view survives that much error of the loop's "
+         "position along the axis (which only the odometry or the estimate knows).")
+        .min(0.0);
+    b.add(
+         "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
+         "opposite_edge: facing — neighbour radius of that overlap estimate.")
+        .min(0.01);
+    b.add(
+        "along_axis_from_odometry", [](auto& o) -> auto& { return o.along_axis_from_odometry_; }, "",
+        "Along the translation directions the registration reported unobservable (a tunnel's axis) the loop's "
+        "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
+        "uniform tunnel the system has.");
+    b.addChoice(
+        "along_axis_prior", [](auto& o) -> auto& { return o.prior_from_estimate_; },
+        std::vector<std::pair<std::string, bool>>{{"odometry", false}, {"estimate", true}},
+        "Where the relative pose of query and candidate comes from along the unobservable directions "
+        "(along_axis_from_odometry) and for reanchoring: odometry (the keyframes' odometry poses: over a long loop "
+        "the odometry's drift along a tunnel, 1-2 % of the path) or estimate (the poses on the `estimate` input, "
+        "fed back from an incremental pose graph (optimizer.ceres_pose_graph mode: incremental, `feedback: "
+        "[graph.estimate]`), which earlier loops corrected; the query and keyframes newer than the last estimate "
+        "are chained onto it by odometry; without any estimate yet: odometry, counted as "
+        "priors_from_odometry). Registration guesses and measures stay the odometry's either way, so verifier "
+        "models trained without feedback still apply.");
+    b.add(
+        "reanchor_opposite", [](auto& o) -> auto& { return o.reanchor_opposite_; }, "",
+        "opposite_edge: facing — reanchor an opposite-direction loop too (reanchor_distance_m > 0): the facing "
+        "keyframe is searched in the submap ending at the keyframe nearest the query instead of at the retrieved "
+        "one. Meant with along_axis_prior: estimate; with the odometry's prior it only moves the edge by the "
+        "odometry's drift.");
+    b.add(
+         "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
+         "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
+         "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
+         "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
+        .min(0.0);
+    b.addChoice(
+        "initial_translation", [](auto& o) -> auto& { return o.odometry_translation_; },
+        std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
+        "Translation of the registration's initial guess: descriptor (zero, as ScanContext's place match says; TBV) "
+        "or odometry (the odometry's relative position of the two keyframes: the better prior along a tunnel's axis, "
+        "where the registration keeps its guess).");
+    b.addChoice(
+        "initial_rotation", [](auto& o) -> auto& { return o.odometry_rotation_; },
+        std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
+        "Rotation of the registration's initial guess: descriptor (ScanContext's yaw, levelled; TBV) or odometry "
+        "(the "
+        "odometry's relative rotation of the two keyframes). A straight tunnel looks alike from both ends: the "
+        "descriptor's best shift is as often 0 as 180 deg (measured in the simulated mine), the odometry's yaw "
+        "drift is a few degrees.");
+    b.addChoice(
+        "opposite_edge", [](auto& o) -> auto& { return o.facing_edge_; },
+        std::vector<std::pair<std::string, bool>>{{"candidate", false}, {"facing", true}},
+        "Which keyframe of an accepted opposite-direction candidate's submap the loop edge goes to: candidate (the "
+        "retrieved keyframe, beside the query but facing away) or facing (the keyframe of the candidate's submap "
+        "whose view overlaps the query's most under the registered pose: ahead of the query, facing it).");
   }
 
   void configure(const Params& p, Context& ctx) override {
