@@ -69,7 +69,7 @@ class CeresPoseGraph : public rslam::Optimizer {
     if (o_.incremental && pending_loops_ && msg.stamp_ns - last_optimised_ns_ >= period_ns_) {
       solve();
       last_optimised_ns_ = msg.stamp_ns;
-      emitEstimate(out);
+      emitPoses(out, 1);
     }
   }
 
@@ -79,12 +79,7 @@ class CeresPoseGraph : public rslam::Optimizer {
     if (o_.incremental && o_.final_from_odometry)
       for (std::size_t i = 0; i < graph_.nodes.size(); ++i) graph_.nodes[i].T_world_node = odometry_chain_[i];
     solve();
-    for (const auto& n : graph_.nodes) {
-      rslam::PoseEstimate e;
-      e.stamp_ns = n.stamp_ns;
-      e.T_world_base = n.T_world_node;
-      out.emit(0, rslam::makeMessage(n.stamp_ns, e));
-    }
+    emitPoses(out, 0);
   }
 
  private:
@@ -114,12 +109,13 @@ class CeresPoseGraph : public rslam::Optimizer {
     }
   }
 
-  void emitEstimate(rslam::Emitter& out) const {
+  // Every node's current pose on `port` (0: pose, the result; 1: estimate, the online feedback).
+  void emitPoses(rslam::Emitter& out, std::size_t port) const {
     for (const auto& n : graph_.nodes) {
       rslam::PoseEstimate e;
       e.stamp_ns = n.stamp_ns;
       e.T_world_base = n.T_world_node;
-      out.emit(1, rslam::makeMessage(n.stamp_ns, e));
+      out.emit(port, rslam::makeMessage(n.stamp_ns, e));
     }
   }
 
