@@ -421,10 +421,8 @@ class TbvLoopNode : public LoopDetector {
                     const Keyframe& candidate, const Keyframe& root) {
     const auto submap = loop::submapEndingAt(keyframes_, root, submap_spec_);
     std::vector<Eigen::Vector3d> shifts;
-    const Conditioning& cond = reg.conditioning;
-    if (facing_axis_margin_m_ > 0.0 && cond.analysed)
-      for (int i = 0; i < cond.unobservable_translation; ++i) {
-        const Eigen::Vector3d axis = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
+    if (facing_axis_margin_m_ > 0.0)
+      for (const Eigen::Vector3d& axis : loop::unobservableAxesInQuery(reg, T_qc)) {
         shifts.push_back(facing_axis_margin_m_ * axis);
         shifts.push_back(-facing_axis_margin_m_ * axis);
       }

@@ -106,18 +106,22 @@ OdometryGateResult odometryGates(const OdometryGateConfig& config, const Eigen::
   return g;
 }
 
+std::vector<Eigen::Vector3d> unobservableAxesInQuery(const RegistrationResult& reg, const Eigen::Isometry3d& T_qc) {
+  std::vector<Eigen::Vector3d> axes;
+  const Conditioning& cond = reg.conditioning;
+  if (!cond.analysed) return axes;
+  for (int i = 0; i < cond.unobservable_translation; ++i)
+    axes.push_back(T_qc.linear() * cond.translation_eigenvectors.col(i));
+  return axes;
+}
+
 Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc,
                            bool along_axis_from_odometry) {
   Eigen::Isometry3d T_qc = reg.T_target_source;
-  const Conditioning& cond = reg.conditioning;
-  if (along_axis_from_odometry && cond.analysed && cond.unobservable_translation > 0) {
-    Eigen::Vector3d t = T_qc.translation();
-    for (int i = 0; i < cond.unobservable_translation; ++i) {
-      const Eigen::Vector3d v = T_qc.linear() * cond.translation_eigenvectors.col(i);  // query frame
-      t += v * v.dot(T_odom_qc.translation() - t);
-    }
-    T_qc.translation() = t;
-  }
+  if (!along_axis_from_odometry) return T_qc;
+  Eigen::Vector3d t = T_qc.translation();
+  for (const Eigen::Vector3d& v : unobservableAxesInQuery(reg, T_qc)) t += v * v.dot(T_odom_qc.translation() - t);
+  T_qc.translation() = t;
   return T_qc;
 }
 

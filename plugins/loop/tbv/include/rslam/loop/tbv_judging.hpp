@@ -74,6 +74,10 @@ struct OdometryGateResult {
 OdometryGateResult odometryGates(const OdometryGateConfig& config, const Eigen::Isometry3d& T_odom_qc,
                                  const RegistrationResult& reg, double travelled_m);
 
+// The translation directions the registration reported unobservable, as unit vectors in the
+// query frame (its eigenvectors live in the candidate's frame; T_qc turns them).
+std::vector<Eigen::Vector3d> unobservableAxesInQuery(const RegistrationResult& reg, const Eigen::Isometry3d& T_qc);
+
 // The loop's relative pose: the registration's, and (along_axis_from_odometry) along what it
 // could not observe the odometry's.
 Eigen::Isometry3d loopPose(const RegistrationResult& reg, const Eigen::Isometry3d& T_odom_qc,
