@@ -5,7 +5,6 @@
 #include "rslam/message.hpp"
 #include "rslam/params.hpp"
 #include "rslam/plugin.hpp"
-#include "rslam/pose_graph.hpp"
 #include "rslam/roles.hpp"
 #include "rslam/types.hpp"
 #include "rslam/version.hpp"

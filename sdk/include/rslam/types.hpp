@@ -151,9 +151,10 @@ struct LoopConstraint {
   std::int64_t to_id = 0;
   StampNs stamp_ns = 0;  // time of the query keyframe
   Eigen::Isometry3d T_from_to = Eigen::Isometry3d::Identity();
-  // Information over the pose-graph residual of the edge (PoseGraphEdge: [dx dy dz, 2·qx 2·qy 2·qz]
-  // in the `from` frame), as the registration measured it; may be singular along unobservable
-  // directions. Used by optimizers configured to weight loops by measured information.
+  // Information over the pose-graph residual of the edge ([dx dy dz, 2·qx 2·qy 2·qz] in the `from`
+  // frame, the residual of optimizer.ceres_pose_graph's edges), as the registration measured it;
+  // may be singular along unobservable directions. Used by optimizers configured to weight loops
+  // by measured information.
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Identity();
   double probability = 0.0;
 };

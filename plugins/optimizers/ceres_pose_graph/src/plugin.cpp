@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "rslam/pose_graph/ceres_pose_graph.hpp"
+#include "rslam/pose_graph/pose_graph.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "rslam/pose_graph.hpp"
+#include "rslam/pose_graph/pose_graph.hpp"
 
 namespace rslam::pose_graph {
 

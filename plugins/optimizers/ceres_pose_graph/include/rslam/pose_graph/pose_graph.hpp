@@ -1,5 +1,7 @@
 // The pose graph as plain data: keyframe poses and relative-pose constraints with their
-// information. Optimizer plugins solve it; loop-closure plugins add to it. No solver types here.
+// information. optimizer.ceres_pose_graph builds it from the keyframes and loop constraints it
+// receives and rslam::pose_graph::optimize solves it; no other plugin sees it (loop-closure nodes
+// emit rslam::LoopConstraint, an SDK type), so it lives here, not in the SDK. No solver types here.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
