@@ -84,3 +84,70 @@ TEST(ParamBinding, ReadsEveryKeyBackIntoTheStruct) {
   p.set("mode", std::string("other"));
   EXPECT_THROW(binding().readInto(p, o), std::invalid_argument);
 }
+
+namespace {
+
+// A node's components, as loop.tbv and train.alignment hold them.
+struct Components {
+  rslam::ComponentRef registration{"registration.cfear", ""};
+  rslam::ComponentRef verifier;  // none by default
+  std::vector<rslam::ComponentRef> quality = {rslam::ComponentRef{"quality.cfear", ""},
+                                              rslam::ComponentRef{"quality.coral", ""}};
+};
+
+rslam::ParamBinding<Components> componentBinding() {
+  rslam::ParamBinding<Components> b;
+  b.addComponent(
+      "registration", [](auto& o) -> auto& { return o.registration; }, rslam::Role::Registration, "Registers.");
+  b.addComponent(
+      "verifier", [](auto& o) -> auto& { return o.verifier; }, rslam::Role::Classifier, "Verifies.");
+  b.addComponentList(
+      "quality", [](auto& o) -> auto& { return o.quality; }, rslam::Role::Quality, "Measures.");
+  return b;
+}
+
+}  // namespace
+
+// The bound declaration must give the schema the hand-written one gives (the config reference and
+// validation read it), with the defaults taken from the struct.
+TEST(ParamBinding, DeclaresComponentsAsParamSchemaAddComponentDoes) {
+  rslam::ParamSchema bound;
+  componentBinding().declare(bound);
+  rslam::ParamSchema hand;
+  hand.addComponent("registration", rslam::Role::Registration, "registration.cfear", "Registers.");
+  hand.addComponent("verifier", rslam::Role::Classifier, "", "Verifies.");
+  hand.addComponentList("quality", rslam::Role::Quality, {"quality.cfear", "quality.coral"}, "Measures.");
+  ASSERT_EQ(bound.specs().size(), hand.specs().size());
+  for (std::size_t k = 0; k < hand.specs().size(); ++k) {
+    const rslam::ParamSpec& b = bound.specs()[k];
+    const rslam::ParamSpec& h = hand.specs()[k];
+    EXPECT_EQ(b.key, h.key);
+    EXPECT_EQ(b.type, h.type) << h.key;
+    EXPECT_EQ(b.default_value, h.default_value) << h.key;
+    EXPECT_EQ(b.unit, h.unit) << h.key;
+    EXPECT_EQ(b.description, h.description) << h.key;
+    EXPECT_EQ(b.component_role, h.component_role) << h.key;
+  }
+  EXPECT_EQ(bound.find("quality")->type, rslam::ParamType::ComponentList);
+}
+
+TEST(ParamBinding, ReadsComponentsIntoTheirMembers) {
+  rslam::Params p;
+  p.set("registration", rslam::ComponentRef{"registration.other", "dof: 3\n"});
+  p.set("verifier", rslam::ComponentRef{"classifier.logistic_regression", "model: m.txt\n"});
+  p.set("quality", std::vector<rslam::ComponentRef>{rslam::ComponentRef{"quality.coral", "min_overlap: 0.2\n"}});
+  Components o;
+  componentBinding().readInto(p, o);
+  EXPECT_EQ(o.registration, (rslam::ComponentRef{"registration.other", "dof: 3\n"}));
+  EXPECT_EQ(o.verifier, (rslam::ComponentRef{"classifier.logistic_regression", "model: m.txt\n"}));
+  ASSERT_EQ(o.quality.size(), 1u);
+  EXPECT_EQ(o.quality[0], (rslam::ComponentRef{"quality.coral", "min_overlap: 0.2\n"}));
+}
+
+// A schema default is a plugin name only: parameters in the default member would be lost.
+TEST(ParamBinding, RejectsAComponentDefaultWithParameters) {
+  Components with_params;
+  with_params.registration.params_yaml = "dof: 3\n";
+  rslam::ParamSchema s;
+  EXPECT_THROW(componentBinding().declare(s, with_params), std::logic_error);
+}

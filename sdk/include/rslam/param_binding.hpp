@@ -8,14 +8,17 @@
 //   b.add("max_range_m", [](auto& o) -> auto& { return o.max_range_m; }, "m", "Farther points are ignored.").min(0.0);
 //   b.addAngle("fov_deg", [](auto& o) -> auto& { return o.fov_rad; }, "Field of view.").range(0.0, 360.0);
 //   b.addChoice("mode", [](auto& o) -> auto& { return o.mode; }, {{"a", Mode::A}, {"b", Mode::B}}, "Which mode.");
+//   b.addComponent("registration", [](auto& o) -> auto& { return o.registration; }, Role::Registration, "Which.");
 //   b.declare(schema);              // in schema(): defaults from MyOptions{}
-//   b.readInto(params, options_);   // in configure()
+//   b.readInto(params, options_);   // in configure(); then ctx.create<Registration>(o.registration.plugin, ...)
 //
 // `Options` may be the plugin class itself (bind its members from inside a member function, which
 // has access to them; defaults then come from a default-constructed plugin).
 // The accessors take the options by reference and return the member by reference, so nested
 // structs (o.ego.min_power_db) bind the same way. Angles are declared in degrees (key ending in
-// _deg) and held in radians; choices map strings to enum values.
+// _deg) and held in radians; choices map strings to enum values. Components (other plugins a
+// node creates, ParamSchema::addComponent) bind to a ComponentRef member, component lists to a
+// std::vector<ComponentRef>; the default is the plugin name(s) of the default-constructed member.
 #pragma once
 #include <cmath>
 #include <deque>
@@ -111,6 +114,32 @@ class ParamBinding {
     return e;
   }
 
+  // A component: the member is a ComponentRef whose default plugin ("" = none configured) is its
+  // value in the default-constructed options; readInto() sets it to the configured plugin and
+  // parameters, for the owner to create in configure().
+  template <typename Get>
+  Entry& addComponent(std::string key, Get get, Role role, std::string description) {
+    Entry& e = push();
+    e.declare_ = [key, get, role, description](ParamSchema& s, const Options& d, const Entry& self) {
+      finish(s.addComponent(key, role, defaultPlugin(key, get(d)), description), self);
+    };
+    e.read_ = [key, get](const Params& p, Options& o) { get(o) = p.getComponent(key); };
+    return e;
+  }
+  // A list of components: the member is a std::vector<ComponentRef>, its default plugins those of
+  // the default-constructed options.
+  template <typename Get>
+  Entry& addComponentList(std::string key, Get get, Role role, std::string description) {
+    Entry& e = push();
+    e.declare_ = [key, get, role, description](ParamSchema& s, const Options& d, const Entry& self) {
+      std::vector<std::string> plugins;
+      for (const ComponentRef& c : get(d)) plugins.push_back(defaultPlugin(key, c));
+      finish(s.addComponentList(key, role, plugins, description), self);
+    };
+    e.read_ = [key, get](const Params& p, Options& o) { get(o) = p.getComponents(key); };
+    return e;
+  }
+
   // Declares every bound parameter, in binding order, defaults from `defaults`.
   void declare(ParamSchema& schema, const Options& defaults = Options{}) const {
     for (const auto& e : entries_) e.declare_(schema, defaults, e);
@@ -124,6 +153,13 @@ class ParamBinding {
   Entry& push() {
     entries_.emplace_back();
     return entries_.back();
+  }
+  // A schema default names a plugin only (its parameters are that plugin's own defaults), so a
+  // default member with parameters would be dropped without a word: a programming error.
+  static std::string defaultPlugin(const std::string& key, const ComponentRef& c) {
+    if (!c.params_yaml.empty())
+      throw std::logic_error("ParamBinding: the default of component '" + key + "' has parameters; only a plugin name");
+    return c.plugin;
   }
   static void finish(ParamSchema::Entry entry, const Entry& self) {
     if (self.min_) entry.min(*self.min_);
