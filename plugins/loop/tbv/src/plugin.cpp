@@ -30,32 +30,33 @@ class TbvLoopNode : public LoopDetector {
  public:
   static ParamSchema schema() {
     ParamSchema s;
-    s.addComponent(
-        "descriptor", Role::Descriptor, "descriptor.scancontext",
-        "Place descriptor of the query submap and of every database entry; its key pre-filters, its "
-        "compare() gives d_sc and the yaw guess (e.g. {plugin: descriptor.scancontext, params: {rings: 20}}).");
+    const TbvLoopNode defaults{};
+    descriptorBinding().declare(s, defaults);
     loop::addRetrievalParams(s);
-    s.addComponent(
-        "registration", Role::Registration, "registration.cfear",
-        "Registers each candidate keyframe onto the query (e.g. {plugin: registration.cfear, params: {dof: 3, "
-        "cost: p2d}}).");
-    s.addComponentList(
-        "quality", Role::Quality, {"quality.cfear"},
-        "Alignment-quality measures evaluated at the registered pose (inputs of the alignment classifier).");
-    s.addComponent("alignment_classifier", Role::Classifier, "",
-                   "Logistic regression over the quality measures; its linear score is d_align. none: d_align = 0.");
-    s.addComponent("verifier", Role::Classifier, "",
-                   "Logistic regression over [d_odom, d_sc, d_align] (names as its model says). none: accept nothing "
-                   "(collect candidates for training).");
-    binding().declare(s, TbvLoopNode{});
+    binding().declare(s, defaults);
     return s;
   }
 
-  // Every scalar parameter bound once to the member it sets (rslam/param_binding.hpp); the default
-  // is the member's initial value. Components and retrieval parameters are declared in schema().
+  // The descriptor leads the schema, before the retrieval parameters (loop::addRetrievalParams,
+  // which PlaceRetriever reads itself), so it has a binding of its own.
+  static const ParamBinding<TbvLoopNode>& descriptorBinding() {
+    static const ParamBinding<TbvLoopNode> bound = [] {
+      ParamBinding<TbvLoopNode> b;
+      b.addComponent(
+          "descriptor", [](auto& o) -> auto& { return o.descriptor_spec_; }, Role::Descriptor,
+          "Place descriptor of the query submap and of every database entry; its key pre-filters, its "
+          "compare() gives d_sc and the yaw guess (e.g. {plugin: descriptor.scancontext, params: {rings: 20}}).");
+      return b;
+    }();
+    return bound;
+  }
+
+  // Every other parameter, components included, bound once to the member it sets
+  // (rslam/param_binding.hpp); the default is the member's initial value.
   static const ParamBinding<TbvLoopNode>& binding() {
     static const ParamBinding<TbvLoopNode> bound = [] {
       ParamBinding<TbvLoopNode> b;
+      addJudgingComponents(b);
       b.add(
            "keyframes", [](auto& o) -> auto& { return o.submap_spec_.keyframes; }, "",
            "Consecutive keyframes accumulated into one descriptor (the paper: 1 or 5).")
@@ -103,6 +104,24 @@ class TbvLoopNode : public LoopDetector {
       return b;
     }();
     return bound;
+  }
+
+  // The plugins that judge a retrieved candidate: registration, quality measures, classifiers.
+  static void addJudgingComponents(ParamBinding<TbvLoopNode>& b) {
+    b.addComponent(
+        "registration", [](auto& o) -> auto& { return o.registration_spec_; }, Role::Registration,
+        "Registers each candidate keyframe onto the query (e.g. {plugin: registration.cfear, params: {dof: 3, "
+        "cost: p2d}}).");
+    b.addComponentList(
+        "quality", [](auto& o) -> auto& { return o.quality_specs_; }, Role::Quality,
+        "Alignment-quality measures evaluated at the registered pose (inputs of the alignment classifier).");
+    b.addComponent(
+        "alignment_classifier", [](auto& o) -> auto& { return o.alignment_spec_; }, Role::Classifier,
+        "Logistic regression over the quality measures; its linear score is d_align. none: d_align = 0.");
+    b.addComponent(
+        "verifier", [](auto& o) -> auto& { return o.verifier_spec_; }, Role::Classifier,
+        "Logistic regression over [d_odom, d_sc, d_align] (names as its model says). none: accept nothing "
+        "(collect candidates for training).");
   }
 
   // Which candidates a node judges and where an accepted loop's edge goes (direction, guesses,
@@ -183,24 +202,23 @@ class TbvLoopNode : public LoopDetector {
 
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
-    const auto desc = p.getComponent("descriptor");
-    if (desc.plugin.empty()) throw std::invalid_argument("'descriptor' must name a descriptor plugin");
-    descriptor_ = ctx.create<Descriptor>(desc.plugin, desc.params_yaml);
+    descriptorBinding().readInto(p, *this);
+    if (descriptor_spec_.plugin.empty()) throw std::invalid_argument("'descriptor' must name a descriptor plugin");
+    descriptor_ = ctx.create<Descriptor>(descriptor_spec_.plugin, descriptor_spec_.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     binding().readInto(p, *this);
     if (facing_edge_ && !(submap_spec_.distance_m > 0.0))
       throw std::invalid_argument(
           "opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
           "of the candidate's submap)");
-    const auto reg = p.getComponent("registration");
-    if (reg.plugin.empty()) throw std::invalid_argument("'registration' must name a registration plugin");
-    registration_ = ctx.create<Registration>(reg.plugin, reg.params_yaml);
-    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
-    const auto align = p.getComponent("alignment_classifier");
-    if (!align.plugin.empty()) alignment_ = ctx.create<Classifier>(align.plugin, align.params_yaml);
-    const auto ver = p.getComponent("verifier");
-    if (!ver.plugin.empty())
-      verifier_ = ctx.create<Classifier>(ver.plugin, ver.params_yaml);
+    if (registration_spec_.plugin.empty())
+      throw std::invalid_argument("'registration' must name a registration plugin");
+    registration_ = ctx.create<Registration>(registration_spec_.plugin, registration_spec_.params_yaml);
+    for (const auto& q : quality_specs_) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
+    if (!alignment_spec_.plugin.empty())
+      alignment_ = ctx.create<Classifier>(alignment_spec_.plugin, alignment_spec_.params_yaml);
+    if (!verifier_spec_.plugin.empty())
+      verifier_ = ctx.create<Classifier>(verifier_spec_.plugin, verifier_spec_.params_yaml);
     else
       ctx.log(LogLevel::Info, "no verifier configured: every candidate is recorded and rejected");
   }
@@ -438,6 +456,12 @@ class TbvLoopNode : public LoopDetector {
   }
 
   Context* ctx_ = nullptr;
+  // The components as configured (plugin and parameters; "" = none), created in configure(). The
+  // initial plugin names are the schema's defaults.
+  ComponentRef descriptor_spec_{"descriptor.scancontext", ""};
+  ComponentRef registration_spec_{"registration.cfear", ""};
+  std::vector<ComponentRef> quality_specs_ = {ComponentRef{"quality.cfear", ""}};
+  ComponentRef alignment_spec_, verifier_spec_;
   std::shared_ptr<Descriptor> descriptor_;
   std::unique_ptr<loop::PlaceRetriever> retriever_;
   std::shared_ptr<Registration> registration_;
