@@ -19,28 +19,18 @@ using namespace rslam;
 
 class TrainAlignment : public Sink {
  public:
-  // The component lists are declared by hand (ParamBinding has no component type); the keys
-  // before and after them are bound in schema order.
   static ParamSchema schema() {
     ParamSchema s;
     const TrainAlignment defaults;
-    modeBinding().declare(s, defaults);
-    s.addComponentList("quality", Role::Quality, {"quality.cfear", "quality.coral"},
-                       "Measures computed for each sample.");
-    s.addComponentList("classifiers", Role::Classifier, {"classifier.logistic_regression"},
-                       "The classifiers (e.g. CorAl-only, CFEAR-only, combined): each one's `features` choose among "
-                       "the measures; in evaluate mode each one's `model` is scored. All see the same samples.");
-    outputBinding().declare(s, defaults);
+    binding().declare(s, defaults);
     return s;
   }
 
   void configure(const Params& p, Context& ctx) override {
     ctx_ = &ctx;
-    modeBinding().readInto(p, *this);
-    for (const auto& q : p.getComponents("quality")) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
-    for (const auto& c : p.getComponents("classifiers"))
-      classifiers_.push_back(ctx.create<Classifier>(c.plugin, c.params_yaml));
-    outputBinding().readInto(p, *this);
+    binding().readInto(p, *this);
+    for (const auto& q : quality_specs_) qualities_.push_back(ctx.create<Quality>(q.plugin, q.params_yaml));
+    for (const auto& c : classifier_specs_) classifiers_.push_back(ctx.create<Classifier>(c.plugin, c.params_yaml));
     if (classifiers_.empty() || outs_.size() != classifiers_.size())
       throw std::invalid_argument("'out' needs one file per classifier: " + std::to_string(classifiers_.size()) +
                                   " classifiers, " + std::to_string(outs_.size()) + " files");
@@ -134,21 +124,22 @@ class TrainAlignment : public Sink {
   }
 
  private:
-  // Bound to this plugin's members (defaults: their initial values).
-  static const ParamBinding<TrainAlignment>& modeBinding() {
+  // Every parameter, components included, bound to this plugin's members (defaults: their initial
+  // values).
+  static const ParamBinding<TrainAlignment>& binding() {
     static const ParamBinding<TrainAlignment> bound = [] {
       ParamBinding<TrainAlignment> b;
       b.addChoice(
           "mode", [](auto& o) -> auto& { return o.evaluate_; },
           std::vector<std::pair<std::string, bool>>{{"train", false}, {"evaluate", true}},
           "train: fit and save the classifier; evaluate: score a trained model.");
-      return b;
-    }();
-    return bound;
-  }
-  static const ParamBinding<TrainAlignment>& outputBinding() {
-    static const ParamBinding<TrainAlignment> bound = [] {
-      ParamBinding<TrainAlignment> b;
+      b.addComponentList(
+          "quality", [](auto& o) -> auto& { return o.quality_specs_; }, Role::Quality,
+          "Measures computed for each sample.");
+      b.addComponentList(
+          "classifiers", [](auto& o) -> auto& { return o.classifier_specs_; }, Role::Classifier,
+          "The classifiers (e.g. CorAl-only, CFEAR-only, combined): each one's `features` choose among "
+          "the measures; in evaluate mode each one's `model` is scored. All see the same samples.");
       b.add(
           "out", [](auto& o) -> auto& { return o.outs_; }, "path",
           "One file per classifier — train: the model to write; evaluate: the JSON report (AUROC, ROC points).");
@@ -169,6 +160,9 @@ class TrainAlignment : public Sink {
 
   Context* ctx_ = nullptr;
   bool evaluate_ = false;
+  // The components as configured, created in configure(); the initial plugin names are the defaults.
+  std::vector<ComponentRef> quality_specs_ = {ComponentRef{"quality.cfear", ""}, ComponentRef{"quality.coral", ""}};
+  std::vector<ComponentRef> classifier_specs_ = {ComponentRef{"classifier.logistic_regression", ""}};
   std::vector<std::shared_ptr<Quality>> qualities_;
   std::vector<std::shared_ptr<Classifier>> classifiers_;
   std::vector<std::string> outs_;
