@@ -357,6 +357,11 @@ void Runner::closeOutputs(std::string status) {
   }
   try {
     if (const std::string e = writeWholeFile(dir / "loops.csv", loopsCsv(result_)); !e.empty()) writeFailed(e);
+    if (!result_.moved_loop_candidates.empty())
+      if (const std::string e =
+              writeWholeFile(dir / "loop_revisions.csv", loopsCsv(result_, result_.moved_loop_candidates));
+          !e.empty())
+        writeFailed(e);
   } catch (const std::exception& e) {
     log("runtime", LogLevel::Error, std::string("writing loops.csv failed: ") + e.what());
   }

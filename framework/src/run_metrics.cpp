@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -222,6 +223,30 @@ void judgeAcceptedLoops(const RunResult& r, const std::vector<StampedPose>& gt, 
   m.loop_precision = static_cast<double>(tp) / static_cast<double>(tp + fp);
 }
 
+// Moved edges: what the dangerous failures would have been had every loop stayed where it was
+// first accepted (its first replaced record), so that moving edges cannot hide a wrong acceptance.
+void judgeMovedLoops(const RunResult& r, const std::vector<StampedPose>& gt, RunMetrics& m) {
+  m.moved_records = r.moved_loop_candidates.size();
+  if (r.moved_loop_candidates.empty()) return;
+  std::map<std::pair<std::string, std::int64_t>, const LoopCandidate*> first;
+  for (const auto& [node, c] : r.moved_loop_candidates) first.emplace(std::make_pair(node, c.query_id), &c);
+  m.moved_loops = first.size();
+  if (gt.empty()) return;
+  std::size_t by_distance = 0, by_overlap = 0;
+  for (const auto& [node, final_record] : r.loop_candidates) {
+    if (!final_record.accepted) continue;
+    const auto it = first.find({node, final_record.query_id});
+    const LoopCandidate& c = it == first.end() ? final_record : *it->second;
+    const auto d = gtDistance(gt, c.query_stamp_ns, c.candidate_stamp_ns);
+    const auto o = gtOverlap(r, gt, c);
+    if (!d || !o) return;  // unknown for one: no figures at all
+    if (!distanceRuleTruth(r, gt, c, *d)) ++by_distance;
+    if (*o < kOverlapThreshold) ++by_overlap;
+  }
+  m.dangerous_as_first_accepted = by_distance;
+  m.overlap_dangerous_as_first_accepted = by_overlap;
+}
+
 }  // namespace
 
 RunMetrics computeRunMetrics(const RunResult& r) {
@@ -249,6 +274,7 @@ RunMetrics computeRunMetrics(const RunResult& r) {
       m.loop_recall = static_cast<double>(found_queries.size()) / static_cast<double>(opportunities);
   }
   if (!gt.empty() && !r.loops.empty()) judgeAcceptedLoops(r, gt, m);
+  judgeMovedLoops(r, gt, m);
   return m;
 }
 
@@ -431,6 +457,18 @@ void writeLoops(io::JsonWriter& j, const RunResult& r) {
       .value(
           "accepted true loops (distinct query keyframes) / keyframes with an earlier keyframe >= 10 m back "
           "along the path within 6 m in ground truth");
+  if (m.moved_records > 0) {
+    j.key("moved_edges").beginObject();
+    j.key("records_replaced").value(static_cast<double>(m.moved_records));
+    j.key("loops_moved").value(static_cast<double>(m.moved_loops));
+    writeCount(j, "dangerous_failures_as_first_accepted", m.dangerous_as_first_accepted);
+    writeCount(j, "overlap_dangerous_failures_as_first_accepted", m.overlap_dangerous_as_first_accepted);
+    j.key("definition")
+        .value(
+            "a loop detector moved these loops' edges after accepting them (loop_revisions.csv has the replaced "
+            "records); every other loop figure judges where each loop ended, these two where it was first accepted");
+    j.endObject();
+  }
   writeLoopsByDirection(j, r);
   j.endObject();
 }
@@ -494,10 +532,12 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   return j.str() + "\n";
 }
 
-std::string loopsCsv(const RunResult& r) {
+std::string loopsCsv(const RunResult& r) { return loopsCsv(r, r.loop_candidates); }
+
+std::string loopsCsv(const RunResult& r, const std::vector<std::pair<std::string, LoopCandidate>>& records) {
   const std::vector<StampedPose> gt = sortedGroundTruth(r);
   std::vector<std::string> feature_names;
-  for (const auto& [node, c] : r.loop_candidates)
+  for (const auto& [node, c] : records)
     for (const auto& [name, value] : c.features)
       if (std::find(feature_names.begin(), feature_names.end(), name) == feature_names.end())
         feature_names.push_back(name);
@@ -507,7 +547,7 @@ std::string loopsCsv(const RunResult& r) {
   os << ",probability,accepted,registration_converged,tx_m,ty_m,tz_m,yaw_deg,gt_distance_m,gt_yaw_deg,direction,"
         "label_distance,outcome,gt_overlap,label_overlap,outcome_overlap\n";
   os << std::setprecision(10);
-  for (const auto& [node, c] : r.loop_candidates) {
+  for (const auto& [node, c] : records) {
     os << node << "," << c.query_id << "," << c.candidate_id << "," << io::formatStampSeconds(c.query_stamp_ns) << ","
        << io::formatStampSeconds(c.candidate_stamp_ns) << "," << c.rank;
     for (const auto& f : feature_names) {

@@ -60,6 +60,8 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& result);
 // loops.csv: every candidate with its features, decision, ground-truth distance, direction,
 // label, outcome.
 std::string loopsCsv(const RunResult& result);
+// The same columns for other records of the run (loop_revisions.csv: the moved loops' earlier edges).
+std::string loopsCsv(const RunResult& result, const std::vector<std::pair<std::string, LoopCandidate>>& records);
 // Computes computeLoopDirectionMetrics(result) for loops.by_direction.
 std::string metricsToJson(const RunResult& result, const PipelineSpec& spec, const std::string& status);
 }  // namespace rslam

@@ -59,14 +59,47 @@ void RunRecorder::observe(std::size_t node, Role role, const std::string& name, 
       }
       break;
     case DataKind::Loop:
-      result_.loops.push_back(*msg.get<LoopConstraint>());
+      recordLoop(*msg.get<LoopConstraint>());
       break;
     case DataKind::LoopCandidate:
-      result_.loop_candidates.emplace_back(name, *msg.get<LoopCandidate>());
+      recordCandidate(name, *msg.get<LoopCandidate>());
       break;
     default:
       break;
   }
+}
+
+// A moved edge (LoopConstraint::replaces_to_id) replaces the loop it moves: the run keeps the loops
+// its optimizer ends with.
+void RunRecorder::recordLoop(const LoopConstraint& l) {
+  if (l.replaces_to_id >= 0) {
+    const auto it = std::find_if(result_.loops.rbegin(), result_.loops.rend(), [&](const LoopConstraint& x) {
+      return x.from_id == l.from_id && x.to_id == l.replaces_to_id;
+    });
+    if (it != result_.loops.rend()) {
+      *it = l;
+      return;
+    }
+  }
+  result_.loops.push_back(l);
+}
+
+// A moved edge's record takes the place of the node's accepted record it replaces (loops.csv and the
+// metrics judge where each loop ended); the replaced one goes to moved_loop_candidates.
+void RunRecorder::recordCandidate(const std::string& node, const LoopCandidate& c) {
+  if (c.replaces_candidate_id >= 0) {
+    const auto it = std::find_if(result_.loop_candidates.rbegin(), result_.loop_candidates.rend(),
+                                 [&](const std::pair<std::string, LoopCandidate>& x) {
+                                   return x.first == node && x.second.accepted && x.second.query_id == c.query_id &&
+                                          x.second.candidate_id == c.replaces_candidate_id;
+                                 });
+    if (it != result_.loop_candidates.rend()) {
+      result_.moved_loop_candidates.push_back(std::move(*it));
+      *it = {node, c};
+      return;
+    }
+  }
+  result_.loop_candidates.emplace_back(node, c);
 }
 
 void RunRecorder::collectSlam() {

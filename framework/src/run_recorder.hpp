@@ -39,6 +39,9 @@ class RunRecorder {
   StampNs firstNonfiniteStamp() const { return first_nonfinite_ns_; }
 
  private:
+  void recordLoop(const LoopConstraint& l);
+  void recordCandidate(const std::string& node, const LoopCandidate& c);
+
   RunResult& result_;
   std::size_t odometry_node_ = SIZE_MAX;
   std::map<StampNs, StampedPose> slam_by_stamp_;

@@ -380,6 +380,39 @@ cases:
   message:
   - "c.yaml:13:16"
   - "no node named 'grph'; did you mean 'graph'?"
+- name: config_reanchor_on_estimate_without_reanchoring
+  make:
+  - file: c.yaml
+    text: |
+      rslam: 1
+      pipeline: p
+      nodes:
+        - name: data
+          plugin: source.sim
+          params: { world: small, seed: 1 }
+        - name: odom
+          plugin: odometry.doppler_imu
+          inputs: [data.radar, data.imu]
+        - name: loops
+          plugin: loop.tbv
+          inputs: [odom.keyframe]
+          feedback: [graph.estimate]
+          params: { reanchor_on_estimate: true }
+        - name: graph
+          plugin: optimizer.ceres_pose_graph
+          inputs: [odom.keyframe, loops.loop]
+          params: { mode: incremental }
+  args:
+  - run
+  - c.yaml
+  - --out
+  - o
+  - --no-plot
+  - --quiet
+  exit: 1
+  message:
+  - loops
+  - reanchor_on_estimate needs reanchor_distance_m > 0
 - name: config_include_missing
   make:
   - file: c.yaml

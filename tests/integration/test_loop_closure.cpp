@@ -4,6 +4,7 @@
 
 #include <boost/filesystem.hpp>
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <map>
 
@@ -188,6 +189,72 @@ TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged
   ASSERT_TRUE(fed.metrics.slam.ate_m && fed.metrics.odometry.ate_m && fed.metrics.dangerous_failures);
   EXPECT_LT(*fed.metrics.slam.ate_m, *fed.metrics.odometry.ate_m);
   EXPECT_EQ(*fed.metrics.dangerous_failures, 0u);
+}
+
+// reanchor_on_estimate: accepted degenerate loops are placed again under each new estimate; a loop
+// whose edge lands on another keyframe goes out again replacing its old edge. Same candidates and
+// decisions as without; the run's loops and records are where each loop ended (the graph moved the
+// same edges), the replaced records are kept in loop_revisions.csv and counted in metrics.json.
+TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
+  const std::vector<std::string> fed = {"nodes.loops.params.registration.params.degeneracy_threshold=0.3",
+                                        "nodes.graph.params.mode=incremental",
+                                        "nodes.loops.feedback=[graph.estimate]",
+                                        "nodes.loops.params.along_axis_from_odometry=true",
+                                        "nodes.loops.params.reanchor_distance_m=10",
+                                        "nodes.graph.params.loop_information=measured",
+                                        "nodes.graph.params.loop_information_scale=0.01"};
+  std::vector<std::string> moving = fed;
+  moving.push_back("nodes.loops.params.reanchor_on_estimate=true");
+  const RunResult still = runSmall(fed);
+  const RunResult moved = runSmall(moving);
+  ASSERT_TRUE(still.ok && moved.ok) << still.error << moved.error;
+  ASSERT_GT(still.metrics.loops_accepted, 0u);
+  // The same candidates judged the same way, in the same order (moved records take their place).
+  ASSERT_EQ(moved.loop_candidates.size(), still.loop_candidates.size());
+  ASSERT_EQ(moved.loops.size(), still.loops.size());
+  for (std::size_t i = 0; i < still.loop_candidates.size(); ++i) {
+    const LoopCandidate &a = still.loop_candidates[i].second, &b = moved.loop_candidates[i].second;
+    EXPECT_EQ(a.query_id, b.query_id);
+    EXPECT_EQ(a.rank, b.rank);
+    EXPECT_EQ(a.accepted, b.accepted);
+    EXPECT_DOUBLE_EQ(a.probability, b.probability);
+  }
+  const auto& counters = moved.counters.at("loops");
+  ASSERT_GT(counters.count("moved_edges"), 0u) << "no edge moved: the test shows nothing";
+  EXPECT_EQ(moved.moved_loop_candidates.size(), static_cast<std::size_t>(counters.at("moved_edges")));
+  EXPECT_EQ(moved.metrics.moved_records, moved.moved_loop_candidates.size());
+  // Every replaced record was accepted, and its loop now ends elsewhere.
+  for (const auto& [node, old] : moved.moved_loop_candidates) {
+    EXPECT_TRUE(old.accepted);
+    const auto final_record =
+        std::find_if(moved.loop_candidates.begin(), moved.loop_candidates.end(), [&](const auto& x) {
+          return x.first == node && x.second.query_id == old.query_id && x.second.rank == old.rank;
+        });
+    ASSERT_NE(final_record, moved.loop_candidates.end());
+    EXPECT_TRUE(final_record->second.accepted);
+  }
+  // The run's loop constraints are where the records say: each has its accepted record.
+  for (const LoopConstraint& l : moved.loops) {
+    const bool recorded = std::any_of(moved.loop_candidates.begin(), moved.loop_candidates.end(), [&](const auto& x) {
+      return x.second.accepted && x.second.query_id == l.from_id && x.second.candidate_id == l.to_id;
+    });
+    EXPECT_TRUE(recorded) << "loop " << l.from_id << " -> " << l.to_id << " has no record";
+  }
+  // The graph moved edges too (no extra loop edges, none it could not find).
+  const auto& graph = moved.counters.at("graph");
+  EXPECT_EQ(graph.at("loop_edges"), still.counters.at("graph").at("loop_edges"));
+  EXPECT_GT(graph.count("moved_loop_edges"), 0u);
+  EXPECT_EQ(graph.count("moved_loop_edges_not_found"), 0u);
+  // What is written: the replaced records, and the figures had nothing moved.
+  ASSERT_FALSE(moved.run_dir.empty());
+  std::ifstream revisions(moved.run_dir + "/loop_revisions.csv");
+  ASSERT_TRUE(revisions.good());
+  std::size_t lines = 0;
+  for (std::string line; std::getline(revisions, line);) ++lines;
+  EXPECT_EQ(lines, moved.moved_loop_candidates.size() + 1);  // + header
+  EXPECT_NE(moved.metrics_json.find("\"moved_edges\""), std::string::npos);
+  ASSERT_TRUE(moved.metrics.dangerous_as_first_accepted && still.metrics.dangerous_failures);
+  EXPECT_FALSE(boost::filesystem::exists(still.run_dir + "/loop_revisions.csv"));
 }
 
 // An incremental pose graph optimises while running (for feedback) but, by default, solves the

@@ -157,6 +157,10 @@ struct LoopConstraint {
   // by measured information.
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Identity();
   double probability = 0.0;
+  // ≥ 0: this constraint replaces the detector's earlier loop from `from_id` to this keyframe — the
+  // edge moved, not a new loop (a degenerate loop whose position along a tunnel's axis was a prior,
+  // re-anchored when a better estimate of that prior arrived). An optimizer replaces that edge.
+  std::int64_t replaces_to_id = -1;
 };
 
 // One loop candidate as a loop-closure node judged it, accepted or not (what loops.csv records).
@@ -172,6 +176,10 @@ struct LoopCandidate {
   bool accepted = false;     // became a loop constraint
   bool registration_converged = false;
   Eigen::Isometry3d T_query_candidate = Eigen::Isometry3d::Identity();
+  // ≥ 0: the record of a moved edge (LoopConstraint::replaces_to_id): it takes the place of the
+  // node's earlier accepted record of this query with that candidate; the run keeps the earlier
+  // one in loop_revisions.csv.
+  std::int64_t replaces_candidate_id = -1;
 };
 
 // A place descriptor of one keyframe (or submap of several): a dense matrix plus a retrieval key.

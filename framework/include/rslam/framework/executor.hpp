@@ -52,6 +52,10 @@ struct RunMetrics {
   // The same candidates judged by the overlap rule (Gupta et al. 2024) instead of distance.
   std::optional<std::size_t> overlap_true_positive, overlap_false_positive, overlap_dangerous_failures;
   std::optional<double> overlap_precision;
+  // Moved edges: accepted records replaced, loops that moved, and the dangerous failures (distance /
+  // overlap rule) had every loop stayed where it was first accepted.
+  std::size_t moved_records = 0, moved_loops = 0;
+  std::optional<std::size_t> dangerous_as_first_accepted, overlap_dangerous_as_first_accepted;
   std::optional<double> distance_m;
   std::optional<double> realtime_factor;
 };
@@ -82,6 +86,9 @@ struct RunResult {
   std::map<std::int64_t, std::vector<Eigen::Vector3d>> keyframe_points;
   std::vector<LoopConstraint> loops;                                   // accepted constraints
   std::vector<std::pair<std::string, LoopCandidate>> loop_candidates;  // (node, candidate), all judged
+  // Accepted records a moved edge replaced (LoopCandidate::replaces_candidate_id), in the order
+  // they were replaced; loop_candidates holds where each loop ended (loop_revisions.csv).
+  std::vector<std::pair<std::string, LoopCandidate>> moved_loop_candidates;
   RunMetrics metrics;
   std::string metrics_json;  // the text of metrics.json
 };

@@ -173,6 +173,15 @@ class TbvLoopNode : public LoopDetector {
         "one. Meant with along_axis_prior: estimate; with the odometry's prior it only moves the edge by the "
         "odometry's drift.");
     b.add(
+        "reanchor_on_estimate", [](auto& o) -> auto& { return o.reanchor_on_estimate_; }, "",
+        "Needs reanchor_distance_m > 0 and the `estimate` input. An accepted loop whose registration had an "
+        "unobservable translation rests on a prior along that axis; whenever a new estimate arrives its edge is "
+        "placed again (loopPose, reanchoring, for opposite_edge: facing the facing search) under the estimate's "
+        "relative pose, whatever along_axis_prior judged it under, and if it lands on another keyframe it goes out "
+        "again replacing the old edge (LoopConstraint::replaces_to_id; the graph moves that edge). loops.csv shows "
+        "where each loop ended, loop_revisions.csv the records replaced, metrics.json loops.moved_edges the "
+        "dangerous failures had no edge moved.");
+    b.add(
          "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
          "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
          "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
@@ -207,6 +216,10 @@ class TbvLoopNode : public LoopDetector {
     descriptor_ = ctx.create<Descriptor>(descriptor_spec_.plugin, descriptor_spec_.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     binding().readInto(p, *this);
+    if (reanchor_on_estimate_ && !(reanchor_distance_m_ > 0.0))
+      throw std::invalid_argument(
+          "reanchor_on_estimate needs reanchor_distance_m > 0 (only reanchored edges rest on a prior that can "
+          "move)");
     if (facing_edge_ && !(submap_spec_.distance_m > 0.0))
       throw std::invalid_argument(
           "opposite_edge: facing needs submap_distance_m > 0 (the facing keyframe is the oldest "
@@ -221,6 +234,12 @@ class TbvLoopNode : public LoopDetector {
       verifier_ = ctx.create<Classifier>(verifier_spec_.plugin, verifier_spec_.params_yaml);
     else
       ctx.log(LogLevel::Info, "no verifier configured: every candidate is recorded and rejected");
+  }
+
+  // The estimate of the last keyframe's optimisation arrives after that keyframe: edges move once more.
+  void finish(Emitter& out) override {
+    if (estimate_changed_ && reanchor_on_estimate_) moveEdges(out);
+    estimate_changed_ = false;
   }
 
   std::vector<PortSpec> inputs() const override {
@@ -239,8 +258,11 @@ class TbvLoopNode : public LoopDetector {
     if (port == 1) {
       const PoseEstimate& e = *msg.get<PoseEstimate>();
       estimates_[e.stamp_ns] = e.T_world_base;
+      estimate_changed_ = true;
       return;
     }
+    if (estimate_changed_ && reanchor_on_estimate_) moveEdges(out);
+    estimate_changed_ = false;
     auto kf = msg.share<Keyframe>();
     keyframes_[kf->id] = kf;
     by_stamp_[kf->stamp_ns] = kf.get();
@@ -264,6 +286,7 @@ class TbvLoopNode : public LoopDetector {
     const auto candidates = retriever_->query(queries, position, kf->distance_travelled_m);
     ctx_->count("queries");
     std::optional<LoopConstraint> best;
+    std::optional<std::size_t> best_movable;
     std::optional<AlignmentInput> query_input;
     int rank = 0;
     for (const auto& c : candidates) {
@@ -286,12 +309,14 @@ class TbvLoopNode : public LoopDetector {
         l.information = judged.edge_information;
         l.probability = record.probability;
         best = l;
+        best_movable = judged.movable;
       }
       out.emit(1, makeMessage(kf->stamp_ns, std::move(record)));
     }
     if (best) {
       ctx_->count("loops_accepted");
       out.emit(0, makeMessage(kf->stamp_ns, *best));
+      if (best_movable) movable_[*best_movable].is_loop = true;
     }
     retriever_->add(std::move(stored), position, kf->distance_travelled_m);
   }
@@ -307,6 +332,7 @@ class TbvLoopNode : public LoopDetector {
   struct Judged {
     LoopCandidate record;
     Eigen::Matrix<double, 6, 6> edge_information = Eigen::Matrix<double, 6, 6>::Zero();
+    std::optional<std::size_t> movable;  // its entry in movable_ (reanchor_on_estimate)
   };
 
   // Registration, measures, alignment score and verification of one candidate, then where its
@@ -349,22 +375,92 @@ class TbvLoopNode : public LoopDetector {
                  (measures_valid || !require_valid_measures_) && consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (reg.conditioning.degenerate()) ctx_->count("candidates_degenerate");
-    const Eigen::Isometry3d T_qc =
-        loop::loopPose(reg, priorRelativePose(query, candidate, T_odom_qc), along_axis_from_odometry_);
+    const bool accepted = r.accepted;
+    const Judged unplaced = judged;
+    const Eigen::Isometry3d T_prior_qc = priorRelativePose(query, candidate, T_odom_qc);
+    placeEdge(judged, reg, query, candidate, T_prior_qc, true);
+    std::vector<std::pair<std::string, double>> features(measures.begin(), measures.end());
+    r.features.insert(r.features.end(), features.begin(), features.end());
+    if (accepted && r.accepted && reanchor_on_estimate_ && slides(reg)) {
+      // Along the axis this edge rests on a prior: kept, to be placed again under later estimates.
+      judged.movable = movable_.size();
+      movable_.push_back({&query, &candidate, reg, unplaced, std::move(features), r.candidate_id, false, T_prior_qc});
+    }
+    return judged;
+  }
+
+  bool slides(const RegistrationResult& reg) const {
+    return reanchor_distance_m_ > 0.0 && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
+  }
+
+  // Where an accepted candidate's edge goes, given the prior relative pose along the registration's
+  // unobservable axes: loopPose, then reanchor, or for an opposite-direction loop faceOpposite
+  // (which may reject it). `counting`: count the placements (not when an edge is placed again).
+  void placeEdge(Judged& judged, const RegistrationResult& reg, const Keyframe& query, const Keyframe& candidate,
+                 const Eigen::Isometry3d& T_prior_qc, bool counting) {
+    LoopCandidate& r = judged.record;
+    const Eigen::Isometry3d T_qc = loop::loopPose(reg, T_prior_qc, along_axis_from_odometry_);
     r.T_query_candidate = T_qc;
     judged.edge_information = loop::edgeInformation(reg.information, T_qc);
     const bool opposite = loop::oppositeDirection(query, candidate);
-    const bool slides =
-        reanchor_distance_m_ > 0.0 && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
-    if (slides && !(facing_edge_ && opposite)) reanchor(judged, reg, T_qc, query, candidate);
+    if (slides(reg) && !(facing_edge_ && opposite)) reanchor(judged, reg, T_qc, query, candidate, counting);
     if (facing_edge_ && r.accepted && opposite) {
       const Keyframe* root = &candidate;
-      if (slides && reanchor_opposite_)
+      if (slides(reg) && reanchor_opposite_)
         root = loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m);
-      faceOpposite(judged, reg, T_qc, query, candidate, *root);
+      faceOpposite(judged, reg, T_qc, query, candidate, *root, counting);
     }
-    for (const auto& [k, v] : measures) r.features.emplace_back(k, v);
-    return judged;
+  }
+
+  // An accepted loop whose edge rests on a prior along an unobservable axis (reanchor_on_estimate).
+  struct MovableLoop {
+    const Keyframe* query = nullptr;
+    const Keyframe* candidate = nullptr;  // the retrieved one
+    RegistrationResult reg;
+    Judged unplaced;  // the judged record before its edge was placed, without its features
+    std::vector<std::pair<std::string, double>> features;  // the measures, after facing_overlap
+    std::int64_t anchor_id = -1;                           // where its edge is now
+    bool is_loop = false;                                  // the query's loop constraint (the best accepted candidate)
+    Eigen::Isometry3d placed_under;                        // the prior it was last placed under
+  };
+
+  // A new estimate arrived: every movable loop is placed again under it; one that lands on another
+  // keyframe goes out again as a moved edge (record and, for the query's loop, constraint), replacing
+  // where it was. A loop the facing search now rejects stays where it is.
+  void moveEdges(Emitter& out) {
+    for (MovableLoop& m : movable_) {
+      if (m.anchor_id < 0) continue;
+      const auto Eq = estimatedPose(*m.query), Ec = estimatedPose(*m.candidate);
+      if (!Eq || !Ec) continue;
+      const Eigen::Isometry3d T_prior_qc = Eq->inverse() * *Ec;
+      // Unchanged prior (within 0.1 m and 0.1 deg): the same placement, skip the search.
+      const Eigen::Isometry3d d = m.placed_under.inverse() * T_prior_qc;
+      if (d.translation().norm() < 0.1 && Eigen::AngleAxisd(d.linear()).angle() < 0.1 * M_PI / 180.0) continue;
+      m.placed_under = T_prior_qc;
+      Judged judged = m.unplaced;
+      placeEdge(judged, m.reg, *m.query, *m.candidate, T_prior_qc, false);
+      judged.record.features.insert(judged.record.features.end(), m.features.begin(), m.features.end());
+      if (!judged.record.accepted) {
+        ctx_->count("moved_edges_kept_without_facing_keyframe");
+        continue;
+      }
+      if (judged.record.candidate_id == m.anchor_id) continue;
+      judged.record.replaces_candidate_id = m.anchor_id;
+      if (m.is_loop) {
+        LoopConstraint l;
+        l.from_id = m.query->id;
+        l.to_id = judged.record.candidate_id;
+        l.stamp_ns = m.query->stamp_ns;
+        l.T_from_to = judged.record.T_query_candidate;
+        l.information = judged.edge_information;
+        l.probability = judged.record.probability;
+        l.replaces_to_id = m.anchor_id;
+        out.emit(0, makeMessage(m.query->stamp_ns, l));
+      }
+      m.anchor_id = judged.record.candidate_id;
+      ctx_->count("moved_edges");
+      out.emit(1, makeMessage(m.query->stamp_ns, std::move(judged.record)));
+    }
   }
 
   // T_query_candidate from the prior along_axis_prior names: the odometry's, or the fed-back estimate's.
@@ -419,12 +515,12 @@ class TbvLoopNode : public LoopDetector {
   // Retrieval cannot tell neighbours along a uniform tunnel apart: the edge goes to the keyframe
   // near the retrieved one that lies nearest the query under T_qc.
   void reanchor(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
-                const Keyframe& candidate) {
+                const Keyframe& candidate, bool counting) {
     const Keyframe* nearest =
         loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m);
     if (nearest != &candidate) {
       moveEdge(judged, reg, T_qc, candidate, *nearest);
-      ctx_->count("reanchored_edges");
+      if (counting) ctx_->count("reanchored_edges");
     }
   }
 
@@ -436,7 +532,7 @@ class TbvLoopNode : public LoopDetector {
   // The search runs over the submap ending at `root` (the candidate, or with reanchor_opposite the
   // keyframe nearest the query).
   void faceOpposite(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
-                    const Keyframe& candidate, const Keyframe& root) {
+                    const Keyframe& candidate, const Keyframe& root, bool counting) {
     const auto submap = loop::submapEndingAt(keyframes_, root, submap_spec_);
     std::vector<Eigen::Vector3d> shifts;
     if (facing_axis_margin_m_ > 0.0)
@@ -448,10 +544,10 @@ class TbvLoopNode : public LoopDetector {
     judged.record.features.emplace_back("facing_overlap", facing.overlap);
     if (!facing.keyframe || facing.overlap < facing_min_overlap_) {
       judged.record.accepted = false;
-      ctx_->count("opposite_without_facing_keyframe");
+      if (counting) ctx_->count("opposite_without_facing_keyframe");
     } else {
       moveEdge(judged, reg, T_qc, candidate, *facing.keyframe);
-      ctx_->count("facing_edges");
+      if (counting) ctx_->count("facing_edges");
     }
   }
 
@@ -485,6 +581,9 @@ class TbvLoopNode : public LoopDetector {
   double reanchor_distance_m_ = 0.0;
   bool prior_from_estimate_ = false;
   bool reanchor_opposite_ = false;
+  bool reanchor_on_estimate_ = false;
+  bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
+  std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp
   std::map<StampNs, const Keyframe*> by_stamp_;     // keyframes_ by stamp (they live there)
 };

@@ -9,6 +9,7 @@
 #include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "rslam/pose_graph/ceres_pose_graph.hpp"
@@ -146,9 +147,29 @@ class CeresPoseGraph : public rslam::Optimizer {
     } else {
       e.information = odom_info_ * o_.loop_information_scale;
     }
-    graph_.edges.push_back(e);
     pending_loops_ = true;
+    if (l.replaces_to_id >= 0) {
+      replaceLoop(l, e);
+      return;
+    }
+    graph_.edges.push_back(e);
     ctx_->count("loop_edges");
+  }
+
+  // A detector moved one of its loops (LoopConstraint::replaces_to_id): the edge changes in place,
+  // the loop count does not. An edge that is not there (e.g. skipped for lack of information) is
+  // added, so the graph holds what the detector last said.
+  void replaceLoop(const rslam::LoopConstraint& l, const rslam::PoseGraphEdge& e) {
+    const auto it = std::find_if(graph_.edges.begin(), graph_.edges.end(), [&](const rslam::PoseGraphEdge& x) {
+      return x.kind == rslam::PoseGraphEdge::Kind::Loop && x.from_id == l.from_id && x.to_id == l.replaces_to_id;
+    });
+    if (it == graph_.edges.end()) {
+      ctx_->count("moved_loop_edges_not_found");
+      graph_.edges.push_back(e);
+      return;
+    }
+    *it = e;
+    ctx_->count("moved_loop_edges");
   }
 
   void solve() {
