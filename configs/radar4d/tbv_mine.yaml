@@ -15,7 +15,12 @@
 #   ends apart), and the edge goes to the candidate-submap keyframe that faces the query (the
 #   pair whose own views overlap, also with the query moved 4 m either way along the axis).
 # Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
-# 101-110 (docs/results.md, "Along the axis from the pose graph").
+# 101-110 (docs/results.md, "Along the axis from the pose graph"); session 9 the moved edges (both
+# nodes) and the same-direction registration's 0.05 threshold ("Moved edges").
+# - reanchor_on_estimate: an accepted loop that rests on a prior along the axis is placed again
+#   under each new estimate of the graph; where it lands on another keyframe its edge moves
+#   (loop_revisions.csv keeps where it was, metrics.json loops.moved_edges the figures as first
+#   accepted).
 include: tbv.yaml
 pipeline: radar4d_tbv_mine
 nodes:
@@ -28,6 +33,11 @@ nodes:
       along_axis_from_odometry: true
       along_axis_prior: estimate
       reanchor_distance_m: 10.0
+      # Accepted loops resting on the prior along the axis move with each new estimate (session 9).
+      reanchor_on_estimate: true
+      # The spinning mine's threshold (session 6): at 0.02 the 11 false same-direction loops of seeds
+      # 101-110 had slid 3-9 m along the tunnel while the criterion called the translation observable.
+      registration: { params: { degeneracy_threshold: 0.05 } }
       alignment_classifier: { params: { model: ../../models/radar4d/mine/alignment_cfear.yaml } }
       verifier: { params: { model: ../../models/radar4d/mine/same_loop_verifier.yaml } }
       # The paper's y_th; no false candidate of the training seed scored above 0.332 (rslam train
@@ -41,7 +51,11 @@ nodes:
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
+    # Judged under the odometry along the axis (the estimate was the worse prior there, session 8),
+    # but the accepted edges move with each new estimate (session 9).
+    feedback: [graph.estimate]
     params:
+      reanchor_on_estimate: true
       direction: opposite
       submap_distance_m: 30.0
       submap_voxel_m: 1.0

@@ -176,11 +176,18 @@ class TbvLoopNode : public LoopDetector {
         "reanchor_on_estimate", [](auto& o) -> auto& { return o.reanchor_on_estimate_; }, "",
         "Needs reanchor_distance_m > 0 and the `estimate` input. An accepted loop whose registration had an "
         "unobservable translation rests on a prior along that axis; whenever a new estimate arrives its edge is "
-        "placed again (loopPose, reanchoring, for opposite_edge: facing the facing search) under the estimate's "
+        "placed again (loopPose, reanchoring — following the estimate up to 3 reanchor_distance_m along the path "
+        "from the retrieved keyframe —, for opposite_edge: facing the facing search) under the estimate's "
         "relative pose, whatever along_axis_prior judged it under, and if it lands on another keyframe it goes out "
         "again replacing the old edge (LoopConstraint::replaces_to_id; the graph moves that edge). loops.csv shows "
         "where each loop ended, loop_revisions.csv the records replaced, metrics.json loops.moved_edges the "
         "dangerous failures had no edge moved.");
+    b.add(
+         "moved_edge_min_change_m", [](auto& o) -> auto& { return o.moved_edge_min_change_m_; }, "m",
+         "reanchor_on_estimate: an edge is placed again only when the estimate has moved its query and candidate "
+         "relative to each other by more than this since it was last placed (the facing search is the costly part; "
+         "keyframes are about 1 m apart).")
+        .min(0.0);
     b.add(
          "reanchor_distance_m", [](auto& o) -> auto& { return o.reanchor_distance_m_; }, "m",
          "0 = off. Otherwise a loop whose registration had an unobservable translation goes to the keyframe within "
@@ -433,9 +440,9 @@ class TbvLoopNode : public LoopDetector {
       const auto Eq = estimatedPose(*m.query), Ec = estimatedPose(*m.candidate);
       if (!Eq || !Ec) continue;
       const Eigen::Isometry3d T_prior_qc = Eq->inverse() * *Ec;
-      // Unchanged prior (within 0.1 m and 0.1 deg): the same placement, skip the search.
-      const Eigen::Isometry3d d = m.placed_under.inverse() * T_prior_qc;
-      if (d.translation().norm() < 0.1 && Eigen::AngleAxisd(d.linear()).angle() < 0.1 * M_PI / 180.0) continue;
+      // Query and candidate moved less than moved_edge_min_change_m relative to each other since the
+      // edge was placed: the same placement (keyframes are ~1 m apart), the search is skipped.
+      if ((T_prior_qc.translation() - m.placed_under.translation()).norm() < moved_edge_min_change_m_) continue;
       m.placed_under = T_prior_qc;
       Judged judged = m.unplaced;
       placeEdge(judged, m.reg, *m.query, *m.candidate, T_prior_qc, false);
@@ -516,8 +523,13 @@ class TbvLoopNode : public LoopDetector {
   // near the retrieved one that lies nearest the query under T_qc.
   void reanchor(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
                 const Keyframe& candidate, bool counting) {
+    // Placed again under an estimate (not counting), the edge may follow it beyond reach of the
+    // retrieved keyframe: the estimate can be metres from the odometry the retrieval coupled to.
     const Keyframe* nearest =
-        loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m);
+        counting
+            ? loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m)
+            : loop::reanchorTargetFollowing(keyframes_, query, candidate, T_qc, reanchor_distance_m_,
+                                            submap_spec_.distance_m, kMovedEdgeSteps);
     if (nearest != &candidate) {
       moveEdge(judged, reg, T_qc, candidate, *nearest);
       if (counting) ctx_->count("reanchored_edges");
@@ -551,6 +563,8 @@ class TbvLoopNode : public LoopDetector {
     }
   }
 
+  // How many reach-lengths (reanchor_distance_m) a moved edge may follow the estimate along the path.
+  static constexpr int kMovedEdgeSteps = 3;
   Context* ctx_ = nullptr;
   // The components as configured (plugin and parameters; "" = none), created in configure(). The
   // initial plugin names are the schema's defaults.
@@ -582,6 +596,7 @@ class TbvLoopNode : public LoopDetector {
   bool prior_from_estimate_ = false;
   bool reanchor_opposite_ = false;
   bool reanchor_on_estimate_ = false;
+  double moved_edge_min_change_m_ = 0.5;
   bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
   std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp

@@ -205,6 +205,20 @@ const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& que
   return nearest;
 }
 
+const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
+                                        const Eigen::Isometry3d& T_qc, double reanchor_distance_m,
+                                        double submap_distance_m, int max_steps) {
+  const Keyframe* current = &candidate;
+  for (int step = 0; step < max_steps; ++step) {
+    const Eigen::Isometry3d T_q_current = T_qc * candidate.T_world_base.inverse() * current->T_world_base;
+    const Keyframe* next =
+        reanchorTarget(keyframes, query, *current, T_q_current, reanchor_distance_m, submap_distance_m);
+    if (next == current) break;
+    current = next;
+  }
+  return current;
+}
+
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
                               const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
                               const std::vector<Eigen::Vector3d>& shifts) {

@@ -114,6 +114,13 @@ double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eige
 const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
                                const Eigen::Isometry3d& T_qc, double reanchor_distance_m, double submap_distance_m);
 
+// reanchorTarget again from the keyframe it found (reach measured from there; its pose from the
+// candidate's by odometry), until it stays or after max_steps: a moved edge follows an estimate that
+// puts the query beyond reach of the retrieved keyframe.
+const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
+                                        const Eigen::Isometry3d& T_qc, double reanchor_distance_m,
+                                        double submap_distance_m, int max_steps);
+
 // The keyframe of `submap` (the candidate's) whose view overlaps the query's most under T_qc (its
 // pose in the candidate's frame is the odometry's), and that overlap; null and -1 for an empty
 // submap. With `shifts` (translations in the query frame, e.g. ± a margin along a tunnel's
