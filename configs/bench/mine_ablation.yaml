@@ -20,6 +20,12 @@ pipelines:
   - name: no_estimate_feedback  # along the axis the odometry's position (session 7's full)
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops.params.along_axis_prior=odometry, nodes.graph.params.mode=batch]
+  - name: no_moved_edges  # accepted edges stay where they were first put (session 8's way)
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops.params.reanchor_on_estimate=false, nodes.loops_opposite.params.reanchor_on_estimate=false]
+  - name: loop_registration_threshold_002  # the same-direction registration's conditioning threshold of session 8
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops.params.registration.params.degeneracy_threshold=0.02]
   - name: no_facing_margin
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops_opposite.params.facing_axis_margin_m=0]

@@ -308,14 +308,7 @@ class TbvLoopNode : public LoopDetector {
       Judged judged = judge(*kf, *query_input, *it->second, c, rank++);
       LoopCandidate& record = judged.record;
       if (record.accepted && (!best || record.probability > best->probability)) {
-        LoopConstraint l;
-        l.from_id = kf->id;
-        l.to_id = record.candidate_id;
-        l.stamp_ns = kf->stamp_ns;
-        l.T_from_to = record.T_query_candidate;
-        l.information = judged.edge_information;
-        l.probability = record.probability;
-        best = l;
+        best = loopOf(*kf, judged);
         best_movable = judged.movable;
       }
       out.emit(1, makeMessage(kf->stamp_ns, std::move(record)));
@@ -396,6 +389,18 @@ class TbvLoopNode : public LoopDetector {
     return judged;
   }
 
+  // The loop constraint of a judged candidate from `query`.
+  static LoopConstraint loopOf(const Keyframe& query, const Judged& judged) {
+    LoopConstraint l;
+    l.from_id = query.id;
+    l.to_id = judged.record.candidate_id;
+    l.stamp_ns = query.stamp_ns;
+    l.T_from_to = judged.record.T_query_candidate;
+    l.information = judged.edge_information;
+    l.probability = judged.record.probability;
+    return l;
+  }
+
   bool slides(const RegistrationResult& reg) const {
     return reanchor_distance_m_ > 0.0 && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
   }
@@ -454,13 +459,7 @@ class TbvLoopNode : public LoopDetector {
       if (judged.record.candidate_id == m.anchor_id) continue;
       judged.record.replaces_candidate_id = m.anchor_id;
       if (m.is_loop) {
-        LoopConstraint l;
-        l.from_id = m.query->id;
-        l.to_id = judged.record.candidate_id;
-        l.stamp_ns = m.query->stamp_ns;
-        l.T_from_to = judged.record.T_query_candidate;
-        l.information = judged.edge_information;
-        l.probability = judged.record.probability;
+        LoopConstraint l = loopOf(*m.query, judged);
         l.replaces_to_id = m.anchor_id;
         out.emit(0, makeMessage(m.query->stamp_ns, l));
       }
@@ -483,16 +482,8 @@ class TbvLoopNode : public LoopDetector {
     return Eq->inverse() * *Ec;
   }
 
-  // A keyframe's pose in the fed-back estimate: its own, or the newest estimated keyframe before it
-  // with the odometry from there (the graph chains new keyframes the same way).
   std::optional<Eigen::Isometry3d> estimatedPose(const Keyframe& kf) const {
-    auto it = estimates_.upper_bound(kf.stamp_ns);
-    if (it == estimates_.begin()) return std::nullopt;
-    --it;
-    if (it->first == kf.stamp_ns) return it->second;
-    auto base = by_stamp_.find(it->first);
-    if (base == by_stamp_.end()) return std::nullopt;
-    return it->second * base->second->T_world_base.inverse() * kf.T_world_base;
+    return loop::estimatedPose(estimates_, by_stamp_, kf);
   }
 
   // The two gates against the odometry (loop::odometryGates), recorded as the measure

@@ -205,6 +205,17 @@ const Keyframe* reanchorTarget(const KeyframeMap& keyframes, const Keyframe& que
   return nearest;
 }
 
+std::optional<Eigen::Isometry3d> estimatedPose(const std::map<StampNs, Eigen::Isometry3d>& estimates,
+                                               const std::map<StampNs, const Keyframe*>& by_stamp, const Keyframe& kf) {
+  auto it = estimates.upper_bound(kf.stamp_ns);
+  if (it == estimates.begin()) return std::nullopt;
+  --it;
+  if (it->first == kf.stamp_ns) return it->second;
+  const auto base = by_stamp.find(it->first);
+  if (base == by_stamp.end()) return std::nullopt;
+  return it->second * base->second->T_world_base.inverse() * kf.T_world_base;
+}
+
 const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyframe& query, const Keyframe& candidate,
                                         const Eigen::Isometry3d& T_qc, double reanchor_distance_m,
                                         double submap_distance_m, int max_steps) {

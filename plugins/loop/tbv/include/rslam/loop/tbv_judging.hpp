@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,12 @@ MovedEdge moveEdge(const Eigen::Isometry3d& T_qc, const Matrix6d& information, c
 // ground truth). 0 when either cloud is missing or empty.
 double estimatedOverlap(const Keyframe& query, const Keyframe& other, const Eigen::Isometry3d& T_query_other,
                         double radius_m);
+
+// A keyframe's pose in a fed-back estimate (poses by keyframe stamp): its own, or the newest
+// estimated keyframe's before it with the odometry from there (the graph chains new keyframes the
+// same way); empty before the first estimate.
+std::optional<Eigen::Isometry3d> estimatedPose(const std::map<StampNs, Eigen::Isometry3d>& estimates,
+                                               const std::map<StampNs, const Keyframe*>& by_stamp, const Keyframe& kf);
 
 // Retrieval cannot tell neighbours along a uniform tunnel apart: the keyframe within
 // reanchor_distance_m of path of the candidate (and at least submap_distance_m + 10 m of path from
