@@ -27,7 +27,7 @@ RunResult runSmall(const std::vector<std::string>& extra) {
   PipelineSpec spec = buildPipeline(root, kConfig, registry);
   RunOptions options;
   options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%")).string();
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%-%%%%-%%%%")).string();
   options.quiet = true;
   return runPipeline(spec, registry, options);
 }
@@ -205,6 +205,8 @@ TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
                                         "nodes.graph.params.loop_information_scale=0.01"};
   std::vector<std::string> moving = fed;
   moving.push_back("nodes.loops.params.reanchor_on_estimate=true");
+  // Every estimate places the edges again (the small world's estimate moves pairs by centimetres).
+  moving.push_back("nodes.loops.params.moved_edge_min_change_m=0");
   const RunResult still = runSmall(fed);
   const RunResult moved = runSmall(moving);
   ASSERT_TRUE(still.ok && moved.ok) << still.error << moved.error;

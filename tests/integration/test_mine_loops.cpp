@@ -29,7 +29,7 @@ RunResult runShortMine(const std::string& relative_config) {
   PipelineSpec spec = buildPipeline(root, config, registry);
   RunOptions options;
   options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%")).string();
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%-%%%%-%%%%")).string();
   options.quiet = true;
   return runPipeline(spec, registry, options);
 }

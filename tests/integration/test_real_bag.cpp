@@ -32,7 +32,7 @@ RunResult runConfig(const std::string& config, const std::string& out_dir) {
 TEST(RealTiBag, DopplerImuOdometryGivesAPlausibleHandCarriedTrajectory) {
   if (!boost::filesystem::exists(kBag)) GTEST_SKIP() << "real bag not found at " << kBag << " (no ../shared here)";
   const std::string out =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%-%%%%-%%%%")).string();
   const RunResult r = runConfig(kConfig, out);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.scans, 412u);
@@ -71,7 +71,7 @@ TEST(RealTiBag, LoopClosureRunsAndRejectsLoopsThatContradictTheOdometry) {
   if (!boost::filesystem::exists(kBag)) GTEST_SKIP() << "real bag not found at " << kBag << " (no ../shared here)";
   const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/real/ti_mmwave_tbv.yaml";
   const std::string out =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%")).string();
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-ti-%%%%-%%%%-%%%%")).string();
   const RunResult r = runConfig(config, out);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.scans, 412u);

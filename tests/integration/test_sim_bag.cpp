@@ -29,7 +29,7 @@ RunResult runText(const std::string& dir, const std::string& name, const std::st
 
 TEST(SimBag, BagRoundTripGivesTheSameOdometryAsTheInMemoryStream) {
   namespace fs = boost::filesystem;
-  const std::string dir = (fs::temp_directory_path() / fs::unique_path("rslam-simbag-%%%%")).string();
+  const std::string dir = (fs::temp_directory_path() / fs::unique_path("rslam-simbag-%%%%-%%%%-%%%%")).string();
   const std::string cmd = std::string(RSLAM_BINARY_DIR) + "/bin/rslam sim small --out " + dir +
                           " --seed 5 --quiet --set duration_s=15 > " + dir + ".log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

@@ -260,7 +260,7 @@ TEST(TbvLoopJudging, SubmapEndsAtTheNewestKeyframeByCountOrDistance) {
   EXPECT_EQ(loop::submapEndingAt(kfs, *kfs.at(4), spec).size(), 2u);
 }
 
-TEST(TbvLoopJudging, ReanchorTargetIsTheNearestKeyframeWithinReachOfTheCandidate) {
+TEST(TbvLoopJudging, ReanchorTargetIsTheNearestKeyframeWithinReachOfTheCandidateOrFollowedOn) {
   // A straight pass along x, one keyframe every 2 m; the candidate is at x = 10, the loop says
   // the query is 6 m ahead of it (the keyframe at x = 16 is where the query is).
   loop::KeyframeMap kfs;
@@ -274,20 +274,11 @@ TEST(TbvLoopJudging, ReanchorTargetIsTheNearestKeyframeWithinReachOfTheCandidate
   // Keyframes within submap_distance_m + 10 m of the query's path are not loop partners.
   const auto near_query = keyframeAt(1001, 25.0, pose(16.0, 0.3, 0, 0));
   EXPECT_EQ(loop::reanchorTarget(kfs, *near_query, candidate, T_qc, 8.0, 0.0)->id, 7);  // 16 m (x = 16) excluded
-}
-
-TEST(TbvLoopJudging, ReanchorTargetFollowingGoesOnFromWhereItGotUntilItStays) {
-  // The same pass and loop: with 4 m of reach the first step stops at x = 14, the second reaches
+  // Following (a moved edge): with 4 m of reach the first step stops at x = 14, the second reaches
   // x = 16 (beside the query) and stays there; one step is reanchorTarget.
-  loop::KeyframeMap kfs;
-  for (int i = 0; i <= 20; ++i) kfs[i] = keyframeAt(i, 2.0 * i, pose(2.0 * i, 0, 0, 0));
-  const Keyframe& candidate = *kfs.at(5);
-  const auto query = keyframeAt(1000, 500.0, pose(16.0, 0.3, 0, 0));
-  const Eigen::Isometry3d T_qc = pose(-6.0, -0.3, 0, 0);
   EXPECT_EQ(loop::reanchorTargetFollowing(kfs, *query, candidate, T_qc, 4.0, 0.0, 3)->id, 8);
   EXPECT_EQ(loop::reanchorTargetFollowing(kfs, *query, candidate, T_qc, 4.0, 0.0, 1)->id, 7);
   EXPECT_EQ(loop::reanchorTargetFollowing(kfs, *query, candidate, T_qc, 4.0, 0.0, 0), &candidate);
-  // Beside the query already: it stays.
   EXPECT_EQ(loop::reanchorTargetFollowing(kfs, *query, *kfs.at(8), pose(0.0, -0.3, 0, 0), 4.0, 0.0, 3)->id, 8);
 }
 
