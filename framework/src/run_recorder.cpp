@@ -90,8 +90,10 @@ void RunRecorder::recordCandidate(const std::string& node, const LoopCandidate& 
   if (c.replaces_candidate_id >= 0) {
     const auto it = std::find_if(result_.loop_candidates.rbegin(), result_.loop_candidates.rend(),
                                  [&](const std::pair<std::string, LoopCandidate>& x) {
+                                   // Same rank too: two accepted candidates of a query can be
+                                   // reanchored onto one keyframe.
                                    return x.first == node && x.second.accepted && x.second.query_id == c.query_id &&
-                                          x.second.candidate_id == c.replaces_candidate_id;
+                                          x.second.rank == c.rank && x.second.candidate_id == c.replaces_candidate_id;
                                  });
     if (it != result_.loop_candidates.rend()) {
       result_.moved_loop_candidates.push_back(std::move(*it));
