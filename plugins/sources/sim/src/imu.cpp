@@ -61,13 +61,21 @@ ImuSample ImuModel::next(StampNs stamp_ns, double t_s, ImuTruth* truth) {
   }
 
   // AHRS output: the filter levels with gravity (bounded roll/pitch error) but has no heading
-  // reference, so its yaw integrates the residual vertical gyro bias plus a random walk.
+  // reference, so its yaw integrates the residual vertical gyro bias plus a random walk. The tilt
+  // error arises where a real AHRS makes it — from accelerometer bias and unmodelled acceleration
+  // along the vehicle's own axes — so it is a roll and pitch about the heading-aligned frame
+  // (R_h = the true heading, Rz(ψ)): its effect on the vertical drift is the same whichever way
+  // the vehicle heads in the world (issue #20; until 2026-12 the errors were about the world's x
+  // and y axes, which made every metric depend on world_yaw_deg).
   if (cfg_.ahrs) {
-    const Eigen::Matrix3d R_err = (Eigen::AngleAxisd(yaw_err_ + cfg_.ahrs_yaw_offset_rad, Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(pitch_err_, Eigen::Vector3d::UnitY()) *
-                                   Eigen::AngleAxisd(roll_err_, Eigen::Vector3d::UnitX()))
-                                      .toRotationMatrix();
-    s.orientation = Eigen::Quaterniond(R_err * R_wi).normalized();
+    const double heading = std::atan2(R_wi(1, 0), R_wi(0, 0));
+    const Eigen::Matrix3d R_h = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d R_tilt = (Eigen::AngleAxisd(pitch_err_, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(roll_err_, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+    const Eigen::Matrix3d R_yaw =
+        Eigen::AngleAxisd(yaw_err_ + cfg_.ahrs_yaw_offset_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    s.orientation = Eigen::Quaterniond(R_yaw * R_h * R_tilt * R_h.transpose() * R_wi).normalized();
   }
   if (truth) {
     truth->gyro_true_radps = w_true;
