@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "rslam/eval/loop_edge_error.hpp"
 #include "rslam/eval/metrics.hpp"
 #include "rslam/io/json.hpp"
 #include "rslam/io/trajectory_io.hpp"
@@ -425,6 +426,73 @@ void writeLoopsByDirection(io::JsonWriter& j, const RunResult& r) {
   j.endObject();
 }
 
+// loops.edge_error: every accepted loop edge's relative pose against ground truth, by
+// direction — in the directions its information constrains (what the pose graph takes from it),
+// which the pair truth rules above do not judge.
+constexpr double kEdgeConstrainedMinFraction = 0.05;  // the shipped mine registrations' degeneracy threshold
+constexpr double kEdgeWrongTranslationM = 2.0;
+constexpr double kEdgeWrongRotationDeg = 5.0;
+
+void writeSpread(io::JsonWriter& j, const char* key, std::vector<double> v) {
+  j.key(key).beginObject();
+  if (v.empty()) {
+    for (const char* k : {"median", "p95", "max"}) j.key(k).value(std::optional<double>());
+  } else {
+    std::sort(v.begin(), v.end());
+    const auto at = [&](double q) {
+      return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+    };
+    j.key("median").value(at(0.5));
+    j.key("p95").value(at(0.95));
+    j.key("max").value(v.back());
+  }
+  j.endObject();
+}
+
+void writeLoopEdgeErrors(io::JsonWriter& j, const RunResult& r) {
+  const std::vector<StampedPose> gt = sortedGroundTruth(r);
+  if (gt.empty() || r.loops.empty()) return;
+  std::map<std::int64_t, StampNs> kf_stamp;
+  for (const auto& kf : r.keyframes) kf_stamp[kf.id] = kf.stamp_ns;
+  struct Errors {
+    std::vector<double> constrained_m, translation_m, rotation_deg;
+    std::size_t wrong = 0;
+  } by[2];
+  for (const auto& l : r.loops) {
+    const auto a = kf_stamp.find(l.from_id), b = kf_stamp.find(l.to_id);
+    if (a == kf_stamp.end() || b == kf_stamp.end()) return;
+    const StampedPose* ga = gtNearest(gt, a->second);
+    const StampedPose* gb = gtNearest(gt, b->second);
+    if (!ga || !gb) return;  // unknown for one: no figures at all
+    const Eigen::Isometry3d T_true = ga->T_world_base.inverse() * gb->T_world_base;
+    const eval::LoopEdgeError e = eval::loopEdgeError(l.T_from_to, T_true, l.information, kEdgeConstrainedMinFraction);
+    Errors& s = by[directionOf(T_true) == LoopDirection::Same ? 0 : 1];
+    s.constrained_m.push_back(e.constrained_translation_m);
+    s.translation_m.push_back(e.translation_m);
+    s.rotation_deg.push_back(e.rotation_deg);
+    if (e.constrained_translation_m > kEdgeWrongTranslationM || e.rotation_deg > kEdgeWrongRotationDeg) ++s.wrong;
+  }
+  j.key("edge_error").beginObject();
+  for (const LoopDirection d : {LoopDirection::Same, LoopDirection::Opposite}) {
+    const Errors& s = by[d == LoopDirection::Same ? 0 : 1];
+    j.key(toString(d)).beginObject();
+    j.key("edges").value(static_cast<double>(s.translation_m.size()));
+    j.key("wrong").value(static_cast<double>(s.wrong));
+    writeSpread(j, "constrained_translation_m", s.constrained_m);
+    writeSpread(j, "translation_m", s.translation_m);
+    writeSpread(j, "rotation_deg", s.rotation_deg);
+    j.endObject();
+  }
+  j.key("definition")
+      .value(
+          "each accepted loop edge (where it ended) against the ground-truth relative pose of its two keyframes; "
+          "direction by ground-truth relative yaw; constrained_translation_m: the translation error along the "
+          "directions the edge's information constrains (eigenvalues of its translation block >= 0.05 of the "
+          "largest; all three for an isotropic weight); wrong: constrained translation error > 2 m or rotation "
+          "error > 5 deg");
+  j.endObject();
+}
+
 void writeLoops(io::JsonWriter& j, const RunResult& r) {
   const RunMetrics& m = r.metrics;
   j.key("loops").beginObject();
@@ -470,6 +538,7 @@ void writeLoops(io::JsonWriter& j, const RunResult& r) {
     j.endObject();
   }
   writeLoopsByDirection(j, r);
+  writeLoopEdgeErrors(j, r);
   j.endObject();
 }
 

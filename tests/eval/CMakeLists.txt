@@ -8,6 +8,7 @@ rslam_add_test(test_eval
     test_classifier.cpp
     test_json.cpp
     test_eval_command.cpp
+    test_loop_edge_error.cpp
   LINK rslam_eval GTest::gmock)
 
 # Direction-aware loop statistics of a run (loops.by_direction, the direction column of loops.csv):

@@ -18,18 +18,22 @@ using namespace rslam;
 namespace {
 const std::string kConfig = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv.yaml";
 
-RunResult runSmall(const std::vector<std::string>& extra) {
-  ConfigNode root = loadConfigFile(kConfig);
-  for (const auto& o : std::vector<std::string>{"nodes.data.params.world=small", "nodes.data.params.seed=303"})
-    applyOverride(root, o);
-  for (const auto& o : extra) applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, kConfig)));
-  PipelineSpec spec = buildPipeline(root, kConfig, registry);
+RunResult runConfig(const std::string& config, const std::vector<std::string>& overrides) {
+  ConfigNode root = loadConfigFile(config);
+  for (const auto& o : overrides) applyOverride(root, o);
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
+  PipelineSpec spec = buildPipeline(root, config, registry);
   RunOptions options;
   options.out_dir =
       (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%-%%%%-%%%%")).string();
   options.quiet = true;
   return runPipeline(spec, registry, options);
+}
+
+RunResult runSmall(const std::vector<std::string>& extra) {
+  std::vector<std::string> overrides = {"nodes.data.params.world=small", "nodes.data.params.seed=303"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return runConfig(kConfig, overrides);
 }
 }  // namespace
 
@@ -195,20 +199,19 @@ TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged
 // whose edge lands on another keyframe goes out again replacing its old edge. Same candidates and
 // decisions as without; the run's loops and records are where each loop ended (the graph moved the
 // same edges), the replaced records are kept in loop_revisions.csv and counted in metrics.json.
+// On the short mine (configs/radar4d/tbv_mine.yaml, seed 303, route 0.3), whose tunnels leave
+// loops degenerate along their axes and whose graph moves them by metres: the small world's
+// estimate moves pairs by centimetres, too little to move an edge onto another keyframe (with the
+// AHRS tilt fixed in session 10 it moved none there).
 TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
-  const std::vector<std::string> fed = {"nodes.loops.params.registration.params.degeneracy_threshold=0.3",
-                                        "nodes.graph.params.mode=incremental",
-                                        "nodes.loops.feedback=[graph.estimate]",
-                                        "nodes.loops.params.along_axis_from_odometry=true",
-                                        "nodes.loops.params.reanchor_distance_m=10",
-                                        "nodes.graph.params.loop_information=measured",
-                                        "nodes.graph.params.loop_information_scale=0.01"};
-  std::vector<std::string> moving = fed;
-  moving.push_back("nodes.loops.params.reanchor_on_estimate=true");
-  // Every estimate places the edges again (the small world's estimate moves pairs by centimetres).
-  moving.push_back("nodes.loops.params.moved_edge_min_change_m=0");
-  const RunResult still = runSmall(fed);
-  const RunResult moved = runSmall(moving);
+  const std::string mine = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
+  const std::vector<std::string> short_mine = {"nodes.data.params.seed=303",
+                                               "nodes.data.params.route_length_scale=0.3"};
+  std::vector<std::string> fed = short_mine;
+  for (const char* node : {"loops", "loops_opposite"})
+    fed.push_back(std::string("nodes.") + node + ".params.reanchor_on_estimate=false");
+  const RunResult still = runConfig(mine, fed);
+  const RunResult moved = runConfig(mine, short_mine);
   ASSERT_TRUE(still.ok && moved.ok) << still.error << moved.error;
   ASSERT_GT(still.metrics.loops_accepted, 0u);
   // The same candidates judged the same way, in the same order (moved records take their place).
@@ -221,9 +224,13 @@ TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
     EXPECT_EQ(a.accepted, b.accepted);
     EXPECT_DOUBLE_EQ(a.probability, b.probability);
   }
-  const auto& counters = moved.counters.at("loops");
-  ASSERT_GT(counters.count("moved_edges"), 0u) << "no edge moved: the test shows nothing";
-  EXPECT_EQ(moved.moved_loop_candidates.size(), static_cast<std::size_t>(counters.at("moved_edges")));
+  double moved_edges = 0.0;  // both loop nodes may move edges
+  for (const char* node : {"loops", "loops_opposite"}) {
+    const auto& counters = moved.counters.at(node);
+    if (counters.count("moved_edges")) moved_edges += counters.at("moved_edges");
+  }
+  ASSERT_GT(moved_edges, 0.0) << "no edge moved: the test shows nothing";
+  EXPECT_EQ(moved.moved_loop_candidates.size(), static_cast<std::size_t>(moved_edges));
   EXPECT_EQ(moved.metrics.moved_records, moved.moved_loop_candidates.size());
   // Every replaced record was accepted, and its loop now ends elsewhere.
   for (const auto& [node, old] : moved.moved_loop_candidates) {
