@@ -5,6 +5,7 @@
 #include <rslam/surface_points/surface_params.hpp>
 
 #include <cmath>
+#include <iomanip>
 #include <stdexcept>
 
 namespace rslam::doppler {
@@ -150,6 +151,62 @@ void DopplerImuOdometry::bindKeyframesAndOutput(ParamBinding<DopplerImuOdometry>
       "Power that gets zero weight in the surface points.");
 }
 
+void DopplerImuOdometry::bindCalibration(ParamBinding<DopplerImuOdometry>& b) {
+  b.add(
+      "calibrate_mount_yaw", [](auto& o) -> auto& { return o.calibration_options_.mount_yaw; }, "",
+      "Estimate the radar's mounting yaw online from the non-holonomic constraint (the base does not "
+      "slip sideways: a wheeled or tracked vehicle, not a hand-held sensor); applied to the ego-velocity "
+      "and the clouds. calibration.csv and the counters calibration_* have the estimates.");
+  b.add(
+      "calibrate_scale", [](auto& o) -> auto& { return o.calibration_options_.scale; }, "",
+      "Estimate the Doppler velocity scale online by registering the surface points of keyframes "
+      "calibration_pair_distance_m apart (metric displacement; needs surface_points).");
+  b.addAngle(
+       "calibration_mount_yaw_prior_sigma_deg",
+       [](auto& o) -> auto& { return o.calibration_options_.mount_yaw_prior_sigma_rad; },
+       "Prior sigma of the mounting yaw about the configured mount (T_base_radar).")
+      .range(1e-4, 45.0);
+  b.add(
+       "calibration_scale_prior_sigma", [](auto& o) -> auto& { return o.calibration_options_.scale_prior_sigma; }, "",
+       "Prior sigma of the Doppler scale about 1.")
+      .range(1e-6, 1.0);
+  b.add(
+       "calibration_lateral_sigma_mps", [](auto& o) -> auto& { return o.calibration_options_.lateral_sigma_mps; },
+       "m/s", "Sigma of one scan's lateral base velocity (noise and slip) in the mounting-yaw estimate.")
+      .range(1e-4, 10.0);
+  b.add(
+       "calibration_min_speed_mps", [](auto& o) -> auto& { return o.calibration_options_.min_speed_mps; }, "m/s",
+       "Scans slower than this do not enter the mounting-yaw estimate.")
+      .range(0.0, 100.0);
+  b.addAngle(
+       "calibration_max_yaw_rate_deg_per_s", [](auto& o) -> auto& { return o.calibration_options_.max_yaw_rate_radps; },
+       "Scans turning faster than this do not enter the mounting-yaw estimate (slip, lever-arm error); 0 = no limit.",
+       "deg/s")
+      .range(0.0, 1000.0);
+  b.add(
+       "calibration_registration_sigma_m", [](auto& o) -> auto& { return o.calibration_options_.registration_sigma_m; },
+       "m", "Sigma of one registration's horizontal translation in the scale estimate.")
+      .range(1e-4, 10.0);
+  b.add(
+       "calibration_pair_distance_m", [](auto& o) -> auto& { return o.calibration_options_.pair_distance_m; }, "m",
+       "Each keyframe is registered onto the newest keyframe at least this far back along the path.")
+      .range(0.5, 1000.0);
+  b.add(
+       "calibration_max_pair_disagreement",
+       [](auto& o) -> auto& { return o.calibration_options_.max_pair_disagreement; }, "",
+       "A registered pair whose translation differs from the odometry's by more than this fraction of its "
+       "length is a failed registration, not a scale error: not used (counter calibration_rejected_pairs).")
+      .range(1e-4, 10.0);
+  b.add(
+       "calibration_freeze_after_m", [](auto& o) -> auto& { return o.calibration_options_.freeze_after_m; }, "m",
+       "0 = never. Otherwise the estimates stop changing after this distance travelled.")
+      .range(0.0, 1e7);
+  b.addComponent(
+      "calibration_registration", [](auto& o) -> auto& { return o.calibration_registration_spec_; }, Role::Registration,
+      "Registers the scale pairs (calibrate_scale), e.g. {plugin: registration.cfear, params: {dof: 3, cost: p2d}}; "
+      "pairs whose registration did not converge or left a translation unobservable are not used.");
+}
+
 // Every parameter but the two extrinsics (parsed lists) is bound once to the member it sets: the
 // default is the member's initial value (the option structs' defaults), and configure() reads
 // them all through the same binding (rslam/param_binding.hpp).
@@ -161,6 +218,7 @@ const ParamBinding<DopplerImuOdometry>& DopplerImuOdometry::binding() {
     bindRansac(b);
     bindOrientation(b);
     bindKeyframesAndOutput(b);
+    bindCalibration(b);
     return b;
   }();
   return bound;
@@ -212,6 +270,31 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
   next_keyframe_id_ = 0;
   T_world_keyframe_.setIdentity();
   covariance_since_keyframe_.setZero();
+
+  calibration_ = OnlineCalibration(calibration_options_);
+  calibration_registration_.reset();
+  if (calibration_options_.scale) {
+    if (!surface_points_enabled_)
+      throw std::invalid_argument("calibrate_scale registers keyframe surface points: it needs surface_points: true");
+    calibration_registration_ =
+        context.create<Registration>(calibration_registration_spec_.plugin, calibration_registration_spec_.params_yaml);
+  }
+  unscaled_position_world_m_.setZero();
+  lever_position_world_m_.setZero();
+  unscaled_velocity_world_mps_.setZero();
+  lever_velocity_world_mps_.setZero();
+  unscaled_velocity_base_mps_.setZero();
+  lever_velocity_base_mps_.setZero();
+  pair_keyframes_.clear();
+  calibration_csv_ = std::ofstream();
+  if (calibrating() && !context.runDirectory().empty()) {
+    const std::string path = context.runDirectory() + "/calibration.csv";
+    calibration_csv_.open(path);
+    if (!calibration_csv_) throw std::runtime_error("cannot write " + path);
+    calibration_csv_ << "stamp_s,distance_m,scale,scale_sigma,mount_yaw_deg,mount_yaw_sigma_deg,yaw_observations,"
+                        "scale_pairs,rejected_scale_pairs\n";
+    calibration_csv_.flush();
+  }
 }
 
 std::vector<PortSpec> DopplerImuOdometry::inputs() const {
@@ -247,7 +330,76 @@ void DopplerImuOdometry::process(std::size_t input_port, const Message& msg, Emi
   }
 }
 
-void DopplerImuOdometry::finish(Emitter& out) { processReadyScans(0, true, out); }
+void DopplerImuOdometry::finish(Emitter& out) {
+  processReadyScans(0, true, out);
+  if (!calibrating()) return;
+  // The final estimates, once each (counters of this node in metrics.json).
+  Context& ctx = *context_;
+  ctx.count("calibration_scale", calibration_.scale());
+  ctx.count("calibration_scale_sigma", calibration_.scaleSigma());
+  ctx.count("calibration_mount_yaw_deg", radToDeg(calibration_.mountYawRad()));
+  ctx.count("calibration_mount_yaw_sigma_deg", radToDeg(calibration_.mountYawSigmaRad()));
+  ctx.count("calibration_yaw_observations", static_cast<double>(calibration_.yawObservations()));
+  ctx.count("calibration_scale_pairs", static_cast<double>(calibration_.scalePairs()));
+  ctx.count("calibration_rejected_pairs", static_cast<double>(calibration_.rejectedScalePairs()));
+}
+
+Eigen::Isometry3d DopplerImuOdometry::calibratedMount() const {
+  if (!calibration_options_.mount_yaw) return T_base_radar_;
+  Eigen::Isometry3d T = T_base_radar_;
+  T.linear() = T_base_radar_.linear() * Eigen::AngleAxisd(calibration_.mountYawRad(), Eigen::Vector3d::UnitZ());
+  return T;
+}
+
+// A scale pair: this keyframe registered onto the newest earlier keyframe at least
+// calibration_pair_distance_m back; the Doppler's displacement between them, in the older one's
+// frame, split into the part 1/k scales and the lever arm's.
+void DopplerImuOdometry::addScalePair(const Keyframe& kf) {
+  PairKeyframe now;
+  now.T_world_base = kf.T_world_base;
+  now.unscaled_position_world_m = unscaled_position_world_m_;
+  now.lever_position_world_m = lever_position_world_m_;
+  now.distance_travelled_m = kf.distance_travelled_m;
+  now.input = AlignmentInput{kf.surface_points, kf.cloud};
+  const PairKeyframe* anchor = nullptr;
+  for (auto it = pair_keyframes_.rbegin(); it != pair_keyframes_.rend(); ++it)
+    if (now.distance_travelled_m - it->distance_travelled_m >= calibration_options_.pair_distance_m) {
+      anchor = &*it;
+      break;
+    }
+  if (anchor && !calibration_.frozen(now.distance_travelled_m)) {
+    Context& ctx = *context_;
+    const Eigen::Isometry3d guess = anchor->T_world_base.inverse() * now.T_world_base;
+    const RegistrationResult reg = calibration_registration_->align(now.input, anchor->input, guess);
+    ctx.count("calibration_registrations");
+    const bool usable = reg.converged && reg.T_target_source.matrix().allFinite() &&
+                        (!reg.conditioning.analysed || reg.conditioning.unobservable_translation == 0);
+    if (usable) {
+      const Eigen::Matrix3d R_anchor_world = anchor->T_world_base.linear().transpose();
+      calibration_.addPair(R_anchor_world * (now.unscaled_position_world_m - anchor->unscaled_position_world_m),
+                           R_anchor_world * (now.lever_position_world_m - anchor->lever_position_world_m),
+                           reg.T_target_source.translation(), now.distance_travelled_m);
+    } else {
+      ctx.count("calibration_unusable_registrations");
+    }
+  }
+  pair_keyframes_.push_back(std::move(now));
+  // Keep the keyframes a later pair can still use: the newest one at least pair_distance_m back
+  // from the newest and everything after it.
+  while (pair_keyframes_.size() > 1 &&
+         pair_keyframes_.back().distance_travelled_m - pair_keyframes_[1].distance_travelled_m >=
+             calibration_options_.pair_distance_m)
+    pair_keyframes_.pop_front();
+}
+
+void DopplerImuOdometry::writeCalibrationRow(const Keyframe& kf) {
+  calibration_csv_ << std::setprecision(10) << nsToSeconds(kf.stamp_ns) << "," << kf.distance_travelled_m << ","
+                   << calibration_.scale() << "," << calibration_.scaleSigma() << ","
+                   << radToDeg(calibration_.mountYawRad()) << "," << radToDeg(calibration_.mountYawSigmaRad()) << ","
+                   << calibration_.yawObservations() << "," << calibration_.scalePairs() << ","
+                   << calibration_.rejectedScalePairs() << "\n";
+  calibration_csv_.flush();  // a run that fails later keeps what it had
+}
 
 void DopplerImuOdometry::processReadyScans(StampNs now_ns, bool flush, Emitter& out) {
   while (!pending_.empty()) {
@@ -332,12 +484,25 @@ DopplerImuOdometry::BaseVelocity DopplerImuOdometry::baseVelocityOf(const EgoVel
   v.degraded = !ego.ok();
   v.velocity_mps = velocity_base_mps_;
   v.covariance = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
+  v.unscaled_mps = unscaled_velocity_base_mps_;
+  v.lever_mps = lever_velocity_base_mps_;
   if (!v.degraded) {
     // v_radar = v_base + ω × t_base_radar (all in base), so the base velocity subtracts the
     // rotation-induced part seen by an off-centre radar.
-    v.velocity_mps = R_base_radar * ego.velocity_mps;
-    if (compensate_lever_arm_ && rate_known) v.velocity_mps -= gyro_base_radps.cross(T_base_radar_.translation());
-    v.covariance = R_base_radar * ego.covariance * R_base_radar.transpose();
+    v.lever_mps = compensate_lever_arm_ && rate_known ? gyro_base_radps.cross(T_base_radar_.translation())
+                                                      : Eigen::Vector3d::Zero();
+    Eigen::Vector3d radar_mps = ego.velocity_mps;
+    double scale = 1.0;
+    if (calibrating()) {
+      calibration_.addScan(ego.velocity_mps, R_base_radar, v.lever_mps, gyro_base_radps.z(), distance_travelled_m_);
+      // Rz(δ̂)·v_est without 1/k̂ (the unscaled velocity the scale pairs rescale), then 1/k̂.
+      scale = calibration_.scale();
+      radar_mps = calibration_.correct(ego.velocity_mps) * scale;
+    }
+    v.unscaled_mps = R_base_radar * radar_mps;
+    v.velocity_mps = v.unscaled_mps / scale - v.lever_mps;
+    const double s2 = 1.0 / (scale * scale);
+    v.covariance = s2 * R_base_radar * ego.covariance * R_base_radar.transpose();
     if (ego.status == EgoVelocityStatus::ZeroVelocity) ctx.count("zero_velocity_scans");
     if (ego.prior_overrode_consensus) ctx.count("motion_prior_overrides");
     if (ego.velocity_mps.allFinite()) {
@@ -349,6 +514,8 @@ DopplerImuOdometry::BaseVelocity DopplerImuOdometry::baseVelocityOf(const EgoVel
   if (!v.velocity_mps.allFinite() || !v.covariance.allFinite()) {
     v.degraded = true;
     v.velocity_mps = velocity_base_mps_.allFinite() ? velocity_base_mps_ : Eigen::Vector3d::Zero();
+    v.unscaled_mps = v.velocity_mps * calibration_.scale();
+    v.lever_mps.setZero();
     v.covariance = Eigen::Matrix3d::Identity() * (degraded_velocity_sigma_mps_ * degraded_velocity_sigma_mps_);
   }
   if (v.degraded) ctx.count("degraded_scans");
@@ -361,6 +528,10 @@ void DopplerImuOdometry::integrate(StampNs t_ns, const Eigen::Matrix3d& R_world_
     // Out-of-order or duplicate stamps integrate nothing rather than moving backwards.
     const double dt_s = std::max(0.0, nsToSeconds(t_ns - last_stamp_ns_));
     const Eigen::Vector3d step_m = 0.5 * (velocity_world_mps_ + velocity_world_mps) * dt_s;
+    const Eigen::Vector3d unscaled_world_mps = R_world_base * v.unscaled_mps,
+                          lever_world_mps = R_world_base * v.lever_mps;
+    unscaled_position_world_m_ += 0.5 * (unscaled_velocity_world_mps_ + unscaled_world_mps) * dt_s;
+    lever_position_world_m_ += 0.5 * (lever_velocity_world_mps_ + lever_world_mps) * dt_s;
     position_world_m_ += step_m;
     distance_travelled_m_ += step_m.norm();
     const Eigen::Matrix3d cov_world = R_world_base * v.covariance * R_world_base.transpose();
@@ -375,6 +546,10 @@ void DopplerImuOdometry::integrate(StampNs t_ns, const Eigen::Matrix3d& R_world_
   last_stamp_ns_ = t_ns;
   velocity_base_mps_ = v.velocity_mps;
   velocity_world_mps_ = velocity_world_mps;
+  unscaled_velocity_base_mps_ = v.unscaled_mps;
+  lever_velocity_base_mps_ = v.lever_mps;
+  unscaled_velocity_world_mps_ = R_world_base * v.unscaled_mps;
+  lever_velocity_world_mps_ = R_world_base * v.lever_mps;
 }
 
 void DopplerImuOdometry::addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_world_base,
@@ -394,6 +569,8 @@ void DopplerImuOdometry::addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_wo
   kf.cloud = inliers;
   if (surface_points_enabled_)
     kf.surface_points = surface::computeSurfacePoints3d(*inliers, T_base_radar_.translation(), surface_options_);
+  if (calibration_options_.scale) addScalePair(kf);
+  if (calibration_csv_.is_open()) writeCalibrationRow(kf);
   out.emit(kKeyframeOut, makeMessage(t_ns, std::move(kf)));
   context_->count("keyframes");
   have_keyframe_ = true;
@@ -441,7 +618,7 @@ std::shared_ptr<RadarCloud> DopplerImuOdometry::inlierCloudInBase(const RadarClo
   out->stamp_ns = cloud.stamp_ns;
   out->frame_id = base_frame_id_;
   out->reserve(ego.inliers.size());
-  const Eigen::Isometry3f T = T_base_radar_.cast<float>();
+  const Eigen::Isometry3f T = calibratedMount().cast<float>();
   // Emitted clouds follow the SDK Doppler convention whatever the sensor's was.
   const float sign = static_cast<float>(ego_options_.doppler_sign);
   for (auto i : ego.inliers) out->push_back(T * cloud.xyz_m[i], sign * cloud.doppler_mps[i], cloud.power_db[i]);

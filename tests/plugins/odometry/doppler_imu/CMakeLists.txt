@@ -1,3 +1,4 @@
 rslam_add_test(test_ego_velocity SOURCES test_ego_velocity.cpp LINK rslam_doppler)
 rslam_add_test(test_doppler_imu_odometry SOURCES test_doppler_imu_odometry.cpp LINK rslam_doppler_imu_odometry)
 rslam_add_test(test_ego_velocity_sim SOURCES test_ego_velocity_sim.cpp LINK rslam_doppler rslam_sim)
+rslam_add_test(test_online_calibration SOURCES test_online_calibration.cpp LINK rslam_doppler_imu_odometry)

@@ -9,10 +9,12 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <deque>
+#include <fstream>
 #include <memory>
 #include <string>
 
 #include "rslam/doppler/ego_velocity.hpp"
+#include "rslam/doppler/online_calibration.hpp"
 #include "rslam/doppler/orientation_tracker.hpp"
 #include "rslam/keyframes.hpp"
 #include "rslam/param_binding.hpp"
@@ -43,6 +45,9 @@ class DopplerImuOdometry : public Odometry {
     Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     bool degraded = false;
+    // velocity_mps = unscaled_mps / k̂ − lever_mps (online calibration; k̂ = 1 without it).
+    Eigen::Vector3d unscaled_mps = Eigen::Vector3d::Zero();
+    Eigen::Vector3d lever_mps = Eigen::Vector3d::Zero();
   };
   void processReadyScans(StampNs now_ns, bool flush, Emitter& out);
   void processScan(const PendingScan& scan, Emitter& out);
@@ -56,6 +61,13 @@ class DopplerImuOdometry : public Odometry {
   void addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_world_base, const Eigen::Matrix3d& R_world_base,
                    const std::shared_ptr<RadarCloud>& inliers, Emitter& out);
   std::shared_ptr<RadarCloud> inlierCloudInBase(const RadarCloud& cloud, const EgoVelocityResult& ego) const;
+  // Online calibration (online_calibration.hpp): the scale pair ending at a new keyframe, and the
+  // estimates at it (calibration.csv).
+  bool calibrating() const { return calibration_options_.mount_yaw || calibration_options_.scale; }
+  // The radar mount with the estimated mounting yaw (T_base_radar when not calibrating it).
+  Eigen::Isometry3d calibratedMount() const;
+  void addScalePair(const Keyframe& kf);
+  void writeCalibrationRow(const Keyframe& kf);
 
   // The parameters bound to the members below (one declaration each; doppler_imu_odometry.cpp).
   static const ParamBinding<DopplerImuOdometry>& binding();
@@ -63,6 +75,7 @@ class DopplerImuOdometry : public Odometry {
   static void bindRansac(ParamBinding<DopplerImuOdometry>& b);
   static void bindOrientation(ParamBinding<DopplerImuOdometry>& b);
   static void bindKeyframesAndOutput(ParamBinding<DopplerImuOdometry>& b);
+  static void bindCalibration(ParamBinding<DopplerImuOdometry>& b);
 
   Context* context_ = nullptr;
   // Configuration (from the schema; the initial values are the parameters' defaults).
@@ -87,6 +100,8 @@ class DopplerImuOdometry : public Odometry {
   bool motion_prior_ = true;
   double motion_prior_gate_mps_ = 0.2;
   double motion_prior_max_accel_mps2_ = 2.0;
+  CalibrationOptions calibration_options_;
+  ComponentRef calibration_registration_spec_{"registration.cfear", ""};
 
   // State.
   OrientationTracker orientation_;
@@ -98,6 +113,8 @@ class DopplerImuOdometry : public Odometry {
   Eigen::Vector3d position_world_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_base_mps_ = Eigen::Vector3d::Zero();  // held through degraded scans
   Eigen::Vector3d velocity_world_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d unscaled_velocity_base_mps_ = Eigen::Vector3d::Zero();  // held like velocity_base_mps_
+  Eigen::Vector3d lever_velocity_base_mps_ = Eigen::Vector3d::Zero();
   // The last non-degraded ego-velocity (radar frame) and its stamp: the motion prior.
   bool have_good_velocity_ = false;
   StampNs good_velocity_stamp_ns_ = 0;
@@ -110,6 +127,24 @@ class DopplerImuOdometry : public Odometry {
   std::int64_t next_keyframe_id_ = 0;
   Eigen::Isometry3d T_world_keyframe_ = Eigen::Isometry3d::Identity();
   Eigen::Matrix<double, 6, 6> covariance_since_keyframe_ = Eigen::Matrix<double, 6, 6>::Zero();
+  // Calibration: the estimator, the registration of scale pairs, and the Doppler-integrated
+  // positions without 1/k̂ (unscaled) and of the lever arm alone, with their last velocities
+  // (world frame), so that a pair's displacement can be rescaled by any k.
+  OnlineCalibration calibration_;
+  std::shared_ptr<Registration> calibration_registration_;
+  Eigen::Vector3d unscaled_position_world_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lever_position_world_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d unscaled_velocity_world_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lever_velocity_world_mps_ = Eigen::Vector3d::Zero();
+  struct PairKeyframe {
+    Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d unscaled_position_world_m = Eigen::Vector3d::Zero();
+    Eigen::Vector3d lever_position_world_m = Eigen::Vector3d::Zero();
+    double distance_travelled_m = 0.0;
+    AlignmentInput input;
+  };
+  std::deque<PairKeyframe> pair_keyframes_;  // the last pair_distance_m and one more
+  std::ofstream calibration_csv_;
 };
 
 }  // namespace rslam::doppler
