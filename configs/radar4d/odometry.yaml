@@ -10,3 +10,15 @@ nodes:
   - name: odom
     plugin: odometry.doppler_imu
     inputs: [data.radar, data.imu]
+    params:
+      # The simulator's radar mount (docs/simulator.md, radar_mount_xyz_m): the lever arm whose
+      # rotation-induced velocity the odometry subtracts, and the origin of the clouds.
+      T_base_radar: [0.35, 0.0, 0.75, 0.0, 0.0, 0.0, 1.0]
+      # Online calibration (issue #16): the radar's mounting yaw from the vehicle's non-holonomic
+      # motion (scans turning faster than 5 deg/s left out), the Doppler scale from registered
+      # keyframe pairs 10 m apart. Chosen on training seed 101 (forest): yaw 0.487 deg (true 0.5),
+      # scale 1.0044 (true 1.005), SLAM ATE 0.807 -> 0.299 m (docs/results.md, "Odometry that
+      # calibrates itself").
+      calibrate_mount_yaw: true
+      calibrate_scale: true
+      calibration_max_yaw_rate_deg_per_s: 5.0

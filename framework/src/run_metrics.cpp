@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -132,7 +133,9 @@ bool distanceRuleTruth(const RunResult& r, const std::vector<StampedPose>& gt, c
                            [&] { return gtOverlap(r, gt, c); });
 }
 
-void writeTrajectory(io::JsonWriter& j, const char* key, const TrajectoryMetrics& m) {
+// `extra`: more keys of the object (odometry.calibration), written before it closes.
+void writeTrajectory(io::JsonWriter& j, const char* key, const TrajectoryMetrics& m,
+                     const std::function<void()>& extra = {}) {
   j.key(key).beginObject();
   j.key("poses").value(static_cast<double>(m.poses));
   j.key("matched").value(static_cast<double>(m.matched));
@@ -141,6 +144,7 @@ void writeTrajectory(io::JsonWriter& j, const char* key, const TrajectoryMetrics
   j.key("t_rel_pct").value(m.t_rel_pct);
   j.key("r_rel_deg_per_100m").value(m.r_rel_deg_per_100m);
   if (!m.note.empty()) j.key("note").value(m.note);
+  if (extra) extra();
   j.endObject();
 }
 
@@ -592,7 +596,23 @@ std::string metricsToJson(const RunResult& r, const PipelineSpec& spec, const st
   j.key("config").value(spec.config_path);
   j.key("seed").value(static_cast<double>(spec.seed));
   writePlugins(j, spec);
-  writeTrajectory(j, "odometry", r.metrics.odometry);
+  // odometry.calibration: an odometry that calibrates itself online counts its final estimates as
+  // calibration_<name> (odometry.doppler_imu: scale, scale_sigma, mount_yaw_deg, ...).
+  std::map<std::string, double> calibration;
+  for (const auto& node : spec.nodes) {
+    if (!node.descriptor || node.descriptor->role != Role::Odometry) continue;
+    const auto c = r.counters.find(node.name);
+    if (c != r.counters.end())
+      for (const auto& [name, value] : c->second)
+        if (name.rfind("calibration_", 0) == 0) calibration[name.substr(12)] = value;
+    break;  // the first odometry node, whose trajectory this is
+  }
+  writeTrajectory(j, "odometry", r.metrics.odometry, [&] {
+    if (calibration.empty()) return;
+    j.key("calibration").beginObject();
+    for (const auto& [name, value] : calibration) j.key(name).value(value);
+    j.endObject();
+  });
   writeTrajectory(j, "slam", r.metrics.slam);
   writeLoops(j, r);
   writeTiming(j, r, spec);

@@ -1,0 +1,64 @@
+// Odometry that calibrates itself (issue #16), end to end: configs/radar4d/odometry.yaml (which
+// estimates the radar's mounting yaw and Doppler scale online) on the small world (seed 303),
+// with the simulator's defaults (Doppler 0.5 % fast, mount 0.5 deg off) and with other true values
+// (1 % slow, −1 deg): the estimates follow the truth, whatever it is, and are written where the
+// docs say (metrics.json odometry.calibration, calibration.csv per keyframe). On this short,
+// twisty route the scale comes out ~0.3 % low in both cases (docs/results.md): the bound is 0.5 %.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <boost/filesystem.hpp>
+#include <fstream>
+#include <string>
+
+#include "rslam/framework/config.hpp"
+#include "rslam/framework/executor.hpp"
+#include "rslam/framework/pipeline.hpp"
+
+using namespace rslam;
+
+namespace {
+RunResult runSmall(double scale_error, double yaw_misalignment_deg) {
+  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/odometry.yaml";
+  ConfigNode root = loadConfigFile(config);
+  for (const auto& o : {std::string("nodes.data.params.world=small"), std::string("nodes.data.params.seed=303"),
+                        "nodes.data.params.radar_doppler_scale_error=" + std::to_string(scale_error),
+                        "nodes.data.params.radar_yaw_misalignment_deg=" + std::to_string(yaw_misalignment_deg)})
+    applyOverride(root, o);
+  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
+  PipelineSpec spec = buildPipeline(root, config, registry);
+  RunOptions options;
+  options.out_dir =
+      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-cal-%%%%-%%%%-%%%%")).string();
+  options.quiet = true;
+  return runPipeline(spec, registry, options);
+}
+
+void expectEstimatesFollow(double scale_error, double yaw_misalignment_deg) {
+  SCOPED_TRACE("true scale error " + std::to_string(scale_error) + ", mount yaw " +
+               std::to_string(yaw_misalignment_deg) + " deg");
+  const RunResult r = runSmall(scale_error, yaw_misalignment_deg);
+  ASSERT_TRUE(r.ok) << r.error;
+  const YAML::Node c = YAML::LoadFile(r.run_dir + "/metrics.json")["odometry"]["calibration"];
+  ASSERT_TRUE(c.IsMap()) << "metrics.json has no odometry.calibration";
+  EXPECT_NEAR(c["mount_yaw_deg"].as<double>(), yaw_misalignment_deg, 0.1);
+  EXPECT_NEAR(c["scale"].as<double>(), 1.0 + scale_error, 0.005);
+  EXPECT_GT(c["scale_pairs"].as<int>(), 50);
+  EXPECT_GT(c["yaw_observations"].as<int>(), 500);
+  EXPECT_GT(c["scale_sigma"].as<double>(), 0.0);
+  // One row per keyframe (+ header), the last one the final estimates.
+  std::ifstream csv(r.run_dir + "/calibration.csv");
+  ASSERT_TRUE(csv.good());
+  std::size_t rows = 0;
+  std::string line, last;
+  for (std::getline(csv, line); std::getline(csv, line); ++rows) last = line;
+  EXPECT_EQ(rows, static_cast<std::size_t>(r.counters.at("odom").at("keyframes")));
+  EXPECT_NE(last.find(std::to_string(c["scale_pairs"].as<int>())), std::string::npos);
+  boost::filesystem::remove_all(r.run_dir);
+}
+}  // namespace
+
+TEST(OnlineCalibration, EstimatesFollowTheSimulatorsTrueScaleAndMountYaw) {
+  expectEstimatesFollow(0.005, 0.5);  // the simulator's defaults
+  expectEstimatesFollow(-0.01, -1.0);
+}
