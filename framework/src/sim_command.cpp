@@ -91,7 +91,10 @@ void printSummary(const SimArgs& args, const RunResult& r, const SimPaths& p, st
       << "imu_mount_xyz_m) with Hugin axes and the IMU turned -90 deg:\n"
       << "  T_base_radar: [0.35, 0, 0.75, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
       << "  T_base_imu:   [0.25, 0, 0.6, 0, 0, -0.7071067811865476, 0.7071067811865476]\n"
-      << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n";
+      << "(ground truth is the base frame: with a rotation-only T_base_radar the estimate is the radar's path)\n"
+      << "calibration  the radar's Doppler reads " << counter("data", "truth_radar_doppler_scale")
+      << " x the true speed; its mount is " << counter("data", "truth_radar_mount_yaw_error_deg")
+      << " deg off in yaw (what odometry.doppler_imu's calibrate_scale / calibrate_mount_yaw should find)\n";
   if (args.spinning)
     out << "oxford       " << p.oxford << " (radar/*.png, radar.timestamps, gt/radar_odometry.csv; read it with "
         << "source.oxford_polar, e.g. rslam run configs/spinning/oxford.yaml --set nodes.data.params.folder="

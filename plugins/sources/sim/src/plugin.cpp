@@ -1,5 +1,6 @@
 // source.sim: the embedded default data of rslam. A thin adapter from the rslam_sim library to
 // the Source interface; all models and their parameters live in the library.
+#include <cmath>
 #include <memory>
 
 #include "rslam/plugin.hpp"
@@ -20,6 +21,10 @@ class SimSource : public rslam::Source {
                                            " triangles, route " +
                                            std::to_string(static_cast<long long>(sim_->trajectory().length_m())) +
                                            " m, " + std::to_string(static_cast<long long>(sim_->duration_s())) + " s");
+    // The calibration errors the simulated radar has (what an odometry that calibrates itself
+    // should find; metrics.json counters of this node, scripts/plot_calibration.py draws them).
+    context.count("truth_radar_doppler_scale", 1.0 + cfg.radar.doppler_scale_error);
+    context.count("truth_radar_mount_yaw_error_deg", cfg.radar.yaw_misalignment_rad * 180.0 / M_PI);
   }
 
   std::vector<rslam::PortSpec> outputs() const override {
