@@ -388,6 +388,20 @@ void addRadarPowerParams(ParamBinding<SimParams>& b) {
        "radar_yaw_misalignment_deg", [](auto& o) -> auto& { return o.config.radar.yaw_misalignment_rad; },
        "Unknown yaw error of the real radar mount against the configured one (radar-to-IMU misalignment).")
       .range(-45.0, 45.0);
+  b.addChoice(
+      "radar_calibration_errors", [](auto& o) -> auto& { return o.config.radar.draw_calibration_errors; },
+      std::vector<std::pair<std::string, bool>>{{"fixed", false}, {"drawn", true}},
+      "fixed: the radar's Doppler scale error and mount yaw error are radar_doppler_scale_error and "
+      "radar_yaw_misalignment_deg; drawn: drawn per seed, uniformly within ± radar_doppler_scale_error_range and "
+      "± radar_yaw_misalignment_range_deg (metrics.json counters truth_radar_* and rslam sim print the values).");
+  b.add(
+       "radar_doppler_scale_error_range", [](auto& o) -> auto& { return o.config.radar.doppler_scale_error_range; }, "",
+       "radar_calibration_errors: drawn — half-width of the Doppler scale error's range.")
+      .range(0.0, 0.5);
+  b.addAngle(
+       "radar_yaw_misalignment_range_deg", [](auto& o) -> auto& { return o.config.radar.yaw_misalignment_range_rad; },
+       "radar_calibration_errors: drawn — half-width of the mount yaw error's range.")
+      .range(0.0, 45.0);
   b.add(
       "radar_mount_xyz_m", [](auto& o) -> auto& { return o.radar_mount_xyz_m; }, "m",
       "Nominal radar position in the base frame.");

@@ -23,8 +23,9 @@ class SimSource : public rslam::Source {
                                            " m, " + std::to_string(static_cast<long long>(sim_->duration_s())) + " s");
     // The calibration errors the simulated radar has (what an odometry that calibrates itself
     // should find; metrics.json counters of this node, scripts/plot_calibration.py draws them).
-    context.count("truth_radar_doppler_scale", 1.0 + cfg.radar.doppler_scale_error);
-    context.count("truth_radar_mount_yaw_error_deg", cfg.radar.yaw_misalignment_rad * 180.0 / M_PI);
+    const rslam::sim::RadarConfig& radar = sim_->config().radar;  // after radar_calibration_errors: drawn
+    context.count("truth_radar_doppler_scale", 1.0 + radar.doppler_scale_error);
+    context.count("truth_radar_mount_yaw_error_deg", radar.yaw_misalignment_rad * 180.0 / M_PI);
   }
 
   std::vector<rslam::PortSpec> outputs() const override {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 #include "rslam/sim/noise.hpp"
@@ -26,6 +27,14 @@ Simulator::Simulator(const SimConfig& config) : cfg_(config) {
   world_ = buildWorld(cfg_.world, streamSeed(cfg_.seed, "world"));
   traj_ = std::make_unique<Trajectory>(world_, cfg_.vehicle, streamSeed(cfg_.seed, "vehicle"));
   caster_ = std::make_unique<RayCaster>(world_);
+  if (cfg_.radar.draw_calibration_errors) {
+    // Drawn before the radar model is built, from their own stream: the same seed draws the same
+    // errors whatever else is configured.
+    std::mt19937_64 rng = makeRng(cfg_.seed, "calibration");
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    cfg_.radar.doppler_scale_error = cfg_.radar.doppler_scale_error_range * u(rng);
+    cfg_.radar.yaw_misalignment_rad = cfg_.radar.yaw_misalignment_range_rad * u(rng);
+  }
   radar_ = std::make_unique<RadarModel>(cfg_.radar, *traj_, *caster_, streamSeed(cfg_.seed, "radar"));
   imu_ = std::make_unique<ImuModel>(cfg_.imu, *traj_, streamSeed(cfg_.seed, "imu"));
   if (cfg_.spinning.enabled)

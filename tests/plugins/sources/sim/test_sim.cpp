@@ -468,3 +468,24 @@ TEST(SimRadar, HuginFrameIsYForward) {
     EXPECT_FLOAT_EQ(cb.xyz_m[i].x(), -ca.xyz_m[i].y());  // x_hugin = -y_std
   }
 }
+
+// radar_calibration_errors: drawn — each seed its own Doppler scale and mount yaw errors within the
+// documented ranges, the same for the same seed; fixed keeps the configured values.
+TEST(SimCalibrationErrors, DrawnPerSeedWithinTheirRangesFixedAsConfigured) {
+  const auto drawn = [](int seed) {
+    return Simulator(configFor("small", seed, {{"radar_calibration_errors", std::string("drawn")}})).config().radar;
+  };
+  const RadarConfig a = drawn(201), b = drawn(202), a2 = drawn(201);
+  EXPECT_EQ(a.doppler_scale_error, a2.doppler_scale_error);
+  EXPECT_EQ(a.yaw_misalignment_rad, a2.yaw_misalignment_rad);
+  EXPECT_NE(a.doppler_scale_error, b.doppler_scale_error);
+  EXPECT_NE(a.yaw_misalignment_rad, b.yaw_misalignment_rad);
+  for (int seed = 201; seed <= 210; ++seed) {
+    const RadarConfig r = drawn(seed);
+    EXPECT_LE(std::abs(r.doppler_scale_error), 0.01);
+    EXPECT_LE(std::abs(r.yaw_misalignment_rad), 1.0 * kDegToRad);
+  }
+  const RadarConfig fixed = Simulator(configFor("small", 201, {})).config().radar;
+  EXPECT_EQ(fixed.doppler_scale_error, 0.005);
+  EXPECT_NEAR(fixed.yaw_misalignment_rad, 0.5 * kDegToRad, 1e-15);
+}

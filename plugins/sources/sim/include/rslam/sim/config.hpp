@@ -116,6 +116,11 @@ struct RadarConfig {
   double doppler_sign = 1.0;         // +1: SDK convention (positive = moving away)
   double doppler_scale_error = 0.005;
   double yaw_misalignment_rad = 0.5 * kDegToRad;  // true mount yaw minus the nominal one
+  // drawn: the two errors above are drawn per seed, uniformly in ± these ranges (stream
+  // "calibration"), so that no method can be tuned to one value; fixed: as given.
+  bool draw_calibration_errors = false;
+  double doppler_scale_error_range = 0.01;
+  double yaw_misalignment_range_rad = 1.0 * kDegToRad;
   Eigen::Vector3d mount_xyz_m{0.35, 0.0, 0.75};
   Eigen::Vector3d mount_rpy_rad{0.0, 0.0, 0.0};
   bool hugin_frame = false;
