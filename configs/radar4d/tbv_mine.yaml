@@ -68,7 +68,10 @@ nodes:
       # seeds); along the axis the position is the odometry's, a few metres off: choose the
       # keyframe whose overlap survives 4 m either way (8 m: 22 / 28 dangerous, 4 m: 14 / 20).
       facing_axis_margin_m: 4.0
-      registration: { plugin: registration.cfear, params: { dof: 3, cost: p2d } }
+      # The same-direction node's 0.05 (session 10, training seeds 101-110 with the calibrated
+      # odometry): at 0.02, 5 accepted facing edges were > 2 m wrong in a direction they claimed to
+      # constrain (edge_error), 1 at 0.05; dangerous 4 / 5 -> 2 / 3, opposite loops 770 -> 735.
+      registration: { plugin: registration.cfear, params: { dof: 3, cost: p2d, degeneracy_threshold: 0.05 } }
       quality: [quality.cfear]
       alignment_classifier:
         plugin: classifier.logistic_regression
