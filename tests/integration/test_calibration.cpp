@@ -11,27 +11,18 @@
 #include <fstream>
 #include <string>
 
-#include "rslam/framework/config.hpp"
-#include "rslam/framework/executor.hpp"
-#include "rslam/framework/pipeline.hpp"
+#include "rslam/testing/run_config.hpp"
 
 using namespace rslam;
 
 namespace {
 RunResult runSmall(double scale_error, double yaw_misalignment_deg) {
-  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/odometry.yaml";
-  ConfigNode root = loadConfigFile(config);
-  for (const auto& o : {std::string("nodes.data.params.world=small"), std::string("nodes.data.params.seed=303"),
-                        "nodes.data.params.radar_doppler_scale_error=" + std::to_string(scale_error),
-                        "nodes.data.params.radar_yaw_misalignment_deg=" + std::to_string(yaw_misalignment_deg)})
-    applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
-  PipelineSpec spec = buildPipeline(root, config, registry);
-  RunOptions options;
-  options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-cal-%%%%-%%%%-%%%%")).string();
-  options.quiet = true;
-  return runPipeline(spec, registry, options);
+  return rslam::testing::runConfig(
+      "configs/radar4d/odometry.yaml",
+      {"nodes.data.params.world=small", "nodes.data.params.seed=303",
+       "nodes.data.params.radar_doppler_scale_error=" + std::to_string(scale_error),
+       "nodes.data.params.radar_yaw_misalignment_deg=" + std::to_string(yaw_misalignment_deg)},
+      "rslam-cal");
 }
 
 void expectEstimatesFollow(double scale_error, double yaw_misalignment_deg) {

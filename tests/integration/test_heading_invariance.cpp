@@ -11,33 +11,23 @@
 #include <string>
 #include <vector>
 
-#include "rslam/framework/config.hpp"
-#include "rslam/framework/executor.hpp"
-#include "rslam/framework/pipeline.hpp"
+#include "rslam/testing/run_config.hpp"
 
 using namespace rslam;
 
 namespace {
-const std::string kConfig = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv.yaml";
+const std::string kConfig = "configs/radar4d/tbv.yaml";
 
 RunMetrics runTurned(double world_yaw_deg, bool noise_free) {
-  ConfigNode root = loadConfigFile(kConfig);
   std::vector<std::string> overrides = {"nodes.data.params.world=small", "nodes.data.params.seed=8",
                                         "nodes.data.params.world_yaw_deg=" + std::to_string(world_yaw_deg)};
   if (noise_free)
     for (const char* key : {"radar_range_noise_m", "radar_azimuth_noise_deg", "radar_elevation_noise_deg",
                             "radar_doppler_noise_mps", "radar_power_noise_db", "radar_clutter_fraction"})
       overrides.push_back(std::string("nodes.data.params.") + key + "=0");
-  for (const auto& o : overrides) applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, kConfig)));
-  PipelineSpec spec = buildPipeline(root, kConfig, registry);
-  RunOptions options;
-  options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-yaw-%%%%-%%%%-%%%%")).string();
-  options.quiet = true;
-  const RunResult r = runPipeline(spec, registry, options);
+  const RunResult r = rslam::testing::runConfig(kConfig, overrides, "rslam-yaw");
   EXPECT_TRUE(r.ok) << r.error;
-  boost::filesystem::remove_all(options.out_dir);
+  boost::filesystem::remove_all(r.run_dir);
   return r.metrics;
 }
 

@@ -12,6 +12,7 @@
 #include "rslam/framework/error.hpp"
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"
+#include "rslam/testing/run_config.hpp"
 
 using namespace rslam;
 
@@ -19,15 +20,7 @@ namespace {
 const std::string kConfig = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv.yaml";
 
 RunResult runConfig(const std::string& config, const std::vector<std::string>& overrides) {
-  ConfigNode root = loadConfigFile(config);
-  for (const auto& o : overrides) applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
-  PipelineSpec spec = buildPipeline(root, config, registry);
-  RunOptions options;
-  options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-loop-%%%%-%%%%-%%%%")).string();
-  options.quiet = true;
-  return runPipeline(spec, registry, options);
+  return rslam::testing::runConfig(config, overrides, "rslam-loop");
 }
 
 RunResult runSmall(const std::vector<std::string>& extra) {
@@ -200,13 +193,17 @@ TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged
 // decisions as without; the run's loops and records are where each loop ended (the graph moved the
 // same edges), the replaced records are kept in loop_revisions.csv and counted in metrics.json.
 // On the short mine (configs/radar4d/tbv_mine.yaml, seed 303, route 0.3), whose tunnels leave
-// loops degenerate along their axes and whose graph moves them by metres: the small world's
-// estimate moves pairs by centimetres, too little to move an edge onto another keyframe (with the
-// AHRS tilt fixed in session 10 it moved none there).
+// loops degenerate along their axes, with the odometry as it was before session 10 (no online
+// calibration, radar mount at the base origin): its metres of drift are what the graph's estimate
+// corrects mid-run, so edges move (3 here). The calibrated odometry drifts too little on this short
+// route for an edge to land on another keyframe, and the small world's estimate moves pairs by
+// centimetres: neither would show the mechanism.
 TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
   const std::string mine = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
-  const std::vector<std::string> short_mine = {"nodes.data.params.seed=303",
-                                               "nodes.data.params.route_length_scale=0.3"};
+  const std::vector<std::string> short_mine = {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3",
+                                               "nodes.odom.params.calibrate_scale=false",
+                                               "nodes.odom.params.calibrate_mount_yaw=false",
+                                               "nodes.odom.params.T_base_radar=[0,0,0,0,0,0,1]"};
   std::vector<std::string> fed = short_mine;
   for (const char* node : {"loops", "loops_opposite"})
     fed.push_back(std::string("nodes.") + node + ".params.reanchor_on_estimate=false");

@@ -15,23 +15,15 @@
 #include "rslam/framework/config.hpp"
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"
+#include "rslam/testing/run_config.hpp"
 
 using namespace rslam;
 
 namespace {
 // The short mine (route scaled to 30 %, seed 303) through `config` (relative to the source tree).
 RunResult runShortMine(const std::string& relative_config) {
-  const std::string config = std::string(RSLAM_SOURCE_DIR) + "/" + relative_config;
-  ConfigNode root = loadConfigFile(config);
-  for (const auto& o : {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"})
-    applyOverride(root, o);
-  PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, config)));
-  PipelineSpec spec = buildPipeline(root, config, registry);
-  RunOptions options;
-  options.out_dir =
-      (boost::filesystem::temp_directory_path() / boost::filesystem::unique_path("rslam-mine-%%%%-%%%%-%%%%")).string();
-  options.quiet = true;
-  return runPipeline(spec, registry, options);
+  return rslam::testing::runConfig(
+      relative_config, {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3"}, "rslam-mine");
 }
 
 // Loops were accepted, and none is dangerous under either truth rule.
