@@ -164,8 +164,9 @@ void DopplerImuOdometry::bindCalibration(ParamBinding<DopplerImuOdometry>& b) {
   b.addAngle(
        "calibration_mount_yaw_prior_sigma_deg",
        [](auto& o) -> auto& { return o.calibration_options_.mount_yaw_prior_sigma_rad; },
-       "Prior sigma of the mounting yaw about the configured mount (T_base_radar).")
-      .range(1e-4, 45.0);
+       "Prior sigma of the mounting yaw about the configured mount (T_base_radar); 0 = no prior (the estimate "
+       "is the data's alone from the first usable scan; before it the mount stays as configured).")
+      .range(0.0, 45.0);
   b.add(
        "calibration_scale_prior_sigma", [](auto& o) -> auto& { return o.calibration_options_.scale_prior_sigma; }, "",
        "Prior sigma of the Doppler scale about 1.")

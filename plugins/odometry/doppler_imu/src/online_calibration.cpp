@@ -1,6 +1,7 @@
 #include "rslam/doppler/online_calibration.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace rslam::doppler {
 
@@ -17,7 +18,7 @@ double OnlineCalibration::scaleSigma() const {
 
 double OnlineCalibration::mountYawSigmaRad() const {
   const double info = yaw_information_ + priorInformation(options_.mount_yaw_prior_sigma_rad);
-  return info > 0.0 ? std::sqrt(1.0 / info) : 0.0;
+  return info > 0.0 ? std::sqrt(1.0 / info) : std::numeric_limits<double>::infinity();
 }
 
 Eigen::Vector3d OnlineCalibration::correct(const Eigen::Vector3d& v_est_radar) const {

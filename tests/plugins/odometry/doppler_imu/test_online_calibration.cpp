@@ -39,6 +39,18 @@ TEST(OnlineCalibration, WithoutObservationsEveryStateStaysAtItsPrior) {
   EXPECT_EQ(c.correct(Eigen::Vector3d(1, 2, 3)), Eigen::Vector3d(1, 2, 3));
 }
 
+TEST(OnlineCalibration, WithoutAYawPriorTheMountIsAsConfiguredUntilTheFirstUsableScan) {
+  CalibrationOptions o = both();
+  o.mount_yaw_prior_sigma_rad = 0.0;  // the node's default
+  OnlineCalibration c(o);
+  EXPECT_EQ(c.mountYawRad(), 0.0);
+  EXPECT_TRUE(std::isinf(c.mountYawSigmaRad()));
+  EXPECT_TRUE(
+      c.addScan(measured(Eigen::Vector3d(3, 0, 0)), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 0.0, 1.0));
+  EXPECT_NEAR(c.mountYawRad(), kTrueYaw, 1e-12);                        // one noise-free scan says it all
+  EXPECT_NEAR(c.mountYawSigmaRad(), 0.05 / (3.0 * kTrueScale), 1e-12);  // σ_lateral / forward speed
+}
+
 TEST(OnlineCalibration, NonHolonomicScansFindTheMountYawAndIgnoreSlowOrTurningOnes) {
   OnlineCalibration c(both());
   std::mt19937 rng(7);

@@ -17,8 +17,9 @@
 //   converged and constrains both horizontal translations gives one observation of 1/k̂ (the
 //   Doppler-integrated displacement, without its scale, against the registered one).
 // Both are weighted least squares with a Gaussian prior at the configured values (δ = 0,
-// k = 1): a state without excitation stays at its prior. The uncertainties are the formal ones of
-// that least squares (observations taken as independent), so they are optimistic; docs/results.md
+// k = 1; the yaw's only when its sigma is > 0, the node's default is none): a state without
+// excitation stays at the configured value, its sigma then the prior's (infinite without one). The uncertainties are
+// the formal ones of that least squares (observations taken as independent), so they are optimistic; docs/results.md
 // measures the estimates against the simulator's true values.
 #pragma once
 #include <Eigen/Core>
@@ -30,7 +31,7 @@ namespace rslam::doppler {
 struct CalibrationOptions {
   bool mount_yaw = false;                  // estimate δ (non-holonomic constraint)
   bool scale = false;                      // estimate k (scan registration)
-  double mount_yaw_prior_sigma_rad = 0.0;  // set by the node's parameter (degrees there)
+  double mount_yaw_prior_sigma_rad = 0.0;  // 0: no prior (the node's parameter is in degrees)
   double scale_prior_sigma = 0.02;
   double lateral_sigma_mps = 0.05;  // one scan's lateral base velocity: noise and slip
   double min_speed_mps = 1.0;
@@ -49,7 +50,7 @@ class OnlineCalibration {
   double scale() const { return 1.0 / inverse_scale_; }  // k̂ = 1 + ê
   double scaleSigma() const;                             // of k̂ (first order from that of 1/k̂)
   double mountYawRad() const { return mount_yaw_rad_; }  // δ̂
-  double mountYawSigmaRad() const;
+  double mountYawSigmaRad() const;                       // +inf before any information
   std::size_t yawObservations() const { return yaw_observations_; }
   std::size_t scalePairs() const { return scale_pairs_; }
   std::size_t rejectedScalePairs() const { return rejected_pairs_; }
