@@ -184,6 +184,12 @@ void DopplerImuOdometry::bindCalibration(ParamBinding<DopplerImuOdometry>& b) {
        "Scans turning faster than this do not enter the mounting-yaw estimate (slip, lever-arm error); 0 = no limit.",
        "deg/s")
       .range(0.0, 1000.0);
+  b.addAngle(
+       "calibration_max_yaw_residual_deg", [](auto& o) -> auto& { return o.calibration_options_.max_yaw_residual_rad; },
+       "0 = off. Otherwise, after 50 usable scans, a scan whose mounting yaw differs from the estimate by more "
+       "than this is an outlier (a velocity caught by a mover, a slipping turn) and not used (counter "
+       "calibration_rejected_yaw_scans).")
+      .range(0.0, 45.0);
   b.add(
        "calibration_registration_sigma_m", [](auto& o) -> auto& { return o.calibration_options_.registration_sigma_m; },
        "m", "Sigma of one registration's horizontal translation in the scale estimate.")
@@ -343,6 +349,7 @@ void DopplerImuOdometry::finish(Emitter& out) {
   ctx.count("calibration_yaw_observations", static_cast<double>(calibration_.yawObservations()));
   ctx.count("calibration_scale_pairs", static_cast<double>(calibration_.scalePairs()));
   ctx.count("calibration_rejected_pairs", static_cast<double>(calibration_.rejectedScalePairs()));
+  ctx.count("calibration_rejected_yaw_scans", static_cast<double>(calibration_.rejectedYawScans()));
 }
 
 Eigen::Isometry3d DopplerImuOdometry::calibratedMount() const {

@@ -47,6 +47,11 @@ bool OnlineCalibration::addScan(const Eigen::Vector3d& v_est_radar, const Eigen:
   const auto wrap = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
   const double d1 = wrap(base_angle - a), d2 = wrap(base_angle + a);
   const double delta = std::abs(d1) < std::abs(d2) ? d1 : d2;
+  if (options_.max_yaw_residual_rad > 0.0 && yaw_observations_ >= options_.min_yaw_observations &&
+      std::abs(delta - mount_yaw_rad_) > options_.max_yaw_residual_rad) {
+    ++rejected_yaw_scans_;
+    return false;
+  }
   const double weight = J * J / (options_.lateral_sigma_mps * options_.lateral_sigma_mps);
   yaw_information_ += weight;
   yaw_moment_ += weight * delta;

@@ -156,3 +156,21 @@ TEST(OnlineCalibration, StatesThatAreOffAreNotEstimated) {
   EXPECT_FALSE(
       d.addScan(measured(Eigen::Vector3d(3, 0, 0)), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 0.0, 1.0));
 }
+
+TEST(OnlineCalibration, AResidualGateKeepsAnOutlierScanFromMovingTheYaw) {
+  CalibrationOptions o = both();
+  o.max_yaw_residual_rad = 3.0 * kDeg;
+  OnlineCalibration gated(o), open(both());
+  for (int i = 0; i < 100; ++i)
+    for (OnlineCalibration* c : {&gated, &open})
+      c->addScan(measured(Eigen::Vector3d(3, 0, 0)), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 0.0, i);
+  // A fast scan whose velocity points 20 deg sideways (a mover outvoted the static world).
+  const Eigen::Vector3d wild =
+      measured(Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(8, 0, 0));
+  const double before = gated.mountYawRad();
+  EXPECT_FALSE(gated.addScan(wild, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 0.0, 100.0));
+  EXPECT_TRUE(open.addScan(wild, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 0.0, 100.0));
+  EXPECT_EQ(gated.rejectedYawScans(), 1u);
+  EXPECT_EQ(gated.mountYawRad(), before);
+  EXPECT_GT(std::abs(open.mountYawRad() - before), 0.1 * kDeg);  // ungated, one scan moved it
+}

@@ -35,7 +35,11 @@ struct CalibrationOptions {
   double scale_prior_sigma = 0.02;
   double lateral_sigma_mps = 0.05;  // one scan's lateral base velocity: noise and slip
   double min_speed_mps = 1.0;
-  double max_yaw_rate_radps = 0.0;      // set by the node's parameter
+  double max_yaw_rate_radps = 0.0;  // set by the node's parameter
+  // > 0: after min_yaw_observations, a scan whose yaw differs from the estimate by more than this
+  // is an outlier (a RANSAC velocity caught by a mover, a slipping turn), not used.
+  double max_yaw_residual_rad = 0.0;
+  std::size_t min_yaw_observations = 50;
   double registration_sigma_m = 0.05;   // one registration's horizontal translation error
   double pair_distance_m = 10.0;        // scale pairs: keyframes this far apart along the path
   double max_pair_disagreement = 0.05;  // reject a pair whose registered length differs more (relative)
@@ -52,6 +56,7 @@ class OnlineCalibration {
   double mountYawRad() const { return mount_yaw_rad_; }  // δ̂
   double mountYawSigmaRad() const;                       // +inf before any information
   std::size_t yawObservations() const { return yaw_observations_; }
+  std::size_t rejectedYawScans() const { return rejected_yaw_scans_; }
   std::size_t scalePairs() const { return scale_pairs_; }
   std::size_t rejectedScalePairs() const { return rejected_pairs_; }
   bool frozen(double distance_travelled_m) const {
@@ -79,7 +84,7 @@ class OnlineCalibration {
   double mount_yaw_rad_ = 0.0;
   double yaw_information_ = 0.0;  // Σ J²/σ² (without the prior)
   double yaw_moment_ = 0.0;       // Σ J²/σ² · δᵢ
-  std::size_t yaw_observations_ = 0;
+  std::size_t yaw_observations_ = 0, rejected_yaw_scans_ = 0;
   double inverse_scale_ = 1.0;
   double scale_information_ = 0.0;  // Σ |a|²/σ² of 1/k
   double scale_moment_ = 0.0;       // Σ a·(t + b)/σ²
