@@ -22,3 +22,6 @@ nodes:
       calibrate_mount_yaw: true
       calibrate_scale: true
       calibration_max_yaw_rate_deg_per_s: 5.0
+      # A scan more than 3 deg from the yaw estimate is an outlier (chosen on training seeds forest
+      # 101 and small 101-105: worst errors 0.036 -> 0.009 deg and 0.31 -> 0.05 deg).
+      calibration_max_yaw_residual_deg: 3.0
