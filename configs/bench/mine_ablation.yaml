@@ -17,6 +17,9 @@ pipelines:
       - nodes.loops.params.reanchor_distance_m=0
       - nodes.loops_opposite.params.along_axis_from_odometry=false
       - nodes.loops_opposite.params.reanchor_distance_m=0
+      # without reanchoring there is no prior to move (a config error otherwise, since session 9)
+      - nodes.loops.params.reanchor_on_estimate=false
+      - nodes.loops_opposite.params.reanchor_on_estimate=false
   - name: no_estimate_feedback  # along the axis the odometry's position (session 7's full)
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops.params.along_axis_prior=odometry, nodes.graph.params.mode=batch]
@@ -26,6 +29,12 @@ pipelines:
   - name: loop_registration_threshold_002  # the same-direction registration's conditioning threshold of session 8
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops.params.registration.params.degeneracy_threshold=0.02]
+  - name: opposite_registration_threshold_002  # the opposite-direction registration's threshold before session 10
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops_opposite.params.registration.params.degeneracy_threshold=0.02]
+  - name: no_online_calibration  # the odometry does not estimate its Doppler scale and mount yaw (session 10)
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.odom.params.calibrate_scale=false, nodes.odom.params.calibrate_mount_yaw=false]
   - name: no_facing_margin
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.loops_opposite.params.facing_axis_margin_m=0]
