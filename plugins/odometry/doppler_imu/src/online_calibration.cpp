@@ -1,5 +1,6 @@
 #include "rslam/doppler/online_calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
