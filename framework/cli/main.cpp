@@ -198,6 +198,11 @@ void addTrainCommand(CLI::App& app, Commands& c) {
                    "loops: collect on each of these seeds (the source node's seed) and train on all candidates, "
                    "e.g. --seeds 101,102,103; run folders <run-dir>/seed-<S>")
       ->delimiter(',');
+  c.train
+      ->add_option("--label", a.label,
+                   "loops: distance (default; true within 6 m of ground truth, the TBV rule) or across_axis (where "
+                   "the registration reported a translation axis unobservable, the distance across it only)")
+      ->check(CLI::IsMember({"distance", "across_axis"}));
   c.train->add_flag("--quiet", a.quiet, "No progress bar");
   addCacheDirOption(c.train, a.cache_dir);
 }

@@ -3,7 +3,8 @@
 //               odometry-aligned pairs vs the same pairs disturbed), which fits and saves the model,
 //               or with --evaluate scores a trained model on this run's data (a held-out seed).
 //   loops     — the run's loop node records every candidate without a verifier; candidates are
-//               labelled from ground truth by the TBV rule (true within 6 m; a true candidate is
+//               labelled from ground truth by the TBV rule (true within 6 m, or with --label
+//               across_axis within 6 m across a tunnel's unobservable axis; a true candidate is
 //               kept only when its registration lands within 4 m (across an axis the registration
 //               reported unobservable, if any) and 2.5° of the true relative
 //               pose), and a classifier over [d_odom, d_sc, d_align] is fitted and saved. With
@@ -88,6 +89,7 @@ std::string provenanceOf(const TrainArgs& a) {
   os << "rslam train " << a.kind << " " << a.config;
   // Everything that changes what is trained, so that the recorded command remakes the model.
   if (!a.node.empty()) os << " --node " << a.node;
+  if (a.kind == "loops" && a.label != "distance") os << " --label " << a.label;
   if (a.kind == "loops" && a.features != std::vector<std::string>{"d_odom", "d_sc", "d_align"})
     for (const auto& f : a.features) os << " --features " << f;
   for (const auto& o : a.overrides) os << " --set " << o;
@@ -179,10 +181,12 @@ struct LabelledCandidates {
   std::size_t dropped_bad_registration = 0, no_truth = 0;
 };
 
-// Labels the candidates node `loop` recorded in run `r` (true within 6 m of ground truth; a true
-// candidate whose registration landed > 4 m / 2.5° off is dropped) and appends them to `out`.
+// Labels the candidates node `loop` recorded in run `r` (true within 6 m of ground truth — with
+// `across_axis`, measured across the registration's unobservable translation axis where it reported
+// one; a true candidate whose registration landed > 4 m / 2.5° off is dropped) and appends them to
+// `out`.
 void labelCandidates(const RunResult& r, const std::string& loop, const std::vector<std::string>& features,
-                     LabelledCandidates& out) {
+                     bool across_axis, LabelledCandidates& out) {
   std::vector<StampedPose> gt = r.ground_truth;
   std::sort(gt.begin(), gt.end(), [](const auto& x, const auto& y) { return x.stamp_ns < y.stamp_ns; });
   std::vector<StampNs> stamps;
@@ -196,16 +200,23 @@ void labelCandidates(const RunResult& r, const std::string& loop, const std::vec
       continue;
     }
     const Eigen::Isometry3d T_true = q->second.inverse() * k->second;
-    const bool near = T_true.translation().norm() < 6.0;
+    // The unobservable translation axis the registration reported (candidate frame), if any.
+    const Eigen::Vector3d axis(featureOr(c, "reg_unobservable_axis_x"), featureOr(c, "reg_unobservable_axis_y"),
+                               featureOr(c, "reg_unobservable_axis_z"));
+    const bool has_axis = axis.norm() > 0.5;
+    Eigen::Vector3d t_true = T_true.translation();  // query frame
+    if (across_axis && has_axis) {
+      const Eigen::Vector3d a = T_true.linear() * axis.normalized();  // the axis in the query frame
+      t_true -= t_true.dot(a) * a;
+    }
+    const bool near = t_true.norm() < 6.0;
     if (near) {
       const Eigen::Isometry3d E = T_true.inverse() * c.T_query_candidate;
       const double rot_deg = Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI;
       // Along an axis the registration reported unobservable (a tunnel's) it kept its guess and
       // claims nothing: judge the translation error only across it.
       Eigen::Vector3d e = E.translation();
-      const Eigen::Vector3d axis(featureOr(c, "reg_unobservable_axis_x"), featureOr(c, "reg_unobservable_axis_y"),
-                                 featureOr(c, "reg_unobservable_axis_z"));
-      if (axis.norm() > 0.5) e -= e.dot(axis.normalized()) * axis.normalized();
+      if (has_axis) e -= e.dot(axis.normalized()) * axis.normalized();
       if (e.norm() > 4.0 || rot_deg > 2.5) {
         ++out.dropped_bad_registration;
         continue;
@@ -289,7 +300,7 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
       err << "rslam: train loops needs ground truth, and the run" << which << " had none\n";
       return 2;
     }
-    labelCandidates(r, loop, a.features, data);
+    labelCandidates(r, loop, a.features, a.label == "across_axis", data);
     run_dirs.push_back(r.run_dir);
   }
   const auto& x = data.x;

@@ -85,6 +85,11 @@ struct TrainArgs {
   // loops: one collection run per seed (the source node's `seed` set to each), candidates pooled;
   // empty = one run with the config's seed.
   std::vector<std::uint64_t> seeds;
+  // loops: how a candidate is labelled true. "distance": the TBV rule (ground-truth distance
+  // < 6 m). "across_axis": where the registration reported a translation axis unobservable (a
+  // tunnel's), the distance across that axis only — along it the loop takes a prior and the
+  // verifier is not asked where the two keyframes are (the TBV rule otherwise).
+  std::string label = "distance";
   bool quiet = false;
   std::string cache_dir;  // as RunArgs::cache_dir, for every data run
 };

@@ -135,6 +135,13 @@ class TbvLoopNode : public LoopDetector {
         "90 deg); opposite (above 90 deg). Lets one node specialise, with its own models, in opposite-direction "
         "revisits.");
     b.add(
+         "opposite_min_yaw_deg", [](auto& o) -> auto& { return o.opposite_min_yaw_deg_; }, "deg",
+         "opposite_edge: facing — choose only facing keyframes whose odometry yaw relative to the query exceeds "
+         "this (90 = any opposite-direction keyframe). The facing edge assumes two passes along one tunnel; at a "
+         "junction turn (100-140 deg) the facing pair's views cross at an angle and share less than they seem to. "
+         "Such a candidate, verified, still anchors the along-axis prior (along_axis_prior: anchored).")
+        .range(90.0, 180.0);
+    b.add(
          "facing_min_overlap", [](auto& o) -> auto& { return o.facing_min_overlap_; }, "",
          "opposite_edge: facing — least fraction of the query keyframe's points within facing_radius_m of the chosen "
          "keyframe's points under the registered pose; no keyframe of the candidate's submap reaches it: rejected.")
@@ -147,6 +154,20 @@ class TbvLoopNode : public LoopDetector {
          "position along the axis (which only the odometry or the estimate knows).")
         .min(0.0);
     b.add(
+         "facing_target_separation_m", [](auto& o) -> auto& { return o.facing_target_separation_m_; }, "m",
+         "opposite_edge: facing — 0 = the keyframe with the largest overlap. Otherwise, of the keyframes whose overlap "
+         "reaches facing_min_overlap (under facing_axis_margin_m), the one whose distance from the query under the "
+         "loop's pose is nearest this: two radars facing each other share a view over a window of separations, and "
+         "the best-overlapping pair lies near its far end, where an along-axis error the margin does not cover "
+         "leaves the pair's view.")
+        .min(0.0);
+    b.add(
+         "facing_max_separation_m", [](auto& o) -> auto& { return o.facing_max_separation_m_; }, "m",
+         "opposite_edge: facing — 0 = no limit. Otherwise no keyframe farther than this from the query under the "
+         "loop's pose is chosen: beyond it two facing views share too little to be one place (in the simulated mine "
+         "the ground-truth overlap of facing pairs falls below 30 % past about 14 m).")
+        .min(0.0);
+    b.add(
          "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
          "opposite_edge: facing — neighbour radius of that overlap estimate.")
         .min(0.01);
@@ -156,16 +177,45 @@ class TbvLoopNode : public LoopDetector {
         "relative pose is the odometry's, not the registration guess's: the only estimate of the position along a "
         "uniform tunnel the system has.");
     b.addChoice(
-        "along_axis_prior", [](auto& o) -> auto& { return o.prior_from_estimate_; },
-        std::vector<std::pair<std::string, bool>>{{"odometry", false}, {"estimate", true}},
+        "along_axis_prior", [](auto& o) -> auto& { return o.prior_; },
+        std::vector<std::pair<std::string, AlongAxisPrior>>{{"odometry", AlongAxisPrior::Odometry},
+                                                            {"estimate", AlongAxisPrior::Estimate},
+                                                            {"anchored", AlongAxisPrior::Anchored}},
         "Where the relative pose of query and candidate comes from along the unobservable directions "
         "(along_axis_from_odometry) and for reanchoring: odometry (the keyframes' odometry poses: over a long loop "
-        "the odometry's drift along a tunnel, 1-2 % of the path) or estimate (the poses on the `estimate` input, "
+        "the odometry's drift along a tunnel, 1-2 % of the path), estimate (the poses on the `estimate` input, "
         "fed back from an incremental pose graph (optimizer.ceres_pose_graph mode: incremental, `feedback: "
         "[graph.estimate]`), which earlier loops corrected; the query and keyframes newer than the last estimate "
         "are chained onto it by odometry; without any estimate yet: odometry, counted as "
-        "priors_from_odometry). Registration guesses and measures stay the odometry's either way, so verifier "
-        "models trained without feedback still apply.");
+        "priors_from_odometry) or anchored (the odometry chained through this node's accepted loop whose "
+        "registration observed every translation — an anchor, e.g. at a junction — nearest along both passes: "
+        "odometry from the query to the anchor's query, the anchor's registered pose, odometry from the anchor's "
+        "candidate to the candidate; its error grows with that path only, not with the whole loop. A candidate "
+        "with an unobservable translation and no anchor within anchor_max_path_m is rejected, counted as "
+        "candidates_beyond_anchor_reach; loops.csv records the path as anchor_path_m, -1 without an anchor). "
+        "Registration guesses and measures stay the odometry's either way, so verifier models trained without "
+        "feedback still apply.");
+    b.add(
+         "anchor_min_translation_fraction", [](auto& o) -> auto& { return o.anchor_min_translation_fraction_; }, "",
+         "along_axis_prior: anchored — an accepted loop becomes an anchor only when its weakest translation "
+         "direction holds at least this fraction of the translation information (loops.csv: "
+         "reg_translation_min_fraction; the registration's degeneracy_threshold is the least it can be): a loop "
+         "barely observed along the tunnel can be metres off there and would carry that to every loop it anchors.")
+        .range(0.0, 1.0);
+    b.add(
+         "anchor_max_yaw_disagreement_deg", [](auto& o) -> auto& { return o.anchor_max_yaw_disagreement_deg_; }, "deg",
+         "along_axis_prior: anchored — 0 = off. Otherwise a candidate with an anchor within anchor_max_path_m is "
+         "rejected when its registered yaw disagrees with the anchored prior's by more than this plus "
+         "yaw_drift_deg_per_100m per 100 m of the anchor's path (counted as candidates_inconsistent_with_anchor; "
+         "loops.csv: anchor_yaw_disagreement_deg): the odometry's yaw drifted over that path only, so the check "
+         "is tighter than max_yaw_disagreement_deg over the whole loop.")
+        .min(0.0);
+    b.add(
+         "anchor_max_path_m", [](auto& o) -> auto& { return o.anchor_max_path_m_; }, "m",
+         "along_axis_prior: anchored — the longest path (odometry from the query to the anchor's query plus from the "
+         "anchor's candidate to the candidate) over which the anchored prior is trusted: the odometry drifts about "
+         "1 % of it along a tunnel, and a facing edge stays true for a few metres of error.")
+        .min(0.0);
     b.add(
         "reanchor_opposite", [](auto& o) -> auto& { return o.reanchor_opposite_; }, "",
         "opposite_edge: facing — reanchor an opposite-direction loop too (reanchor_distance_m > 0): the facing "
@@ -323,6 +373,7 @@ class TbvLoopNode : public LoopDetector {
 
  private:
   enum class Direction { Any, Same, Opposite };
+  enum class AlongAxisPrior { Odometry, Estimate, Anchored };
 
   bool directionSelected(const Keyframe& query, const Keyframe& candidate) const {
     if (direction_ == Direction::Any) return true;
@@ -375,10 +426,38 @@ class TbvLoopNode : public LoopDetector {
                  (measures_valid || !require_valid_measures_) && consistent;
     if (!measures_valid) ctx_->count("candidates_with_invalid_measures");
     if (reg.conditioning.degenerate()) ctx_->count("candidates_degenerate");
+    Eigen::Isometry3d T_prior_qc = priorRelativePose(query, candidate, T_odom_qc);
+    if (prior_ == AlongAxisPrior::Anchored) {
+      const loop::AnchoredPrior a = loop::anchoredPrior(anchors_, query, candidate);
+      r.features.emplace_back("anchor_path_m", a.found ? a.path_m : -1.0);
+      const bool needs_prior = reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
+      if (a.found && a.path_m <= anchor_max_path_m_) {
+        T_prior_qc = a.T_qc;
+        if (needs_prior) ctx_->count("priors_from_anchor");
+        // The anchored prior's yaw drifted over path_m only: a tighter check than the whole loop's.
+        loop::OdometryGateConfig g = gates_;
+        g.max_yaw_disagreement_deg = anchor_max_yaw_disagreement_deg_;
+        g.degenerate_max_travelled_m = 0.0;
+        const loop::OdometryGateResult yaw = loop::odometryGates(g, a.T_qc, reg, a.path_m);
+        r.features.emplace_back("anchor_yaw_disagreement_deg", yaw.yaw_disagreement_deg);
+        if (!yaw.odometry_consistent && r.accepted) {
+          r.accepted = false;
+          ctx_->count("candidates_inconsistent_with_anchor");
+        }
+      } else if (needs_prior && r.accepted) {
+        r.accepted = false;
+        ctx_->count("candidates_beyond_anchor_reach");
+      }
+    }
     const bool accepted = r.accepted;
     const Judged unplaced = judged;
-    const Eigen::Isometry3d T_prior_qc = priorRelativePose(query, candidate, T_odom_qc);
     placeEdge(judged, reg, query, candidate, T_prior_qc, true);
+    // An anchor is a verified registration: its loop may still find no facing keyframe (e.g. at a
+    // junction turn), and the passes are tied all the same.
+    if (prior_ == AlongAxisPrior::Anchored && accepted && reg.conditioning.analysed &&
+        reg.conditioning.unobservable_translation == 0 &&
+        reg.conditioning.translation_eigenvalues(0) >= anchor_min_translation_fraction_)
+      anchors_.push_back({&query, &candidate, reg.T_target_source});
     std::vector<std::pair<std::string, double>> features(measures.begin(), measures.end());
     r.features.insert(r.features.end(), features.begin(), features.end());
     if (accepted && r.accepted && reanchor_on_estimate_ && slides(reg)) {
@@ -469,10 +548,11 @@ class TbvLoopNode : public LoopDetector {
     }
   }
 
-  // T_query_candidate from the prior along_axis_prior names: the odometry's, or the fed-back estimate's.
+  // T_query_candidate from the prior along_axis_prior names: the odometry's, or the fed-back estimate's
+  // (anchored: see anchoredPrior; this returns the odometry's).
   Eigen::Isometry3d priorRelativePose(const Keyframe& query, const Keyframe& candidate,
                                       const Eigen::Isometry3d& T_odom_qc) {
-    if (!prior_from_estimate_) return T_odom_qc;
+    if (prior_ != AlongAxisPrior::Estimate) return T_odom_qc;
     const auto Eq = estimatedPose(query), Ec = estimatedPose(candidate);
     if (!Eq || !Ec) {
       ctx_->count("priors_from_odometry");
@@ -536,14 +616,24 @@ class TbvLoopNode : public LoopDetector {
   // keyframe nearest the query).
   void faceOpposite(Judged& judged, const RegistrationResult& reg, const Eigen::Isometry3d& T_qc, const Keyframe& query,
                     const Keyframe& candidate, const Keyframe& root, bool counting) {
-    const auto submap = loop::submapEndingAt(keyframes_, root, submap_spec_);
+    auto submap = loop::submapEndingAt(keyframes_, root, submap_spec_);
+    // The pair itself must be as antiparallel as the node's candidates (the candidate's pass may
+    // turn within its submap).
+    submap.erase(std::remove_if(submap.begin(), submap.end(),
+                                [&](const auto& k) {
+                                  return std::abs(loop::relativeYawRad(query, *k)) * 180.0 / M_PI <=
+                                         opposite_min_yaw_deg_;
+                                }),
+                 submap.end());
     std::vector<Eigen::Vector3d> shifts;
     if (facing_axis_margin_m_ > 0.0)
       for (const Eigen::Vector3d& axis : loop::unobservableAxesInQuery(reg, T_qc)) {
         shifts.push_back(facing_axis_margin_m_ * axis);
         shifts.push_back(-facing_axis_margin_m_ * axis);
       }
-    const loop::FacingKeyframe facing = loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_, shifts);
+    const loop::FacingKeyframe facing =
+        loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_, shifts, facing_target_separation_m_,
+                             facing_min_overlap_, facing_max_separation_m_);
     judged.record.features.emplace_back("facing_overlap", facing.overlap);
     if (!facing.keyframe || facing.overlap < facing_min_overlap_) {
       judged.record.accepted = false;
@@ -582,9 +672,18 @@ class TbvLoopNode : public LoopDetector {
   double facing_min_overlap_ = 0.3;
   double facing_radius_m_ = 1.0;
   double facing_axis_margin_m_ = 0.0;
+  double opposite_min_yaw_deg_ = 90.0;
+  double facing_target_separation_m_ = 0.0;
+  double facing_max_separation_m_ = 0.0;
   bool along_axis_from_odometry_ = false;
   double reanchor_distance_m_ = 0.0;
-  bool prior_from_estimate_ = false;
+  AlongAxisPrior prior_ = AlongAxisPrior::Odometry;
+  double anchor_max_path_m_ = 100.0;
+  double anchor_max_yaw_disagreement_deg_ = 0.0;
+  double anchor_min_translation_fraction_ = 0.0;
+  // Accepted loops of this node whose registration observed every translation (along_axis_prior:
+  // anchored), in acceptance order.
+  std::vector<loop::AnchorLoop> anchors_;
   bool reanchor_opposite_ = false;
   bool reanchor_on_estimate_ = false;
   double moved_edge_min_change_m_ = 0.5;

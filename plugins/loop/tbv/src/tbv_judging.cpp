@@ -80,6 +80,9 @@ std::map<std::string, double> registrationMeasures(const LoopCandidate& c, const
   measures["reg_log_min_fraction"] = std::log10(std::max(min_fraction, 1e-6));
   measures["reg_constrained_dof"] = cond.analysed ? cond.constrainedDof() : 0.0;
   measures["reg_unobservable"] = cond.analysed ? cond.unobservable() : 6.0;
+  // The weakest translation direction alone (the fraction of the translation block's trace): how
+  // firmly a loop that observed every translation holds its position along a tunnel.
+  measures["reg_translation_min_fraction"] = cond.analysed ? cond.translation_eigenvalues(0) : 0.0;
   // The unobservable translation axis (candidate frame; zero when there is none), so that
   // training and evaluation can judge the registration only where it could observe.
   const Eigen::Vector3d axis = cond.analysed && cond.unobservable_translation > 0
@@ -232,10 +235,35 @@ const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyf
 
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
                               const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
-                              const std::vector<Eigen::Vector3d>& shifts) {
+                              const std::vector<Eigen::Vector3d>& shifts, double target_separation_m,
+                              double min_overlap, double max_separation_m) {
+  const auto tooFar = [&](const Eigen::Isometry3d& T_q_k) {
+    return max_separation_m > 0.0 && T_q_k.translation().norm() > max_separation_m;
+  };
+  if (target_separation_m > 0.0) {
+    // Nearest the target first; the first whose least overlap over the shifts reaches min_overlap.
+    std::vector<std::pair<double, const Keyframe*>> order;
+    order.reserve(submap.size());
+    for (const auto& k : submap) {
+      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
+      if (tooFar(T_q_k)) continue;
+      order.emplace_back(std::abs(T_q_k.translation().norm() - target_separation_m), k.get());
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [gap, k] : order) {
+      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
+      double o = estimatedOverlap(query, *k, T_q_k, radius_m);
+      for (const auto& s : shifts) {
+        if (o < min_overlap) break;
+        o = std::min(o, estimatedOverlap(query, *k, Eigen::Translation3d(s) * T_q_k, radius_m));
+      }
+      if (o >= min_overlap) return FacingKeyframe{k, o};
+    }
+  }
   FacingKeyframe best;
   for (const auto& k : submap) {
     const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
+    if (tooFar(T_q_k)) continue;
     double o = estimatedOverlap(query, *k, T_q_k, radius_m);
     for (const auto& s : shifts) {
       if (o <= best.overlap) break;  // cannot win any more
@@ -246,6 +274,24 @@ FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>
       best.keyframe = k.get();
     }
   }
+  return best;
+}
+
+AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate) {
+  AnchoredPrior best;
+  const AnchorLoop* nearest = nullptr;
+  for (const AnchorLoop& a : anchors) {
+    const double path_m = std::abs(query.distance_travelled_m - a.query->distance_travelled_m) +
+                          std::abs(candidate.distance_travelled_m - a.candidate->distance_travelled_m);
+    if (!nearest || path_m < best.path_m) {
+      nearest = &a;
+      best.path_m = path_m;
+    }
+  }
+  if (!nearest) return best;
+  best.found = true;
+  best.T_qc = query.T_world_base.inverse() * nearest->query->T_world_base * nearest->T_qc *
+              nearest->candidate->T_world_base.inverse() * candidate.T_world_base;
   return best;
 }
 

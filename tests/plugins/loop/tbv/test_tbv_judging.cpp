@@ -342,4 +342,76 @@ TEST(TbvLoopJudging, FacingKeyframeWithAnAxisMarginIsTheOneWhoseOverlapSurvivesT
   EXPECT_NEAR(only_a.overlap, 8.0 / 11.0, 1e-12);
 }
 
+TEST(TbvLoopJudging, FacingKeyframeWithATargetSeparationIsTheNearestThatOverlapsEnough) {
+  // Keyframes 4 m apart along x, each seeing the query's wall (world x = 10..20, y = 2) in its own
+  // frame: every one overlaps fully, except keyframe 2 (x = 8), which saw only x = 10..14.
+  auto wallAt = [](int from_m, int to_m, double own_x) {
+    auto c = std::make_shared<RadarCloud>();
+    for (int x = from_m; x <= to_m; ++x)
+      c->push_back(Eigen::Vector3f(static_cast<float>(x - own_x), 2.0f, 0.0f), 0.0f, 0.0f);
+    return c;
+  };
+  auto query = keyframeAt(100, 500.0, pose(0, 0, 0, 0));
+  query->cloud = wallAt(10, 20, 0.0);
+  std::vector<std::shared_ptr<const Keyframe>> submap;
+  for (int i = 0; i < 5; ++i) {
+    auto k = keyframeAt(i, 4.0 * i, pose(4.0 * i, 0, 0, 0));
+    k->cloud = i == 2 ? wallAt(10, 14, 4.0 * i) : wallAt(10, 20, 4.0 * i);
+    submap.push_back(k);
+  }
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const Keyframe& candidate = *submap.front();
+  // Nearest 9 m is keyframe 2 (8 m): chosen without a least overlap, its overlap 6 of 11 (x = 15 is
+  // within the 1 m radius of its x = 14).
+  const loop::FacingKeyframe any = loop::facingKeyframe(submap, *query, candidate, I, 1.0, {}, 9.0, 0.0);
+  ASSERT_NE(any.keyframe, nullptr);
+  EXPECT_EQ(any.keyframe->id, 2);
+  EXPECT_NEAR(any.overlap, 6.0 / 11.0, 1e-12);
+  // Needing 60 % of the query's points: the next nearest, keyframe 3 (12 m; keyframe 1 is 5 m off).
+  const loop::FacingKeyframe enough = loop::facingKeyframe(submap, *query, candidate, I, 1.0, {}, 9.0, 0.6);
+  ASSERT_NE(enough.keyframe, nullptr);
+  EXPECT_EQ(enough.keyframe->id, 3);
+  EXPECT_DOUBLE_EQ(enough.overlap, 1.0);
+  // Without a target the first full overlap wins (keyframe 0).
+  EXPECT_EQ(loop::facingKeyframe(submap, *query, candidate, I, 1.0).keyframe->id, 0);
+  // At most 10 m from the query: keyframe 3 (12 m) is out, keyframe 1 (4 m) is next nearest 9 m.
+  const loop::FacingKeyframe near = loop::facingKeyframe(submap, *query, candidate, I, 1.0, {}, 9.0, 0.6, 10.0);
+  ASSERT_NE(near.keyframe, nullptr);
+  EXPECT_EQ(near.keyframe->id, 1);
+  // Without a target the limit holds too: keyframes 3 and 4 (12 and 16 m) are both beyond it.
+  EXPECT_EQ(loop::facingKeyframe({submap[3], submap[4]}, *query, candidate, I, 1.0, {}, 0.0, 0.0, 10.0).keyframe,
+            nullptr);
+  // Nothing reaches the least overlap: the largest-overlap keyframe, below it (the caller rejects).
+  const loop::FacingKeyframe none = loop::facingKeyframe({submap[2]}, *query, candidate, I, 1.0, {}, 9.0, 0.9);
+  ASSERT_NE(none.keyframe, nullptr);
+  EXPECT_LT(none.overlap, 0.9);
+}
+
+TEST(TbvLoopJudging, AnchoredPriorChainsTheOdometryThroughTheNearestFullyObservedLoop) {
+  // The candidate pass drove +x from x = 0 (travelled = x); the query pass drives back (-x) from
+  // x = 100 at travelled 200 (true x = 300 - travelled), and its odometry has drifted 7 m along the
+  // tunnel by then (odometry x = 307 - travelled). An anchor (a loop at a junction) tied the passes
+  // at true x = 80: query travelled 220, candidate travelled 80, registered relative pose a turn by
+  // 180 deg in place.
+  auto cand = [](double t) { return keyframeAt(static_cast<std::int64_t>(t), t, pose(t, 0, 0, 0)); };
+  auto back = [](double t) { return keyframeAt(1000 + static_cast<std::int64_t>(t), t, pose(307.0 - t, 0, 0, 180)); };
+  const auto qa = back(220), ca = cand(80), q = back(240), c = cand(50);
+  const auto far_q = back(290), far_c = cand(10);
+  std::vector<loop::AnchorLoop> anchors;
+  EXPECT_FALSE(loop::anchoredPrior(anchors, *q, *c).found);
+  // A farther anchor (path 50 + 40 = 90 m) with a pose 3 m off must not be the one used.
+  anchors.push_back({far_q.get(), far_c.get(), pose(3, 0, 0, 180)});
+  anchors.push_back({qa.get(), ca.get(), pose(0, 0, 0, 180)});
+  const loop::AnchoredPrior a = loop::anchoredPrior(anchors, *q, *c);
+  ASSERT_TRUE(a.found);
+  EXPECT_DOUBLE_EQ(a.path_m, 20.0 + 30.0);
+  // Truth: the query (true x = 60, facing -x) has the candidate (x = 50) 10 m ahead; the odometry
+  // alone says 17 m (its 7 m of drift), the anchored prior 10 m (the drift between q and qa is 0).
+  const Eigen::Isometry3d T_odom = q->T_world_base.inverse() * c->T_world_base;
+  EXPECT_NEAR(T_odom.translation().x(), 17.0, 1e-9);
+  EXPECT_NEAR(a.T_qc.translation().x(), 10.0, 1e-9);
+  EXPECT_NEAR(a.T_qc.translation().y(), 0.0, 1e-9);
+  EXPECT_TRUE(a.T_qc.linear().isApprox(pose(0, 0, 0, 180).linear(), 1e-12));
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 //   odometryGates  — the registered yaw against the odometry's within its drift, and a registration
 //                    with an unobservable translation trusted only over so much path;
 //   loopPose       — the registration's relative pose, along its unobservable axes the odometry's;
+//   anchoredPrior  — along the axis, the odometry chained through the nearest fully observed loop;
 //   reanchorTarget, facingKeyframe — which keyframe of the candidate's pass the edge goes to;
 //   moveEdge, edgeInformation — the edge's pose and information on that keyframe.
 #pragma once
@@ -133,13 +134,39 @@ const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyf
 // submap. With `shifts` (translations in the query frame, e.g. ± a margin along a tunnel's
 // unobservable axis), a keyframe's overlap is the least over T_qc and T_qc moved by each shift:
 // the pair whose shared view survives the error the loop's pose may have there.
+// With target_separation_m > 0: of the keyframes whose overlap (so defined) reaches min_overlap,
+// the one whose distance from the query under T_qc is nearest target_separation_m; when none
+// reaches it, the largest-overlap keyframe as above (whose overlap is then below min_overlap).
+// With max_separation_m > 0 keyframes farther than that from the query under T_qc are never chosen
+// (none left: null and -1).
 struct FacingKeyframe {
   const Keyframe* keyframe = nullptr;
   double overlap = -1.0;
 };
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
                               const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
-                              const std::vector<Eigen::Vector3d>& shifts = {});
+                              const std::vector<Eigen::Vector3d>& shifts = {}, double target_separation_m = 0.0,
+                              double min_overlap = 0.0, double max_separation_m = 0.0);
+
+// An accepted loop whose registration observed every translation (e.g. at a junction): there the
+// odometry of its two passes is tied, along a tunnel's axis too.
+struct AnchorLoop {
+  const Keyframe* query = nullptr;
+  const Keyframe* candidate = nullptr;
+  Eigen::Isometry3d T_qc = Eigen::Isometry3d::Identity();  // the registered relative pose
+};
+// The relative pose of query and candidate through the anchor nearest along both passes —
+// path_m = |travelled(query) − travelled(anchor's query)| + |travelled(candidate) −
+// travelled(anchor's candidate)| —: odometry from the query to the anchor's query, the anchor's
+// pose, odometry from the anchor's candidate to the candidate. Its error along the axis grows
+// with path_m, not with the path between the two passes. The first of equally near anchors;
+// found = false without anchors.
+struct AnchoredPrior {
+  bool found = false;
+  double path_m = 0.0;
+  Eigen::Isometry3d T_qc = Eigen::Isometry3d::Identity();
+};
+AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate);
 
 // The classifier's features, by name, from the measures of a candidate; throws
 // std::runtime_error naming what is measured when a feature is not.
