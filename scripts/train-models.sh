@@ -37,8 +37,16 @@ mine=models/radar4d/mine
   --features d_odom --features d_sc --features d_align --features reg_log_min_fraction --features reg_constrained_dof \
   --out "$mine/same_loop_verifier_conditioning.yaml" --run-dir runs/train/mine-same-loops-conditioning
 # The opposite-direction verifier pools the ten training seeds 101-110 (one collection run each,
-# ~20 min): with one seed its no-false threshold rested on a handful of false candidates.
-"$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet \
+# ~10 min): with one seed its no-false threshold rested on a handful of false candidates. Its
+# labels are taken across the tunnel's axis where the registration reported one unobservable
+# (--label across_axis, session 12): along it the loop takes a prior, and the verifier is asked
+# whether the registration is right, not where along the tunnel the keyframes are.
+"$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet --label across_axis \
   --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none \
   --seeds 101,102,103,104,105,106,107,108,109,110 \
   --out "$mine/opposite_loop_verifier.yaml" --run-dir runs/train/mine-opposite-loops
+# ... and by the TBV rule (within 6 m), as before session 12 (the ablation row distance_labels).
+"$RSLAM" train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --quiet \
+  --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none \
+  --seeds 101,102,103,104,105,106,107,108,109,110 \
+  --out "$mine/opposite_loop_verifier_distance.yaml" --run-dir runs/train/mine-opposite-loops-distance

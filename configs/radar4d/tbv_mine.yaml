@@ -13,14 +13,18 @@
 #   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
 #   the guess's rotation is the odometry's (a straight tunnel's descriptor cannot tell its two
 #   ends apart), and the edge goes to the candidate-submap keyframe that faces the query (the
-#   pair whose own views overlap, also with the query moved 4 m either way along the axis).
+#   pair whose own views overlap, also with the query moved 4 m either way along the axis),
+#   nearest 11 m and at most 14 m away. Along the axis the loop's position is the odometry
+#   chained through the nearest earlier opposite loop that observed every translation (an
+#   anchor, at a junction or bend) within 250 m of path, or it is rejected; its verifier is
+#   trained on labels taken across the axis (session 12, docs/results.md "Anchored").
 # Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
 # 101-110 (docs/results.md, "Along the axis from the pose graph"); session 9 the moved edges (both
 # nodes) and the same-direction registration's 0.05 threshold ("Moved edges").
-# - reanchor_on_estimate: an accepted loop that rests on a prior along the axis is placed again
-#   under each new estimate of the graph; where it lands on another keyframe its edge moves
-#   (loop_revisions.csv keeps where it was, metrics.json loops.moved_edges the figures as first
-#   accepted).
+# - reanchor_on_estimate (same-direction node): an accepted loop that rests on a prior along the
+#   axis is placed again under each new estimate of the graph; where it lands on another keyframe
+#   its edge moves (loop_revisions.csv keeps where it was, metrics.json loops.moved_edges the
+#   figures as first accepted).
 include: tbv.yaml
 pipeline: radar4d_tbv_mine
 nodes:
@@ -51,11 +55,10 @@ nodes:
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
-    # Judged under the odometry along the axis (the estimate was the worse prior there, session 8),
-    # but the accepted edges move with each new estimate (session 9).
-    feedback: [graph.estimate]
+    # Along the axis: the anchored prior (session 12; before: the odometry, and each accepted edge
+    # moved with the graph's estimate, session 9 — both were metres off where the passes were far
+    # apart along the path, and the facing pairs they chose missed each other's view).
     params:
-      reanchor_on_estimate: true
       direction: opposite
       submap_distance_m: 30.0
       submap_voxel_m: 1.0
@@ -64,10 +67,26 @@ nodes:
       along_axis_from_odometry: true
       reanchor_distance_m: 10.0
       opposite_edge: facing
-      # Facing edges at 12-14 m are true by overlap, beyond ~15 m they fall below 30 % (training
-      # seeds); along the axis the position is the odometry's, a few metres off: choose the
-      # keyframe whose overlap survives 4 m either way (8 m: 22 / 28 dangerous, 4 m: 14 / 20).
+      # Along the axis the position is a prior's, a metre or more off: choose the keyframe whose
+      # overlap survives 4 m either way (session 8: 8 m: 22 / 28 dangerous, 4 m: 14 / 20).
       facing_axis_margin_m: 4.0
+      # Facing pairs share a view at 6-15 m (scripts/facing_profile.py over the training runs): the
+      # largest estimated overlap lies near 15 m, where a few metres of error leave the window.
+      facing_target_separation_m: 11.0
+      facing_max_separation_m: 14.0
+      along_axis_prior: anchored
+      # Training seeds 101-110 (session 12): anchors whose weakest translation direction held < 0.2 of
+      # the translation information were up to 4 m off along the axis (>= 0.2: at most 0.8 m); a
+      # registered yaw > 2.5 deg (+ 0.5 deg/100 m of the anchor's path) from the anchored prior's
+      # caught every edge more than 5 deg wrong (25 of 6 041, at 139 right ones' cost).
+      # Beyond ~260 m of path the anchored prior was 2-4 m off along the axis on seeds 108 and 110.
+      anchor_max_path_m: 250.0
+      anchor_min_translation_fraction: 0.2
+      anchor_max_yaw_disagreement_deg: 2.5
+      # At junction turns (103-136 deg) facing pairs placed right to 0.5 m shared only 22-29 % of
+      # their views (the short training routes, route_length_scale 0.3): facing keyframes within
+      # 30 deg of antiparallel only (a verified loop at such a turn still anchors the prior).
+      opposite_min_yaw_deg: 150.0
       # The same-direction node's 0.05 (session 10, training seeds 101-110 with the calibrated
       # odometry): at 0.02, 5 accepted facing edges were > 2 m wrong in a direction they claimed to
       # constrain (edge_error), 1 at 0.05; dangerous 4 / 5 -> 2 / 3, opposite loops 770 -> 735.
@@ -79,9 +98,9 @@ nodes:
       verifier:
         plugin: classifier.logistic_regression
         params: { model: ../../models/radar4d/mine/opposite_loop_verifier.yaml, features: [d_odom, d_sc, d_align] }
-      # Trained on the pooled candidates of seeds 101-110 (scripts/train-models.sh); no false
-      # candidate of them scored above 0.952 (> the paper's 0.9), rounded up to three decimals.
-      threshold: 0.953
+      # Trained on the pooled candidates of seeds 101-110 (scripts/train-models.sh, --label
+      # across_axis); no false candidate of them scored above 0.846: the paper's 0.9.
+      threshold: 0.9
       # The same odometry yaw gate as the same-direction node.
       max_yaw_disagreement_deg: 10.0
       yaw_drift_deg_per_100m: 0.5

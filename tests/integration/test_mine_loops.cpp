@@ -3,10 +3,12 @@
 // 101 at full scale). Its tunnels are degenerate along their axes and are revisited in both
 // directions: loops must be accepted and none of them be false under either truth rule, in
 // either direction. Issue #12 also asks for at least one accepted opposite-direction loop here;
-// with the thresholds set on seed 101 this run closes none (docs/results.md), so the test pins
-// what holds — opposite-direction opportunities exist and nothing false is accepted there — and
-// the miss is reported, not hidden by another seed. The spinning pipeline on the same route does
-// close opposite-direction loops (second test).
+// with the file chosen on seeds 101-110 this run closes none (session 12: every opposite candidate
+// is degenerate and no verified fully observed loop anchors the position along the tunnels, so
+// 92 of 322 are rejected for want of an anchor and the rest by the verifier or the facing search;
+// docs/results.md), so the test pins what holds — opposite-direction opportunities exist and
+// nothing false is accepted there — and the miss is reported, not hidden by another seed. The
+// spinning pipeline on the same route does close opposite-direction loops (second test).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 

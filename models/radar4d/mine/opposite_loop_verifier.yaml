@@ -5,16 +5,16 @@
 rslam_model: 1
 kind: logistic_regression
 features: [d_odom, d_sc, d_align]
-coefficients: [-54.14706260012467, 6.4535588002119484, 0.25424701854994519]
-intercept: 4.1356470115200263
-mean: [0.040319479175570369, 0.14198745980114919, -15.808129725952146]
-std: [0.11314041770110492, 0.095208603651249765, 7.2491378472756285]
+coefficients: [-22.508364696728762, 2.9552595111442348, 0.44780733173712589]
+intercept: 11.235373571786049
+mean: [0.03981237994194909, 0.14248139941684101, -16.045870872191021]
+std: [0.11308284534445298, 0.097209835678329734, 7.681308284751335]
 standardized:
-  coefficients: [-6.1262212798659812, 0.61443432194941439, 1.8430716847273965]
-  intercept: -1.1503797823586541
+  coefficients: [-2.5453099239567241, 0.2872802914651521, 3.4397461672447744]
+  intercept: 3.5748728947213593
 training:
-  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none --seeds 101,102,103,104,105,106,107,108,109,110 (12802 candidates, 8843 true; training AUROC 0.935363)"
-  samples: 12802
-  positives: 8843
-  negatives: 3959
-  date_utc: "2026-12-20T02:03:42Z"
+  origin: "rslam train loops configs/radar4d/tbv_mine.yaml --node loops_opposite --label across_axis --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none --seeds 101,102,103,104,105,106,107,108,109,110 (12197 candidates, 10393 true; training AUROC 0.992649)"
+  samples: 12197
+  positives: 10393
+  negatives: 1804
+  date_utc: "2026-12-24T01:32:22Z"

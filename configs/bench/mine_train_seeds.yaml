@@ -1,0 +1,15 @@
+# The mine's own pipeline (configs/radar4d/tbv_mine.yaml) over the ten TRAINING seeds 101-110:
+# where the mine's choices are made (docs/results.md). Compare a candidate change here with
+# `--set` rows or a copied pipeline entry; evaluate it afterwards on mine_seeds.yaml (201-210).
+#   rslam bench configs/bench/mine_train_seeds.yaml -j 2
+rslam_suite: 1
+name: mine_train_seeds
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
+  # The same mine with its route scaled to 30 % (shorter tunnels, more junction turns per metre).
+  - { name: short_mine, set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.3] }
