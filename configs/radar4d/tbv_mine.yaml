@@ -76,7 +76,7 @@ nodes:
       facing_max_separation_m: 14.0
       along_axis_prior: anchored
       # Training seeds 101-110 (session 12): anchors whose weakest translation direction held < 0.2 of
-      # the translation information were up to 4 m off along the axis (>= 0.2: at most 0.8 m); a
+      # the translation information were up to 5.8 m off along the axis (>= 0.2: at most 0.8 m); a
       # registered yaw > 2.5 deg (+ 0.5 deg/100 m of the anchor's path) from the anchored prior's
       # caught every edge more than 5 deg wrong (25 of 6 041, at 139 right ones' cost).
       # Beyond ~260 m of path the anchored prior was 2-4 m off along the axis on seeds 108 and 110.
