@@ -113,3 +113,38 @@ TEST(Training, SeedsNeedASourceThatTakesASeed) {
   EXPECT_NE(text.find("--seeds needs a source node with a 'seed' parameter"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir + "/verifier.yaml"));
 }
+
+// --label across_axis: in a tunnel the registration reports the axis unobservable and the loop
+// takes its position there from a prior, so a candidate along the tunnel from the query, registered
+// right across it, is true — the TBV rule (within 6 m) calls it false. The same collection run
+// labelled both ways (the short mine's opposite-direction node): more true candidates across the
+// axis, the label in the model's provenance, and an unknown label refused by name.
+TEST(Training, AcrossAxisLabelsJudgeTunnelCandidatesOnlyAcrossTheAxis) {
+  const std::string dir = tmp("train-loops-axis");
+  const std::string common = "train loops " + kSrc +
+                             "/configs/radar4d/tbv_mine.yaml --quiet --node loops_opposite "
+                             "--set nodes.data.params.seed=303 --set nodes.data.params.route_length_scale=0.3 "
+                             "--set nodes.loops_opposite.params.opposite_edge=candidate "
+                             "--set nodes.loops.params.verifier=none";
+  ASSERT_EQ(rslamCli(common + " --out " + dir + "/distance.yaml --run-dir " + dir + "/distance", dir + ".d.log"), 0);
+  ASSERT_EQ(
+      rslamCli(common + " --label across_axis --out " + dir + "/axis.yaml --run-dir " + dir + "/axis", dir + ".a.log"),
+      0);
+  const YAML::Node distance = YAML::LoadFile(dir + "/distance.yaml");
+  const YAML::Node axis = YAML::LoadFile(dir + "/axis.yaml");
+  EXPECT_EQ(distance["training"]["origin"].as<std::string>().find("--label"), std::string::npos);
+  EXPECT_NE(axis["training"]["origin"].as<std::string>().find("--label across_axis"), std::string::npos);
+  // Measured: 211 true / 70 false by distance, 215 / 39 across the axis (some candidates turned
+  // true are dropped: their registration is > 4 m or 2.5 deg off where it observes).
+  EXPECT_GT(axis["training"]["positives"].as<int>(), distance["training"]["positives"].as<int>());
+  EXPECT_LT(axis["training"]["negatives"].as<int>(), distance["training"]["negatives"].as<int>());
+  EXPECT_GT(axis["training"]["negatives"].as<int>(), 0);
+
+  const std::string log = dir + ".bad.log";
+  EXPECT_NE(rslamCli(common + " --label nearest --out " + dir + "/bad.yaml", log), 0);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("across_axis"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir + "/bad.yaml"));
+  fs::remove_all(dir);
+}
