@@ -695,5 +695,5 @@ class TbvLoopNode : public LoopDetector {
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.2.0",
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.3.0",
              "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")
