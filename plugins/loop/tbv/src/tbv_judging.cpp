@@ -240,38 +240,45 @@ FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>
   const auto tooFar = [&](const Eigen::Isometry3d& T_q_k) {
     return max_separation_m > 0.0 && T_q_k.translation().norm() > max_separation_m;
   };
-  if (target_separation_m > 0.0) {
-    // Nearest the target first; the first whose least overlap over the shifts reaches min_overlap.
-    std::vector<std::pair<double, const Keyframe*>> order;
-    order.reserve(submap.size());
-    for (const auto& k : submap) {
-      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-      if (tooFar(T_q_k)) continue;
-      order.emplace_back(std::abs(T_q_k.translation().norm() - target_separation_m), k.get());
+  // The least overlap over T_q_k and its shifts; stops early once `hopeless` says it cannot count.
+  const auto leastOverlap = [&](const Keyframe& k, const Eigen::Isometry3d& T_q_k, auto hopeless) {
+    double o = estimatedOverlap(query, k, T_q_k, radius_m);
+    for (const auto& s : shifts) {
+      if (hopeless(o)) break;
+      o = std::min(o, estimatedOverlap(query, k, Eigen::Translation3d(s) * T_q_k, radius_m));
     }
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [gap, k] : order) {
-      const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-      double o = estimatedOverlap(query, *k, T_q_k, radius_m);
-      for (const auto& s : shifts) {
-        if (o < min_overlap) break;
-        o = std::min(o, estimatedOverlap(query, *k, Eigen::Translation3d(s) * T_q_k, radius_m));
-      }
-      if (o >= min_overlap) return FacingKeyframe{k, o};
-    }
-  }
-  FacingKeyframe best;
+    return o;
+  };
+  struct Placed {
+    const Keyframe* keyframe;
+    Eigen::Isometry3d T_q_k;
+    double gap_m;  // |distance from the query - target_separation_m|
+  };
+  std::vector<Placed> placed;
+  placed.reserve(submap.size());
   for (const auto& k : submap) {
     const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
     if (tooFar(T_q_k)) continue;
-    double o = estimatedOverlap(query, *k, T_q_k, radius_m);
-    for (const auto& s : shifts) {
-      if (o <= best.overlap) break;  // cannot win any more
-      o = std::min(o, estimatedOverlap(query, *k, Eigen::Translation3d(s) * T_q_k, radius_m));
+    placed.push_back({k.get(), T_q_k, std::abs(T_q_k.translation().norm() - target_separation_m)});
+  }
+  if (target_separation_m > 0.0) {
+    // Nearest the target first; the first whose least overlap over the shifts reaches min_overlap.
+    std::vector<const Placed*> order;
+    order.reserve(placed.size());
+    for (const Placed& p : placed) order.push_back(&p);
+    std::stable_sort(order.begin(), order.end(), [](const Placed* a, const Placed* b) { return a->gap_m < b->gap_m; });
+    for (const Placed* p : order) {
+      const double o = leastOverlap(*p->keyframe, p->T_q_k, [&](double v) { return v < min_overlap; });
+      if (o >= min_overlap) return FacingKeyframe{p->keyframe, o};
     }
+  }
+  FacingKeyframe best;
+  for (const Placed& p : placed) {
+    // Stops once the keyframe cannot win any more.
+    const double o = leastOverlap(*p.keyframe, p.T_q_k, [&](double v) { return v <= best.overlap; });
     if (o > best.overlap) {
       best.overlap = o;
-      best.keyframe = k.get();
+      best.keyframe = p.keyframe;
     }
   }
   return best;
