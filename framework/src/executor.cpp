@@ -16,10 +16,12 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "crash_record.hpp"
 #include "line_file.hpp"
+#include "model_provenance.hpp"
 #include "run_recorder.hpp"
 #include "rslam/geometry.hpp"
 #include "rslam/io/trajectory_io.hpp"
@@ -144,6 +146,9 @@ class Runner {
   std::shared_ptr<Plugin> createComponent(const std::string& owner, const std::string& plugin_name, Role role,
                                           const std::string& params_yaml);
   std::uint64_t seedFor(const std::string& name) const { return splitmix64(spec_.seed ^ fnv1a(name)); }
+  // Warns (once per node and file, counter model_profile_mismatches) when a classifier's model was
+  // trained on other data than this run reads: world, sensor profile, detection model, source.
+  void checkModelData(const std::string& owner, const PluginDescriptor& d, const Params& params);
 
   // --- dispatch ---
   void dispatch(std::size_t node, std::size_t port, Message msg);
@@ -199,6 +204,8 @@ class Runner {
   bool log_failed_ = false;
   bool show_progress_ = false, progress_shown_ = false;
   Clock::time_point start_, last_progress_;
+  std::optional<detail::DataDescription> run_data_;  // the run's data node, described on first use
+  std::set<std::string> checked_models_;             // "owner\nfile"
 };
 
 void RunContext::log(LogLevel level, const std::string& message) { runner_.log(name_, level, message); }
@@ -227,7 +234,29 @@ std::shared_ptr<Plugin> Runner::createComponent(const std::string& owner, const 
   const std::string name = owner + "/" + plugin_name + "#" + std::to_string(component_contexts_.size());
   component_contexts_.push_back(std::make_unique<RunContext>(*this, name, seedFor(name)));
   instance->configure(validated, *component_contexts_.back());
+  if (d.role == Role::Classifier) checkModelData(owner, d, validated);
   return instance;
+}
+
+void Runner::checkModelData(const std::string& owner, const PluginDescriptor& d, const Params& params) {
+  for (const auto& s : d.schema.specs()) {
+    if (s.unit != "path" || !params.has(s.key)) continue;
+    const auto* file = std::get_if<std::string>(&params.values().at(s.key));
+    if (!file || file->empty()) continue;
+    const std::string path = resolvePath(*file);
+    if (!checked_models_.insert(owner + "\n" + path).second) continue;
+    if (!run_data_) run_data_ = detail::describeData(spec_);
+    const auto m = detail::compareModelData(path, *run_data_);
+    if (!m) continue;
+    std::string differ;
+    for (const auto& k : m->differ) differ += (differ.empty() ? "" : ", ") + k;
+    count(owner, "model_profile_mismatches", 1.0);
+    log(owner, LogLevel::Warn,
+        "model " + path + " (" + d.name + " parameter '" + s.key + "') was trained on " + m->trained_on +
+            ", but this run's data node '" + run_data_->node + "' gives " + m->run_uses + " (differs in " + differ +
+            "): its scores may not mean here what they meant in training; retrain on this data or "
+            "see models/README.md");
+  }
 }
 
 template <typename F>

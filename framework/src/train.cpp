@@ -26,6 +26,7 @@
 #include "rslam/framework/executor.hpp"
 #include "rslam/framework/pipeline.hpp"
 #include "rslam/framework/registry.hpp"
+#include "model_provenance.hpp"
 
 namespace fs = boost::filesystem;
 
@@ -97,6 +98,33 @@ std::string provenanceOf(const TrainArgs& a) {
   return os.str();
 }
 
+// What the model's samples were made from, appended to its provenance after the first line
+// (Classifier::save takes one string): the data node's source, world, sensor profile, detection
+// model and seeds, read from the validated pipeline (`probe`: overrides applied), so the record is
+// what ran, not what the command line spelled.
+std::string dataProvenance(const PipelineSpec& probe, const std::string& source,
+                           const std::vector<std::uint64_t>& seeds) {
+  const detail::DataDescription d = detail::describeData(probe, source);
+  std::vector<std::string> seed_text;
+  for (const std::uint64_t s : seeds) seed_text.push_back(std::to_string(s));
+  if (seeds.empty() && !d.seed.empty()) seed_text.push_back(d.seed);
+  return "\ndata: " + detail::dataYaml(d, seed_text);
+}
+
+// A YAML double-quoted scalar (the provenance carries a line break and the data's braces).
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
+  return q + "\"";
+}
+
 // Ground truth interpolated at every stamp asked for, in one association pass.
 std::map<StampNs, Eigen::Isometry3d> gtPosesAt(const std::vector<StampedPose>& gt, std::vector<StampNs> stamps) {
   std::sort(stamps.begin(), stamps.end());
@@ -157,7 +185,8 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   std::ostringstream node;
   node << "{name: train_alignment, plugin: train.alignment, inputs: [" << odom << ".keyframe], params: {"
        << "mode: " << (evaluate ? "evaluate" : "train") << ", out: [" << outs.str() << "], "
-       << "provenance: \"" << provenanceOf(a) << "\", quality: " << yamlList(a.quality) << ", "
+       << "provenance: " << quoted(provenanceOf(a) + dataProvenance(probe, "", {}))
+       << ", quality: " << yamlList(a.quality) << ", "
        << (a.samples_csv.empty() ? "" : "samples_csv: \"" + fs::absolute(a.samples_csv).string() + "\", ")
        << "classifiers: [" << classifiers.str() << "]}}";
   root.find("nodes")->items.push_back(parseYaml(node.str(), "rslam train alignment"));
@@ -328,7 +357,8 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
   for (std::size_t i = 0; i < x.size(); ++i)
     if (y[i] == 0) max_negative_p = std::max(max_negative_p, classifier->probability(x[i]));
   classifier->save(a.out, provenanceOf(a) + " (" + std::to_string(x.size()) + " candidates, " +
-                              std::to_string(positives) + " true; training AUROC " + std::to_string(auroc) + ")");
+                              std::to_string(positives) + " true; training AUROC " + std::to_string(auroc) + ")" +
+                              dataProvenance(probe, source, a.seeds));
   out << "trained " << a.classifier << " " << yamlList(a.features) << " on " << x.size() << " candidates (" << positives
       << " true loops; " << data.dropped_bad_registration << " true candidates dropped: registration > 4 m / 2.5° off; "
       << data.no_truth << " without ground truth"

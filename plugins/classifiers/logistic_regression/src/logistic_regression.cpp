@@ -7,7 +7,11 @@
 //   mean: [...]                        # standardisation learnt from the training data
 //   std: [...]
 //   standardized: {coefficients: [...], intercept: ...}   # z = b + Σ β_j (x_j − mean_j)/std_j
-//   training: {origin: "...", samples: n, positives: p, negatives: q, date_utc: "..."}
+//   training: {origin: "...", samples: n, positives: p, negatives: q, date_utc: "...",
+//              data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3,
+//                     radar_detection_model: independent, seeds: [101]}}
+//   `training.data` (optional: files before 2026-12-24 have none) records what the samples were
+//   made from; the runtime compares it with the run's data node (docs/plugin-guide.md).
 // Scoring uses the standardized block. Both forms are written; when reading, the original-unit
 // form must agree with the standardized one (a hand edit of only one is refused). A hand-written
 // model may give only features, coefficients and intercept (e.g. published coefficients).
@@ -37,6 +41,27 @@ std::string utcNow() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+// A YAML map as one flow-style line: training.data is short and reads best on one line.
+std::string flowText(const YAML::Node& map) {
+  YAML::Node copy = YAML::Clone(map);
+  copy.SetStyle(YAML::EmitterStyle::Flow);
+  YAML::Emitter e;
+  e << copy;
+  return e.c_str();
+}
+
+// training.data must be a map (of the data node's settings); anything else is a malformed file.
+YAML::Node dataMap(const std::string& text, const std::string& what) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(what + ": 'training.data' is not valid YAML: " + e.what());
+  }
+  if (!n.IsMap()) throw std::invalid_argument(what + ": 'training.data' must be a map (source, world, ...)");
+  return n;
 }
 
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
@@ -301,6 +326,7 @@ std::string LogisticRegressionModel::toYaml() const {
   out << YAML::Key << "positives" << YAML::Value << info_.positives;
   out << YAML::Key << "negatives" << YAML::Value << info_.negatives;
   out << YAML::Key << "date_utc" << YAML::Value << YAML::DoubleQuoted << info_.date_utc;
+  if (!info_.data.empty()) out << YAML::Key << "data" << YAML::Value << dataMap(info_.data, "logistic regression");
   out << YAML::EndMap;
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error("logistic regression: YAML emitter failed: " + out.GetLastError());
@@ -376,11 +402,19 @@ LogisticRegressionModel LogisticRegressionModel::fromYaml(const std::string& tex
       if (t["positives"]) m.info_.positives = t["positives"].as<std::size_t>();
       if (t["negatives"]) m.info_.negatives = t["negatives"].as<std::size_t>();
       if (t["date_utc"]) m.info_.date_utc = t["date_utc"].as<std::string>();
+      if (const YAML::Node data = t["data"]) {
+        if (!data.IsMap()) throw std::runtime_error(what + ": 'training.data' must be a map (source, world, ...)");
+        m.info_.data = flowText(data);
+      }
     }
     return m;
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(what + ": malformed model: " + e.what());
   }
+}
+
+void LogisticRegressionModel::setData(const std::string& data_yaml) {
+  info_.data = flowText(dataMap(data_yaml, "logistic regression"));
 }
 
 LogisticRegressionModel LogisticRegressionModel::load(const std::string& path) {

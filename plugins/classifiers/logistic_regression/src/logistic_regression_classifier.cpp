@@ -1,6 +1,7 @@
 #include "rslam/logreg/logistic_regression_classifier.hpp"
 
 #include <rslam/param_binding.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
 
@@ -90,7 +91,22 @@ void LogisticRegressionClassifier::train(const std::vector<std::vector<double>>&
 
 void LogisticRegressionClassifier::save(const std::string& path, const std::string& provenance) const {
   LogisticRegressionModel copy = requireModel();
-  if (!provenance.empty()) copy.setOrigin(provenance);
+  if (!provenance.empty()) {
+    // Classifier::save takes one string (the SDK's interface), so the trainer appends the data's
+    // provenance as YAML after the first line; a first line alone is the origin, as before.
+    const std::size_t nl = provenance.find('\n');
+    std::string data;
+    if (nl != std::string::npos) {
+      try {
+        const YAML::Node rest = YAML::Load(provenance.substr(nl + 1));
+        if (rest.IsMap() && rest["data"] && rest["data"].IsMap()) data = YAML::Dump(rest["data"]);
+      } catch (const YAML::Exception&) {
+        // Not YAML: free text over several lines, all of it the origin.
+      }
+    }
+    copy.setOrigin(data.empty() ? provenance : provenance.substr(0, nl));
+    if (!data.empty()) copy.setData(data);
+  }
   copy.save(path);
 }
 

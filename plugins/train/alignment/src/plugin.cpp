@@ -93,8 +93,11 @@ class TrainAlignment : public Sink {
     std::string names;
     for (const auto& f : classifier.featureNames()) names += (names.empty() ? "" : ",") + f;
     if (!evaluate_) {
-      classifier.save(out, provenance_ + " (" + std::to_string(x.size()) + " samples, training AUROC " +
-                               std::to_string(roc.auroc) + ")");
+      // The summary ends the origin, the provenance's first line; what follows it (the training
+      // data's description, which `rslam train` appends) is passed on as it came.
+      const std::size_t nl = std::min(provenance_.find('\n'), provenance_.size());
+      classifier.save(out, provenance_.substr(0, nl) + " (" + std::to_string(x.size()) + " samples, training AUROC " +
+                               std::to_string(roc.auroc) + ")" + provenance_.substr(nl));
       ctx_->log(LogLevel::Info, "[" + names + "] trained on " + std::to_string(x.size()) + " samples (" +
                                     std::to_string(roc.positives) + " aligned), training AUROC " +
                                     std::to_string(roc.auroc) + "; model " + out);

@@ -37,6 +37,10 @@ struct TrainingInfo {
   std::size_t positives = 0;
   std::size_t negatives = 0;
   std::string date_utc;  // ISO 8601, set when training
+  // training.data: what the samples were made from (the data node's source, world, sensor profile,
+  // detection model, seeds; `rslam train` records it) as a YAML flow map. Kept as text so the
+  // model carries whatever keys the trainer recorded; empty: not recorded (files before 2026-12-24).
+  std::string data;
 };
 
 class LogisticRegressionModel {
@@ -74,6 +78,8 @@ class LogisticRegressionModel {
   const Eigen::VectorXd& stddev() const { return std_; }
   const TrainingInfo& trainingInfo() const { return info_; }
   void setOrigin(const std::string& origin) { info_.origin = origin; }
+  // A YAML map (flow or block) for training.data; throws std::invalid_argument when it is not one.
+  void setData(const std::string& data_yaml);
 
   // YAML model file (see docs in the source); doubles with 17 significant digits, so a saved
   // model loads back bit-identical.

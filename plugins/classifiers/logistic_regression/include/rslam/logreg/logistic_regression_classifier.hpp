@@ -20,7 +20,10 @@ class LogisticRegressionClassifier : public Classifier {
   double score(const std::vector<double>& features) const override;        // throws when untrained
   double probability(const std::vector<double>& features) const override;  // throws when untrained
   void train(const std::vector<std::vector<double>>& features, const std::vector<int>& labels) override;
-  // provenance becomes training.origin (kept from the loaded model when empty).
+  // provenance's first line becomes training.origin; the lines after it, when they are a YAML map
+  // with a `data` map (what `rslam train` appends: the training data's source, world, sensor
+  // profile, detection model and seeds), become training.data. Both are kept from the loaded model
+  // when provenance is empty; text that is not such a map stays part of the origin.
   void save(const std::string& path, const std::string& provenance) const override;
 
   bool trained() const { return model_.trained(); }
