@@ -18,3 +18,4 @@ training:
   positives: 8824
   negatives: 3996
   date_utc: "2026-12-24T02:05:27Z"
+  data: {source: sim, world: mine, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101, 102, 103, 104, 105, 106, 107, 108, 109, 110], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}

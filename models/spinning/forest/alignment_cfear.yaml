@@ -18,3 +18,4 @@ training:
   positives: 539
   negatives: 6468
   date_utc: "2026-12-13T23:23:15Z"
+  data: {source: sim, world: forest, radar: spinning, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: the simulator's spinning (Navtech-like) radar, polar port only"}

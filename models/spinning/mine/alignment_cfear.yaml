@@ -18,3 +18,4 @@ training:
   positives: 541
   negatives: 6492
   date_utc: "2026-12-15T09:41:28Z"
+  data: {source: sim, world: mine, radar: spinning, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: the simulator's spinning (Navtech-like) radar, polar port only"}

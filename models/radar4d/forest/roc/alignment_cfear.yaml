@@ -18,3 +18,4 @@ training:
   positives: 1150
   negatives: 13800
   date_utc: "2026-12-13T23:07:17Z"
+  data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <rslam/io/roc.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -278,4 +279,94 @@ TEST(LogisticRegressionClassifier, PluginTrainsSavesAndLoads) {
                                           {"features", std::vector<std::string>{"d_odom", "d_sc", "d_align"}}}),
                       ctx),
       std::runtime_error);
+}
+
+// `rslam train` appends the training data's description to the provenance after its first line
+// (Classifier::save takes one string); the classifier stores it as training.data and a saved
+// model loads it back. A model without the block (every file before 2026-12-24) still loads.
+TEST(LogisticRegressionClassifier, TrainingDataIsRecordedFromTheProvenanceAndOptional) {
+  using rslam::testing::paramsFrom;
+  const auto schema = LogisticRegressionClassifier::schema();
+  rslam::testing::TestContext ctx("node", std::filesystem::path(tempPath("x")).parent_path().string());
+  const Data d = generate(3000, {-0.8, 0.03, 4.0}, 1.5, 21);
+  LogisticRegressionClassifier c;
+  c.configure(paramsFrom(schema), ctx);
+  c.train(d.X, d.y);
+  const std::string path = tempPath("with_data.yaml");
+  c.save(path,
+         "rslam train alignment odometry.yaml (3000 samples)\n"
+         "data: {source: sim, world: small, radar: 4d, radar_profile: ti_iwr6843, radar_detection_model: radar_like, "
+         "seeds: [3, 4]}");
+  const YAML::Node file = YAML::LoadFile(path);
+  EXPECT_EQ(file["training"]["origin"].as<std::string>(), "rslam train alignment odometry.yaml (3000 samples)");
+  const YAML::Node data = file["training"]["data"];
+  ASSERT_TRUE(data.IsMap());
+  EXPECT_EQ(data["source"].as<std::string>(), "sim");
+  EXPECT_EQ(data["world"].as<std::string>(), "small");
+  EXPECT_EQ(data["radar_profile"].as<std::string>(), "ti_iwr6843");
+  EXPECT_EQ(data["radar_detection_model"].as<std::string>(), "radar_like");
+  EXPECT_EQ(data["seeds"].as<std::vector<int>>(), (std::vector<int>{3, 4}));
+
+  LogisticRegressionClassifier loaded;
+  loaded.configure(paramsFrom(schema, {{"model", std::string("with_data.yaml")}}), ctx);
+  EXPECT_EQ(YAML::Load(loaded.model().trainingInfo().data)["radar_profile"].as<std::string>(), "ti_iwr6843");
+  // Saved again without a provenance, the model keeps its origin and its training data.
+  const std::string again = tempPath("with_data_again.yaml");
+  loaded.save(again, "");
+  EXPECT_EQ(LogisticRegressionModel::load(again).toYaml(), LogisticRegressionModel::load(path).toYaml());
+
+  // Several lines of free text that are not such a map stay the origin, whole.
+  c.save(tempPath("free_text.yaml"), "made by hand\nfrom notes: see the log");
+  const auto free_text = LogisticRegressionModel::load(tempPath("free_text.yaml"));
+  EXPECT_EQ(free_text.trainingInfo().origin, "made by hand\nfrom notes: see the log");
+  EXPECT_TRUE(free_text.trainingInfo().data.empty());
+
+  // A file without training.data loads (its data is unknown); a data block that is not a map is refused.
+  std::string text = LogisticRegressionModel::load(path).toYaml();
+  const auto at = text.find("  data: ");
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string without = text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+  const auto old = LogisticRegressionModel::fromYaml(without);
+  EXPECT_TRUE(old.trainingInfo().data.empty());
+  EXPECT_EQ(old.score(d.X[0]), c.score(d.X[0]));
+  EXPECT_THROW(
+      LogisticRegressionModel::fromYaml(text.substr(0, at) + "  data: 101\n" + text.substr(text.find('\n', at) + 1)),
+      std::runtime_error);
+}
+
+// Every model under models/ parses with the real loader and says what it was trained on: the
+// simulator, a world, which radar, for the 4D radar the sensor profile and detection model (all of
+// them the default, hugin_a3 with independent detections: they were trained before the profiles
+// existed) and the seeds, which are training seeds (101-110), never evaluation seeds.
+TEST(LogisticRegression, EveryShippedModelLoadsAndRecordsItsTrainingData) {
+  const std::filesystem::path root = std::filesystem::path(RSLAM_SOURCE_DIR) / "models";
+  std::size_t models = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string file = entry.path().string();
+    SCOPED_TRACE(file);
+    const LogisticRegressionModel m = LogisticRegressionModel::load(file);
+    ASSERT_TRUE(m.trained());
+    ASSERT_FALSE(m.trainingInfo().data.empty());
+    const YAML::Node data = YAML::Load(m.trainingInfo().data);
+    EXPECT_EQ(data["source"].as<std::string>(), "sim");
+    const std::string world = data["world"].as<std::string>();
+    EXPECT_TRUE(world == "forest" || world == "mine") << world;
+    EXPECT_NE(file.find("/" + world + "/"), std::string::npos) << "the folder names the world";
+    const bool spinning = file.find("/models/spinning/") != std::string::npos;
+    EXPECT_EQ(data["radar"].as<std::string>(), spinning ? "spinning" : "4d");
+    if (!spinning) {
+      EXPECT_EQ(data["radar_profile"].as<std::string>(), "hugin_a3");
+      EXPECT_EQ(data["radar_detection_model"].as<std::string>(), "independent");
+    } else {
+      EXPECT_FALSE(data["radar_profile"]);
+    }
+    ASSERT_TRUE(data["seeds"].IsSequence());
+    for (const int seed : data["seeds"].as<std::vector<int>>()) {
+      EXPECT_GE(seed, 101);
+      EXPECT_LE(seed, 110);
+    }
+    ++models;
+  }
+  EXPECT_GE(models, 19u);
 }
