@@ -6,6 +6,7 @@
 #include <boost/filesystem.hpp>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
 namespace {
@@ -35,6 +36,16 @@ TEST(Training, AlignmentClassifiersAreTrainedAndEvaluatedOnAHeldOutSeed) {
   EXPECT_EQ(model["features"].size(), 3u);
   EXPECT_GT(model["training"]["samples"].as<int>(), 100);
   EXPECT_NE(model["training"]["origin"].as<std::string>().find("rslam train alignment"), std::string::npos);
+  // What the samples were made from, as the data node ran (the profile and detection model are the
+  // simulator's defaults here, recorded though the command did not name them).
+  const YAML::Node data = model["training"]["data"];
+  ASSERT_TRUE(data.IsMap()) << YAML::Dump(model["training"]);
+  EXPECT_EQ(data["source"].as<std::string>(), "sim");
+  EXPECT_EQ(data["world"].as<std::string>(), "small");
+  EXPECT_EQ(data["radar"].as<std::string>(), "4d");
+  EXPECT_EQ(data["radar_profile"].as<std::string>(), "hugin_a3");
+  EXPECT_EQ(data["radar_detection_model"].as<std::string>(), "independent");
+  EXPECT_EQ(data["seeds"].as<std::vector<int>>(), std::vector<int>{11});
   EXPECT_TRUE(fs::exists(dir + "/samples.csv"));
   ASSERT_EQ(rslamCli("train alignment " + kSrc + "/configs/radar4d/odometry.yaml" + common +
                          " --set nodes.data.params.seed=12 --evaluate " + dir + "/models --out " + dir + "/roc",
@@ -87,6 +98,10 @@ TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
   const std::string origin = model["training"]["origin"].as<std::string>();
   EXPECT_NE(origin.find("--seeds 13,14"), std::string::npos) << origin;
   EXPECT_NE(origin.find("--node loops --features d_odom --features d_sc"), std::string::npos) << origin;
+  const YAML::Node data = model["training"]["data"];
+  ASSERT_TRUE(data.IsMap()) << YAML::Dump(model["training"]);
+  EXPECT_EQ(data["world"].as<std::string>(), "small");
+  EXPECT_EQ(data["seeds"].as<std::vector<int>>(), (std::vector<int>{13, 14}));
   std::size_t rows[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     const std::string run = dir + "/runs/seed-" + std::to_string(13 + k);
@@ -99,6 +114,92 @@ TEST(Training, LoopVerifierPoolsTheCandidatesOfSeveralSeeds) {
   const auto samples = model["training"]["samples"].as<std::size_t>();
   EXPECT_LE(samples, rows[0] + rows[1]);
   EXPECT_GT(samples, std::max(rows[0], rows[1]));
+}
+
+namespace {
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+// The two shipped forest models of tbv.yaml copied to `dir`, their training.data line edited by
+// `edit` (the real files, so the real loader and the runtime's check read them).
+void copyForestModels(const std::string& dir, const std::function<std::string(std::string)>& edit) {
+  fs::create_directories(dir);
+  for (const char* name : {"alignment_cfear.yaml", "loop_verifier.yaml"}) {
+    std::ofstream(dir + "/" + name) << edit(readText(kSrc + "/models/radar4d/forest/" + name));
+  }
+}
+std::string replaceLine(std::string text, const std::string& prefix, const std::string& line) {
+  const auto at = text.find(prefix);
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + line + text.substr(text.find('\n', at));
+}
+}  // namespace
+
+// A run whose data differs from what a model was trained on warns once per node and model file,
+// naming the file, what it was trained on and what the run reads, and counts it in metrics.json;
+// the run itself is unchanged. A model without training.data (older files) and a model trained
+// on what the run reads give no warning.
+TEST(Training, ARunWarnsWhenAModelWasTrainedOnOtherData) {
+  const std::string dir = tmp("model-data");
+  const std::string small = "run " + kSrc +
+                            "/configs/radar4d/tbv.yaml --quiet --set nodes.data.params.world=small "
+                            "--set nodes.data.params.duration_s=30 --set nodes.data.params.seed=31";
+  auto models = [](const std::string& folder) {
+    return " --set nodes.loops.params.alignment_classifier.params.model=" + folder +
+           "/alignment_cfear.yaml --set nodes.loops.params.verifier.params.model=" + folder + "/loop_verifier.yaml";
+  };
+  // The shipped forest models (hugin_a3, independent) on the small world with the TI profile.
+  ASSERT_EQ(rslamCli(small + " --set nodes.data.params.radar_profile=ti_iwr6843 --out " + dir + "/ti", dir + ".ti.log"),
+            0);
+  const std::string log = readText(dir + "/ti/log.txt");
+  const std::string verifier = kSrc + "/models/radar4d/forest/loop_verifier.yaml";
+  EXPECT_EQ(occurrences(log, "[warn] loops: model "), 2u) << log;
+  EXPECT_NE(log.find("[warn] loops: model " + verifier + " (classifier.logistic_regression parameter 'model')"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("was trained on {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, "
+                     "radar_detection_model: independent}, but this run's data node 'data' gives {source: sim, "
+                     "world: small, radar: 4d, radar_profile: ti_iwr6843, radar_detection_model: independent} "
+                     "(differs in world, radar_profile)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(readText(dir + ".ti.log").find("[warn] loops: model " + verifier), std::string::npos)
+      << "the warning reaches the terminal even with --quiet";
+  const YAML::Node metrics = YAML::LoadFile(dir + "/ti/metrics.json");
+  EXPECT_EQ(metrics["status"].as<std::string>(), "ok");
+  EXPECT_EQ(metrics["counters"]["loops"]["model_profile_mismatches"].as<int>(), 2);
+
+  // The same models without training.data: they load, nothing is known, nothing is said.
+  copyForestModels(dir + "/old", [](std::string t) { return replaceLine(t, "  data: ", ""); });
+  ASSERT_NE(readText(dir + "/old/loop_verifier.yaml").find("date_utc"), std::string::npos);
+  ASSERT_EQ(readText(dir + "/old/loop_verifier.yaml").find("  data: "), std::string::npos);
+  ASSERT_EQ(rslamCli(small + models(dir + "/old") + " --out " + dir + "/old_run", dir + ".old.log"), 0);
+  EXPECT_EQ(readText(dir + "/old_run/log.txt").find("[warn]"), std::string::npos) << readText(dir + "/old_run/log.txt");
+  EXPECT_FALSE(YAML::LoadFile(dir + "/old_run/metrics.json")["counters"]["loops"]["model_profile_mismatches"]);
+
+  // Models that record the small world with the default profile, on the small world: no warning.
+  copyForestModels(dir + "/small", [](std::string t) {
+    return replaceLine(t, "  data: ",
+                       "  data: {source: sim, world: small, radar: 4d, radar_profile: hugin_a3, "
+                       "radar_detection_model: independent, seeds: [101]}");
+  });
+  ASSERT_EQ(rslamCli(small + models(dir + "/small") + " --out " + dir + "/small_run", dir + ".small.log"), 0);
+  EXPECT_EQ(readText(dir + "/small_run/log.txt").find("[warn]"), std::string::npos)
+      << readText(dir + "/small_run/log.txt");
+  // ... and with radar-like detections the detection model is named.
+  ASSERT_EQ(rslamCli(small + models(dir + "/small") +
+                         " --set nodes.data.params.radar_detection_model=radar_like --out " + dir + "/radar_like",
+                     dir + ".rl.log"),
+            0);
+  const std::string rl = readText(dir + "/radar_like/log.txt");
+  EXPECT_EQ(occurrences(rl, "(differs in radar_detection_model)"), 2u) << rl;
+  fs::remove_all(dir);
 }
 
 TEST(Training, SeedsNeedASourceThatTakesASeed) {
