@@ -1,5 +1,6 @@
 # The paper's four loop-detection configurations (Fig. 3 right): 1 or 5 keyframes per descriptor
 # × top-1 or top-3 candidates verified, per environment with its own models, seed 202.
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: loop_configurations
 pipelines:

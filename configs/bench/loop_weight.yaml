@@ -1,6 +1,7 @@
 # Loop-edge weight of the pose graph (issue #7): TBV's published loop information = odometry
 # information × 1/500000 against stronger loop edges, on the full simulated forest (1.8 km, two
 # laps, seed 202; models trained on seed 101). Run: rslam bench configs/bench/loop_weight.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: loop_weight
 pipelines:

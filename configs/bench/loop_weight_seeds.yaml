@@ -2,6 +2,7 @@
 # TBV's published loop information (odometry information × 1/500000, the default) against
 # stronger scaled loop edges and the registration's measured information (issue #12 item 2).
 # The first row is the baseline of pipelines.csv. Run: rslam bench configs/bench/loop_weight_seeds.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: loop_weight_seeds
 seeds: 201-210

@@ -1,6 +1,7 @@
 # Loop closure in degenerate tunnels and opposite-direction revisits (issue #12): the parts of
 # configs/radar4d/tbv_mine.yaml switched off one at a time, on held-out seed 202 (every model
 # and threshold was chosen on training seeds 101-110). Run: rslam bench configs/bench/mine_ablation.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_ablation
 pipelines:

@@ -4,6 +4,7 @@
 # submaps) switched off one at a time; rows as in configs/bench/mine_ablation.yaml (seed 202,
 # every row). Every model and threshold was chosen on training seeds 101-110.
 #   rslam bench configs/bench/mine_ablation_seeds.yaml -j 2      (60 runs)
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_ablation_seeds
 seeds: 201-210

@@ -2,6 +2,7 @@
 # along-motion gate of the scale pairs (calibration_min_along_motion_fraction) off / 0.1 / 0.3
 # (docs/results.md, "Session 13"; worst scale error after 200 m from each run's calibration.csv).
 #   rslam bench configs/bench/mine_calibration_train.yaml -j 2
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
 name: mine_calibration_train
 seeds: 101-105

@@ -8,6 +8,7 @@
 #   rslam bench configs/bench/mine_fresh_seeds.yaml -j 2
 # Since session 14 tbv_mine_reach.yaml sets anchor_deferred: true; the rows below pin it off, as
 # they were run.
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_fresh_seeds
 seeds: 211-220

@@ -8,6 +8,7 @@
 # share of the opposite opportunities at most 0.06 below the file without it (the training cost).
 # Nothing is tuned on these seeds.
 #   rslam bench configs/bench/mine_measured_reach_fresh_seeds.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_measured_reach_fresh_seeds
 seeds: 241-250

@@ -2,6 +2,7 @@
 # configs/radar4d/tbv_mine.yaml against its opposite-direction node with one part of session 12 off
 # at a time. Every choice was made on training seeds 101-110 (docs/results.md, "Anchored").
 #   rslam bench configs/bench/mine_opposite_seeds.yaml -j 2      (50 runs)
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_opposite_seeds
 seeds: 201-210

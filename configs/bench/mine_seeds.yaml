@@ -2,6 +2,7 @@
 # seeds 101 / 101–110) over the ten held-out seeds 201–210 — issue #12's held-out table with its
 # spread. `rslam bench configs/bench/mine_seeds.yaml -j 2`; statistics in summary.md (the
 # direction-aware recall columns are loops.by_direction.*.recall of each run).
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_seeds
 seeds: 201-210

@@ -5,6 +5,7 @@
 # measuring path were set before this suite was run, from that criterion and from a registration's
 # decimetre error, not fitted here (docs/results.md, "Session 14").
 #   rslam bench configs/bench/mine_train_measured_reach.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_train_measured_reach
 seeds: 101-110

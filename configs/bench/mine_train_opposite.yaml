@@ -4,6 +4,7 @@
 # anchored prior and its gates, one step per row; the last row is the shipped file
 # (configs/bench/mine_train_seeds.yaml runs it on the short route too).
 #   rslam bench configs/bench/mine_train_opposite.yaml -j 2      (130 runs, ~45 min warm)
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_train_opposite
 seeds: 101-110

@@ -2,6 +2,7 @@
 # where the mine's choices are made (docs/results.md). Compare a candidate change here with
 # `--set` rows or a copied pipeline entry; evaluate it afterwards on mine_seeds.yaml (201-210).
 #   rslam bench configs/bench/mine_train_seeds.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: mine_train_seeds
 seeds: 101-110

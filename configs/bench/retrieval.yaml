@@ -2,6 +2,7 @@
 # coupling, ScanContext (descriptor.scancontext) and the yaw-invariant polar Fourier descriptor
 # (descriptor.polar_fourier, issue #14), on forest and mine, seed 202. Then per job:
 #   scripts/retrieval_report.py runs/bench/retrieval/jobs/<job>
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: retrieval
 pipelines:

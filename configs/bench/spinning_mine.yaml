@@ -3,6 +3,7 @@
 # are — a test of transfer between environments, with the mine's opposite-direction revisits as
 # the trap; row spinning_tbv_mine is the mine's own configuration and models.
 # Run: rslam bench configs/bench/spinning_mine.yaml --out runs/bench/spinning_mine
+# Data and models: the simulator's spinning (Navtech-like) radar.
 rslam_suite: 1
 name: spinning_mine
 pipelines:

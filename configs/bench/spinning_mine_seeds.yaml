@@ -3,6 +3,7 @@
 # ten held-out seeds 201-210, half route — issue #12's spinning-mine target with its spread.
 # Spinning sequences are larger than the sequence cache's default cap (4 GB), so every job
 # simulates its own. Run: rslam bench configs/bench/spinning_mine_seeds.yaml -j 2
+# Data and models: the simulator's spinning (Navtech-like) radar.
 rslam_suite: 1
 name: spinning_mine_seeds
 seeds: 201-210

@@ -3,6 +3,7 @@
 # spinning_mine_seeds.yaml (201-210). Spinning sequences are larger than the sequence cache's
 # default cap (4 GB), so every job simulates its own.
 #   rslam bench configs/bench/spinning_mine_train_seeds.yaml -j 2
+# Data and models: the simulator's spinning (Navtech-like) radar.
 rslam_suite: 1
 name: spinning_mine_train_seeds
 seeds: 101-110

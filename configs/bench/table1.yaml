@@ -1,6 +1,7 @@
 # The paper's Table I: odometry vs SLAM (drift t_rel, r_rel; ATE) on forest and mine, each with
 # its own environment's models ("one classifier per environment"), on seed 202 — the models were
 # trained on seed 101 (scripts/train-models.sh). Run: rslam bench configs/bench/table1.yaml -j 2
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: table1
 pipelines:

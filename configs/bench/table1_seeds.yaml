@@ -5,6 +5,7 @@
 #   rslam bench configs/bench/table1_seeds.yaml --executor slurm          # a Slurm cluster
 # Statistics over the seeds: summary.md (mean ± std [95 % CI]; SLAM − odometry with a Wilcoxon
 # signed-rank test).
+# Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
 rslam_suite: 1
 name: table1_seeds
 seeds: 201-210

@@ -5,6 +5,7 @@
 # end with the models trained on the simulated forest, as configs/spinning/oxford.yaml.
 #   rslam run configs/datasets/boreas.yaml --set nodes.data.params.folder=/data/boreas-2021-09-02-11-42
 # Not run on the real dataset (none is reachable from the project's machines).
+# Models: trained on the simulator's spinning (Navtech-like) radar, not this data: runs warn (model_profile_mismatches).
 include: [../spinning/oxford_odometry.yaml, ../spinning/tbv_backend.yaml]
 pipeline: boreas_cfear_tbv
 nodes:

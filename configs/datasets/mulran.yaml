@@ -6,6 +6,7 @@
 #   rslam run configs/datasets/mulran.yaml --set nodes.data.params.folder=/data/mulran/KAIST03
 # The ground truth is the vehicle's, not the radar's (see the README). Not run on the real dataset
 # (none is reachable from the project's machines).
+# Models: trained on the simulator's spinning (Navtech-like) radar, not this data: runs warn (model_profile_mismatches).
 include: [../spinning/oxford_odometry.yaml, ../spinning/tbv_backend.yaml]
 pipeline: mulran_cfear_tbv
 nodes:

@@ -1,5 +1,6 @@
 # Doppler+IMU odometry on the simulated 4D radar (Hugin A3-like) + IMU (MTi-30-like), the
 # paper's odometry. The world and seed are parameters: --set nodes.data.params.world=mine
+# Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam: 1
 pipeline: radar4d_odometry
 seed: 1

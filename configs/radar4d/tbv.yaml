@@ -2,6 +2,7 @@
 # CFEAR P2D registration of 3D surface points, CFEAR alignment introspection, verified loops,
 # Ceres pose graph. Models are trained by the commands in docs/results.md on seed 101 and
 # evaluated on other seeds.
+# Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: odometry.yaml
 pipeline: radar4d_tbv
 nodes:

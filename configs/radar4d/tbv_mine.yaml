@@ -25,6 +25,7 @@
 #   axis is placed again under each new estimate of the graph; where it lands on another keyframe
 #   its edge moves (loop_revisions.csv keeps where it was, metrics.json loops.moved_edges the
 #   figures as first accepted).
+# Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv.yaml
 pipeline: radar4d_tbv_mine
 nodes:

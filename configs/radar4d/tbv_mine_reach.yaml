@@ -25,6 +25,7 @@
 # chosen by an anchored prior ~3 m or more off along the axis at 500-650 m of anchor path, 800 m
 # assumes ~1 % drift (docs/results.md, "Session 14").
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
+# Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
 pipeline: radar4d_tbv_mine_reach
 nodes:

@@ -4,6 +4,7 @@
 # extrinsic is the simulated rig's). docs/simulator.md, "The indoor world and the hand-carried
 # route".
 #   build/bin/rslam run configs/radar4d/ti_indoor_sim.yaml --out runs/ti_indoor
+# Sensor: simulated radar_profile ti_iwr6843, radar_detection_model independent; no model.
 rslam: 1
 pipeline: ti_indoor_sim
 seed: 1

@@ -7,6 +7,7 @@
 # 4 loops here whose registered yaw contradicts the gyro-integrated odometry by 19–58° after
 # 20 s of walking — false loops on 2–9 correspondences. The gate rejects a loop whose yaw differs
 # from the odometry's by more than 10° (+2°/100 m): a gyro cannot drift that far in 40 s.
+# Models: trained on simulated hugin_a3 / independent data, not this TI: runs warn (model_profile_mismatches).
 include: ti_mmwave_doppler_imu.yaml
 pipeline: ti_mmwave_tbv
 nodes:

@@ -1,5 +1,6 @@
 # CFEAR odometry on the simulated spinning radar (Navtech-like polar images, 400 azimuths,
 # 0.0438 m bins, 4 Hz, motion distortion) in the same worlds as the 4D radar pipelines.
+# Sensor: the simulator's spinning (Navtech-like) radar (no radar_profile applies).
 rslam: 1
 pipeline: spinning_cfear_odometry
 seed: 1

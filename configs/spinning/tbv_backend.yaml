@@ -2,6 +2,7 @@
 # ScanContext (sum of intensities / 1000) coupled with odometry, CFEAR P2L registration in 2D,
 # CFEAR alignment introspection, verification, an SE(2) pose graph. Included by tbv.yaml
 # (simulator) and oxford.yaml (Oxford Radar RobotCar folders).
+# Models: trained on the simulator's spinning (Navtech-like) radar (their training.data).
 nodes:
   - name: loops
     plugin: loop.tbv

@@ -3,6 +3,7 @@
 # axes where less than 5 % of the registration's constraint lies (degeneracy_threshold, chosen
 # on seed 101) and fits surface points over 0.75 m. Half route, held-out seed 202:
 #   build/bin/rslam run configs/spinning/tbv_mine.yaml --out runs/spinning_mine
+# Sensor: the simulator's spinning (Navtech-like) radar; models trained on the same (their training.data).
 include: tbv.yaml
 pipeline: spinning_tbv_mine
 nodes:
