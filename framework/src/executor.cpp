@@ -254,6 +254,7 @@ void Runner::checkModelData(const std::string& owner, const PluginDescriptor& d,
     log(owner, LogLevel::Warn,
         "model " + path + " (" + d.name + " parameter '" + s.key + "') was trained on " + m->trained_on +
             ", but this run's data node '" + run_data_->node + "' gives " + m->run_uses + " (differs in " + differ +
+            (m->other_source ? "; a recording's sensor profile cannot be read from the config" : "") +
             "): its scores may not mean here what they meant in training; retrain on this data or "
             "see models/README.md");
   }

@@ -140,6 +140,13 @@ std::optional<DataMismatch> compareModelData(const std::string& path, const Data
   if (m.differ.empty()) return std::nullopt;
   m.trained_on = flowMap(trained);
   m.run_uses = flowMap(uses);
+  if (std::find(m.differ.begin(), m.differ.end(), "source") != m.differ.end()) {
+    // Another kind of source: its own description (plugin, file) says more than a row of "(none)".
+    m.differ = {"source"};
+    m.run_uses = flowMap(run.entries);
+    bool found = false;
+    m.other_source = lookup(run.entries, "source", found) != "sim";
+  }
   return m;
 }
 

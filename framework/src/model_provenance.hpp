@@ -38,6 +38,8 @@ struct DataMismatch {
   std::string trained_on;           // the model's values of the compared keys, "{key: value, ...}"
   std::string run_uses;             // the run's values of the same keys
   std::vector<std::string> differ;  // the keys that differ (or that the run does not have)
+  // The run reads a recording, not the simulator: its sensor profile is not in the config.
+  bool other_source = false;
 };
 
 // Reads `training.data` of the YAML model file `path` and compares it with `run`. Nothing when the

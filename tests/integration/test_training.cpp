@@ -199,6 +199,18 @@ TEST(Training, ARunWarnsWhenAModelWasTrainedOnOtherData) {
             0);
   const std::string rl = readText(dir + "/radar_like/log.txt");
   EXPECT_EQ(occurrences(rl, "(differs in radar_detection_model)"), 2u) << rl;
+
+  // A recording instead of the simulator: the warning names the source and its file, and says
+  // that its sensor profile is not known (the real TI bag with the forest models).
+  if (fs::exists(std::string(RSLAM_SHARED_DIR) + "/data/real/ti_mmwave_rospkg_demo.bag")) {
+    ASSERT_EQ(
+        rslamCli("run " + kSrc + "/configs/real/ti_mmwave_tbv.yaml --quiet --out " + dir + "/real", dir + ".real.log"),
+        0);
+    const std::string real = readText(dir + "/real/log.txt");
+    EXPECT_EQ(occurrences(real, "gives {source: source.rosbag, path: "), 2u) << real;
+    EXPECT_EQ(occurrences(real, "(differs in source; a recording's sensor profile cannot be read from the config)"), 2u)
+        << real;
+  }
   fs::remove_all(dir);
 }
 
