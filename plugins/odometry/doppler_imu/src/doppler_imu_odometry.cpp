@@ -94,6 +94,13 @@ void DopplerImuOdometry::bindRansac(ParamBinding<DopplerImuOdometry>& b) {
        "Acceleration the platform may have between scans (widens the motion-prior gate with time).")
       .range(0.0, 1000.0);
   b.add(
+       "nonholonomic_max_off_axis_mps", [](auto& o) -> auto& { return o.nonholonomic_max_off_axis_mps_; }, "m/s",
+       "A wheeled platform moves along its base x axis: a Doppler velocity whose base-frame part across that axis "
+       "(sideways and vertical, after the lever arm) exceeds this is not the static world — RANSAC hypotheses beyond "
+       "it are not counted, and a consensus beyond it marks the scan degraded (counter "
+       "nonholonomic_rejected_scans). 0: off (any platform, e.g. hand-carried).")
+      .range(0.0, 100.0);
+  b.add(
        "zero_velocity_threshold_mps", [](auto& o) -> auto& { return o.ego_options_.zero_velocity_threshold_mps; },
        "m/s", "Median |Doppler| below this means standing still: velocity zero, all points inliers.")
       .range(0.0, 100.0);
@@ -481,7 +488,8 @@ bool DopplerImuOdometry::updateOrientation(StampNs t_ns, Eigen::Vector3d& gyro_b
   return rate_known;
 }
 
-EgoVelocityResult DopplerImuOdometry::egoVelocityOf(const PendingScan& scan) {
+EgoVelocityResult DopplerImuOdometry::egoVelocityOf(const PendingScan& scan, bool rate_known,
+                                                    const Eigen::Vector3d& gyro_base_radps) {
   Context& ctx = *context_;
   const StampNs t_ns = scan.stamp_ns;
   const std::uint64_t seed = mixSeed(ctx.seed() + scan_index_);
@@ -495,9 +503,23 @@ EgoVelocityResult DopplerImuOdometry::egoVelocityOf(const PendingScan& scan) {
     prior.gate_mps =
         motion_prior_gate_mps_ + motion_prior_max_accel_mps2_ * nsToSeconds(t_ns - good_velocity_stamp_ns_);
   }
+  // Non-holonomic constraint in the radar frame: forward is the base x axis seen through the
+  // (calibrated) mount, and the lever arm adds ω × t_base_radar to what the radar sees.
+  VelocityConstraint constraint;
+  const bool use_constraint = nonholonomic_max_off_axis_mps_ > 0.0;
+  if (use_constraint) {
+    const Eigen::Isometry3d T = calibratedMount();
+    const Eigen::Matrix3d R_radar_base = T.linear().transpose();
+    constraint.axis = R_radar_base * Eigen::Vector3d::UnitX();
+    constraint.offset_mps = compensate_lever_arm_ && rate_known
+                                ? Eigen::Vector3d(R_radar_base * gyro_base_radps.cross(T.translation()))
+                                : Eigen::Vector3d::Zero();
+    constraint.max_off_axis_mps = nonholonomic_max_off_axis_mps_;
+  }
   EgoVelocityResult ego;
   try {
-    ego = estimator_.estimate(*scan.cloud, seed, use_prior ? &prior : nullptr);
+    ego = estimator_.estimate(*scan.cloud, seed, use_prior ? &prior : nullptr, use_constraint ? &constraint : nullptr);
+    if (ego.constraint_violated) ctx.count("nonholonomic_rejected_scans");
   } catch (const std::invalid_argument& e) {
     ctx.count("invalid_scans");
     ctx.log(LogLevel::Warn, std::string("scan skipped: ") + e.what());
@@ -617,7 +639,7 @@ void DopplerImuOdometry::processScan(const PendingScan& scan, Emitter& out) {
   Eigen::Vector3d gyro_base_radps = Eigen::Vector3d::Zero();
   const bool rate_known = updateOrientation(t_ns, gyro_base_radps);
 
-  const EgoVelocityResult ego = egoVelocityOf(scan);
+  const EgoVelocityResult ego = egoVelocityOf(scan, rate_known, gyro_base_radps);
   const BaseVelocity v = baseVelocityOf(ego, t_ns, rate_known, gyro_base_radps);
 
   const Eigen::Matrix3d R_world_base = q_world_base_.toRotationMatrix();

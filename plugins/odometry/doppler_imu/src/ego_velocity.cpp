@@ -204,7 +204,10 @@ struct Consensus {
 
 // Adaptive RANSAC over minimal samples of three rays, at least the iterations the prior outlier
 // fraction asks for.
-Consensus ransac(const Rays& rays, const EgoVelocityOptions& o, std::uint64_t seed) {
+// With a constraint, a hypothesis it does not allow is drawn but not counted: the winner is the
+// best consensus among the velocities the platform can have.
+Consensus ransac(const Rays& rays, const EgoVelocityOptions& o, std::uint64_t seed,
+                 const VelocityConstraint* constraint, int& skipped) {
   const std::size_t n = rays.size();
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
@@ -231,6 +234,10 @@ Consensus ransac(const Rays& rays, const EgoVelocityOptions& o, std::uint64_t se
     const Eigen::Vector3d b_vec(rays.vr_mps[a], rays.vr_mps[b], rays.vr_mps[c]);
     const Eigen::Vector3d v = (-D).inverse() * b_vec;
     if (!v.allFinite()) continue;
+    if (constraint && !constraint->allows(v)) {
+      ++skipped;
+      continue;
+    }
     const std::size_t count = countInliers(rays, v, threshold);
     if (count > best.count) {
       best.count = count;
@@ -279,10 +286,10 @@ bool inGate(const Fit& f, const VelocityPrior& prior) {
 // that stays inside the gate.
 void preferPrior(const Rays& rays, const EgoVelocityOptions& o, const VelocityPrior& prior, Fit& fit,
                  std::vector<std::uint32_t>& ray_ids, std::vector<std::uint32_t>& prior_ids,
-                 std::vector<std::uint32_t>& scratch, EgoVelocityResult& result) {
+                 std::vector<std::uint32_t>& scratch, const VelocityConstraint* constraint, EgoVelocityResult& result) {
   if (inGate(fit, prior)) return;
   Fit prior_fit = refine(rays, o, prior.velocity_mps, prior_ids, scratch);
-  if (inGate(prior_fit, prior)) {
+  if (inGate(prior_fit, prior) && (!constraint || constraint->allows(prior_fit.velocity_mps))) {
     fit = prior_fit;
     ray_ids.swap(prior_ids);
     result.prior_overrode_consensus = true;
@@ -337,7 +344,8 @@ EgoVelocityResult estimateEgoVelocity(const RadarCloud& cloud, const EgoVelocity
 }
 
 EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::uint64_t seed,
-                                                 const VelocityPrior* prior) const {
+                                                 const VelocityPrior* prior,
+                                                 const VelocityConstraint* constraint) const {
   if (prior && !(prior->velocity_mps.allFinite() && prior->gate_mps > 0.0)) prior = nullptr;
   const EgoVelocityOptions& o = options_;
   if (cloud.doppler_mps.size() != cloud.size() || cloud.power_db.size() != cloud.size())
@@ -356,12 +364,18 @@ EgoVelocityResult EgoVelocityEstimator::estimate(const RadarCloud& cloud, std::u
 
   if (standingStill(rays, o, w.abs_vr, w.ray_ids, result)) return result;
 
-  const Consensus best = ransac(rays, o, seed);
+  const Consensus best = ransac(rays, o, seed, constraint, result.constraint_skipped_hypotheses);
   result.iterations = best.iterations;
   std::vector<std::uint32_t>& ray_ids = w.ray_ids;
   Fit fit;
   if (enoughInliers(o, n, best.count)) fit = refine(rays, o, best.velocity_mps, ray_ids, w.refined);
-  if (prior) preferPrior(rays, o, *prior, fit, ray_ids, w.prior_ids, w.refined, result);
+  if (prior) preferPrior(rays, o, *prior, fit, ray_ids, w.prior_ids, w.refined, constraint, result);
+  // The refit moves off the winning hypothesis; if it leaves what the platform can do, the
+  // consensus mixes the static world with something else.
+  if (fit.valid && constraint && !constraint->allows(fit.velocity_mps)) {
+    fit.valid = false;
+    result.constraint_violated = true;
+  }
   if (!fit.valid) {
     result.status = EgoVelocityStatus::NoConsensus;
     return result;

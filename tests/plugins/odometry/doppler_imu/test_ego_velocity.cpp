@@ -284,3 +284,55 @@ TEST(EgoVelocity, StaleMotionPriorFallsBackToTheConsensus) {
   EXPECT_FALSE(guided.prior_overrode_consensus);
   EXPECT_LT((guided.velocity_mps - v_true).head<2>().norm(), 0.02);
 }
+
+TEST(EgoVelocity, NonholonomicConstraintRejectsASidewaysConsensusAndAPriorLockedOnIt) {
+  // A wheeled sensor moving straight ahead and a large object whose consensus implies that the
+  // sensor slides sideways at 1.3 m/s (the shape of the mine's failure: two consensus sets, each
+  // holding most points of the wide inlier band).
+  const Eigen::Vector3d v_s(1.4, 0.0, 0.0), u(1.0, 1.3, 0.0);
+  const RadarCloud cloud = makeSceneWithCloseMover(v_s, u, 5);
+  EgoVelocityEstimator estimator{EgoVelocityOptions{}};
+  const auto plain = estimator.estimate(cloud, 3);
+  ASSERT_EQ(plain.status, EgoVelocityStatus::Ok);
+  ASSERT_GT(std::abs(plain.velocity_mps.y()), 0.8);  // the object wins without the constraint
+  VelocityConstraint forward;                        // x forward, no lever arm, 0.3 m/s of slip
+  const auto constrained = estimator.estimate(cloud, 3, nullptr, &forward);
+  ASSERT_EQ(constrained.status, EgoVelocityStatus::Ok);
+  EXPECT_LT((constrained.velocity_mps - v_s).head<2>().norm(), 0.05);
+  EXPECT_GT(constrained.constraint_skipped_hypotheses, 0);
+  EXPECT_FALSE(constrained.constraint_violated);
+  // A motion prior that has already locked onto the object: the consensus around it is not a
+  // velocity the platform can have, so the static world is kept (and the gate reported empty).
+  VelocityPrior locked;
+  locked.velocity_mps = plain.velocity_mps;
+  locked.gate_mps = 0.4;
+  const auto without = estimator.estimate(cloud, 3, &locked);
+  EXPECT_GT(std::abs(without.velocity_mps.y()), 0.8);  // the lock-in the constraint breaks
+  const auto with = estimator.estimate(cloud, 3, &locked, &forward);
+  ASSERT_EQ(with.status, EgoVelocityStatus::Ok);
+  EXPECT_LT((with.velocity_mps - v_s).head<2>().norm(), 0.05);
+  EXPECT_FALSE(with.prior_overrode_consensus);
+  EXPECT_TRUE(with.prior_gate_empty);
+}
+
+TEST(EgoVelocity, NonholonomicConstraintSubtractsTheLeverArmAndKeepsAnAllowedConsensus) {
+  // Turning: the sensor, ahead of the rear axle, sees 0.25 m/s sideways from ω × t. With that
+  // offset the true velocity is allowed at 0.1 m/s of slip; without it, it is not.
+  const Eigen::Vector3d v_s(3.0, 0.25, 0.0);
+  const auto scan = makeScan(v_s, 600, 0.3, 17);
+  EgoVelocityEstimator estimator{EgoVelocityOptions{}};
+  const auto plain = estimator.estimate(scan.cloud, 7);
+  ASSERT_EQ(plain.status, EgoVelocityStatus::Ok);
+  VelocityConstraint turning;
+  turning.offset_mps = Eigen::Vector3d(0.0, 0.25, 0.0);
+  turning.max_off_axis_mps = 0.1;
+  const auto allowed = estimator.estimate(scan.cloud, 7, nullptr, &turning);
+  ASSERT_EQ(allowed.status, EgoVelocityStatus::Ok);
+  EXPECT_FALSE(allowed.constraint_violated);
+  EXPECT_LT((allowed.velocity_mps - plain.velocity_mps).norm(), 0.02);
+  VelocityConstraint no_lever = turning;
+  no_lever.offset_mps.setZero();
+  const auto refused = estimator.estimate(scan.cloud, 7, nullptr, &no_lever);
+  EXPECT_NE(refused.status, EgoVelocityStatus::Ok);
+  EXPECT_TRUE(refused.constraint_violated || refused.status == EgoVelocityStatus::NoConsensus);
+}

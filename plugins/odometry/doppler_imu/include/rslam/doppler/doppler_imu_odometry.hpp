@@ -53,7 +53,7 @@ class DopplerImuOdometry : public Odometry {
   void processScan(const PendingScan& scan, Emitter& out);
   // Returns whether the gyro rate at t is known (then in gyro_base_radps).
   bool updateOrientation(StampNs t_ns, Eigen::Vector3d& gyro_base_radps);
-  EgoVelocityResult egoVelocityOf(const PendingScan& scan);
+  EgoVelocityResult egoVelocityOf(const PendingScan& scan, bool rate_known, const Eigen::Vector3d& gyro_base_radps);
   BaseVelocity baseVelocityOf(const EgoVelocityResult& ego, StampNs t_ns, bool rate_known,
                               const Eigen::Vector3d& gyro_base_radps);
   void integrate(StampNs t_ns, const Eigen::Matrix3d& R_world_base, const BaseVelocity& v,
@@ -100,6 +100,7 @@ class DopplerImuOdometry : public Odometry {
   bool motion_prior_ = true;
   double motion_prior_gate_mps_ = 0.2;
   double motion_prior_max_accel_mps2_ = 2.0;
+  double nonholonomic_max_off_axis_mps_ = 0.0;
   CalibrationOptions calibration_options_;
   ComponentRef calibration_registration_spec_{"registration.cfear", ""};
 

@@ -73,6 +73,10 @@ struct EgoVelocityResult {
   // acceptable and the unconstrained one was kept.
   bool prior_overrode_consensus = false;
   bool prior_gate_empty = false;
+  // Velocity constraint (estimate with a constraint only): RANSAC hypotheses that violated it were
+  // not counted (their number), and the refined consensus violated it (then NoConsensus).
+  int constraint_skipped_hypotheses = 0;
+  bool constraint_violated = false;
 
   bool ok() const { return status == EgoVelocityStatus::Ok || status == EgoVelocityStatus::ZeroVelocity; }
 };
@@ -88,6 +92,22 @@ struct EgoVelocityResult {
 struct VelocityPrior {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   double gate_mps = 0.5;
+};
+
+// A platform that moves along one axis of its own (a wheeled vehicle: no sideways or vertical
+// velocity beyond slip), seen from a sensor mounted on it: the sensor's velocity is
+// axis * u + offset_mps for some speed u, up to max_off_axis_mps. Two consensus sets of very
+// different velocities can each hold most points of a scan (the inlier band is wide, and in a
+// tunnel many rays are nearly perpendicular to the difference); the one that asks the vehicle to
+// slide sideways is not the static world. Sensor frame throughout.
+struct VelocityConstraint {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();       // the platform's forward axis, unit
+  Eigen::Vector3d offset_mps = Eigen::Vector3d::Zero();  // the lever arm's velocity, ω × t, in the sensor frame
+  double max_off_axis_mps = 0.3;
+  bool allows(const Eigen::Vector3d& velocity_mps) const {
+    const Eigen::Vector3d w = velocity_mps - offset_mps;
+    return (w - w.dot(axis) * axis).norm() <= max_off_axis_mps;
+  }
 };
 
 // Hypotheses needed so that, with probability success_probability, at least one minimal sample
@@ -113,7 +133,13 @@ class EgoVelocityEstimator {
     return estimate(cloud, seed, nullptr);
   }
   // With a motion prior (nullptr: none). The zero-velocity test does not use it.
-  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed, const VelocityPrior* prior) const;
+  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed, const VelocityPrior* prior) const {
+    return estimate(cloud, seed, prior, nullptr);
+  }
+  // ... and a velocity constraint (nullptr: none): only velocities it allows can win RANSAC or be
+  // taken from the prior; a refined consensus it does not allow is no consensus.
+  EgoVelocityResult estimate(const RadarCloud& cloud, std::uint64_t seed, const VelocityPrior* prior,
+                             const VelocityConstraint* constraint) const;
   EgoVelocityResult estimate(const RadarCloud& cloud) const { return estimate(cloud, options_.seed); }
 
  private:
