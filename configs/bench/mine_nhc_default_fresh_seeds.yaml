@@ -1,0 +1,22 @@
+# Seeds 251-260, never used before: the Doppler odometry's non-holonomic constraint
+# (odometry.doppler_imu nonholonomic_max_off_axis_mps 0.5, chosen on training seeds 101-110; see
+# configs/bench/mine_nhc_fresh_seeds.yaml for why) on the default mine file, tbv_mine.yaml. The
+# rule, written down before either suite on these seeds had finished: tbv_mine.yaml gets
+# nonholonomic_max_off_axis_mps: 0.5 if, summed over these ten seeds, it accepts no more false
+# loops in either direction, has no more dangerous failures under either truth rule, closes a
+# share of the same- and of the opposite-direction opportunities at most 0.02 below the row without
+# it, its mean odometry t_rel is at most 0.01 percentage points higher, and the paired median SLAM
+# ATE difference is at most +0.02 m. Nothing is tuned on these seeds.
+#   rslam bench configs/bench/mine_nhc_default_fresh_seeds.yaml -j 2
+rslam_suite: 1
+name: mine_nhc_default_fresh_seeds
+seeds: 251-260
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0] }
+  - name: nonholonomic
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0.5]
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
