@@ -394,3 +394,23 @@ TEST(DopplerImuOdometry, RejectsBadTransforms) {
                std::invalid_argument);
   EXPECT_THROW(node.configure(defaults({{"doppler_sign", std::int64_t{0}}}), ctx), std::invalid_argument);
 }
+
+TEST(DopplerImuOdometry, NonholonomicConstraintSeesTheMountAndTheLeverArm) {
+  // The rig's radar is yawed 15° (2 m/s forward is 0.52 m/s across the radar's x) and sits 1.2 m
+  // ahead of the base (0.21 m/s sideways at the radar in the 10°/s turn). A constraint of 0.1 m/s
+  // that got either wrong would reject the straight stretches or the turn; right, it changes nothing.
+  DriveRun plain, constrained;
+  drive(Scenario{}, rigParams(), plain);
+  drive(Scenario{}, rigParams({{"nonholonomic_max_off_axis_mps", 0.1}}), constrained);
+  const auto a = poses(plain), b = poses(constrained);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(constrained.ctx.counter("nonholonomic_rejected_scans"), 0.0);
+  EXPECT_EQ(constrained.ctx.counter("degraded_scans"), 0.0);
+  EXPECT_LT(maxPositionError(b, constrained.scan_times_s), 0.05);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_LT((a[i].velocity_base_mps - b[i].velocity_base_mps).norm(), 1e-3) << "scan " << i;
+  // Without the lever arm's compensation the turn's scans are what a sliding vehicle would see.
+  DriveRun no_lever;
+  drive(Scenario{}, rigParams({{"nonholonomic_max_off_axis_mps", 0.1}, {"compensate_lever_arm", false}}), no_lever);
+  EXPECT_GT(no_lever.ctx.counter("nonholonomic_rejected_scans"), 10.0);
+}
