@@ -55,7 +55,38 @@ const std::vector<ProfileField> kProfileFields{
      "Doppler noise sigma."},
     {"radar_max_detections", "", 0.0, 1e6, 1.0, nullptr, &RadarConfig::max_detections,
      "Detection budget: at most this many points per scan, the strongest (noise-free power) kept; 0: no cap."},
+    {"radar_range_cell_m", "m", 0.0, 100.0, 1.0, &RadarConfig::range_cell_m, nullptr,
+     "Resolution-cell detector: range cell size. Echoes are binned into range x Doppler cells and at most "
+     "radar_cell_max_detections of each cell (the strongest) are reported, after radar_cfar_threshold_db and before "
+     "radar_max_detections; 0 (or radar_doppler_cell_mps 0): every echo is a detection."},
+    {"radar_doppler_cell_mps", "m/s", 0.0, 100.0, 1.0, &RadarConfig::doppler_cell_mps, nullptr,
+     "Resolution-cell detector: Doppler cell size (see radar_range_cell_m); 0: no cells."},
+    {"radar_cell_max_detections", "", 0.0, 1000.0, 1.0, nullptr, &RadarConfig::cell_max_detections,
+     "Resolution-cell detector: detections reported per range x Doppler cell at most (angle peaks per cell; 0 "
+     "counts as 1); unused without cells."},
+    {"radar_sensitivity_loss_db", "dB", 0.0, 200.0, 1.0, &RadarConfig::sensitivity_loss_db, nullptr,
+     "Power the sensor loses against the simulator's radar_power_* scale (antenna gain, transmit power), on every "
+     "echo before the threshold; 0: none."},
+    {"radar_report_snr", "", 0.0, 1.0, 1.0, nullptr, &RadarConfig::report_snr,
+     "1: each point's power is reported as its SNR above radar_noise_floor_db (the TI driver's intensity); 0: on "
+     "the simulator's power scale."},
+    // Multipath and false-alarm rates: a sensor's sidelobes, CFAR false-alarm rate and processing
+    // set them as much as the scene does (docs/simulator.md "Fitting ti_iwr6843 to the real bag").
+    {"radar_ghost_probability", "", 0.0, 1.0, 1.0, &RadarConfig::ghost_probability, nullptr,
+     "Probability that a detection's specular bounce (traced) produces a multipath ghost behind the surface."},
+    {"radar_clutter_fraction", "", 0.0, 1.0, 1.0, &RadarConfig::clutter_fraction, nullptr,
+     "Clutter false alarms per detection (uniform in the field of view, random Doppler)."},
+    // A sensor whose CFAR compares each cell with its neighbours reports an SNR against the local
+    // level, which falls with range like the echoes do (docs/simulator.md, "Fitting ti_iwr6843").
+    {"radar_range_loss_db_per_decade", "dB", 0.0, 60.0, 1.0, &RadarConfig::range_loss_db_per_decade, nullptr,
+     "Power loss per tenfold range (of the power the threshold and radar_report_snr see)."},
 };
+
+// The detection model's values that a profile replaces when it has its own (a value > 0 in its
+// RadarConfig): a sensor's antenna pattern and CFAR threshold are the sensor's, not the model's.
+// The Hugin A3-like and Eagle profiles have neither, so the model's values stand for them.
+const std::vector<double RadarConfig::*> kProfileDetectorMembers{&RadarConfig::beam_edge_loss_db,
+                                                                 &RadarConfig::cfar_threshold_db};
 
 // The radar values a detection model sets (radarDetectionModelConfig), the same way: each
 // defaults to kFromProfile, "the radar_detection_model's value". radar_power_fluctuation, a
@@ -76,7 +107,8 @@ const std::vector<ProfileField> kModelFields{
      "radar_patch_persistence of glint patches (they flicker: 0 redraws their state every scan)."},
     {"radar_beam_edge_loss_db", "dB", 0.0, 60.0, 1.0, &RadarConfig::beam_edge_loss_db, nullptr,
      "Antenna pattern: power lost at the field of view's edge, (angle / half field of view)^2 times this per axis, "
-     "on every return (targets, ghosts, clutter)."},
+     "on every return (targets, ghosts, clutter). A radar_profile with its own pattern (ti_iwr6843) replaces the "
+     "model's value."},
     {"radar_clutter_range_loss_db_per_decade", "dB", 0.0, 60.0, 1.0, &RadarConfig::clutter_range_loss_db_per_decade,
      nullptr,
      "Clutter power falls by this per tenfold range from radar_clutter_power_db at radar_clutter_reference_range_m; "
@@ -88,7 +120,8 @@ const std::vector<ProfileField> kModelFields{
      "noise every clutter point gets)."},
     {"radar_cfar_threshold_db", "dB", 0.0, 100.0, 1.0, &RadarConfig::cfar_threshold_db, nullptr,
      "CFAR-like detection threshold: only echoes (model power with its fluctuation, before the reading noise) at "
-     "least this far above radar_noise_floor_db are detected, before radar_max_detections; 0: no threshold."},
+     "least this far above radar_noise_floor_db are detected, before radar_max_detections; 0: no threshold. A "
+     "radar_profile with its own threshold (ti_iwr6843) replaces the model's value."},
 };
 constexpr const char* kFromModelChoice = "auto";
 const std::vector<std::pair<std::string, PowerFluctuation>> kFluctuations{{"none", PowerFluctuation::None},
@@ -520,10 +553,6 @@ void addRadarGeometryParams(ParamBinding<SimParams>& b) {
        "Power noise sigma (fluctuating RCS).")
       .range(0.0, 30.0);
   b.add(
-       "radar_range_loss_db_per_decade", [](auto& o) -> auto& { return o.config.radar.range_loss_db_per_decade; }, "dB",
-       "Power loss per tenfold range.")
-      .range(0.0, 60.0);
-  b.add(
        "radar_power_incidence_exponent", [](auto& o) -> auto& { return o.config.radar.power_incidence_exponent; }, "",
        "Power += 10 e log10(cos(incidence)) on hard surfaces.")
       .range(0.0, 10.0);
@@ -569,10 +598,6 @@ void addRadarPowerParams(ParamBinding<SimParams>& b) {
        "Return power of people.")
       .range(-50.0, 150.0);
   b.add(
-       "radar_ghost_probability", [](auto& o) -> auto& { return o.config.radar.ghost_probability; }, "",
-       "Probability that a detection's specular bounce (traced) produces a multipath ghost behind the surface.")
-      .range(0.0, 1.0);
-  b.add(
        "radar_ghost_loss_db", [](auto& o) -> auto& { return o.config.radar.ghost_loss_db; }, "dB",
        "Extra loss of a multipath ghost.")
       .range(0.0, 60.0);
@@ -580,10 +605,6 @@ void addRadarPowerParams(ParamBinding<SimParams>& b) {
        "radar_ghost_doppler_spread_mps", [](auto& o) -> auto& { return o.config.radar.ghost_doppler_spread_mps; },
        "m/s", "Sigma of extra Doppler spread of ghosts beyond their traced path's Doppler.")
       .range(0.0, 20.0);
-  b.add(
-       "radar_clutter_fraction", [](auto& o) -> auto& { return o.config.radar.clutter_fraction; }, "",
-       "Clutter false alarms per detection (uniform in the field of view, random Doppler).")
-      .range(0.0, 1.0);
   b.add(
        "radar_clutter_power_db", [](auto& o) -> auto& { return o.config.radar.clutter_power_db; }, "dB",
        "Power of clutter points.")
@@ -848,7 +869,10 @@ void applyProfile(const SimParams& o, RadarConfig& radar) {
 }
 
 void applyDetectionModel(const SimParams& o, RadarConfig& radar) {
-  const RadarConfig model = radarDetectionModelConfig(o.radar_detection_model);
+  RadarConfig model = radarDetectionModelConfig(o.radar_detection_model);
+  const RadarConfig profile = radarProfileConfig(o.radar_profile);
+  for (const auto member : kProfileDetectorMembers)
+    if (profile.*member > 0.0) model.*member = profile.*member;
   applyFields(kModelFields, o.model_double, {}, model, "radar_detection_model", radar);
   radar.power_fluctuation = model.power_fluctuation;
   for (const auto& [name, value] : kFluctuations)

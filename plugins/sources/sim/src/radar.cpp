@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -313,6 +314,44 @@ void applyThreshold(const RadarConfig& c, const std::vector<RawPoint>& pts, std:
               order.end());
 }
 
+// The sensor's own sensitivity: every echo (targets, ghosts, clutter) is weaker by this before the
+// threshold. Skipped at 0, so a profile without it keeps its stream bit for bit.
+void applySensitivityLoss(const RadarConfig& c, std::vector<RawPoint>& pts) {
+  if (c.sensitivity_loss_db <= 0.0) return;
+  for (RawPoint& p : pts) p.power_db -= c.sensitivity_loss_db;
+}
+
+// The resolution-cell detector of a single-chip radar: its CFAR runs on the range x Doppler map
+// and angles are estimated per detected cell, a few peaks of the cell's angle spectrum at most, so
+// a scan holds at most cell_max_detections detections per cell however many surfaces share it.
+// This, not the number of rays, sets how many points a scene yields. The strongest of a cell are
+// kept, by noise-free power (ties: the lower index), on the noise-free range and Doppler, so it
+// draws nothing.
+void keepStrongestPerCell(const RadarConfig& c, const std::vector<RawPoint>& pts, std::vector<std::size_t>& order) {
+  if (c.range_cell_m <= 0.0 || c.doppler_cell_mps <= 0.0 || order.empty()) return;
+  using Cell = std::pair<std::int64_t, std::int64_t>;
+  std::map<Cell, std::vector<std::size_t>> cells;
+  for (std::size_t i : order)
+    cells[{static_cast<std::int64_t>(std::floor(pts[i].range_m / c.range_cell_m)),
+           static_cast<std::int64_t>(std::floor(pts[i].doppler_mps / c.doppler_cell_mps + 0.5))}]
+        .push_back(i);
+  const auto stronger = [&pts](std::size_t a, std::size_t b) {
+    return pts[a].power_db != pts[b].power_db ? pts[a].power_db > pts[b].power_db : a < b;
+  };
+  const std::size_t per_cell = static_cast<std::size_t>(std::max(1, c.cell_max_detections));
+  std::vector<std::size_t> kept;
+  for (auto& [cell, members] : cells) {
+    if (members.size() > per_cell) {
+      std::partial_sort(members.begin(), members.begin() + static_cast<std::ptrdiff_t>(per_cell), members.end(),
+                        stronger);
+      members.resize(per_cell);
+    }
+    kept.insert(kept.end(), members.begin(), members.end());
+  }
+  std::sort(kept.begin(), kept.end());
+  order = std::move(kept);
+}
+
 // The detection budget: a radar that finds more detections than it may report keeps the
 // strongest (a truncated CFAR peak list). By noise-free power, so that the budget draws nothing
 // from the scan's random stream; indices sorted afterwards, so that the kept set does not depend
@@ -342,7 +381,8 @@ void writePoints(const RadarConfig& c, const std::vector<RawPoint>& pts, const s
     const double az = p.az_rad + c.azimuth_noise_rad * N01(rng);
     const double el = p.el_rad + c.elevation_noise_rad * N01(rng);
     const double dop = (1.0 + c.doppler_scale_error) * p.doppler_mps + c.doppler_noise_mps * N01(rng);
-    const double pw = p.power_db + (p.label == PointLabel::Clutter ? 1.0 : c.power_noise_db) * N01(rng);
+    double pw = p.power_db + (p.label == PointLabel::Clutter ? 1.0 : c.power_noise_db) * N01(rng);
+    if (c.report_snr) pw -= c.noise_floor_db;
     const Eigen::Vector3f xyz(static_cast<float>(r * std::cos(el) * std::cos(az)),
                               static_cast<float>(r * std::cos(el) * std::sin(az)),
                               static_cast<float>(r * std::sin(el)));
@@ -417,9 +457,11 @@ RadarCloud RadarModel::simulate(std::uint64_t scan_index, double t_s, StampNs st
   addClutter(c, rng, U01, N01, det.pts);
 
   // Sensor output order carries no information about the point's origin.
+  applySensitivityLoss(c, det.pts);
   std::vector<std::size_t> order(det.pts.size());
   std::iota(order.begin(), order.end(), 0);
   applyThreshold(c, det.pts, order);
+  keepStrongestPerCell(c, det.pts, order);
   keepStrongest(c.max_detections, det.pts, order);
   std::shuffle(order.begin(), order.end(), rng);
 

@@ -16,9 +16,9 @@ RadarConfig tiIwr6843() {
   c.elevation_fov_rad = 120.0 * kDegToRad;
   c.min_range_m = 0.1;
   c.max_range_m = 20.0;
-  c.azimuth_rays = 10;
-  c.elevation_rays = 10;
-  c.range_noise_m = 0.044;  // one range bin
+  c.azimuth_rays = 40;
+  c.elevation_rays = 40;
+  c.range_noise_m = 0.0226;  // the bag's 0.0782 m range bins quantised (0.0782 / sqrt(12))
   // Doppler: the 0.13 m/s velocity resolution quantised (0.13 / sqrt(12)); angles: what then gives
   // the real bag's Doppler-fit residual over its moving scans (0.044 m/s median; simulated 0.045,
   // scripts/compare_ti_profile.py, docs/simulator.md "Against the real recording").
@@ -26,6 +26,15 @@ RadarConfig tiIwr6843() {
   c.elevation_noise_rad = 1.5 * kDegToRad;
   c.doppler_noise_mps = 0.038;
   c.max_detections = 100;
+  c.range_cell_m = 0.0782;
+  c.doppler_cell_mps = 0.125;
+  c.cell_max_detections = 3;
+  c.cfar_threshold_db = 6.0;
+  c.beam_edge_loss_db = 12.0;
+  c.sensitivity_loss_db = 31.0;
+  c.report_snr = 1;
+  c.ghost_probability = 0.03;
+  c.clutter_fraction = 0.01;
   return c;
 }
 

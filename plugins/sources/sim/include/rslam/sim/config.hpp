@@ -141,6 +141,21 @@ struct RadarConfig {
   // Detection budget: a real radar reports at most this many detections per scan (its CFAR peak
   // list is truncated, strongest first); 0: no cap (the Hugin A3-like default, as before profiles).
   int max_detections = 0;
+  // Resolution-cell detector (a TI-like single-chip radar's processing, docs/simulator.md "Radar
+  // profiles"): echoes are binned into range x Doppler cells of these sizes and at most
+  // cell_max_detections of each cell, the strongest, are reported (a few angle peaks per detected
+  // cell). 0 (the Hugin A3-like default): every echo is its own detection, as before profiles had
+  // cells.
+  double range_cell_m = 0.0;
+  double doppler_cell_mps = 0.0;
+  int cell_max_detections = 0;
+  // Power lost in the sensor relative to the simulator's power scale (its antenna gain and
+  // transmit power; the radar_power_* values are the Hugin-like scale), on every echo before the
+  // threshold. 0: the Hugin A3-like default.
+  double sensitivity_loss_db = 0.0;
+  // 1: the reported power is the SNR above noise_floor_db (the TI driver's `intensity`); 0: the
+  // power on the simulator's scale (the Hugin A3-like default).
+  int report_snr = 0;
   double detection_probability = 0.9;
   double detection_incidence_exponent = 1.0;         // hard surfaces: pd *= cos(incidence)^e
   double detection_ground_incidence_exponent = 0.5;  // rough ground scatters diffusely
