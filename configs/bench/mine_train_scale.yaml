@@ -16,14 +16,14 @@ pipelines:
   - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
   - name: no_scale_250
     config: ../radar4d/tbv_mine_reach.yaml
-    set: [nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=250]
+    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=250]
   - name: no_scale_500
     config: ../radar4d/tbv_mine_reach.yaml
-    set: [nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=500]
-  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_deferred=false] }
+    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=500]
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.anchor_deferred=false] }
   - name: no_scale_1500
     config: ../radar4d/tbv_mine_reach.yaml
-    set: [nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=1500]
+    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.anchor_deferred=false, nodes.loops_opposite.params.anchor_max_path_m=1500]
   - name: scale_frozen_after_300m_500
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.odom.params.calibration_freeze_after_m=300, nodes.loops_opposite.params.anchor_max_path_m=500]

@@ -24,12 +24,22 @@
 # 2.9 % (the others ~0.9 %), 261 opposite loops are false under both truth rules — facing pairs
 # chosen by an anchored prior ~3 m or more off along the axis at 500-650 m of anchor path, 800 m
 # assumes ~1 % drift (docs/results.md, "Session 14").
+# Session 15: those failures were the odometry's. At junction turns the Doppler RANSAC's wide inlier
+# band holds a second consensus that slides the vehicle sideways, and the motion prior locks onto it
+# for 10-20 s (+60 % speed on seed 237), which the anchored prior then carries into every loop
+# beyond. The odometry now counts only velocities a wheeled vehicle can have
+# (nonholonomic_max_off_axis_mps 0.5, chosen on training seeds 101-110) — adopted under a rule
+# written before seeds 251-260 were run (configs/bench/mine_nhc_fresh_seeds.yaml): seed 259 locked
+# in without it (odometry 3.75 %, 245 false opposite loops, SLAM ATE 16.9 m) and not with it
+# (0.97 %, 2, 0.85 m); over the ten seeds opposite loops 4 579 / 248 -> 4 999 / 3 (true / false),
+# recall 0.587 -> 0.626, dangerous 244 / 250 -> 1 / 4, SLAM ATE 2.62 +- 5.03 -> 0.95 +- 0.11 m
+# (docs/results.md, "Session 15").
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
 pipeline: radar4d_tbv_mine_reach
 nodes:
   - name: odom
-    params: { calibrate_scale: false }
+    params: { calibrate_scale: false, nonholonomic_max_off_axis_mps: 0.5 }
   - name: loops_opposite
     params: { anchor_max_path_m: 800.0, anchor_deferred: true }
