@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fit the simulator's TI-like radar profile (radar_profile: ti_iwr6843) to the real TI bag on
-statistics of the data only (issue #20 item 3; docs/simulator.md "Fitting ti_iwr6843 to the real
-bag"). Nothing here runs a pipeline or looks at a SLAM result.
+statistics of the data only (issue #20 item 3; docs/simulator.md "Fitted to the real recording
+indoors"). Nothing here runs a pipeline or looks at a SLAM result.
 
 For each candidate set of values the script simulates `--seeds` (default 101-105, 60 s each) of the
 indoor world walked with the hand-carried rig (the rig of configs/radar4d/ti_indoor_sim.yaml),
@@ -67,7 +67,7 @@ GRIDS = {
     "radar_range_loss_db_per_decade": [0, 5, 10, 15, 20],
     "radar_sensitivity_loss_db": [34, 36, 38, 40, 41, 42, 43, 44, 46],
     "radar_beam_edge_loss_db": [0, 4, 8, 12, 16],
-    "angle_noise_deg": [1.5, 2.0, 2.5, 3.0],
+    "angle_noise_deg": [1.5, 2.0, 2.5, 3.0, 3.5, 4.0],
     "radar_ghost_probability": [0.0, 0.02, 0.05, 0.1, 0.15],
     "radar_clutter_fraction": [0.0, 0.01, 0.03, 0.06, 0.1],
 }

@@ -71,13 +71,13 @@ const std::vector<ProfileField> kProfileFields{
      "1: each point's power is reported as its SNR above radar_noise_floor_db (the TI driver's intensity); 0: on "
      "the simulator's power scale."},
     // Multipath and false-alarm rates: a sensor's sidelobes, CFAR false-alarm rate and processing
-    // set them as much as the scene does (docs/simulator.md "Fitting ti_iwr6843 to the real bag").
+    // set them as much as the scene does (docs/simulator.md "Fitted to the real recording indoors").
     {"radar_ghost_probability", "", 0.0, 1.0, 1.0, &RadarConfig::ghost_probability, nullptr,
      "Probability that a detection's specular bounce (traced) produces a multipath ghost behind the surface."},
     {"radar_clutter_fraction", "", 0.0, 1.0, 1.0, &RadarConfig::clutter_fraction, nullptr,
      "Clutter false alarms per detection (uniform in the field of view, random Doppler)."},
     // A sensor whose CFAR compares each cell with its neighbours reports an SNR against the local
-    // level, which falls with range like the echoes do (docs/simulator.md, "Fitting ti_iwr6843").
+    // level, which falls with range like the echoes do (docs/simulator.md, "Fitted to the real recording indoors").
     {"radar_range_loss_db_per_decade", "dB", 0.0, 60.0, 1.0, &RadarConfig::range_loss_db_per_decade, nullptr,
      "Power loss per tenfold range (of the power the threshold and radar_report_snr see)."},
 };

@@ -6,9 +6,12 @@ namespace rslam::sim {
 
 namespace {
 
-// Texas Instruments IWR6843AOP (the real TI bag's sensor): few, coarse, short-range points. Rays
-// are few because its 30° angular resolution gives few resolution cells; their number is chosen
-// so that a scan holds about as many points as the real bag's (19-87, median 41).
+// Texas Instruments IWR6843AOP (the real TI bag's sensor): few, coarse, short-range points. Its
+// yield is set the way its processing sets it — a CFAR threshold on the SNR, at most three angle
+// peaks per range x Doppler cell, at most 100 points per frame — not by the rays, which only need
+// to be dense enough to sample the scene (docs/simulator.md "Radar profiles" gives every value's
+// source; "Fitted to the real recording indoors" the fit: scripts/fit_ti_profile.py, indoor
+// world, hand-carried, seeds 101-105, statistics of the data only).
 RadarConfig tiIwr6843() {
   RadarConfig c;
   c.rate_hz = 10.24;  // the real bag's trigger stamps
@@ -16,25 +19,30 @@ RadarConfig tiIwr6843() {
   c.elevation_fov_rad = 120.0 * kDegToRad;
   c.min_range_m = 0.1;
   c.max_range_m = 20.0;
-  c.azimuth_rays = 40;
+  c.azimuth_rays = 40;  // 3 degrees apart: finer than the cells, so the cells bound the yield
   c.elevation_rays = 40;
-  c.range_noise_m = 0.0226;  // the bag's 0.0782 m range bins quantised (0.0782 / sqrt(12))
-  // Doppler: the 0.13 m/s velocity resolution quantised (0.13 / sqrt(12)); angles: what then gives
-  // the real bag's Doppler-fit residual over its moving scans (0.044 m/s median; simulated 0.045,
-  // scripts/compare_ti_profile.py, docs/simulator.md "Against the real recording").
-  c.azimuth_noise_rad = 1.5 * kDegToRad;
-  c.elevation_noise_rad = 1.5 * kDegToRad;
-  c.doppler_noise_mps = 0.038;
+  c.range_noise_m = 0.0226;     // the bag's 0.0782 m range step quantised (0.0782 / sqrt(12))
+  c.doppler_noise_mps = 0.038;  // the 0.13 m/s velocity resolution quantised (0.13 / sqrt(12))
+  // Fitted: the Doppler fit's residual spread.
+  c.azimuth_noise_rad = 3.5 * kDegToRad;
+  c.elevation_noise_rad = 3.5 * kDegToRad;
   c.max_detections = 100;
+  // The detector, from the bag: its range step (0.0782 m), its Doppler step (0.125 m/s), at most
+  // three points in one cell, and an intensity (SNR) that never falls below 6.0 dB.
   c.range_cell_m = 0.0782;
   c.doppler_cell_mps = 0.125;
   c.cell_max_detections = 3;
   c.cfar_threshold_db = 6.0;
-  c.beam_edge_loss_db = 12.0;
-  c.sensitivity_loss_db = 31.0;
   c.report_snr = 1;
-  c.ghost_probability = 0.03;
-  c.clutter_fraction = 0.01;
+  // Fitted: the sensitivity sets the yield (points per scan), the beam pattern how the points thin
+  // out towards the field of view's edges. The bag's SNR does not fall with range (a CFAR that
+  // compares each cell with its neighbours), so the power the detector sees does not either.
+  c.sensitivity_loss_db = 42.0;
+  c.beam_edge_loss_db = 8.0;
+  c.range_loss_db_per_decade = 0.0;
+  // Fitted to the Doppler fit's inlier share: the Hugin-like rates fit best (the grid's top).
+  c.ghost_probability = 0.15;
+  c.clutter_fraction = 0.06;
   return c;
 }
 

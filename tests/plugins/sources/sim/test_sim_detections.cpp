@@ -392,12 +392,16 @@ TEST(RadarDetections, ModelSwitchResolvesToItsValuesAndExplicitValuesWin) {
   EXPECT_EQ(like.cfar_threshold_db, m.cfar_threshold_db);
   EXPECT_GT(like.patch_persistence, 0.0);
   EXPECT_GT(like.cfar_threshold_db, 0.0);
-  // The model is independent of the profile: the TI profile's values stay.
+  // The model is independent of the profile: the TI profile's values stay, and the TI's own
+  // threshold and beam pattern (the sensor's) replace the model's; the patches are the model's.
   const RadarConfig ti =
       configFor({{"radar_detection_model", std::string("radar_like")}, {"radar_profile", std::string("ti_iwr6843")}})
           .radar;
   EXPECT_EQ(ti.max_detections, 100);
   EXPECT_EQ(ti.patch_persistence, m.patch_persistence);
+  EXPECT_EQ(ti.cfar_threshold_db, radarProfileConfig("ti_iwr6843").cfar_threshold_db);
+  EXPECT_NE(ti.cfar_threshold_db, m.cfar_threshold_db);
+  EXPECT_EQ(ti.beam_edge_loss_db, radarProfileConfig("ti_iwr6843").beam_edge_loss_db);
   // Explicit values win, under either model.
   const RadarConfig set = configFor({{"radar_detection_model", std::string("radar_like")},
                                      {"radar_patch_persistence", 0.5},

@@ -2,7 +2,8 @@
 // rays (corridor walls at the corridor's half-width, door openings that let rays into the rooms),
 // a walked path that keeps clear of every wall and piece of furniture, the walking gait in the
 // ground truth and the IMU (a bob of about a centimetre at the step frequency, 1.5-2.2 Hz), stops,
-// determinism per seed, the outdoor worlds' vehicle left alone, the sequence cache's key, and
+// determinism per seed, the outdoor worlds' vehicle left alone, the sequence cache's key, the TI
+// profile's yield, elevations and SNR indoors against the real bag's, and
 // configs/radar4d/ti_indoor_sim.yaml run end to end on a shortened walk.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -12,6 +13,7 @@
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,6 +48,10 @@ SimConfig indoorConfig(std::int64_t seed, std::map<std::string, rslam::ParamValu
 
 // Defaults of the indoor floor (WorldConfig): 20 x 12 m, 2 m corridors, 4 m deep far rooms.
 constexpr double kW = 20.0, kD = 12.0, kCorridor = 2.0, kRoomDepth = 4.0, kHalfWall = 0.075;
+
+// The bands an indoor TI scan's statistics lie in (seed 201; the real bag's and the measured
+// values in the test): points per scan about the real 41, the share of points near the horizon.
+constexpr double kBandPointsLo = 28, kBandPointsHi = 50, kBandHorizonShare = 0.7;
 
 float castOne(const RayCaster& caster, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) {
   std::vector<RayHit> hits;
@@ -257,6 +263,40 @@ TEST(SimIndoor, OutdoorWorldsKeepTheirVehicleAndAnyWorldCanBeWalked) {
   Simulator wheeled(indoorConfig(3, {{"vehicle", std::string("wheeled")}}));
   EXPECT_FALSE(wheeled.trajectory().handCarried());
   EXPECT_NEAR(wheeled.trajectory().pose(0.0).translation().z(), 0.0, 1e-9);
+}
+
+TEST(SimIndoor, TiProfileYieldsAboutTheRealBagsPointsPerScanElevationsAndSnr) {
+  // ti_iwr6843 was fitted to the real TI bag on seeds 101-105 of this walk (docs/simulator.md,
+  // "Fitted to the real recording indoors"); held-out seed 201, with its people, 60 s. The real
+  // bag: a median of 41 points per scan, 84 % of its points within 20 degrees of the horizon, a
+  // median intensity (SNR) of 10.7 dB. Measured here: 35, 88.7 %, 9.5 dB. The profile before the
+  // fit gave 68 points, 32.5 % and 31.5 dB (not an SNR), so each band below fails for it.
+  Simulator sim(indoorConfig(201, {{"moving_objects", std::int64_t{4}}}));
+  std::vector<double> counts, snr;
+  std::size_t near_horizon = 0, points = 0;
+  const std::size_t scans = std::min<std::size_t>(sim.radarScanCount(), 615);  // 60 s at 10.24 Hz
+  for (std::size_t k = 0; k < scans; k += 2) {
+    const rslam::RadarCloud cloud = sim.radarScan(k);
+    counts.push_back(static_cast<double>(cloud.size()));
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3d p = cloud.xyz_m[i].cast<double>();
+      if (std::abs(std::asin(p.z() / p.norm())) <= 20.0 * kDegToRad) ++near_horizon;
+      snr.push_back(cloud.power_db[i]);
+      ++points;
+    }
+  }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double share = static_cast<double>(near_horizon) / static_cast<double>(points);
+  std::printf("indoor ti_iwr6843 seed 201: median %.0f points per scan, %.3f within 20 deg, median SNR %.1f dB\n",
+              median(counts), share, median(snr));
+  EXPECT_GE(median(counts), kBandPointsLo);
+  EXPECT_LE(median(counts), kBandPointsHi);
+  EXPECT_GE(share, kBandHorizonShare);
+  EXPECT_GE(median(snr), 8.0);
+  EXPECT_LE(median(snr), 14.0);
 }
 
 TEST(SimIndoor, TiIndoorConfigRunsEndToEndWithFiniteOdometryAte) {

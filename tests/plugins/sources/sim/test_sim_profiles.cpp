@@ -2,7 +2,9 @@
 // in its field of view and range, respect its detection budget and come at its frame rate; a
 // value set explicitly overrides the profile; the default profile is the simulator as it was
 // before profiles; an unknown profile is an error naming the profiles; the sequence cache's key
-// tells profiles apart. Real simulator, small world, no mocks.
+// tells profiles apart; the TI profile has the values fitted to the real bag (docs/simulator.md
+// "Fitted to the real recording indoors"), and its resolution-cell detector and SNR output do what
+// they say. Real simulator, small world, no mocks.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -54,7 +56,15 @@ const std::map<std::string, rslam::ParamValue> kOldHuginValues{{"radar_rate_hz",
                                                                {"radar_azimuth_noise_deg", 1.0},
                                                                {"radar_elevation_noise_deg", 2.0},
                                                                {"radar_doppler_noise_mps", 0.1},
-                                                               {"radar_max_detections", std::int64_t{0}}};
+                                                               {"radar_max_detections", std::int64_t{0}},
+                                                               {"radar_range_cell_m", 0.0},
+                                                               {"radar_doppler_cell_mps", 0.0},
+                                                               {"radar_cell_max_detections", std::int64_t{0}},
+                                                               {"radar_sensitivity_loss_db", 0.0},
+                                                               {"radar_report_snr", std::int64_t{0}},
+                                                               {"radar_ghost_probability", 0.15},
+                                                               {"radar_clutter_fraction", 0.06},
+                                                               {"radar_range_loss_db_per_decade", 20.0}};
 
 // Scan 40 of the small world, seed 5, default configuration: its size and the sum of its x,
 // measured when profiles were added. That build gave configs/demo.yaml's trajectories, loops.csv
@@ -62,6 +72,11 @@ const std::map<std::string, rslam::ParamValue> kOldHuginValues{{"radar_rate_hz",
 // simulator's numbers from before profiles too.
 constexpr std::size_t kPinnedScan40Points = 7348;
 constexpr double kPinnedScan40SumX_m = 88555.254103541374;
+
+// ti_iwr6843's values fitted to the real TI bag (scripts/fit_ti_profile.py, seeds 101-105).
+constexpr double kTiSensitivityLossDb = 42.0;
+constexpr double kTiBeamEdgeLossDb = 8.0;
+constexpr double kTiAngleNoiseDeg = 3.5;
 
 }  // namespace
 
@@ -153,14 +168,14 @@ TEST(RadarProfiles, ExplicitParametersOverrideTheProfile) {
                                    {"radar_max_detections", std::int64_t{0}}});
   EXPECT_EQ(ti.radar.rate_hz, 10.24);
   EXPECT_EQ(set.radar.rate_hz, 10.0);
-  EXPECT_EQ(ti.radar.range_noise_m, 0.044);
+  EXPECT_EQ(ti.radar.range_noise_m, 0.0226);
   EXPECT_EQ(set.radar.range_noise_m, 0.1);
   EXPECT_NEAR(set.radar.azimuth_fov_rad, 60.0 * kDegToRad, 1e-15);
   EXPECT_EQ(set.radar.azimuth_rays, 30);
   EXPECT_EQ(set.radar.max_detections, 0);
   // What was not set still comes from the profile.
   EXPECT_EQ(set.radar.max_range_m, 20.0);
-  EXPECT_EQ(set.radar.elevation_rays, 10);
+  EXPECT_EQ(set.radar.elevation_rays, 40);
   // And the scans follow: the explicit rate in the stamps.
   Simulator sim(set);
   EXPECT_EQ(sim.radarStamp(10) - sim.radarStamp(0), 1000000000);
@@ -246,5 +261,126 @@ TEST(RadarProfiles, CacheKeyTellsProfilesApartAndResolvesExplicitValues) {
   EXPECT_NE(ti.find("\nradar_rate_hz=10.24\n"), std::string::npos) << ti;
   std::map<std::string, rslam::ParamValue> explicit_old = kOldHuginValues;
   explicit_old["radar_profile"] = std::string("ti_iwr6843");
+  // The TI profile also replaces the detection model's beam pattern and threshold.
+  explicit_old["radar_beam_edge_loss_db"] = 0.0;
+  explicit_old["radar_cfar_threshold_db"] = 0.0;
   EXPECT_EQ(sequenceKeyText(paramsFor(explicit_old), 5, identity), hugin);
+}
+
+TEST(RadarProfiles, TiProfileHasTheDocumentedFittedValues) {
+  // docs/simulator.md, the profile table and "Fitted to the real recording indoors": a change to
+  // any of these is a change to the documented profile.
+  const RadarConfig ti = radarProfileConfig("ti_iwr6843");
+  EXPECT_EQ(ti.azimuth_rays, 40);
+  EXPECT_EQ(ti.elevation_rays, 40);
+  EXPECT_EQ(ti.max_detections, 100);
+  EXPECT_EQ(ti.range_cell_m, 0.0782);     // the bag's range step [B]
+  EXPECT_EQ(ti.doppler_cell_mps, 0.125);  // the bag's Doppler step [B]
+  EXPECT_EQ(ti.cell_max_detections, 3);   // the most points the bag has in one cell [B]
+  EXPECT_EQ(ti.range_noise_m, 0.0226);    // the range step quantised
+  EXPECT_EQ(ti.cfar_threshold_db, 6.0);   // the bag's lowest intensity [B]
+  EXPECT_EQ(ti.report_snr, 1);
+  EXPECT_EQ(ti.sensitivity_loss_db, kTiSensitivityLossDb);                   // fitted
+  EXPECT_EQ(ti.beam_edge_loss_db, kTiBeamEdgeLossDb);                        // fitted
+  EXPECT_NEAR(ti.azimuth_noise_rad, kTiAngleNoiseDeg * kDegToRad, 1e-15);    // fitted
+  EXPECT_NEAR(ti.elevation_noise_rad, kTiAngleNoiseDeg * kDegToRad, 1e-15);  // fitted
+  EXPECT_EQ(ti.range_loss_db_per_decade, 0.0);                               // fitted
+  EXPECT_EQ(ti.ghost_probability, 0.15);                                     // fitted
+  EXPECT_EQ(ti.clutter_fraction, 0.06);                                      // fitted
+  // The other profiles have no cells, no sensitivity loss, no SNR output and no detector values of
+  // their own.
+  for (const char* name : {"hugin_a3", "oculii_eagle"}) {
+    const RadarConfig c = radarProfileConfig(name);
+    EXPECT_EQ(c.range_cell_m, 0.0) << name;
+    EXPECT_EQ(c.doppler_cell_mps, 0.0) << name;
+    EXPECT_EQ(c.cell_max_detections, 0) << name;
+    EXPECT_EQ(c.sensitivity_loss_db, 0.0) << name;
+    EXPECT_EQ(c.report_snr, 0) << name;
+    EXPECT_EQ(c.cfar_threshold_db, 0.0) << name;
+    EXPECT_EQ(c.beam_edge_loss_db, 0.0) << name;
+    EXPECT_EQ(c.range_loss_db_per_decade, 20.0) << name;
+  }
+  // The TI's threshold and beam pattern are the sensor's: they replace either detection model's,
+  // and explicit values still win.
+  for (const char* model : {"independent", "radar_like"}) {
+    const RadarConfig c =
+        configFor({{"radar_profile", std::string("ti_iwr6843")}, {"radar_detection_model", std::string(model)}}).radar;
+    EXPECT_EQ(c.cfar_threshold_db, 6.0) << model;
+    EXPECT_EQ(c.beam_edge_loss_db, kTiBeamEdgeLossDb) << model;
+    EXPECT_EQ(c.sensitivity_loss_db, kTiSensitivityLossDb) << model;
+  }
+  EXPECT_EQ(configFor({{"radar_detection_model", std::string("radar_like")}}).radar.cfar_threshold_db,
+            radarDetectionModelConfig("radar_like").cfar_threshold_db);
+  const RadarConfig set = configFor({{"radar_profile", std::string("ti_iwr6843")},
+                                     {"radar_cfar_threshold_db", 9.0},
+                                     {"radar_beam_edge_loss_db", 0.0},
+                                     {"radar_range_cell_m", 0.0},
+                                     {"radar_report_snr", std::int64_t{0}}})
+                              .radar;
+  EXPECT_EQ(set.cfar_threshold_db, 9.0);
+  EXPECT_EQ(set.beam_edge_loss_db, 0.0);
+  EXPECT_EQ(set.range_cell_m, 0.0);
+  EXPECT_EQ(set.report_snr, 0);
+  EXPECT_THROW(configFor({{"radar_report_snr", std::int64_t{2}}}), std::invalid_argument);
+}
+
+namespace {
+
+// The TI profile with every reading noise off: the reported range, Doppler and power are the
+// detector's own, so its cells can be checked from the output.
+SimConfig noiseFreeTi(std::map<std::string, rslam::ParamValue> overrides = {}) {
+  std::map<std::string, rslam::ParamValue> o{{"radar_profile", std::string("ti_iwr6843")},
+                                             {"world", std::string("indoor")},  // the scene it was fitted in
+                                             {"radar_range_noise_m", 0.0},
+                                             {"radar_doppler_noise_mps", 0.0},
+                                             {"radar_doppler_scale_error", 0.0},
+                                             {"radar_power_noise_db", 0.0}};
+  for (const auto& [k, v] : overrides) o[k] = v;
+  return configFor(o);
+}
+
+}  // namespace
+
+TEST(RadarProfiles, TiCellDetectorReportsAtMostItsDetectionsPerRangeDopplerCell) {
+  // Without the budget, so that the 100 points per frame do not bound either.
+  Simulator sim(noiseFreeTi({{"radar_max_detections", std::int64_t{0}}})),
+      no_cells(noiseFreeTi({{"radar_max_detections", std::int64_t{0}}, {"radar_range_cell_m", 0.0}}));
+  const RadarConfig& c = sim.config().radar;
+  ASSERT_EQ(c.cell_max_detections, 3);
+  std::size_t scans_fewer = 0, full_cells = 0;
+  for (std::size_t k : {30u, 120u, 250u, 400u, 700u}) {
+    const rslam::RadarCloud cloud = sim.radarScan(k);
+    ASSERT_GT(cloud.size(), 3u) << "scan " << k;
+    const std::vector<float>& range = cloud.extra.at("range");
+    // Cells from the reported (noise-free) range and Doppler; a value within 1e-4 of a cell's edge
+    // may round either way, so such points are left out.
+    std::map<std::pair<long, long>, int> count;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const double r = range[i] / c.range_cell_m, d = cloud.doppler_mps[i] / c.doppler_cell_mps + 0.5;
+      if (std::abs(r - std::round(r)) < 1e-4 || std::abs(d - std::round(d)) < 1e-4) continue;
+      ++count[{static_cast<long>(std::floor(r)), static_cast<long>(std::floor(d))}];
+    }
+    for (const auto& [cell, n] : count) {
+      ASSERT_LE(n, c.cell_max_detections) << "scan " << k << ": cell (" << cell.first << ", " << cell.second << ")";
+      if (n == c.cell_max_detections) ++full_cells;
+    }
+    if (no_cells.radarScan(k).size() > cloud.size()) ++scans_fewer;
+  }
+  EXPECT_GT(full_cells, 0u);   // the limit is reached, so it is what bounds these cells
+  EXPECT_EQ(scans_fewer, 5u);  // the cells, not the rays, set the yield
+}
+
+TEST(RadarProfiles, TiReportsTheSnrAboveTheNoiseFloorAndNothingBelowTheThreshold) {
+  Simulator snr(noiseFreeTi()), raw(noiseFreeTi({{"radar_report_snr", std::int64_t{0}}}));
+  const RadarConfig& c = snr.config().radar;
+  for (std::size_t k : {50u, 300u}) {
+    const rslam::RadarCloud a = snr.radarScan(k), b = raw.radarScan(k);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 3u);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a.xyz_m[i], b.xyz_m[i]);  // the same detections, only the power's reference moves
+      EXPECT_NEAR(a.power_db[i], b.power_db[i] - c.noise_floor_db, 1e-4);
+      EXPECT_GE(a.power_db[i], c.cfar_threshold_db - 1e-4);  // the threshold, on the SNR
+    }
+  }
 }
