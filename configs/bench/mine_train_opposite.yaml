@@ -14,6 +14,7 @@ pipelines:
   - name: axis_labels
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=odometry
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.reanchor_on_estimate=true
@@ -25,6 +26,7 @@ pipelines:
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=100
       - nodes.loops_opposite.params.facing_target_separation_m=0
@@ -35,6 +37,7 @@ pipelines:
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
       - nodes.loops_opposite.params.facing_target_separation_m=0
@@ -45,6 +48,7 @@ pipelines:
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=100
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -55,6 +59,7 @@ pipelines:
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -65,6 +70,7 @@ pipelines:
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -75,6 +81,7 @@ pipelines:
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -85,6 +92,7 @@ pipelines:
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -95,6 +103,7 @@ pipelines:
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=500
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -105,6 +114,7 @@ pipelines:
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -115,6 +125,7 @@ pipelines:
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=500
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -125,6 +136,7 @@ pipelines:
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
       - nodes.loops_opposite.params.facing_target_separation_m=11
@@ -132,6 +144,6 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0.2
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=2.5
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

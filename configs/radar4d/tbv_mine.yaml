@@ -31,6 +31,15 @@ pipeline: radar4d_tbv_mine
 nodes:
   - name: data
     params: { world: mine, seed: 202 }
+  - name: odom
+    # A wheeled vehicle does not slide sideways: at junction turns a Doppler RANSAC consensus that
+    # says it does can hold most of a tunnel scan, and the motion prior then keeps it for seconds
+    # (the odometry 60 % fast for 18 s; every loop resting on it false). 0.5 m/s chosen on training
+    # seeds 101-110 (session 15); adopted under rules written before seeds 251-260 were run
+    # (configs/bench/mine_nhc_default_fresh_seeds.yaml, for this file: false loops 57 -> 18, dangerous
+    # 53 / 57 -> 17 / 18, opposite recall 0.191 -> 0.302, SLAM ATE 3.47 +- 5.38 -> 1.37 +- 0.96 m;
+    # docs/results.md "Session 15"). Older suites pin it off so their rows reproduce.
+    params: { nonholonomic_max_off_axis_mps: 0.5 }
   - name: loops
     feedback: [graph.estimate]
     params:

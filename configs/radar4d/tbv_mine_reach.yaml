@@ -40,6 +40,7 @@ include: tbv_mine.yaml
 pipeline: radar4d_tbv_mine_reach
 nodes:
   - name: odom
-    params: { calibrate_scale: false, nonholonomic_max_off_axis_mps: 0.5 }
+    # nonholonomic_max_off_axis_mps: 0.5 (session 15) comes from tbv_mine.yaml.
+    params: { calibrate_scale: false }
   - name: loops_opposite
     params: { anchor_max_path_m: 800.0, anchor_deferred: true }
