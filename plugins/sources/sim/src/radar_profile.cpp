@@ -40,9 +40,10 @@ RadarConfig tiIwr6843() {
   c.sensitivity_loss_db = 42.0;
   c.beam_edge_loss_db = 8.0;
   c.range_loss_db_per_decade = 0.0;
-  // Fitted to the Doppler fit's inlier share: the Hugin-like rates fit best (the grid's top).
+  // Fitted to the Doppler fit's inlier share: the ghosts at the grid's top (the Hugin-like rate); the
+  // clutter is not identifiable (its flat 18 dB never passes the threshold): the fit's pick.
   c.ghost_probability = 0.15;
-  c.clutter_fraction = 0.06;
+  c.clutter_fraction = 0.03;
   return c;
 }
 

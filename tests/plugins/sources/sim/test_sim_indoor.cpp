@@ -269,7 +269,7 @@ TEST(SimIndoor, TiProfileYieldsAboutTheRealBagsPointsPerScanElevationsAndSnr) {
   // ti_iwr6843 was fitted to the real TI bag on seeds 101-105 of this walk (docs/simulator.md,
   // "Fitted to the real recording indoors"); held-out seed 201, with its people, 60 s. The real
   // bag: a median of 41 points per scan, 84 % of its points within 20 degrees of the horizon, a
-  // median intensity (SNR) of 10.7 dB. Measured here: 35, 88.7 %, 9.5 dB. The profile before the
+  // median intensity (SNR) of 10.7 dB. Measured here: 35, 88.4 %, 9.6 dB. The profile before the
   // fit gave 68 points, 32.5 % and 31.5 dB (not an SNR), so each band below fails for it.
   Simulator sim(indoorConfig(201, {{"moving_objects", std::int64_t{4}}}));
   std::vector<double> counts, snr;

@@ -111,8 +111,9 @@ TEST(RadarProfiles, EachProfileStaysInItsFieldOfViewRangeAndBudget) {
         widest_az = std::max(widest_az, std::abs(az));
       }
     }
-    // The field of view is filled, not just respected: some point lies in its outer tenth.
-    EXPECT_GT(widest_az, 0.45 * c.azimuth_fov_rad);
+    // The field of view is filled, not just respected: some point lies in its outer tenth (outer
+    // fifth under an antenna pattern, which thins the edges out: the TI's 8 dB there).
+    EXPECT_GT(widest_az, (c.beam_edge_loss_db > 0.0 ? 0.4 : 0.45) * c.azimuth_fov_rad);
     if (name == "ti_iwr6843") {  // about the real bag's 19-87 points per scan (median 41)
       EXPECT_GE(median(counts), 19.0);
       EXPECT_LE(median(counts), 87.0);
@@ -286,7 +287,7 @@ TEST(RadarProfiles, TiProfileHasTheDocumentedFittedValues) {
   EXPECT_NEAR(ti.elevation_noise_rad, kTiAngleNoiseDeg * kDegToRad, 1e-15);  // fitted
   EXPECT_EQ(ti.range_loss_db_per_decade, 0.0);                               // fitted
   EXPECT_EQ(ti.ghost_probability, 0.15);                                     // fitted
-  EXPECT_EQ(ti.clutter_fraction, 0.06);                                      // fitted
+  EXPECT_EQ(ti.clutter_fraction, 0.03);                                      // fitted
   // The other profiles have no cells, no sensitivity loss, no SNR output and no detector values of
   // their own.
   for (const char* name : {"hugin_a3", "oculii_eagle"}) {
