@@ -4,7 +4,10 @@
 # extrinsic is the simulated rig's). docs/simulator.md, "The indoor world and the hand-carried
 # route".
 #   build/bin/rslam run configs/radar4d/ti_indoor_sim.yaml --out runs/ti_indoor
-# Sensor: simulated radar_profile ti_iwr6843, radar_detection_model independent; no model.
+# Sensor: simulated radar_profile ti_iwr6843, radar_detection_model independent; no model. Since
+# session 15 the profile is the one fitted to the real TI bag in this world (docs/simulator.md,
+# "Fitted to the real recording indoors"): its points carry an SNR in dB, as the real driver's
+# intensity does, so min_power_db below means the same on both.
 rslam: 1
 pipeline: ti_indoor_sim
 seed: 1
