@@ -41,6 +41,11 @@ rig: ~0.03 m/s^2, walking: ~1), the step frequency (the peak of |specific force|
 axes sorted, vertical axis), and the share of windows standing. Which IMU axis is up is taken as
 the one with the largest mean specific force.
 
+The tables in docs/simulator.md that these commands made were measured with the TI profile before
+its fit to the real bag; with a later build they need that profile's values set explicitly
+($TI_BEFORE, docs/simulator.md "Fitted to the real recording indoors", which also has the fit:
+scripts/fit_ti_profile.py).
+
 Both bags are read with Debian's python3-rosbag. The real radar's frame has x along its boresight;
 the simulator writes the Hugin's frame (y forward: x_std = y, y_std = -x). Statistics of the data
 only: nothing here runs a pipeline.

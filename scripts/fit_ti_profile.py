@@ -27,8 +27,11 @@ profile's, so the fit needs no rebuild:
 
 The search is coordinate descent over the grids below, from the --start values, --rounds times.
 
-  /usr/bin/python3 scripts/fit_ti_profile.py --model independent      # ~6 min on one core
-  /usr/bin/python3 scripts/fit_ti_profile.py --model radar_like
+  /usr/bin/python3 scripts/fit_ti_profile.py --model independent --rounds 1   # 33 candidates, ~7 min
+  /usr/bin/python3 scripts/fit_ti_profile.py --model radar_like               # 2 rounds, ~14 min
+
+(the values in plugins/sources/sim/src/radar_profile.cpp are the first command's best; the second
+ties with it, docs/simulator.md says why the first was kept).
 
 --evaluate prints the KS table of one set of values (`--set key=value`, repeatable; none: the
 profile as built) on `--seeds`, e.g. the held-out seeds 201-203; --before evaluates the profile as
