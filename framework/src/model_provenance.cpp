@@ -10,6 +10,19 @@
 namespace fs = boost::filesystem;
 
 namespace rslam::detail {
+std::string yamlDoubleQuoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
+  return q + "\"";
+}
+
 namespace {
 
 std::string valueText(const ParamValue& v) {
@@ -30,17 +43,7 @@ std::string scalar(const std::string& s) {
   const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '/' || c == '-' || c == '+';
   }) && s[0] != '-';
-  if (plain) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c == '\n') {
-      q += "\\n";
-      continue;
-    }
-    q += c;
-  }
-  return q + "\"";
+  return plain ? s : yamlDoubleQuoted(s);
 }
 
 std::string flowMap(const std::vector<std::pair<std::string, std::string>>& entries) {

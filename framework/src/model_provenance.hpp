@@ -23,6 +23,9 @@ struct DataDescription {
   std::vector<std::pair<std::string, std::string>> entries;
 };
 
+// A YAML double-quoted scalar of any text (quotes, backslashes and line breaks escaped).
+std::string yamlDoubleQuoted(const std::string& s);
+
 // The node named `node`, or the first source node when `node` is empty.
 DataDescription describeData(const PipelineSpec& spec, const std::string& node = "");
 

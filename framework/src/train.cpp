@@ -111,20 +111,6 @@ std::string dataProvenance(const PipelineSpec& probe, const std::string& source,
   return "\ndata: " + detail::dataYaml(d, seed_text);
 }
 
-// A YAML double-quoted scalar (the provenance carries a line break and the data's braces).
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c == '\n') {
-      q += "\\n";
-      continue;
-    }
-    q += c;
-  }
-  return q + "\"";
-}
-
 // Ground truth interpolated at every stamp asked for, in one association pass.
 std::map<StampNs, Eigen::Isometry3d> gtPosesAt(const std::vector<StampedPose>& gt, std::vector<StampNs> stamps) {
   std::sort(stamps.begin(), stamps.end());
@@ -185,7 +171,7 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   std::ostringstream node;
   node << "{name: train_alignment, plugin: train.alignment, inputs: [" << odom << ".keyframe], params: {"
        << "mode: " << (evaluate ? "evaluate" : "train") << ", out: [" << outs.str() << "], "
-       << "provenance: " << quoted(provenanceOf(a) + dataProvenance(probe, "", {}))
+       << "provenance: " << detail::yamlDoubleQuoted(provenanceOf(a) + dataProvenance(probe, "", {}))
        << ", quality: " << yamlList(a.quality) << ", "
        << (a.samples_csv.empty() ? "" : "samples_csv: \"" + fs::absolute(a.samples_csv).string() + "\", ")
        << "classifiers: [" << classifiers.str() << "]}}";
