@@ -8,7 +8,7 @@ add_dependencies(test_integration rslam source_rosbag source_sim odometry_dopple
 if(TARGET source_oxford_polar AND TARGET sink_oxford_polar_writer AND TARGET sink_rosbag_writer AND TARGET source_sim)
   rslam_add_test(test_oxford_sim SOURCES test_sim_oxford.cpp LINK rslam_io rslam_polar_png yaml-cpp)
   add_dependencies(test_oxford_sim rslam source_sim sink_rosbag_writer sink_oxford_polar_writer source_oxford_polar
-    odometry_cfear loop_tbv optimizer_ceres_pose_graph registration_cfear quality_cfear classifier_logistic_regression)
+    odometry_cfear loop_tbv optimizer_ceres_pose_graph registration_cfear quality_cfear classifier_logistic_regression descriptor_scancontext)
 endif()
 
 # `rslam inspect` through the command line: the inspectors source.rosbag and source.oxford_polar
@@ -33,3 +33,9 @@ if(TARGET rslam_ros2bag_io AND TARGET source_ros2bag AND TARGET sink_ros2bag_wri
   add_dependencies(test_ros2bag_pipeline rslam source_rosbag source_ros2bag sink_rosbag_writer sink_ros2bag_writer
     source_sim odometry_doppler_imu)
 endif()
+
+# The real TI bag's loop pipeline on its simulated twin with the TI-indoor models (issue #20 item 4):
+# a held-out indoor seed, no false or dangerous loop, the models' training data the TI profile's.
+rslam_add_test(test_ti_indoor_loops SOURCES test_ti_indoor_loops.cpp LINK rslam_framework yaml-cpp Boost::filesystem)
+add_dependencies(test_ti_indoor_loops source_sim odometry_doppler_imu loop_tbv optimizer_ceres_pose_graph
+  registration_cfear quality_cfear classifier_logistic_regression descriptor_scancontext)
