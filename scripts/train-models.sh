@@ -50,3 +50,13 @@ mine=models/radar4d/mine
   --set nodes.loops_opposite.params.opposite_edge=candidate --set nodes.loops.params.verifier=none \
   --seeds 101,102,103,104,105,106,107,108,109,110 \
   --out "$mine/opposite_loop_verifier_distance.yaml" --run-dir runs/train/mine-opposite-loops-distance
+# The TI IWR6843 profile in the indoor world, hand-carried (configs/radar4d/ti_indoor_tbv.yaml, the
+# real TI bag's loop pipeline on its simulated twin; issue #20 item 4). The alignment classifier is
+# a run, not `rslam train alignment`: the command pairs keyframes >= 0.5 m apart, and the walker's
+# sway makes keyframes every ~0.22 m (13 samples on seed 101); the config pairs them all and writes
+# the same provenance. The verifier pools training seeds 101-110; ti_indoor_tbv.yaml's threshold
+# is the larger of 0.9 and the printed no-false probability rounded up to two decimals.
+"$RSLAM" run configs/radar4d/ti_indoor_alignment_train.yaml --quiet --overwrite --out runs/train/ti_indoor-alignment
+"$RSLAM" train loops configs/radar4d/ti_indoor_tbv.yaml --quiet \
+  --seeds 101,102,103,104,105,106,107,108,109,110 \
+  --out models/radar4d/ti_indoor/loop_verifier.yaml --run-dir runs/train/ti_indoor-loops
