@@ -9,6 +9,7 @@
 # (min_pair_distance_m 0); everything else is what the command builds (the same node, measures,
 # classifier and self-supervised disturbances). The provenance below is what the command would
 # write: the first line is the model's training.origin, the data line its training.data.
+# Sensor: simulated radar_profile ti_iwr6843, radar_detection_model independent; trains a model on it.
 include: ti_indoor_sim.yaml
 pipeline: ti_indoor_alignment_train
 nodes:

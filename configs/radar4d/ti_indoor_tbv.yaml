@@ -4,7 +4,10 @@
 # twin: simulated indoor TI sequences of training seeds 101-110 only (scripts/train-models.sh,
 # models/radar4d/ti_indoor/). It exists to measure, with ground truth, the regime the real bag
 # fails in (19-87 points per scan; issue #20 item 4): docs/results.md, "Loop closure on the TI
-# profile with ground truth". Held-out seeds 201-210: configs/bench/ti_indoor_loops_seeds.yaml.
+# profile with ground truth". Held-out seeds 201-210: configs/bench/ti_indoor_loops_seeds.yaml
+# (95 +- 9 loops per run, none false by the 6 m rule, 1 of 1 724 accepted candidates by the
+# overlap rule; but 43 % of the loop edges are > 5 deg or > 2 m off the truth, which neither rule
+# sees; SLAM ATE 0.230 +- 0.144 m against the odometry's 0.287 +- 0.185 m).
 #   build/bin/rslam run configs/radar4d/ti_indoor_tbv.yaml --set nodes.data.params.seed=202 --out runs/ti_tbv
 # Sensor: simulated radar_profile ti_iwr6843, radar_detection_model independent; models trained on it.
 include: ti_indoor_sim.yaml
