@@ -81,7 +81,9 @@ TEST(RealTiBag, LoopClosureRunsAndRejectsLoopsThatContradictTheOdometry) {
   const double inconsistent = m["counters"]["loops"]["candidates_inconsistent_with_odometry"]
                                   ? m["counters"]["loops"]["candidates_inconsistent_with_odometry"].as<double>()
                                   : 0.0;
-  // Measured: 4 candidates pass the verifier with 19–58° of yaw disagreement; none is accepted.
+  // Measured: with the forest models 4 candidates passed the verifier 12–19° off the odometry's yaw
+  // (19–58° with an earlier build) and the gate rejected them; the TI-profile models the config loads
+  // since session 15 pass none. Either way none is accepted.
   EXPECT_GT(inconsistent, 0.0);
   EXPECT_EQ(r.metrics.loops_accepted, 0u);
   EXPECT_TRUE(boost::filesystem::exists(out + "/loops.csv"));
