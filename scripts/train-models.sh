@@ -51,12 +51,14 @@ mine=models/radar4d/mine
   --seeds 101,102,103,104,105,106,107,108,109,110 \
   --out "$mine/opposite_loop_verifier_distance.yaml" --run-dir runs/train/mine-opposite-loops-distance
 # The TI IWR6843 profile in the indoor world, hand-carried (configs/radar4d/ti_indoor_tbv.yaml, the
-# real TI bag's loop pipeline on its simulated twin; issue #20 item 4). The alignment classifier is
-# a run, not `rslam train alignment`: the command pairs keyframes >= 0.5 m apart, and the walker's
-# sway makes keyframes every ~0.22 m (13 samples on seed 101); the config pairs them all and writes
-# the same provenance. The verifier pools training seeds 101-110; ti_indoor_tbv.yaml's threshold
-# is the larger of 0.9 and the printed no-false probability rounded up to two decimals.
-"$RSLAM" run configs/radar4d/ti_indoor_alignment_train.yaml --quiet --overwrite --out runs/train/ti_indoor-alignment
+# real TI bag's loop pipeline on its simulated twin; issue #20 item 4). The alignment classifier
+# pairs every consecutive keyframe (min_pair_distance_m 0, set on the command's train_alignment
+# node): the walker's sway makes keyframes every ~0.22 m, and at the default 0.5 m seed 101 gives
+# 13 samples. The verifier pools training seeds 101-110; ti_indoor_tbv.yaml's threshold is the
+# larger of 0.9 and the printed no-false probability rounded up to two decimals.
+"$RSLAM" train alignment configs/radar4d/ti_indoor_sim.yaml --quiet --quality quality.cfear \
+  --set nodes.data.params.seed=101 --set nodes.train_alignment.params.min_pair_distance_m=0 \
+  --out models/radar4d/ti_indoor/alignment_cfear.yaml --run-dir runs/train/ti_indoor-alignment
 "$RSLAM" train loops configs/radar4d/ti_indoor_tbv.yaml --quiet \
   --seeds 101,102,103,104,105,106,107,108,109,110 \
   --out models/radar4d/ti_indoor/loop_verifier.yaml --run-dir runs/train/ti_indoor-loops

@@ -205,7 +205,9 @@ void addTrainCommand(CLI::App& app, Commands& c) {
   c.train->add_option("config", a.config, "Pipeline YAML (alignment: with odometry; loops: with a loop node)")
       ->required();
   c.train->add_option("--out", a.out, "Model file to write (with --evaluate: the JSON report)")->required();
-  c.train->add_option("--set", a.overrides, "Override a config value: path=value (repeatable)");
+  c.train->add_option("--set", a.overrides,
+                      "Override a config value: path=value (repeatable); alignment: nodes.train_alignment.params.* "
+                      "set the train.alignment sink the command appends (e.g. min_pair_distance_m)");
   c.train
       ->add_option("--features", a.features,
                    "Feature names (alignment default: C_f C_o C_a; loops default: d_odom d_sc d_align)")

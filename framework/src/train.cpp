@@ -143,6 +143,14 @@ RunOptions runOptionsFor(const TrainArgs& a) {
   return options;
 }
 
+// `--set` paths under this node name reach the appended train.alignment sink (e.g. its
+// min_pair_distance_m): they are applied after the sink is added, the others to the config first.
+constexpr const char* kAlignmentTrainerNode = "train_alignment";
+
+bool targetsAlignmentTrainer(const std::string& override_text) {
+  return override_text.rfind(std::string("nodes.") + kAlignmentTrainerNode + ".", 0) == 0;
+}
+
 int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostream& err) {
   PluginRegistry registry(PluginRegistry::defaultSearchPath(configPluginPaths(root, a.config)));
   PipelineSpec probe = buildPipeline(root, a.config, registry);
@@ -169,13 +177,16 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
   }
   if (many) fs::create_directories(a.out);
   std::ostringstream node;
-  node << "{name: train_alignment, plugin: train.alignment, inputs: [" << odom << ".keyframe], params: {"
+  node << "{name: " << kAlignmentTrainerNode << ", plugin: train.alignment, inputs: [" << odom
+       << ".keyframe], params: {"
        << "mode: " << (evaluate ? "evaluate" : "train") << ", out: [" << outs.str() << "], "
        << "provenance: " << detail::yamlDoubleQuoted(provenanceOf(a) + dataProvenance(probe, "", {}))
        << ", quality: " << yamlList(a.quality) << ", "
        << (a.samples_csv.empty() ? "" : "samples_csv: \"" + fs::absolute(a.samples_csv).string() + "\", ")
        << "classifiers: [" << classifiers.str() << "]}}";
   root.find("nodes")->items.push_back(parseYaml(node.str(), "rslam train alignment"));
+  for (const auto& o : a.overrides)
+    if (targetsAlignmentTrainer(o)) applyOverride(root, o);
   PipelineSpec spec = buildPipeline(root, a.config, registry);
   const RunOptions options = runOptionsFor(a);
   const RunResult r = runPipeline(spec, registry, options);
@@ -184,7 +195,7 @@ int trainAlignment(const TrainArgs& a, ConfigNode root, std::ostream& out, std::
     return r.signal ? 128 + r.signal : r.output_folder_error ? 2 : 1;
   }
   out << (evaluate ? "evaluated " : "trained ") << sets.size() << " classifier(s) on "
-      << r.counters.at("train_alignment").at("samples") << " samples; " << (evaluate ? "reports in " : "models in ")
+      << r.counters.at(kAlignmentTrainerNode).at("samples") << " samples; " << (evaluate ? "reports in " : "models in ")
       << a.out << " (AUROC per classifier in " << r.run_dir << "/log.txt)\nrun folder " << r.run_dir << "\n";
   return 0;
 }
@@ -359,7 +370,8 @@ int trainLoops(const TrainArgs& a, ConfigNode root, std::ostream& out, std::ostr
 int commandTrain(const TrainArgs& args, std::ostream& out, std::ostream& err) {
   try {
     ConfigNode root = loadConfigFile(args.config);
-    for (const auto& o : args.overrides) applyOverride(root, o);
+    for (const auto& o : args.overrides)
+      if (!(args.kind == "alignment" && targetsAlignmentTrainer(o))) applyOverride(root, o);
     if (!args.out.empty() && !fs::path(args.out).parent_path().empty())
       fs::create_directories(fs::path(args.out).parent_path());
     if (args.kind == "alignment") return trainAlignment(args, root, out, err);

@@ -59,6 +59,29 @@ TEST(Training, AlignmentClassifiersAreTrainedAndEvaluatedOnAHeldOutSeed) {
   }
 }
 
+TEST(Training, AlignmentTrainerParametersAreSetThroughItsNode) {
+  // The appended train.alignment sink takes --set like any node: pairs of keyframes at least 1.5 m
+  // apart instead of 0.5 m leave fewer samples, and the model's origin says how it was made.
+  const std::string dir = tmp("train-align-node");
+  const std::string common =
+      " --quiet --set nodes.data.params.world=small --set nodes.data.params.duration_s=30 "
+      "--set nodes.data.params.seed=11";
+  ASSERT_EQ(rslamCli("train alignment " + kSrc + "/configs/radar4d/odometry.yaml" + common + " --out " + dir +
+                         "/default.yaml",
+                     dir + ".default.log"),
+            0);
+  const std::string set = " --set nodes.train_alignment.params.min_pair_distance_m=1.5";
+  ASSERT_EQ(rslamCli("train alignment " + kSrc + "/configs/radar4d/odometry.yaml" + common + set + " --out " + dir +
+                         "/far.yaml",
+                     dir + ".far.log"),
+            0);
+  const int n_default = YAML::LoadFile(dir + "/default.yaml")["training"]["samples"].as<int>();
+  const YAML::Node far = YAML::LoadFile(dir + "/far.yaml");
+  EXPECT_GT(n_default, 0);
+  EXPECT_LT(far["training"]["samples"].as<int>(), n_default);
+  EXPECT_NE(far["training"]["origin"].as<std::string>().find("min_pair_distance_m=1.5"), std::string::npos);
+}
+
 TEST(Training, LoopVerifierIsLearnedFromGroundTruthLabelledCandidates) {
   const std::string dir = tmp("train-loops");
   const int rc = rslamCli("train loops " + kSrc +

@@ -13,9 +13,9 @@ standardized:
   coefficients: [-5.0703681202852033, 1.3940724084293403, -0.25384413626976282]
   intercept: -2.3187911904826009
 training:
-  origin: "rslam run configs/radar4d/ti_indoor_alignment_train.yaml (min_pair_distance_m 0: the hand-carried rig makes keyframes ~0.22 m apart) (6695 samples, training AUROC 0.874344)"
+  origin: "rslam train alignment configs/radar4d/ti_indoor_sim.yaml --set nodes.data.params.seed=101 --set nodes.train_alignment.params.min_pair_distance_m=0 (6695 samples, training AUROC 0.874344)"
   samples: 6695
   positives: 515
   negatives: 6180
-  date_utc: "2026-12-24T10:38:45Z"
+  date_utc: "2026-12-24T10:59:53Z"
   data: {source: sim, world: indoor, radar: 4d, radar_profile: ti_iwr6843, radar_detection_model: independent, seeds: [101]}

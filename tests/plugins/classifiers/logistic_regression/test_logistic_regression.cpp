@@ -335,9 +335,10 @@ TEST(LogisticRegressionClassifier, TrainingDataIsRecordedFromTheProvenanceAndOpt
 }
 
 // Every model under models/ parses with the real loader and says what it was trained on: the
-// simulator, a world, which radar, for the 4D radar the sensor profile and detection model (all of
-// them the default, hugin_a3 with independent detections: they were trained before the profiles
-// existed) and the seeds, which are training seeds (101-110), never evaluation seeds.
+// simulator, a world, which radar, for the 4D radar the sensor profile and detection model (the
+// default, hugin_a3 with independent detections, for the forest and mine models, trained before
+// the profiles existed; ti_iwr6843 for models/radar4d/ti_indoor/, the real TI bag's simulated
+// twin, session 15) and the seeds, which are training seeds (101-110), never evaluation seeds.
 TEST(LogisticRegression, EveryShippedModelLoadsAndRecordsItsTrainingData) {
   const std::filesystem::path root = std::filesystem::path(RSLAM_SOURCE_DIR) / "models";
   std::size_t models = 0;
@@ -351,12 +352,15 @@ TEST(LogisticRegression, EveryShippedModelLoadsAndRecordsItsTrainingData) {
     const YAML::Node data = YAML::Load(m.trainingInfo().data);
     EXPECT_EQ(data["source"].as<std::string>(), "sim");
     const std::string world = data["world"].as<std::string>();
-    EXPECT_TRUE(world == "forest" || world == "mine") << world;
-    EXPECT_NE(file.find("/" + world + "/"), std::string::npos) << "the folder names the world";
+    const bool ti = file.find("/models/radar4d/ti_indoor/") != std::string::npos;
+    EXPECT_TRUE(ti ? world == "indoor" : (world == "forest" || world == "mine")) << world;
+    if (!ti) {
+      EXPECT_NE(file.find("/" + world + "/"), std::string::npos) << "the folder names the world";
+    }
     const bool spinning = file.find("/models/spinning/") != std::string::npos;
     EXPECT_EQ(data["radar"].as<std::string>(), spinning ? "spinning" : "4d");
     if (!spinning) {
-      EXPECT_EQ(data["radar_profile"].as<std::string>(), "hugin_a3");
+      EXPECT_EQ(data["radar_profile"].as<std::string>(), ti ? "ti_iwr6843" : "hugin_a3");
       EXPECT_EQ(data["radar_detection_model"].as<std::string>(), "independent");
     } else {
       EXPECT_FALSE(data["radar_profile"]);
@@ -368,5 +372,5 @@ TEST(LogisticRegression, EveryShippedModelLoadsAndRecordsItsTrainingData) {
     }
     ++models;
   }
-  EXPECT_GE(models, 19u);
+  EXPECT_GE(models, 21u);
 }
