@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Loop counts of a bench folder, per pipeline row, summed over its jobs: accepted edges, false
+positives and dangerous failures under both truth rules, wrong edges (loops.edge_error.*.wrong), and
+accepted candidates whose registered yaw differs by more than 15 deg from the odometry's
+(`yaw_disagreement_deg` in loops.csv) or from ground truth.
+
+  /usr/bin/python3 scripts/loop_counts.py BENCH_OUT [ROW ...]
+
+Without ROW, every pipeline row found under BENCH_OUT/jobs (job folders are ROW__SEQUENCE__SEED).
+"""
+import csv
+import glob
+import json
+import os
+import sys
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    jobs = sorted(glob.glob(os.path.join(out, "jobs", "*")))
+    rows = sys.argv[2:] or sorted({os.path.basename(j).split("__")[0] for j in jobs})
+    for row in rows:
+        n = dict(edges=0, fp=0, dang=0, ofp=0, odang=0, wrong=0, cand=0, yaw15=0, gt15=0)
+        for job in glob.glob(os.path.join(out, "jobs", row + "__*")):
+            with open(os.path.join(job, "metrics.json")) as f:
+                loops = json.load(f)["loops"]
+            n["edges"] += loops["accepted"]
+            n["fp"] += loops["false_positive"]
+            n["dang"] += loops["dangerous_failures"]
+            n["ofp"] += loops["overlap_rule"]["false_positive"]
+            n["odang"] += loops["overlap_rule"]["dangerous_failures"]
+            n["wrong"] += sum(e["wrong"] for e in (loops["edge_error"]["same"], loops["edge_error"]["opposite"]))
+            with open(os.path.join(job, "loops.csv")) as f:
+                for c in csv.DictReader(f):
+                    if c["accepted"] != "1":
+                        continue
+                    n["cand"] += 1
+                    n["yaw15"] += abs(float(c["yaw_disagreement_deg"])) > 15
+                    n["gt15"] += abs((float(c["yaw_deg"]) - float(c["gt_yaw_deg"]) + 180) % 360 - 180) > 15
+        print(row, n)
+
+
+if __name__ == "__main__":
+    main()
