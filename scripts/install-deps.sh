@@ -11,7 +11,7 @@ PACKAGES=(
   librosbag-storage-dev libsensor-msgs-dev libroscpp-core-dev librcpputils-dev librcutils-dev
   libament-index-cpp-dev python3-rosbag
   libsqlite3-dev libzstd-dev liblz4-dev  # source.ros2bag: rosbag2 .db3, MCAP zstd / lz4 chunks
-  python3-matplotlib
+  python3-matplotlib python3-scipy  # figures; the KS distances of scripts/compare_ti_profile.py, fit_ti_profile.py
   clang-14 libclang-rt-14-dev  # make fuzz: libFuzzer + ASan/UBSan runtimes (fuzz/)
   clang-format-14  # make check-format (scripts/check-format.sh, .clang-format)
   slurm-wlm munge  # rslam bench --executor slurm; its test starts a one-node cluster (tests/framework)
