@@ -16,6 +16,8 @@ The bag's clouds are in the Hugin axes (y forward, x right, z up; x_std = y_hugi
 -x_hugin); --mount is radar_mount_xyz_m (no rotation). Hand-carried, the base frame is the rig.
 """
 import argparse
+import os
+import sys
 
 import matplotlib
 
@@ -24,20 +26,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import rosbag  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_worlds import read_tum_ns  # noqa: E402  (one TUM reader for both figures)
+
 RADAR_TOPIC = "/hugin_raf_1/radar_data"
-
-
-def read_gt(path):
-    stamps, poses = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            v = line.split()
-            s, frac = v[0].split(".") if "." in v[0] else (v[0], "0")
-            stamps.append(int(s) * 1000000000 + int((frac + "000000000")[:9]))
-            poses.append([float(x) for x in v[1:8]])
-    return np.array(stamps, dtype=np.int64), np.array(poses)
 
 
 def quat_matrix(q):
@@ -74,7 +66,7 @@ def main():
     ap.add_argument("--every", type=int, default=5, help="every Nth scan on the map")
     ap.add_argument("--out", default="world_indoor.png")
     a = ap.parse_args()
-    gt_ns, gt = read_gt(a.ground_truth)
+    gt_ns, gt = read_tum_ns(a.ground_truth)
     t = (gt_ns - gt_ns[0]) * 1e-9
     pts = world_points(a.bag, gt_ns, gt, np.array(a.mount), a.every)
 

@@ -83,6 +83,21 @@ def quat_matrices(q):
     ], -2)
 
 
+def read_tum_ns(path):
+    """A TUM trajectory file: int64 nanosecond stamps (parsed from the decimal text, no float
+    rounding) and an (n, 7) array of tx ty tz qx qy qz qw."""
+    stamps, poses = [], []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            v = line.split()
+            s, frac = v[0].split(".") if "." in v[0] else (v[0], "0")
+            stamps.append(int(s) * 1000000000 + int((frac + "000000000")[:9]))
+            poses.append([float(x) for x in v[1:8]])
+    return np.array(stamps, dtype=np.int64), np.array(poses)
+
+
 class Sequence:
     """One `rslam sim` output folder."""
 
@@ -96,17 +111,7 @@ class Sequence:
         self.world = self.params["world"]
         self.bag_path = os.path.join(folder, self.world + ".bag")
         # ground truth (world <- base), int ns stamps
-        stamps, poses = [], []
-        with open(os.path.join(folder, "ground_truth.tum")) as f:
-            for line in f:
-                if line.startswith("#") or not line.strip():
-                    continue
-                v = line.split()
-                s, frac = v[0].split(".") if "." in v[0] else (v[0], "0")
-                stamps.append(int(s) * 1000000000 + int((frac + "000000000")[:9]))
-                poses.append([float(x) for x in v[1:8]])
-        self.gt_ns = np.array(stamps, dtype=np.int64)
-        p = np.array(poses)
+        self.gt_ns, p = read_tum_ns(os.path.join(folder, "ground_truth.tum"))
         self.gt_t = p[:, :3]
         self.gt_R = quat_matrices(p[:, 3:7])
         self.t0_ns = int(self.gt_ns[0])
