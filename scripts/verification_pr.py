@@ -87,8 +87,14 @@ def has_verifier(rows):
     return rows is not None and len({p for p, _ in rows}) > 1
 
 
-def run_label(run):
-    return os.path.basename(os.path.normpath(run)).replace("__", " · ")
+def run_label(run, runs=()):
+    """The run folder's name; parent/name when another of RUNS has the same name (e.g.
+    profile_models/seed-201 and shipped_models/seed-201 from scripts/profile-roc.sh)."""
+    path = os.path.normpath(run)
+    name = os.path.basename(path)
+    if sum(1 for r in runs if os.path.basename(os.path.normpath(r)) == name) > 1:
+        name = os.path.join(os.path.basename(os.path.dirname(path)), name)
+    return name.replace("__", " · ")
 
 
 def plot_pr(runs, out, threshold=0.9, title=None):
@@ -117,7 +123,7 @@ def plot_pr(runs, out, threshold=0.9, title=None):
             op = (f"P {p_op:.3f} / R {r_op:.3f} at y_th" if accepted
                   else f"none accepted (highest probability {max(p for p, _ in rows):.3f})")
             ax.step(recall, precision, where="post", color=color, ls=ls, lw=1.4,
-                    label=f"{run_label(run)}: AP {ap:.3f}, {op}")
+                    label=f"{run_label(run, runs)}: AP {ap:.3f}, {op}")
             if positives and rows:
                 ax.axhline(positives / len(rows), color=color, ls=":", lw=0.7)
             if accepted:
@@ -163,7 +169,7 @@ def main():
             continue
         positives = sum(1 for _, t in rows if t)
         accepted, false_acc, precision, recall = operating_point(rows, args.threshold)
-        print(f"| {os.path.basename(os.path.normpath(run))} | {column} | {len(rows)} | {positives} | "
+        print(f"| {run_label(run, args.runs)} | {column} | {len(rows)} | {positives} | "
               f"{average_precision(rows, positives):.3f} | {precision:.3f} | {recall:.3f} | {false_acc} |")
     if args.plot:
         written = plot_pr(args.runs, args.plot, args.threshold)
