@@ -93,6 +93,11 @@ const ParamBinding<CfearOdometry>& CfearOdometry::binding() {
         b, [](auto& o) -> auto& { return o.surface_; });
     // odometry
     b.add(
+         "speed_median_scans", [](auto& o) -> auto& { return o.speed_median_scans_; }, "",
+         "The forward speed of the constant-velocity prediction is the median over this many last scans' (1: the "
+         "last scan's, CFEAR).")
+        .range(1, 1000);
+    b.add(
          "window_keyframes", [](auto& o) -> auto& { return o.window_keyframes_; }, "",
          "Keyframes the scan registers against (CFEAR-1: 1, -2: 3, -3: 4).")
         .range(1, 1000);
@@ -397,6 +402,18 @@ void CfearOdometry::updateTwist(const Eigen::Isometry3d& T_world_base, double dt
   const PlanarTwist w = twistBetween(T_world_last_.inverse() * T_world_base, dt_s);
   if (std::isfinite(w.vx_mps) && std::isfinite(w.vy_mps) && std::isfinite(w.yaw_rate_radps)) {
     twist_ = w;
+    if (speed_median_scans_ > 1) {
+      // The forward speed carried into the next prediction is the median of the last scans': one
+      // registration that snaps to a wrong minimum along a tunnel (seen in the simulated mine:
+      // 1.68 → 0.30 → 5.07 m/s in two scans) then moves neither the next guess nor, through the
+      // degeneracy handling, every degenerate scan after it.
+      recent_speeds_mps_.push_back(w.vx_mps);
+      while (recent_speeds_mps_.size() > static_cast<std::size_t>(speed_median_scans_)) recent_speeds_mps_.pop_front();
+      std::vector<double> v(recent_speeds_mps_.begin(), recent_speeds_mps_.end());
+      const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+      std::nth_element(v.begin(), mid, v.end());
+      twist_.vx_mps = *mid;
+    }
     have_twist_ = true;
   } else {
     context_->count("nonfinite_velocities");  // held: a NaN velocity would poison every later scan

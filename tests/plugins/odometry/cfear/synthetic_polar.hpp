@@ -99,8 +99,11 @@ struct Radar {
   double res_m = 0.175, period_s = 0.25;
 };
 
-// One revolution starting at t_s: row r is captured at t_s + r/rows·period from the pose then.
-inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, double t_s, std::uint32_t seed) {
+// One revolution starting at t_s along any drive: row r is captured at t_s + r/rows·period from
+// pose_at(that time) (world <- base, base = radar).
+template <typename PoseAt>
+PolarScan renderAlong(const std::vector<Segment>& world, const Radar& radar, double t_s, std::uint32_t seed,
+                      PoseAt pose_at) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> noise(0.0f, 45.0f), jitter(0.0f, 15.0f);
   PolarScan scan;
@@ -114,7 +117,7 @@ inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, d
     const double t = t_s + radar.period_s * r / radar.rows;
     scan.azimuth_rad.push_back(az);
     scan.azimuth_stamp_ns.push_back(secondsToNs(t));
-    const Eigen::Isometry3d T = truth().pose(t);
+    const Eigen::Isometry3d T = pose_at(t);
     const Eigen::Vector2d o = T.translation().head<2>();
     const double phi = Pose2::fromIsometry3(T).yaw_rad + az;
     const Eigen::Vector2d d(std::cos(phi), std::sin(phi));
@@ -136,6 +139,11 @@ inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, d
     }
   }
   return scan;
+}
+
+// One revolution of the drive above starting at t_s.
+inline PolarScan render(const std::vector<Segment>& world, const Radar& radar, double t_s, std::uint32_t seed) {
+  return renderAlong(world, radar, t_s, seed, [](double t) { return truth().pose(t); });
 }
 
 // 32 scans (8 s, 31 m), rendered once.

@@ -282,6 +282,36 @@ TEST(CfearOdometry, GyroAidedOdometryTracksTheTurn) {
   EXPECT_LT(b.max_translation_m, 0.4);
 }
 
+// One scan seen from 1.5 m ahead (what a registration that snaps to a wrong minimum along a tunnel
+// reports) on a straight 4 m/s drive through the random walls and poles: with the last scan's speed
+// (CFEAR) the next prediction carries the snap; with the median of the last 8 it does not.
+TEST(CfearOdometry, SpeedMedianKeepsOneSnappedScanOutOfThePrediction) {
+  const auto world = makeWorld();
+  auto speedsAfterEachScan = [&](int median_scans) {
+    TestContext ctx;
+    RecordingEmitter out;
+    CfearOdometry odom;
+    odom.configure(defaults({{"speed_median_scans", median_scans}}), ctx);
+    std::vector<double> vx;
+    for (int k = 0; k < 20; ++k) {
+      const double offset_m = k == 12 ? 1.5 : 0.0;
+      const PolarScan scan = renderAlong(world, Radar{}, 0.25 * k, 700 + k, [&](double t) {
+        return Pose2{4.0 * t + offset_m, 0.0, 0.0}.toIsometry3();
+      });
+      odom.process(CfearOdometry::kScanIn, makeMessage(scan.stamp_ns, scan), out);
+      vx.push_back(odom.twist().vx_mps);
+    }
+    return vx;
+  };
+  const std::vector<double> last = speedsAfterEachScan(1), median = speedsAfterEachScan(8);
+  std::printf("speed after the snapped scan: last scan's %.2f m/s, median of 8 %.2f m/s (true 4)\n", last[12],
+              median[12]);
+  EXPECT_GT(std::abs(last[12] - 4.0), 1.0);  // the snap is in the last scan's speed ...
+  for (std::size_t k = 4; k < median.size(); ++k)
+    EXPECT_NEAR(median[k], 4.0, 0.25) << "scan " << k;  // ... not in the median
+  EXPECT_NEAR(last[8], 4.0, 0.25);                      // and both agree away from it
+}
+
 TEST(CfearOdometryPlugin, LoadsWithPortsAndSchema) {
   PluginRegistry reg({RSLAM_PLUGIN_DIR});
   const auto& d = reg.find("odometry.cfear");

@@ -10,6 +10,10 @@
 // two scans is the integrated gyro's instead of the constant velocity's, and
 // motion_prior_yaw_sigma_deg then weighs that measured yaw inside the registration — the
 // heading through the gentle bends of a tunnel, where the walls barely constrain it.
+// Optional median speed (speed_median_scans > 1, not in CFEAR): the prediction's forward speed is
+// the median of the last N scans' instead of the last scan's, so one registration that snaps to a
+// wrong minimum along a tunnel is not carried by the degeneracy handling through every degenerate
+// scan after it (docs/results.md, session 16).
 #pragma once
 #include <Eigen/Geometry>
 #include <deque>
@@ -110,6 +114,7 @@ class CfearOdometry : public Odometry {
   std::unique_ptr<CfearRegistration> registration_;
   KeyframePolicy keyframe_policy_;
   int window_keyframes_ = 4;
+  int speed_median_scans_ = 1;
   bool motion_compensation_ = true;
   int compensation_passes_ = 2;
   double scan_period_s_ = 0.25;
@@ -137,7 +142,8 @@ class CfearOdometry : public Odometry {
     StampNs stamp_ns = 0;
     double yaw_rate_radps = 0.0;  // base frame
   };
-  std::deque<GyroSample> gyro_;  // since shortly before the last scan
+  std::deque<GyroSample> gyro_;           // since shortly before the last scan
+  std::deque<double> recent_speeds_mps_;  // the last speed_median_scans_ registrations' forward speeds
   bool imu_seen_ = false;
 };
 
