@@ -10,7 +10,9 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml }
+  # speed_median_scans pinned to 1 (the last scan's speed, as when this table was measured):
+  # tbv_mine.yaml predicts with the median of 8 since session 16 (spinning_mine_median_seeds.yaml).
+  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=1] }
 sequences:
   - name: mine_half
     set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5]

@@ -1,7 +1,8 @@
 # TBV SLAM for spinning radar in the simulated mine, with the mine's models (seed 101,
 # scripts/train-spinning-models.sh) and CFEAR odometry that keeps the motion prior along tunnel
 # axes where less than 5 % of the registration's constraint lies (degeneracy_threshold, chosen
-# on seed 101) and fits surface points over 0.75 m. Half route, held-out seed 202:
+# on seed 101), fits surface points over 0.75 m and predicts with the median speed of the last 8
+# scans. Half route, held-out seed 202:
 #   build/bin/rslam run configs/spinning/tbv_mine.yaml --out runs/spinning_mine
 # Sensor: the simulator's spinning (Navtech-like) radar; models trained on the same (their training.data).
 include: tbv.yaml
@@ -14,7 +15,12 @@ nodes:
     # tunnel's axis is then constrained only by the sensor-fixed sampling of the walls, which pulls
     # the scan back onto the keyframe (drift, half route: 15.5 % / 27.0 % at 3 m, 5.9 % / 7.2 % at
     # 0.75 m on seeds 101 / 102; docs/results.md, issue #12).
-    params: { degeneracy_threshold: 0.05, surface_radius_m: 0.75 }
+    # The prediction's forward speed is the median of the last 8 scans' (speed_median_scans): one
+    # registration that snaps along a tunnel is then not carried through the degenerate scans after
+    # it. Chosen on training seeds 101-110 (odometry 6.87 -> 3.06 %), adopted by the rule of
+    # configs/bench/spinning_mine_median_seeds.yaml on held-out 201-210 (11.50 -> 3.03 %; docs/results.md,
+    # session 16). The mine models below were trained before it (their training.data).
+    params: { degeneracy_threshold: 0.05, surface_radius_m: 0.75, speed_median_scans: 8 }
   - name: loops
     params:
       # No false candidate of the training run (seed 101) scored above 0.941: the larger of that,
