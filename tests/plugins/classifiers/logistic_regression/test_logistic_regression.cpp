@@ -355,7 +355,10 @@ TEST(LogisticRegression, EveryShippedModelLoadsAndRecordsItsTrainingData) {
     const bool ti = file.find("/models/radar4d/ti_indoor/") != std::string::npos;
     EXPECT_TRUE(ti ? world == "indoor" : (world == "forest" || world == "mine")) << world;
     if (!ti) {
-      EXPECT_NE(file.find("/" + world + "/"), std::string::npos) << "the folder names the world";
+      // The folder names the world: <world>/, or <world>_<variant>/ for candidate sets (spinning/mine_median/).
+      EXPECT_TRUE(file.find("/" + world + "/") != std::string::npos ||
+                  file.find("/" + world + "_") != std::string::npos)
+          << "the folder names the world";
     }
     const bool spinning = file.find("/models/spinning/") != std::string::npos;
     EXPECT_EQ(data["radar"].as<std::string>(), spinning ? "spinning" : "4d");
