@@ -19,8 +19,8 @@ nodes:
     # registration that snaps along a tunnel is then not carried through the degenerate scans after
     # it. Chosen on training seeds 101-110 (odometry 6.87 -> 3.06 %), adopted by the rule of
     # configs/bench/spinning_mine_median_seeds.yaml on held-out 201-210 (11.50 -> 3.03 %; docs/results.md,
-    # session 16). The mine models below were trained before it (scripts/train-spinning-models.sh
-    # does not set it; retraining with it is left).
+    # session 16). The mine models below were trained before it; models retrained with it
+    # (models/spinning/mine_median/) lost recall on fresh seeds 261-270 and were not adopted.
     params: { degeneracy_threshold: 0.05, surface_radius_m: 0.75, speed_median_scans: 8 }
   - name: loops
     params:
