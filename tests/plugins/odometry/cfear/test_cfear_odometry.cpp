@@ -312,6 +312,51 @@ TEST(CfearOdometry, SpeedMedianKeepsOneSnappedScanOutOfThePrediction) {
   EXPECT_NEAR(last[8], 4.0, 0.25);                      // and both agree away from it
 }
 
+// A steady turn: 2 m/s on a circle at 25°/s for 10 s (250°), walls all around. Compensated with the
+// registered velocity (either number of passes), the odometry turns the true angle; uncompensated it
+// turns ~1.6 % short. (Session 17 measured the simulated mine's junction turns ~1 % short with
+// compensation; this pins that the compensation itself is not biased in a turn.)
+TEST(CfearOdometry, SteadyTurnIsNotShortenedByCompensation) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-30.0, 30.0), len(3.0, 9.0), ang(0.0, kPi);
+  const double v = 2.0, w = 25.0 * kDeg, R = v / w, duration_s = 10.0;
+  const auto pose_at = [&](double t) {
+    const double th = w * std::max(t, 0.0);
+    const double x = t <= 0.0 ? v * t : R * std::sin(th), y = t <= 0.0 ? 0.0 : R * (1.0 - std::cos(th));
+    return Pose2{x, y, th}.toIsometry3();
+  };
+  std::vector<Segment> world;
+  while (world.size() < 120) {
+    const Eigen::Vector2d c(u(rng), u(rng) + R);
+    const double L = len(rng), a = ang(rng);
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    if (std::abs((c - Eigen::Vector2d(0, R)).norm() - R) < 4.0) continue;  // clear of the circle
+    world.push_back({c - 0.5 * L * d, c + 0.5 * L * d});
+  }
+  std::vector<PolarScan> scans;
+  for (int k = 0; k <= 40; ++k) scans.push_back(renderAlong(world, Radar{}, 0.25 * k, 900 + k, pose_at));
+  const auto turnedRatio = [&](bool compensation, int passes) {
+    TestContext ctx;
+    RecordingEmitter out;
+    CfearOdometry odom;
+    odom.configure(defaults({{"motion_compensation", compensation}, {"compensation_passes", passes}}), ctx);
+    for (const auto& scan : scans) odom.process(CfearOdometry::kScanIn, makeMessage(scan.stamp_ns, scan), out);
+    double yaw = 0.0, prev = 0.0;
+    for (const auto& m : out.by_port[CfearOdometry::kPoseOut]) {
+      const double y = Pose2::fromIsometry3(m.get<PoseEstimate>()->T_world_base).yaw_rad;
+      yaw += std::remainder(y - prev, 2.0 * kPi);
+      prev = y;
+    }
+    return yaw / (w * duration_s);
+  };
+  const double off = turnedRatio(false, 1), one = turnedRatio(true, 1), two = turnedRatio(true, 2);
+  std::printf("turned / true: uncompensated %.5f, one pass %.5f, two passes %.5f\n", off, one, two);
+  // Measured 0.98409 / 1.00004 / 0.99979.
+  EXPECT_NEAR(one, 1.0, 1e-3);
+  EXPECT_NEAR(two, 1.0, 1e-3);
+  EXPECT_LT(off, 0.99);
+}
+
 TEST(CfearOdometryPlugin, LoadsWithPortsAndSchema) {
   PluginRegistry reg({RSLAM_PLUGIN_DIR});
   const auto& d = reg.find("odometry.cfear");
