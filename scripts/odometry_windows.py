@@ -10,6 +10,11 @@ from 1 + the Doppler scale error (e.g. +0.52 for 10 s) while the rest of the run
 
 --profile prints the per-scan speeds (odometry and truth) between T0 and T1 seconds after the start
 of the first run, for every run side by side.
+
+--heading prints, per run, where the heading went wrong: the heading error every 50 s, and per
+band of the true turn rate the angle the truth turned and the share of it the odometry turned
+(a spinning CFEAR odometry in the simulated mine turned ~1 % short in the junctions' 5-28 deg/s
+turns; docs/results.md, session 17).
 """
 import argparse
 import json
@@ -27,6 +32,31 @@ def load(run):
     return odom, truth[idx]
 
 
+def yaw(poses):
+    """Unwrapped yaw [rad] of TUM rows (tx ty tz qx qy qz qw)."""
+    qx, qy, qz, qw = poses[:, 4], poses[:, 5], poses[:, 6], poses[:, 7]
+    return np.unwrap(np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz)))
+
+
+def heading_report(run, odom, truth):
+    t = odom[:, 0] - odom[0, 0]
+    yo, yg = yaw(odom), yaw(truth)
+    err = (yo - yg) - (yo[0] - yg[0])
+    marks = np.arange(0.0, t[-1], 50.0)
+    print(f"{os.path.basename(os.path.normpath(run))}: heading error every 50 s (deg): " +
+          " ".join(f"{np.degrees(err[np.searchsorted(t, m)]):.1f}" for m in marks) +
+          f"; at the end {np.degrees(err[-1]):.2f}")
+    do, dg = np.diff(yo), np.diff(yg)
+    rate = np.degrees(np.abs(dg)) / np.maximum(np.diff(t), 1e-9)
+    for lo, hi in ((0.0, 0.5), (0.5, 2.0), (2.0, 5.0), (5.0, 1e9)):
+        m = (rate >= lo) & (rate < hi)
+        turned = np.abs(dg[m]).sum()
+        share = (do[m] * np.sign(dg[m])).sum() / turned if turned > 0 else float("nan")
+        band = f"{lo:g}-{hi:g}" if hi < 1e9 else f">= {lo:g}"
+        print(f"  true turn rate {band} deg/s: {m.sum()} scans, truth turned {np.degrees(turned):.1f} deg, "
+              f"odometry/truth {share:.4f}, heading error gained {np.degrees((do[m] - dg[m]).sum()):+.2f} deg")
+
+
 def steps(poses):
     return np.linalg.norm(np.diff(poses[:, 1:4], axis=0), axis=1)
 
@@ -36,6 +66,7 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--window-s", type=float, default=10.0)
     ap.add_argument("--profile", nargs=2, type=float, metavar=("T0", "T1"))
+    ap.add_argument("--heading", action="store_true", help="where the heading went wrong (see above)")
     a = ap.parse_args()
     print("run | odometry t_rel % | motion-prior overrides | worst window distance ratio - 1 | at s | excess distance m")
     data = []
@@ -55,6 +86,8 @@ def main():
         print(f"{os.path.basename(os.path.normpath(run))} | {m['odometry']['t_rel_pct']:.3f} | {int(overrides)} | "
               f"{ratio[k]:+.3f} | {odom[k, 0] - odom[0, 0]:.0f} | {co[-1] - cg[-1]:.1f}")
         data.append((odom, do, dg))
+        if a.heading:
+            heading_report(run, odom, truth)
     if a.profile:
         t00 = data[0][0][0, 0]
         odom0, _, dg0 = data[0]
