@@ -19,7 +19,8 @@ seeds: 271-280
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml }
+  # tbv_mine.yaml holds its yaw to the gyro since this suite adopted it: the first row pins it off.
+  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: ["nodes.odom.inputs=[data.polar]", nodes.odom.params.motion_prior_yaw_sigma_deg=0] }
   - { name: gyro_yaw_prior, config: ../spinning/tbv_mine.yaml,
       set: ["nodes.odom.inputs=[data.polar, data.imu]", nodes.odom.params.motion_prior_yaw_sigma_deg=0.02] }
 sequences:

@@ -18,8 +18,8 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=1] }
-  - { name: median_8, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=8] }
+  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=1, "nodes.odom.inputs=[data.polar]", nodes.odom.params.motion_prior_yaw_sigma_deg=0] }
+  - { name: median_8, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=8, "nodes.odom.inputs=[data.polar]", nodes.odom.params.motion_prior_yaw_sigma_deg=0] }
 sequences:
   - name: mine_half
     set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5]

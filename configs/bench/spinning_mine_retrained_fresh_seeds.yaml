@@ -26,4 +26,5 @@ pipelines:
       - nodes.loops.params.threshold=0.9
 sequences:
   - name: mine_half
-    set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5]
+    # tbv_mine.yaml holds its yaw to the gyro since session 17 (spinning_mine_gyro_fresh_seeds.yaml): pinned off.
+    set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5, "nodes.odom.inputs=[data.polar]", nodes.odom.params.motion_prior_yaw_sigma_deg=0]

@@ -11,8 +11,9 @@ seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   # speed_median_scans pinned to 1 (the last scan's speed, as when this table was measured):
-  # tbv_mine.yaml predicts with the median of 8 since session 16 (spinning_mine_median_seeds.yaml).
-  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=1] }
+  # tbv_mine.yaml predicts with the median of 8 since session 16 (spinning_mine_median_seeds.yaml)
+  # and holds its yaw to the gyro since session 17 (spinning_mine_gyro_fresh_seeds.yaml): pinned off.
+  - { name: spinning_tbv_mine, config: ../spinning/tbv_mine.yaml, set: [nodes.odom.params.speed_median_scans=1, "nodes.odom.inputs=[data.polar]", nodes.odom.params.motion_prior_yaw_sigma_deg=0] }
 sequences:
   - name: mine_half
     set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5]
