@@ -98,9 +98,10 @@ TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
 // The same short mine (route scaled to 30 %, seed 303) with the spinning pipeline,
 // configs/spinning/tbv_mine.yaml (mine models trained on seed 101, the degenerate-loop gate set on
 // seeds 101–105). A 360° radar sees the same walls from both directions: this is where the
-// issue's "at least one accepted opposite-direction loop" is met (measured with the median speed
-// of session 16: 12 loops, none false, opposite-direction recall 0.094 of 127 opportunities;
-// before it 10 loops, 25 of 131; docs/results.md).
+// issue's "at least one accepted opposite-direction loop" is met (measured with the gyro yaw prior
+// of session 17: 37 loops, none false, opposite-direction recall 0.135 of 133 opportunities; with
+// the median speed alone, session 16, 12 loops and 0.094 of 127; before it 10 loops, 25 of 131;
+// docs/results.md).
 TEST(MineLoops, SpinningShortMineClosesOppositeDirectionLoopsWithoutDangerousFailures) {
   const RunResult r = runShortMine("configs/spinning/tbv_mine.yaml", "0.3");
   ASSERT_TRUE(r.ok) << r.error;
