@@ -6,6 +6,8 @@ joint cost d_sc + d_odom, and same- vs opposite-direction true candidates (groun
 yaw below / above 90°). Ground truth: the 6 m rule. Prints a Markdown row; --json for JSON.
 
 Usage: retrieval_report.py RUN_DIR [--json]
+       retrieval_report.py --suite BENCH_OUT   (mean ± sample sd over the seeds of every
+                                               pipeline × sequence of an `rslam bench` folder)
 """
 import csv
 import json
@@ -15,10 +17,7 @@ import sys
 from verification_pr import average_precision  # scripts/verification_pr.py, beside this one
 
 
-def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
+def report_of(run):
     metrics = json.load(open(os.path.join(run, "metrics.json")))
     opportunities = metrics["loops"].get("opportunities") or 0
     by_query = {}
@@ -57,6 +56,49 @@ def main():
         "true_candidates_opposite_direction": opposite_dir,
         "opposite_direction_accepted": opposite_accepted,
     }
+    return report
+
+
+def suite(out):
+    """Every job folder of a bench output, grouped by pipeline and sequence (its __seed<S> dropped)."""
+    import re
+    import statistics
+    groups = {}
+    jobs = os.path.join(out, "jobs")
+    for name in sorted(os.listdir(jobs)):
+        if not os.path.exists(os.path.join(jobs, name, "loops.csv")):
+            continue
+        groups.setdefault(re.sub(r"__seed\d+$", "", name), []).append(report_of(os.path.join(jobs, name)))
+    keys = ["loop_opportunities", "recall_at_1", "recall_at_k", "ap_d_sc", "ap_joint",
+            "true_candidates_same_direction", "true_candidates_opposite_direction"]
+    print("| job | seeds | " + " | ".join(keys) + " |")
+    print("| --- | --- | " + " | ".join("---" for _ in keys) + " |")
+    for g, reps in groups.items():
+        cells = []
+        for k in keys:
+            v = [r[k] for r in reps if r[k] is not None and r[k] == r[k]]
+            if not v:
+                cells.append("n/a")
+            elif len(v) == 1:
+                cells.append(f"{v[0]:.3f}")
+            else:
+                cells.append(f"{statistics.mean(v):.3f} ± {statistics.stdev(v):.3f}")
+        print(f"| {g} | {len(reps)} | " + " | ".join(cells) + " |")
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    if sys.argv[1] == "--suite":
+        if len(sys.argv) < 3:
+            sys.exit(__doc__)
+        suite(sys.argv[2])
+        return
+    run = sys.argv[1]
+    report = report_of(run)
+    same_dir = report["true_candidates_same_direction"]
+    opposite_dir = report["true_candidates_opposite_direction"]
+    opposite_accepted = report["opposite_direction_accepted"]
     if "--json" in sys.argv:
         print(json.dumps(report, indent=2))
         return
