@@ -12,6 +12,8 @@ Usage: retrieval_report.py RUN_DIR [--json]
 import csv
 import json
 import os
+import re
+import statistics
 import sys
 
 from verification_pr import average_precision  # scripts/verification_pr.py, beside this one
@@ -61,8 +63,6 @@ def report_of(run):
 
 def suite(out):
     """Every job folder of a bench output, grouped by pipeline and sequence (its __seed<S> dropped)."""
-    import re
-    import statistics
     groups = {}
     jobs = os.path.join(out, "jobs")
     for name in sorted(os.listdir(jobs)):

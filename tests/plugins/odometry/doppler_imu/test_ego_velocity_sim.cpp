@@ -11,13 +11,11 @@
 
 namespace {
 using Errors = rslam::testing::EgoVelocityErrors;
-Errors measure(rslam::sim::WorldKind world, std::uint64_t seed, std::size_t scans) {
-  return rslam::testing::measureEgoVelocity(world, seed, scans);
-}
+using rslam::testing::measureEgoVelocity;
 }  // namespace
 
 TEST(EgoVelocitySim, ForestErrorAgainstGroundTruthIsWithinTheNoiseBudget) {
-  const Errors e = measure(rslam::sim::WorldKind::Forest, 202, 600);
+  const Errors e = measureEgoVelocity(rslam::sim::WorldKind::Forest, 202, 600);
   std::printf("forest ego-velocity error: rmse %.3f m/s, median %.3f, p95 %.3f over %zu/%zu scans\n", e.rmse_mps,
               e.median_mps, e.p95_mps, e.ok, e.scans);
   EXPECT_GT(e.ok, e.scans * 9 / 10);
@@ -27,7 +25,7 @@ TEST(EgoVelocitySim, ForestErrorAgainstGroundTruthIsWithinTheNoiseBudget) {
 }
 
 TEST(EgoVelocitySim, MineErrorAgainstGroundTruthIsWithinTheNoiseBudget) {
-  const Errors e = measure(rslam::sim::WorldKind::Mine, 202, 600);
+  const Errors e = measureEgoVelocity(rslam::sim::WorldKind::Mine, 202, 600);
   std::printf("mine ego-velocity error: rmse %.3f m/s, median %.3f, p95 %.3f over %zu/%zu scans\n", e.rmse_mps,
               e.median_mps, e.p95_mps, e.ok, e.scans);
   EXPECT_GT(e.ok, e.scans * 9 / 10);
