@@ -8,7 +8,12 @@ Every judged candidate of the given loop node (default loops_opposite) whose gro
 is opposite counts once, binned by its ground-truth distance (1 m bins): n, the mean overlap
 (gt_overlap, the overlap rule's fraction) and the share at or above the rule's 30 %.
 
-Usage: facing_profile.py [--node NAME] [--max-m M] RUN_DIR [RUN_DIR ...]
+With --accepted only the accepted candidates count (the loops the node closed), and with
+--by estimated they are binned by the separation the node knew — the length of the edge's
+relative translation (tx_m, ty_m, tz_m of loops.csv) — rather than the ground truth's: a gate on
+the separation can only use that one (session 18: the facing pairs the overlap rule calls false).
+
+Usage: facing_profile.py [--node NAME] [--max-m M] [--accepted] [--by {truth,estimated}] RUN_DIR [RUN_DIR ...]
   e.g. facing_profile.py runs/bench/mine_train_seeds/jobs/*
 """
 import argparse
@@ -23,6 +28,9 @@ def main():
     ap.add_argument("runs", nargs="+", help="run folders with loops.csv")
     ap.add_argument("--node", default="loops_opposite", help="loop node (column 'node' of loops.csv)")
     ap.add_argument("--max-m", type=int, default=25, help="largest separation bin printed")
+    ap.add_argument("--accepted", action="store_true", help="accepted candidates only")
+    ap.add_argument("--by", choices=("truth", "estimated"), default="truth",
+                    help="bin by the ground-truth separation (default) or by the edge's estimated one")
     a = ap.parse_args()
     bins = collections.defaultdict(list)
     for run in a.runs:
@@ -33,15 +41,21 @@ def main():
             for r in csv.DictReader(f):
                 if r.get("node") != a.node or r.get("direction") != "opposite" or not r.get("gt_overlap"):
                     continue
-                bins[int(float(r["gt_distance_m"]))].append(float(r["gt_overlap"]))
+                if a.accepted and r.get("accepted") != "1":
+                    continue
+                if a.by == "truth":
+                    d = float(r["gt_distance_m"])
+                else:
+                    d = sum(float(r[k]) ** 2 for k in ("tx_m", "ty_m", "tz_m")) ** 0.5
+                bins[int(d)].append(float(r["gt_overlap"]))
     if not bins:
         sys.exit(f"facing_profile: no opposite-direction candidates of node '{a.node}' with a ground-truth overlap")
-    print("separation_m,n,mean_overlap,share_at_least_0.3")
+    print("separation_m,n,mean_overlap,share_at_least_0.3,below_0.3")
     for k in sorted(bins):
         if k > a.max_m:
             break
         v = bins[k]
-        print(f"{k}-{k + 1},{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f}")
+        print(f"{k}-{k + 1},{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,10 @@
 """Loop counts of a bench folder, per pipeline row, summed over its jobs: accepted edges, false
 positives and dangerous failures under both truth rules, wrong edges (loops.edge_error.*.wrong), and
 accepted candidates whose registered yaw differs by more than 15 deg from the odometry's
-(`yaw_disagreement_deg` in loops.csv) or from ground truth.
+(`yaw_disagreement_deg` in loops.csv) or from ground truth; and per direction
+(loops.by_direction) the accepted true / false loops under the overlap rule and the pooled recall
+(opportunity keyframes closed over all opportunities of the row's jobs). A job without
+metrics.json (not finished) is skipped and named on stderr.
 
   /usr/bin/python3 scripts/loop_counts.py BENCH_OUT [ROW ...]
 
@@ -22,10 +25,22 @@ def main():
     jobs = sorted(glob.glob(os.path.join(out, "jobs", "*")))
     rows = sys.argv[2:] or sorted({os.path.basename(j).split("__")[0] for j in jobs})
     for row in rows:
-        n = dict(edges=0, fp=0, dang=0, ofp=0, odang=0, wrong=0, cand=0, yaw15=0, gt15=0)
-        for job in glob.glob(os.path.join(out, "jobs", row + "__*")):
+        n = dict(edges=0, fp=0, dang=0, ofp=0, odang=0, wrong=0, cand=0, yaw15=0, gt15=0, jobs=0)
+        found = {"same": 0.0, "opposite": 0.0}
+        opportunities = {"same": 0, "opposite": 0}
+        for job in sorted(glob.glob(os.path.join(out, "jobs", row + "__*"))):
+            if not os.path.exists(os.path.join(job, "metrics.json")):
+                print(f"loop_counts.py: {job}: no metrics.json (not finished), skipped", file=sys.stderr)
+                continue
+            n["jobs"] += 1
             with open(os.path.join(job, "metrics.json")) as f:
                 loops = json.load(f)["loops"]
+            for d in ("same", "opposite"):
+                b = loops["by_direction"][d]
+                n[d + "_true"] = n.get(d + "_true", 0) + b["accepted_true"]
+                n[d + "_false"] = n.get(d + "_false", 0) + b["accepted_false"]
+                opportunities[d] += b["opportunities"]
+                found[d] += (b["recall"] or 0.0) * b["opportunities"]
             n["edges"] += loops["accepted"]
             n["fp"] += loops["false_positive"]
             n["dang"] += loops["dangerous_failures"]
@@ -39,6 +54,8 @@ def main():
                     n["cand"] += 1
                     n["yaw15"] += abs(float(c["yaw_disagreement_deg"])) > 15
                     n["gt15"] += abs((float(c["yaw_deg"]) - float(c["gt_yaw_deg"]) + 180) % 360 - 180) > 15
+        for d in ("same", "opposite"):
+            n[d + "_recall"] = round(found[d] / opportunities[d], 3) if opportunities[d] else None
         print(row, n)
 
 

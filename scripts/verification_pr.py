@@ -10,11 +10,25 @@ panel per truth rule: distance and overlap; the operating threshold marked) into
 OUT.pdf. Runs without a verifier (all probabilities equal) or without a rule's labels are left out
 of that panel.
 
-Usage: verification_pr.py RUN_DIR... [--threshold 0.9] [--overlap] [--plot OUT]
+With --node NAME only that loop node's candidates count (a mine run has two verifiers:
+loops, same direction, and loops_opposite). With --over-seeds the runs are grouped by their
+bench job name without its seed (rslam bench names jobs PIPELINE__SEQUENCE__seedS) and each group
+gets one row: mean ± standard deviation over its seeds of AP, precision and recall at the
+threshold, and the false accepted summed (a seed with nothing accepted has no precision and is
+left out of that mean; the row says over how many); its last column is what the node itself
+accepted after the gates that follow the verifier (odometry yaw, anchored prior, facing search),
+accepted / false, summed.
+
+Usage: verification_pr.py RUN_DIR... [--threshold 0.9] [--overlap] [--node NAME] [--over-seeds] [--plot OUT]
+  e.g. verification_pr.py runs/bench-table1_seeds/jobs/* --over-seeds --node loops
 """
 import argparse
+import collections
 import csv
+import math
 import os
+import re
+import statistics
 import sys
 
 RULES = {
@@ -23,9 +37,9 @@ RULES = {
 }
 
 
-def read_candidates(run, column):
-    """(probability, is_true) of every candidate in RUN/loops.csv with a label in COLUMN; None when
-    loops.csv is missing or has no such column or no probability."""
+def read_candidates(run, column, node=None):
+    """(probability, is_true) of every candidate in RUN/loops.csv with a label in COLUMN (of loop
+    node NODE if given); None when loops.csv is missing or has no such column or no probability."""
     path = os.path.join(run, "loops.csv")
     if not os.path.exists(path):
         return None
@@ -34,7 +48,7 @@ def read_candidates(run, column):
         if column not in (reader.fieldnames or []) or "probability" not in reader.fieldnames:
             return None
         return [(float(r["probability"]), r[column] == "1") for r in reader
-                if r[column] != "" and r["probability"] != ""]
+                if r[column] != "" and r["probability"] != "" and (node is None or r.get("node") == node)]
 
 
 def average_precision(scores_labels, positives):
@@ -151,6 +165,60 @@ def plot_pr(runs, out, threshold=0.9, title=None):
     return written
 
 
+def node_decisions(run, column, node=None):
+    """(accepted, false accepted) by the node's own decision (loops.csv 'accepted', after every gate
+    that follows the verifier) among the candidates labelled in COLUMN."""
+    with open(os.path.join(run, "loops.csv")) as f:
+        rows = [r for r in csv.DictReader(f)
+                if r.get(column, "") != "" and r.get("accepted") == "1" and (node is None or r.get("node") == node)]
+    return len(rows), sum(1 for r in rows if r[column] != "1")
+
+
+def mean_sd(values):
+    """'mean ± sd' of the finite VALUES ('—' when none; sd 0 for one)."""
+    v = [x for x in values if not math.isnan(x)]
+    if not v:
+        return "—"
+    return f"{statistics.mean(v):.3f} ± {statistics.stdev(v) if len(v) > 1 else 0.0:.3f}"
+
+
+def over_seeds(runs, column, threshold, node):
+    """One Markdown row per group of RUNS that differ only in their seed suffix."""
+    groups = collections.OrderedDict()
+    for run in runs:
+        name = os.path.basename(os.path.normpath(run))
+        groups.setdefault(re.sub(r"__seed\d+$", "", name), []).append(run)
+    failed = 0
+    for group, members in groups.items():
+        aps, precisions, recalls = [], [], []
+        candidates = positives_total = false_total = node_accepted = node_false = 0
+        for run in members:
+            rows = read_candidates(run, column, node)
+            if rows is None or not rows:
+                print(f"verification_pr.py: {run}: no loops.csv candidates with probability and {column}"
+                      + (f" of node {node}" if node else ""), file=sys.stderr)
+                failed += 1
+                continue
+            positives = sum(1 for _, t in rows if t)
+            accepted, false_acc, precision, recall = operating_point(rows, threshold)
+            aps.append(average_precision(rows, positives))
+            precisions.append(precision)
+            recalls.append(recall)
+            candidates += len(rows)
+            positives_total += positives
+            false_total += false_acc
+            a, fa = node_decisions(run, column, node)
+            node_accepted += a
+            node_false += fa
+        if not aps:
+            continue
+        with_precision = sum(1 for x in precisions if not math.isnan(x))
+        print(f"| {group.replace('__', ' · ')} | {column} | {len(aps)} | {candidates} | {positives_total} | "
+              f"{mean_sd(aps)} | {mean_sd(precisions)} ({with_precision} seeds) | {mean_sd(recalls)} | {false_total} | "
+              f"{node_accepted} / {node_false} |")
+    return 1 if failed == len(runs) else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -158,11 +226,16 @@ def main():
     ap.add_argument("--threshold", type=float, default=0.9, help="operating threshold y_th (0.9)")
     ap.add_argument("--overlap", action="store_true", help="the table row under the overlap rule")
     ap.add_argument("--plot", metavar="OUT", help="also draw the PR curves into OUT.png / OUT.pdf")
+    ap.add_argument("--node", help="only this loop node's candidates (column 'node' of loops.csv)")
+    ap.add_argument("--over-seeds", action="store_true",
+                    help="one row per bench job name without its seed: mean ± sd over the seeds")
     args = ap.parse_args()
     column = "label_overlap" if args.overlap else "label_distance"
+    if args.over_seeds:
+        return over_seeds(args.runs, column, args.threshold, args.node)
     failed = 0
     for run in args.runs:
-        rows = read_candidates(run, column)
+        rows = read_candidates(run, column, args.node)
         if rows is None:
             print(f"verification_pr.py: {run}: no loops.csv with probability and {column}", file=sys.stderr)
             failed += 1

@@ -170,6 +170,13 @@ class TbvLoopNode : public LoopDetector {
          "the ground-truth overlap of facing pairs falls below 30 % past about 14 m).")
         .min(0.0);
     b.add(
+         "facing_min_separation_m", [](auto& o) -> auto& { return o.facing_min_separation_m_; }, "m",
+         "opposite_edge: facing — 0 = no limit. Otherwise no keyframe nearer than this to the query under the "
+         "loop's pose is chosen: two radars facing each other from a few metres look past each other, so their "
+         "views share little even when the pose is right (in the simulated mine fewer than 27 % of facing pairs "
+         "under 5 m apart share 30 % of their view, half or more from 5 m on).")
+        .min(0.0);
+    b.add(
          "facing_radius_m", [](auto& o) -> auto& { return o.facing_radius_m_; }, "m",
          "opposite_edge: facing — neighbour radius of that overlap estimate.")
         .min(0.01);
@@ -759,7 +766,7 @@ class TbvLoopNode : public LoopDetector {
       }
     const loop::FacingKeyframe facing =
         loop::facingKeyframe(submap, query, candidate, T_qc, facing_radius_m_, shifts, facing_target_separation_m_,
-                             facing_min_overlap_, facing_max_separation_m_);
+                             facing_min_overlap_, facing_max_separation_m_, facing_min_separation_m_);
     judged.record.features.emplace_back("facing_overlap", facing.overlap);
     if (!facing.keyframe || facing.overlap < facing_min_overlap_) {
       judged.record.accepted = false;
@@ -801,6 +808,7 @@ class TbvLoopNode : public LoopDetector {
   double opposite_min_yaw_deg_ = 90.0;
   double facing_target_separation_m_ = 0.0;
   double facing_max_separation_m_ = 0.0;
+  double facing_min_separation_m_ = 0.0;
   bool along_axis_from_odometry_ = false;
   double reanchor_distance_m_ = 0.0;
   AlongAxisPrior prior_ = AlongAxisPrior::Odometry;

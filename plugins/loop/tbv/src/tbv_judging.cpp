@@ -236,9 +236,10 @@ const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyf
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
                               const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
                               const std::vector<Eigen::Vector3d>& shifts, double target_separation_m,
-                              double min_overlap, double max_separation_m) {
-  const auto tooFar = [&](const Eigen::Isometry3d& T_q_k) {
-    return max_separation_m > 0.0 && T_q_k.translation().norm() > max_separation_m;
+                              double min_overlap, double max_separation_m, double min_separation_m) {
+  const auto outside = [&](const Eigen::Isometry3d& T_q_k) {
+    const double d = T_q_k.translation().norm();
+    return (max_separation_m > 0.0 && d > max_separation_m) || (min_separation_m > 0.0 && d < min_separation_m);
   };
   // The least overlap over T_q_k and its shifts; stops early once `hopeless` says it cannot count.
   const auto leastOverlap = [&](const Keyframe& k, const Eigen::Isometry3d& T_q_k, auto hopeless) {
@@ -258,7 +259,7 @@ FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>
   placed.reserve(submap.size());
   for (const auto& k : submap) {
     const Eigen::Isometry3d T_q_k = T_qc * candidate.T_world_base.inverse() * k->T_world_base;
-    if (tooFar(T_q_k)) continue;
+    if (outside(T_q_k)) continue;
     placed.push_back({k.get(), T_q_k, std::abs(T_q_k.translation().norm() - target_separation_m)});
   }
   if (target_separation_m > 0.0) {

@@ -381,6 +381,17 @@ TEST(TbvLoopJudging, FacingKeyframeWithATargetSeparationIsTheNearestThatOverlaps
   // Without a target the limit holds too: keyframes 3 and 4 (12 and 16 m) are both beyond it.
   EXPECT_EQ(loop::facingKeyframe({submap[3], submap[4]}, *query, candidate, I, 1.0, {}, 0.0, 0.0, 10.0).keyframe,
             nullptr);
+  // At least 6 m from the query as well: keyframe 1 (4 m) is out too, keyframe 2 (8 m) falls short of
+  // 60 %: nothing left that reaches it, and of what is left (keyframe 2) the largest overlap, below it.
+  const loop::FacingKeyframe window = loop::facingKeyframe(submap, *query, candidate, I, 1.0, {}, 9.0, 0.6, 10.0, 6.0);
+  ASSERT_NE(window.keyframe, nullptr);
+  EXPECT_EQ(window.keyframe->id, 2);
+  EXPECT_LT(window.overlap, 0.6);
+  // Without a target the lower limit holds alone: keyframes 0 and 1 (0 and 4 m) are out, 2 (8 m)
+  // overlaps less than 3 and 4, so 3 (12 m) wins.
+  EXPECT_EQ(loop::facingKeyframe(submap, *query, candidate, I, 1.0, {}, 0.0, 0.0, 0.0, 6.0).keyframe->id, 3);
+  EXPECT_EQ(loop::facingKeyframe({submap[0], submap[1]}, *query, candidate, I, 1.0, {}, 0.0, 0.0, 0.0, 6.0).keyframe,
+            nullptr);
   // Nothing reaches the least overlap: the largest-overlap keyframe, below it (the caller rejects).
   const loop::FacingKeyframe none = loop::facingKeyframe({submap[2]}, *query, candidate, I, 1.0, {}, 9.0, 0.9);
   ASSERT_NE(none.keyframe, nullptr);

@@ -137,8 +137,8 @@ const Keyframe* reanchorTargetFollowing(const KeyframeMap& keyframes, const Keyf
 // With target_separation_m > 0: of the keyframes whose overlap (so defined) reaches min_overlap,
 // the one whose distance from the query under T_qc is nearest target_separation_m; when none
 // reaches it, the largest-overlap keyframe as above (whose overlap is then below min_overlap).
-// With max_separation_m > 0 keyframes farther than that from the query under T_qc are never chosen
-// (none left: null and -1).
+// With max_separation_m > 0 keyframes farther than that from the query under T_qc are never chosen,
+// with min_separation_m > 0 none nearer than that (none left: null and -1).
 struct FacingKeyframe {
   const Keyframe* keyframe = nullptr;
   double overlap = -1.0;
@@ -146,7 +146,7 @@ struct FacingKeyframe {
 FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>& submap, const Keyframe& query,
                               const Keyframe& candidate, const Eigen::Isometry3d& T_qc, double radius_m,
                               const std::vector<Eigen::Vector3d>& shifts = {}, double target_separation_m = 0.0,
-                              double min_overlap = 0.0, double max_separation_m = 0.0);
+                              double min_overlap = 0.0, double max_separation_m = 0.0, double min_separation_m = 0.0);
 
 // An accepted loop whose registration observed every translation (e.g. at a junction): there the
 // odometry of its two passes is tied, along a tunnel's axis too.

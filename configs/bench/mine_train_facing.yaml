@@ -1,0 +1,23 @@
+# Training seeds 101-110, both mine files as shipped after session 17 (session 18): where the
+# accepted opposite-direction loops that the overlap rule calls false come from. On seeds 251-260
+# the reach file's three were placed right (0.2 m, 0.4 deg from the truth) but joined keyframes only
+# 3.4-3.9 m apart at a junction turn (150 deg), whose views share 17-26 % — outside the 6-15 m
+# window in which facing radars share a view (scripts/facing_profile.py). This suite measures,
+# on training seeds only, how the accepted opposite loops' truth depends on their separation.
+#   rslam bench configs/bench/mine_train_facing.yaml -j 2
+rslam_suite: 1
+name: mine_train_facing
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  # The lower end of that window as a gate on the facing search (loop.tbv facing_min_separation_m):
+  # over every judged opposite candidate of the reach rows above, pairs under 5 m apart in truth
+  # share >= 30 % of their view in at most 26 % of cases (3-4 m: 5 %), from 5 m on in about half or
+  # more (scripts/facing_profile.py on the reach rows' run folders).
+  - { name: tbv_mine_reach_min5, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.facing_min_separation_m=5.0] }
+  - { name: tbv_mine_min5, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.facing_min_separation_m=5.0] }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
