@@ -9,7 +9,7 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0] }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0] }
   # Session 11's opposite-direction node: TBV labels (the verifier remade on today's simulator, its
   # no-false threshold 0.960 rounded up), the odometry along the axis and edges moved with the
   # graph's estimate, the largest-overlap facing keyframe, every opposite angle.
@@ -25,6 +25,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_target_separation_m=0
       - nodes.loops_opposite.params.facing_max_separation_m=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   # The along-axis prior as in session 11 (odometry, edges moved with the estimate), all else shipped.
   - name: no_anchored_prior
     config: ../radar4d/tbv_mine.yaml
@@ -33,14 +34,16 @@ pipelines:
       - nodes.loops_opposite.params.along_axis_prior=odometry
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.reanchor_on_estimate=true
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: distance_labels
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.verifier.params.model=models/radar4d/mine/opposite_loop_verifier_distance.yaml
       - nodes.loops_opposite.params.threshold=0.961
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: all_opposite_angles
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90]
+    set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90, nodes.loops_opposite.params.facing_min_separation_m=0]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -23,6 +23,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -34,6 +35,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -45,6 +47,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -56,6 +59,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -67,6 +71,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -78,6 +83,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -89,6 +95,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -100,6 +107,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -111,6 +119,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -122,6 +131,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0.2
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -133,6 +143,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0.2
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
+      - nodes.loops_opposite.params.facing_min_separation_m=0
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -144,6 +155,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=0.2
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=2.5
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0] }
+      - nodes.loops_opposite.params.facing_min_separation_m=0
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

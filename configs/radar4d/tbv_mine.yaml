@@ -84,6 +84,14 @@ nodes:
       # largest estimated overlap lies near 15 m, where a few metres of error leave the window.
       facing_target_separation_m: 11.0
       facing_max_separation_m: 14.0
+      # From a few metres apart two facing radars look past each other: at junction turns the search
+      # found no keyframe in the window and fell back to pairs 3-5 m apart, placed right but sharing
+      # 17-26 % of their views (false by the overlap rule). Training seeds 101-110: judged facing
+      # pairs under 5 m share >= 30 % in at most 26 % of cases, from 5 m on about half or more.
+      # Adopted under rules written before seeds 281-290 were run (configs/bench/mine_facing_fresh_seeds.yaml,
+      # session 18): false opposite loops 3 -> 0 (tbv_mine_reach.yaml 2 -> 1), recall and SLAM ATE
+      # unchanged. Older suites pin it off.
+      facing_min_separation_m: 5.0
       along_axis_prior: anchored
       # Training seeds 101-110 (session 12): anchors whose weakest translation direction held < 0.2 of
       # the translation information were up to 5.8 m off along the axis (>= 0.2: at most 0.8 m); a
