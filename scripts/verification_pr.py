@@ -111,10 +111,10 @@ def run_label(run, runs=()):
     return name.replace("__", " · ")
 
 
-def plot_pr(runs, out, threshold=0.9, title=None):
-    """Draws the PR curves of RUNS (one panel per truth rule) into OUT.png and OUT.pdf; returns the
-    files written, or [] when no run has a verifier."""
-    data = {c: [(run, read_candidates(run, c)) for run in runs] for c in RULES}
+def plot_pr(runs, out, threshold=0.9, title=None, node=None):
+    """Draws the PR curves of RUNS (one panel per truth rule; NODE's candidates only if given) into
+    OUT.png and OUT.pdf; returns the files written, or [] when no run has a verifier."""
+    data = {c: [(run, read_candidates(run, c, node)) for run in runs] for c in RULES}
     data = {c: [(run, rows) for run, rows in v if has_verifier(rows)] for c, v in data.items()}
     columns = [c for c in RULES if data[c]]
     if not columns:
@@ -245,7 +245,7 @@ def main():
         print(f"| {run_label(run, args.runs)} | {column} | {len(rows)} | {positives} | "
               f"{average_precision(rows, positives):.3f} | {precision:.3f} | {recall:.3f} | {false_acc} |")
     if args.plot:
-        written = plot_pr(args.runs, args.plot, args.threshold)
+        written = plot_pr(args.runs, args.plot, args.threshold, node=args.node)
         if not written:
             print("verification_pr.py: no run with verifier probabilities to plot", file=sys.stderr)
             return 1

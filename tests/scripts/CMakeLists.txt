@@ -1,0 +1,3 @@
+# The scripts that make docs/results.md's loop and alignment-ROC tables over seeds, on hand-made folders.
+add_test(NAME Scripts.LoopTablesFromHandMadeRunFolders
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_loop_tables.py ${PROJECT_SOURCE_DIR}/scripts)
