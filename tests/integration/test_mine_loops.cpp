@@ -12,7 +12,8 @@
 // anchor on the half route either (130 of its opposite queries with a candidate within 15 m wait
 // for one, 0 opposite loops; docs/results.md "Session 14"). Measured with tbv_mine_reach.yaml
 // (anchor_deferred on): 231 opposite-direction loops, 44 of them accepted late, when an anchor
-// came; none false, 0 / 0 dangerous (187 without anchor_deferred).
+// came; none false, 0 / 0 dangerous (187 without anchor_deferred). Session 18, with the odometry's
+// non-holonomic constraint and the facing gate: 235, 45 late, none false, 0 / 0 dangerous.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
