@@ -2,7 +2,7 @@
 """The alignment classifiers' held-out AUROC over seeds (issue #17): reads DIR/seed-*/roc_<set>.json
 (written by `EVAL_SEEDS="201 ... 210" scripts/alignment-roc.sh`) and prints one Markdown row per
 feature set: the number of seeds, mean ± sample standard deviation, min and max, and on how many
-seeds that set had the highest AUROC of all sets. A seed folder missing a set's file is named on
+seeds that set had the highest AUROC of all sets (a tie counts for each set in it). A seed folder missing a set's file is named on
 stderr and left out of that set's row.
 
 Usage: roc_over_seeds.py DIR [DIR ...]   e.g. roc_over_seeds.py runs/roc/forest
@@ -39,7 +39,9 @@ def main():
         for s in seeds:
             have = {k: auroc[k][s] for k in sets if s in auroc[k]}
             if len(have) == len(sets):
-                best[max(have, key=have.get)] += 1
+                top = max(have.values())
+                for k, v in have.items():  # a tie counts for every set that reaches the top
+                    best[k] += v >= top - 1e-12
         print(f"{root}:")
         print("| feature set | seeds | AUROC mean ± sd | min | max | highest on |")
         print("| --- | --- | --- | --- | --- | --- |")

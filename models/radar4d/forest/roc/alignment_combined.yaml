@@ -5,17 +5,17 @@
 rslam_model: 1
 kind: logistic_regression
 features: [H_j, H_s, H_o, C_f, C_o, C_a]
-coefficients: [-36.71321991019456, 20.078281569674601, 6.3020844187375555, -0.43969607650185238, 0.038504828617402086, 0.0020186896989844833]
-intercept: 7.8545274569274763
-mean: [0.72456948653190834, 0.37146169937358081, 0.6670012203174821, 7.3952646300948119, 70.61705685618729, 230.69695652173914]
-std: [0.10438361115026094, 0.080111579331165847, 0.15196938653724087, 4.8113241025813336, 35.072275733364783, 21.697748617888088]
+coefficients: [-37.92773911124587, 21.130156254095873, 6.4972839870032884, -0.43108080035504398, 0.036725977476555587, 0.0037767147220477346]
+intercept: 7.6157079578744336
+mean: [0.72473290493101561, 0.37203127936116559, 0.66503161433857716, 7.4050641409822173, 74.035870516185483, 236.10936132983377]
+std: [0.10283629544051974, 0.078362984122348503, 0.15324248191040218, 4.7264674266228619, 35.22653165259112, 22.76830558335778]
 standardized:
-  coefficients: [-3.8322584711797667, 1.608502846802472, 0.9577239030214505, -2.1155203306838084, 1.350451966335481, 0.043801021626085491]
-  intercept: -7.1518064532361887
+  coefficients: [-3.9003481846350359, 1.6558220990424579, 0.99565992384509716, -2.0374893611206284, 1.2937288080502338, 0.085989394892748955]
+  intercept: -7.2712178252716422
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14950 samples, training AUROC 0.999868)"
-  samples: 14950
-  positives: 1150
-  negatives: 13800
-  date_utc: "2026-12-13T23:07:17Z"
-  data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14859 samples, training AUROC 1.000000)"
+  samples: 14859
+  positives: 1143
+  negatives: 13716
+  date_utc: "2026-12-24T17:59:40Z"
+  data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101]}

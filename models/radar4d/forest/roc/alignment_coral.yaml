@@ -5,17 +5,17 @@
 rslam_model: 1
 kind: logistic_regression
 features: [H_j, H_s, H_o]
-coefficients: [-45.640724373411835, 26.74581876246069, 11.564120253364807]
-intercept: 8.9698784485813245
-mean: [0.72456948653190834, 0.37146169937358081, 0.6670012203174821]
-std: [0.10438361115026094, 0.080111579331165847, 0.15196938653724087]
+coefficients: [-46.626339461020045, 26.991974491719326, 11.251682319783862]
+intercept: 9.6780133189906117
+mean: [0.72473290493101561, 0.37203127936116559, 0.66503161433857716]
+std: [0.10283629544051974, 0.078362984122348503, 0.15324248191040218]
 standardized:
-  coefficients: [-4.7641436256104583, 2.1426497815658534, 1.7573922607467323]
-  intercept: -6.4516681660721584
+  coefficients: [-4.7948800201234212, 2.1151716685254374, 1.7242357243510706]
+  intercept: -6.589045865105116
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14950 samples, training AUROC 0.999855)"
-  samples: 14950
-  positives: 1150
-  negatives: 13800
-  date_utc: "2026-12-13T23:07:17Z"
-  data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=forest --set nodes.data.params.seed=101 (14859 samples, training AUROC 0.999998)"
+  samples: 14859
+  positives: 1143
+  negatives: 13716
+  date_utc: "2026-12-24T17:59:40Z"
+  data: {source: sim, world: forest, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101]}

@@ -5,17 +5,17 @@
 rslam_model: 1
 kind: logistic_regression
 features: [C_f, C_o, C_a]
-coefficients: [-2.2310288077691349, 0.12381994672682288, -0.057717270572537928]
-intercept: 2.0126119945538501
-mean: [2.66867062277435, 27.727083891718038, 60.089285714285715]
-std: [2.5065162682891926, 14.535650617811113, 7.8233211518635901]
+coefficients: [-2.2759276828929473, 0.12816738424608057, -0.061197580826938949]
+intercept: 2.1439211277125922
+mean: [2.7363467239840844, 28.507705826686493, 62.309753954305798]
+std: [2.5264885356750226, 14.686986027550402, 7.8488892865556519]
 standardized:
-  coefficients: [-5.592110001695179, 1.7998034851370821, -0.45154074369796993]
-  intercept: -3.9762925550222126
+  coefficients: [-5.7501051988544498, 1.8823925816098688, -0.48033303651568471]
+  intercept: -4.2432542486583626
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14924 samples, training AUROC 0.925240)"
-  samples: 14924
-  positives: 1148
-  negatives: 13776
-  date_utc: "2026-12-14T00:41:54Z"
-  data: {source: sim, world: mine, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14794 samples, training AUROC 0.930072)"
+  samples: 14794
+  positives: 1138
+  negatives: 13656
+  date_utc: "2026-12-24T18:17:23Z"
+  data: {source: sim, world: mine, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101]}

@@ -5,17 +5,17 @@
 rslam_model: 1
 kind: logistic_regression
 features: [H_j, H_s, H_o]
-coefficients: [-35.942424324549215, 34.840404110305307, 2.5692984140019117]
-intercept: 3.7961511884654744
-mean: [0.84607069181615946, 0.56093976196642126, 0.74640169703154613]
-std: [0.15529212620965183, 0.073417225280909007, 0.16940640871227855]
+coefficients: [-46.163084567924344, 46.478194988633298, 2.3171879195745366]
+intercept: 4.4540432957171685
+mean: [0.84469967089274489, 0.56446653843667483, 0.7432044973339792]
+std: [0.15122474946018483, 0.066300291224419425, 0.17041035147027314]
 standardized:
-  coefficients: [-5.5815754944887566, 2.5578857974441931, 0.43525561722621692]
-  intercept: -5.1525839405157683
+  coefficients: [-6.9810008980936837, 3.0815178633317393, 0.39487280779736783]
+  intercept: -6.5823687251880667
 training:
-  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14924 samples, training AUROC 0.953332)"
-  samples: 14924
-  positives: 1148
-  negatives: 13776
-  date_utc: "2026-12-14T00:41:54Z"
-  data: {source: sim, world: mine, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101], note: "added 2026-12-24 from training.origin, not retrained: trained before radar_profile and radar_detection_model existed, on the simulator's one 4D radar, which hugin_a3 with independent detections reproduces"}
+  origin: "rslam train alignment configs/radar4d/odometry.yaml --set nodes.data.params.world=mine --set nodes.data.params.seed=101 (14794 samples, training AUROC 0.961567)"
+  samples: 14794
+  positives: 1138
+  negatives: 13656
+  date_utc: "2026-12-24T18:17:23Z"
+  data: {source: sim, world: mine, radar: 4d, radar_profile: hugin_a3, radar_detection_model: independent, seeds: [101]}
