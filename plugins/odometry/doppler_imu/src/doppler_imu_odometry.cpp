@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <stdexcept>
 
 namespace rslam::doppler {
@@ -219,6 +220,24 @@ void DopplerImuOdometry::bindCalibration(ParamBinding<DopplerImuOdometry>& b) {
        "calibration_pairs_weak_along_motion): along a tunnel's axis a registration can slide while every "
        "translation passes the degeneracy criterion, and its length is then the axis' bias, not the scale's.")
       .range(0.0, 1.0);
+  b.addChoice(
+      "calibration_scale_estimator", [](auto& o) -> auto& { return o.calibration_options_.scale_estimator; },
+      std::vector<std::pair<std::string, ScaleEstimator>>{{"gated", ScaleEstimator::gated},
+                                                          {"consensus", ScaleEstimator::consensus}},
+      "How the scale pairs combine. gated: each pair in turn, kept when it agrees with the current estimate "
+      "within calibration_max_pair_disagreement (a wrong early pair can move the gate off the right pairs); "
+      "consensus: every pair kept, the estimate each time the least squares over the pairs that agree within "
+      "calibration_consensus_sigmas registration sigmas with the scale most of them agree with (pairs off by "
+      "more than calibration_max_pair_disagreement across the motion are not used).");
+  b.add(
+       "calibration_consensus_sigmas", [](auto& o) -> auto& { return o.calibration_options_.consensus_sigmas; }, "",
+       "calibration_scale_estimator: consensus — a pair agrees with a scale when its registered length is within "
+       "this many calibration_registration_sigma_m of the length the scale predicts.")
+      .range(0.1, 100.0);
+  b.add(
+       "calibration_min_consensus_pairs", [](auto& o) -> auto& { return o.calibration_options_.min_consensus_pairs; },
+       "", "calibration_scale_estimator: consensus — the scale stays at its prior until this many pairs agree.")
+      .range(1, 100000);
   b.add(
        "calibration_freeze_after_m", [](auto& o) -> auto& { return o.calibration_options_.freeze_after_m; }, "m",
        "0 = never. Otherwise the estimates stop changing after this distance travelled.")
@@ -317,6 +336,16 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
                         "scale_pairs,rejected_scale_pairs\n";
     calibration_csv_.flush();
   }
+  calibration_pairs_csv_ = std::ofstream();
+  if (calibration_options_.scale && !context.runDirectory().empty()) {
+    const std::string path = context.runDirectory() + "/calibration_pairs.csv";
+    calibration_pairs_csv_.open(path);
+    if (!calibration_pairs_csv_) throw std::runtime_error("cannot write " + path);
+    calibration_pairs_csv_ << "stamp_s,distance_m,anchor_distance_m,doppler_length_m,registered_length_m,pair_scale,"
+                              "scale_before,converged,unobservable_translation,along_motion_fraction,"
+                              "correspondences,outcome\n";
+    calibration_pairs_csv_.flush();
+  }
 }
 
 std::vector<PortSpec> DopplerImuOdometry::inputs() const {
@@ -397,28 +426,51 @@ void DopplerImuOdometry::addScalePair(const Keyframe& kf) {
     ctx.count("calibration_registrations");
     bool usable = reg.converged && reg.T_target_source.matrix().allFinite() &&
                   (!reg.conditioning.analysed || reg.conditioning.unobservable_translation == 0);
-    if (usable && calibration_options_.min_along_motion_fraction > 0.0 && reg.conditioning.analysed) {
-      // The information along the pair's own displacement, as a fraction of the largest: the
-      // eigen-decomposition's fractions weighted by how much of the direction each eigenvector holds.
+    // The information along the pair's own displacement, as a fraction of the largest: the
+    // eigen-decomposition's fractions weighted by how much of the direction each eigenvector holds.
+    double along = std::numeric_limits<double>::quiet_NaN();
+    if (reg.conditioning.analysed) {
       const Eigen::Vector3d t = reg.T_target_source.translation();
       const Eigen::Vector3d d = t.norm() > 1e-6 ? Eigen::Vector3d(t.normalized()) : Eigen::Vector3d::UnitX();
       const Conditioning& c = reg.conditioning;
-      double along = 0.0;
+      along = 0.0;
       for (int i = 0; i < 3; ++i)
         if (std::isfinite(c.translation_eigenvalues(i)))
           along += c.translation_eigenvalues(i) * std::pow(c.translation_eigenvectors.col(i).dot(d), 2);
+    }
+    if (usable && calibration_options_.min_along_motion_fraction > 0.0 && reg.conditioning.analysed) {
       if (along < calibration_options_.min_along_motion_fraction) {
         usable = false;
         ctx.count("calibration_pairs_weak_along_motion");
       }
     }
+    const Eigen::Matrix3d R_anchor_world = anchor->T_world_base.linear().transpose();
+    const Eigen::Vector3d a = R_anchor_world * (now.unscaled_position_world_m - anchor->unscaled_position_world_m),
+                          b = R_anchor_world * (now.lever_position_world_m - anchor->lever_position_world_m),
+                          t = reg.T_target_source.translation();
+    const double scale_before = calibration_.scale();
+    const char* outcome = !reg.converged || !reg.T_target_source.matrix().allFinite() ? "not_converged"
+                          : !usable && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0
+                              ? "unobservable"
+                          : !usable ? "weak_along_motion"
+                                    : "used";
     if (usable) {
-      const Eigen::Matrix3d R_anchor_world = anchor->T_world_base.linear().transpose();
-      calibration_.addPair(R_anchor_world * (now.unscaled_position_world_m - anchor->unscaled_position_world_m),
-                           R_anchor_world * (now.lever_position_world_m - anchor->lever_position_world_m),
-                           reg.T_target_source.translation(), now.distance_travelled_m);
+      if (!calibration_.addPair(a, b, t, now.distance_travelled_m)) outcome = "disagreement";
     } else {
       ctx.count("calibration_unusable_registrations");
+    }
+    if (calibration_pairs_csv_.is_open()) {
+      // The scale this pair alone implies: k = |a|² / a·(t + b) in the horizontal plane.
+      const double moment = a.head<2>().dot((t + b).head<2>());
+      calibration_pairs_csv_ << std::setprecision(10) << nsToSeconds(kf.stamp_ns) << "," << now.distance_travelled_m
+                             << "," << anchor->distance_travelled_m << "," << a.head<2>().norm() << ","
+                             << t.head<2>().norm() << ","
+                             << (std::abs(moment) > 1e-9 ? a.head<2>().squaredNorm() / moment
+                                                         : std::numeric_limits<double>::quiet_NaN())
+                             << "," << scale_before << "," << (reg.converged ? 1 : 0) << ","
+                             << reg.conditioning.unobservable_translation << "," << along << "," << reg.correspondences
+                             << "," << outcome << "\n";
+      calibration_pairs_csv_.flush();  // a run that fails later keeps what it had
     }
   }
   pair_keyframes_.push_back(std::move(now));

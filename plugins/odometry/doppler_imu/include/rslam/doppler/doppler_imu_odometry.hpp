@@ -146,6 +146,9 @@ class DopplerImuOdometry : public Odometry {
   };
   std::deque<PairKeyframe> pair_keyframes_;  // the last pair_distance_m and one more
   std::ofstream calibration_csv_;
+  // One row per registered scale pair (calibration_pairs.csv): what each registration said and
+  // whether the estimate used it — the estimate's history alone cannot tell a lock-in from a bias.
+  std::ofstream calibration_pairs_csv_;
 };
 
 }  // namespace rslam::doppler
