@@ -1,7 +1,10 @@
-# The Doppler-scale calibration's estimator on TRAINING seeds 101-110 (odometry only, full routes):
-# gated (each scale pair kept when it agrees with the current estimate; shipped) against consensus
-# (every pair kept, the least squares over those agreeing with the scale most of them agree with;
-# 3 registration sigmas, 5 pairs: set before any run, not tuned). The mine's odometry as in
+# The Doppler-scale calibration's pair gate on TRAINING seeds 101-110 (odometry only, full routes):
+# about the current estimate (shipped) against about the prior's scale 1 (calibration_pair_gate:
+# prior). The first alternative tried here, a consensus estimator (every pair kept, the least
+# squares over those within 3 registration sigmas of the scale most pairs agreed with; commit
+# 0579072), ran away on mine seeds 104 and 109 (+41 % and +114 %: among a tunnel's widely scattered early
+# pairs five happened to agree, and it followed them) and was worse in the forest
+# (worst error after 200 m 0.37 against 0.18 %); it was removed. The mine's odometry as in
 # tbv_mine.yaml (nonholonomic_max_off_axis_mps 0.5). Issue #16, docs/results.md "Session 19";
 # errors after 200 m: scripts/calibration_errors.py OUT/jobs/*.
 #   rslam bench configs/bench/calibration_estimator_train.yaml -j 2 --no-cache
@@ -12,12 +15,12 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - name: gated
+  - name: estimate_gate
     config: ../radar4d/odometry.yaml
-    set: [nodes.odom.params.calibration_scale_estimator=gated]
-  - name: consensus
+    set: [nodes.odom.params.calibration_pair_gate=estimate]
+  - name: prior_gate
     config: ../radar4d/odometry.yaml
-    set: [nodes.odom.params.calibration_scale_estimator=consensus]
+    set: [nodes.odom.params.calibration_pair_gate=prior]
 sequences:
   - { name: forest, set: [nodes.data.params.world=forest] }
   - name: mine

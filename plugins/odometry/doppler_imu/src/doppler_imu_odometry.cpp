@@ -221,23 +221,12 @@ void DopplerImuOdometry::bindCalibration(ParamBinding<DopplerImuOdometry>& b) {
        "translation passes the degeneracy criterion, and its length is then the axis' bias, not the scale's.")
       .range(0.0, 1.0);
   b.addChoice(
-      "calibration_scale_estimator", [](auto& o) -> auto& { return o.calibration_options_.scale_estimator; },
-      std::vector<std::pair<std::string, ScaleEstimator>>{{"gated", ScaleEstimator::gated},
-                                                          {"consensus", ScaleEstimator::consensus}},
-      "How the scale pairs combine. gated: each pair in turn, kept when it agrees with the current estimate "
-      "within calibration_max_pair_disagreement (a wrong early pair can move the gate off the right pairs); "
-      "consensus: every pair kept, the estimate each time the least squares over the pairs that agree within "
-      "calibration_consensus_sigmas registration sigmas with the scale most of them agree with (pairs off by "
-      "more than calibration_max_pair_disagreement across the motion are not used).");
-  b.add(
-       "calibration_consensus_sigmas", [](auto& o) -> auto& { return o.calibration_options_.consensus_sigmas; }, "",
-       "calibration_scale_estimator: consensus — a pair agrees with a scale when its registered length is within "
-       "this many calibration_registration_sigma_m of the length the scale predicts.")
-      .range(0.1, 100.0);
-  b.add(
-       "calibration_min_consensus_pairs", [](auto& o) -> auto& { return o.calibration_options_.min_consensus_pairs; },
-       "", "calibration_scale_estimator: consensus — the scale stays at its prior until this many pairs agree.")
-      .range(1, 100000);
+      "calibration_pair_gate", [](auto& o) -> auto& { return o.calibration_options_.pair_gate; },
+      std::vector<std::pair<std::string, PairGate>>{{"estimate", PairGate::estimate}, {"prior", PairGate::prior}},
+      "What calibration_max_pair_disagreement measures a scale pair against: the odometry with the current scale "
+      "estimate (a wrong early pair can then move the gate off the right pairs for good), or with the prior's "
+      "scale 1 (no order of pairs can move the gate; the scale can then be estimated only within that fraction "
+      "of 1).");
   b.add(
        "calibration_freeze_after_m", [](auto& o) -> auto& { return o.calibration_options_.freeze_after_m; }, "m",
        "0 = never. Otherwise the estimates stop changing after this distance travelled.")

@@ -66,10 +66,11 @@ bool OnlineCalibration::addPair(const Eigen::Vector3d& unscaled_m, const Eigen::
   if (!options_.scale || frozen(distance_travelled_m)) return false;
   const Eigen::Vector2d a = unscaled_m.head<2>(), b = lever_m.head<2>(), t = registered_m.head<2>();
   if (!a.allFinite() || !b.allFinite() || !t.allFinite() || a.norm() < 1e-6) return false;
-  if (options_.scale_estimator == ScaleEstimator::consensus) return addConsensusPair(a, b, t);
-  // The odometry says a·s − b with the current s = 1/k̂; a registration that disagrees with it by
-  // more than max_pair_disagreement of the length is a bad registration, not a scale error.
-  const Eigen::Vector2d predicted = a * inverse_scale_ - b;
+  // The odometry says a·s − b with s = 1/k̂ (the current estimate, or the prior's 1); a registration
+  // that disagrees with it by more than max_pair_disagreement of the length is a bad registration,
+  // not a scale error.
+  const double s = options_.pair_gate == PairGate::prior ? 1.0 : inverse_scale_;
+  const Eigen::Vector2d predicted = a * s - b;
   if ((predicted - t).norm() > options_.max_pair_disagreement * std::max(predicted.norm(), 1e-6)) {
     ++rejected_pairs_;
     return false;
@@ -81,69 +82,6 @@ bool OnlineCalibration::addPair(const Eigen::Vector3d& unscaled_m, const Eigen::
   const double prior = priorInformation(options_.scale_prior_sigma);
   inverse_scale_ = (scale_moment_ + prior * 1.0) / (scale_information_ + prior);
   return true;
-}
-
-bool OnlineCalibration::addConsensusPair(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& t) {
-  // Across the motion the scale predicts nothing: a pair off by more than max_pair_disagreement of
-  // its length there is a failed registration, whatever the scale.
-  const double length_m = a.norm();
-  const Eigen::Vector2d along = a / length_m;
-  const Eigen::Vector2d r = t + b;
-  const double lateral_m = std::abs(along.x() * r.y() - along.y() * r.x());
-  if (lateral_m > options_.max_pair_disagreement * length_m) {
-    ++lateral_rejects_;
-    rejected_pairs_ = lateral_rejects_ + pairs_.size() - scale_pairs_;
-    return false;
-  }
-  // Along it, the pair says 1/k = a·(t + b)/|a|², to σ/|a|.
-  pairs_.push_back({length_m, along.dot(r) / length_m});
-  const double sigma = options_.registration_sigma_m;
-  // The 1/k that the most pairs agree with: each pair agrees with an interval of 1/k, the
-  // half-width consensus_sigmas·σ/|a| about its own value; a sweep over the sorted interval ends
-  // finds the most-covered point (ties: the one nearer the prior's 1).
-  std::vector<std::pair<double, int>> ends;
-  ends.reserve(2 * pairs_.size());
-  for (const auto& p : pairs_) {
-    const double half = options_.consensus_sigmas * sigma / p.length_m;
-    ends.emplace_back(p.inverse_scale - half, +1);
-    ends.emplace_back(p.inverse_scale + half, -1);
-  }
-  // Openings before closings at equal values: touching intervals both count.
-  std::sort(ends.begin(), ends.end(), [](const auto& x, const auto& y) {
-    return x.first < y.first || (x.first == y.first && x.second > y.second);
-  });
-  int covered = 0, best = 0;
-  double best_lo = 1.0, best_hi = 1.0;
-  for (std::size_t i = 0; i < ends.size(); ++i) {
-    covered += ends[i].second;
-    if (ends[i].second > 0 && i + 1 < ends.size()) {
-      const double lo = ends[i].first, hi = ends[i + 1].first;
-      const double mid = 0.5 * (lo + hi), best_mid = 0.5 * (best_lo + best_hi);
-      if (covered > best || (covered == best && std::abs(mid - 1.0) < std::abs(best_mid - 1.0))) {
-        best = covered;
-        best_lo = lo;
-        best_hi = hi;
-      }
-    }
-  }
-  const double prior = priorInformation(options_.scale_prior_sigma);
-  scale_information_ = 0.0;
-  scale_moment_ = 0.0;
-  scale_pairs_ = 0;
-  if (best >= options_.min_consensus_pairs) {
-    const double mode = 0.5 * (best_lo + best_hi);
-    for (const auto& p : pairs_) {
-      if (std::abs(p.inverse_scale - mode) > options_.consensus_sigmas * sigma / p.length_m) continue;
-      const double w = p.length_m * p.length_m / (sigma * sigma);
-      scale_information_ += w;
-      scale_moment_ += w * p.inverse_scale;
-      ++scale_pairs_;
-    }
-  }
-  inverse_scale_ = (scale_moment_ + prior * 1.0) / (scale_information_ + prior);
-  rejected_pairs_ = lateral_rejects_ + pairs_.size() - scale_pairs_;
-  return scale_pairs_ > 0 &&
-         std::abs(pairs_.back().inverse_scale - inverse_scale_) <= options_.consensus_sigmas * sigma / length_m;
 }
 
 }  // namespace rslam::doppler

@@ -177,14 +177,14 @@ TEST(OnlineCalibration, AResidualGateKeepsAnOutlierScanFromMovingTheYaw) {
 
 // The simulated mine's scale pairs (seed 290's calibration_pairs.csv): most registrations agree
 // with the true scale to a few tenths of a percent, a quarter come out 5-30 % short (a tunnel
-// registration sliding along its axis), and here the first ones are 4-7.5 % short. The gate that
-// follows its own estimate locks onto that first pair; the consensus finds the true scale.
-TEST(OnlineCalibration, AConsensusOfPairsIsNotLockedByAWrongFirstPair) {
+// registration sliding along its axis), and here the first ones are 4-7.5 % short. The gate about
+// the current estimate locks onto them; the gate about the prior cannot move.
+TEST(OnlineCalibration, AGateAboutThePriorIsNotLockedByWrongFirstPairs) {
   CalibrationOptions o = both();
   o.mount_yaw = false;
-  OnlineCalibration gated(o);
-  o.scale_estimator = rslam::doppler::ScaleEstimator::consensus;
-  OnlineCalibration consensus(o);
+  OnlineCalibration about_estimate(o);
+  o.pair_gate = rslam::doppler::PairGate::prior;
+  OnlineCalibration about_prior(o);
   std::mt19937 rng(7);
   std::normal_distribution<double> reg_noise(0.0, 0.03);
   std::uniform_real_distribution<double> shortfall(0.05, 0.3);
@@ -193,38 +193,21 @@ TEST(OnlineCalibration, AConsensusOfPairsIsNotLockedByAWrongFirstPair) {
     const Eigen::Vector3d unscaled = kTrueScale * t;
     const Eigen::Vector3d registered =
         (1.0 - short_fraction) * t + Eigen::Vector3d(reg_noise(rng), reg_noise(rng), 0.0);
-    gated.addPair(unscaled, Eigen::Vector3d::Zero(), registered, distance_m);
-    consensus.addPair(unscaled, Eigen::Vector3d::Zero(), registered, distance_m);
+    about_estimate.addPair(unscaled, Eigen::Vector3d::Zero(), registered, distance_m);
+    about_prior.addPair(unscaled, Eigen::Vector3d::Zero(), registered, distance_m);
   };
-  // The wrong ones come first, each within the gate of the estimate before it: 4 % short, then
-  // 5.5, 6.5 and 7.5 %.
+  // Each within the gate of the estimate before it: 4 % short, then 5.5, 6.5 and 7.5 %.
   pair(0.04, 10.0);
   for (int i = 0; i < 3; ++i) pair(0.055 + 0.01 * i, 20.0 + 10.0 * i);
   for (int i = 0; i < 200; ++i) pair(i % 4 == 0 ? shortfall(rng) : 0.0, 50.0 + 10.0 * i);
-  EXPECT_GT(gated.scale(), 1.05);  // locked: the right pairs are > 5 % off its estimate
-  EXPECT_NEAR(consensus.scale(), kTrueScale, 1e-3);
-  EXPECT_GT(consensus.scalePairs(), 140u);
-  EXPECT_GT(consensus.rejectedScalePairs(), 45u);  // the short ones and the first four
+  EXPECT_GT(about_estimate.scale(), 1.05);  // locked: the right pairs are > 5 % off its estimate
+  EXPECT_NEAR(about_prior.scale(), kTrueScale, 1e-3);
+  EXPECT_GT(about_prior.scalePairs(), 145u);  // the 150 right ones and the first (4 % short)
+  EXPECT_LT(about_prior.scalePairs(), 155u);
   // Across the motion the scale predicts nothing: a pair 1 m sideways of a 10 m displacement is a
   // failed registration whatever the scale.
-  const std::size_t rejected = consensus.rejectedScalePairs();
+  const std::size_t rejected = about_prior.rejectedScalePairs();
   EXPECT_FALSE(
-      consensus.addPair(Eigen::Vector3d(10.05, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 1, 0), 3000.0));
-  EXPECT_EQ(consensus.rejectedScalePairs(), rejected + 1);
-}
-
-TEST(OnlineCalibration, AConsensusStaysAtThePriorUntilEnoughPairsAgree) {
-  CalibrationOptions o = both();
-  o.mount_yaw = false;
-  o.scale_estimator = rslam::doppler::ScaleEstimator::consensus;
-  o.min_consensus_pairs = 3;
-  OnlineCalibration c(o);
-  const Eigen::Vector3d t(10.0, 0.0, 0.0);
-  EXPECT_FALSE(c.addPair(kTrueScale * t, Eigen::Vector3d::Zero(), t, 10.0));
-  EXPECT_FALSE(c.addPair(kTrueScale * t, Eigen::Vector3d::Zero(), t, 20.0));
-  EXPECT_EQ(c.scale(), 1.0);
-  EXPECT_EQ(c.scalePairs(), 0u);
-  EXPECT_TRUE(c.addPair(kTrueScale * t, Eigen::Vector3d::Zero(), t, 30.0));
-  EXPECT_EQ(c.scalePairs(), 3u);
-  EXPECT_NEAR(c.scale(), kTrueScale, 2e-4);  // three exact pairs against a 2 % prior
+      about_prior.addPair(Eigen::Vector3d(10.05, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 1, 0), 3000.0));
+  EXPECT_EQ(about_prior.rejectedScalePairs(), rejected + 1);
 }

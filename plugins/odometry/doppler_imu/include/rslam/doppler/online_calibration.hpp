@@ -15,13 +15,13 @@
 // - Scale from scan registration: Doppler cannot see its own scale, metric displacement can. The
 //   surface points of keyframes pair_distance_m apart are registered; a registration that
 //   converged and constrains both horizontal translations gives one observation of 1/k̂ (the
-//   Doppler-integrated displacement, without its scale, against the registered one). Two ways to
-//   combine them (ScaleEstimator): `gated` keeps each pair whose length agrees with the current
-//   estimate within max_pair_disagreement, one after the other — a wrong early pair then moves the
-//   gate, and the right pairs fall outside it (a lock-in: the simulated mine, seed 290, 1.080 for
-//   a true 1.005, though its pairs peaked at 1.00-1.01); `consensus` keeps every pair and each time
-//   takes the scale that most pairs agree with to consensus_sigmas registration sigmas (the mode of
-//   their 1-D distribution, found by a sweep), then the least squares over those pairs.
+//   Doppler-integrated displacement, without its scale, against the registered one). A pair is
+//   kept when its registered translation agrees with a predicted one within max_pair_disagreement
+//   of its length (PairGate): `estimate` predicts with the current estimate — a wrong early pair
+//   then moves the gate, and the right pairs fall outside it (a lock-in: the simulated mine, seed
+//   290, 1.080 for a true 1.005, though its pairs peaked at 1.00-1.01); `prior` predicts with the
+//   prior's scale 1, so no order of pairs can move the gate, at the price of truncating the pairs'
+//   spread asymmetrically when the true scale is not 1 (a bias of a fraction of the error).
 // Both are weighted least squares with a Gaussian prior at the configured values (δ = 0,
 // k = 1; the yaw's only when its sigma is > 0, the node's default is none): a state without
 // excitation stays at the configured value, its sigma then the prior's (infinite without one). The uncertainties are
@@ -31,11 +31,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
-#include <vector>
 
 namespace rslam::doppler {
 
-enum class ScaleEstimator { gated, consensus };
+enum class PairGate { estimate, prior };
 
 struct CalibrationOptions {
   bool mount_yaw = false;                  // estimate δ (non-holonomic constraint)
@@ -56,13 +55,8 @@ struct CalibrationOptions {
   // displacement is at least this fraction of the largest (a tunnel registration that calls every
   // translation observable may still hold little along the axis, where it slides).
   double min_along_motion_fraction = 0.0;
-  double freeze_after_m = 0.0;  // > 0: stop estimating after this distance travelled
-  ScaleEstimator scale_estimator = ScaleEstimator::gated;
-  // consensus: a pair agrees with a scale when its registered length is within this many
-  // registration_sigma_m of what the scale predicts; the estimate leaves the prior only once
-  // min_consensus_pairs agree.
-  double consensus_sigmas = 3.0;
-  int min_consensus_pairs = 5;
+  double freeze_after_m = 0.0;              // > 0: stop estimating after this distance travelled
+  PairGate pair_gate = PairGate::estimate;  // about what max_pair_disagreement is measured
 };
 
 class OnlineCalibration {
@@ -108,15 +102,6 @@ class OnlineCalibration {
   double scale_information_ = 0.0;  // Σ |a|²/σ² of 1/k
   double scale_moment_ = 0.0;       // Σ a·(t + b)/σ²
   std::size_t scale_pairs_ = 0, rejected_pairs_ = 0;
-  // consensus: every pair's along-motion observation of 1/k — its length |a| and the 1/k it implies
-  // alone — and how many were set aside for a lateral disagreement.
-  struct PairObservation {
-    double length_m;
-    double inverse_scale;
-  };
-  std::vector<PairObservation> pairs_;
-  std::size_t lateral_rejects_ = 0;
-  bool addConsensusPair(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& t);
 };
 
 }  // namespace rslam::doppler
