@@ -332,7 +332,8 @@ void DopplerImuOdometry::configure(const Params& p, Context& context) {
     if (!calibration_pairs_csv_) throw std::runtime_error("cannot write " + path);
     calibration_pairs_csv_ << "stamp_s,distance_m,anchor_distance_m,doppler_length_m,registered_length_m,pair_scale,"
                               "scale_before,converged,unobservable_translation,along_motion_fraction,"
-                              "correspondences,outcome\n";
+                              "correspondences,outcome,anchor_stamp_s,odometry_yaw_deg,registered_yaw_deg,"
+                              "unobservable_rotation\n";
     calibration_pairs_csv_.flush();
   }
 }
@@ -401,6 +402,7 @@ void DopplerImuOdometry::addScalePair(const Keyframe& kf) {
   now.unscaled_position_world_m = unscaled_position_world_m_;
   now.lever_position_world_m = lever_position_world_m_;
   now.distance_travelled_m = kf.distance_travelled_m;
+  now.stamp_ns = kf.stamp_ns;
   now.input = AlignmentInput{kf.surface_points, kf.cloud};
   const PairKeyframe* anchor = nullptr;
   for (auto it = pair_keyframes_.rbegin(); it != pair_keyframes_.rend(); ++it)
@@ -451,14 +453,15 @@ void DopplerImuOdometry::addScalePair(const Keyframe& kf) {
     if (calibration_pairs_csv_.is_open()) {
       // The scale this pair alone implies: k = |a|² / a·(t + b) in the horizontal plane.
       const double moment = a.head<2>().dot((t + b).head<2>());
-      calibration_pairs_csv_ << std::setprecision(10) << nsToSeconds(kf.stamp_ns) << "," << now.distance_travelled_m
-                             << "," << anchor->distance_travelled_m << "," << a.head<2>().norm() << ","
-                             << t.head<2>().norm() << ","
-                             << (std::abs(moment) > 1e-9 ? a.head<2>().squaredNorm() / moment
-                                                         : std::numeric_limits<double>::quiet_NaN())
-                             << "," << scale_before << "," << (reg.converged ? 1 : 0) << ","
-                             << reg.conditioning.unobservable_translation << "," << along << "," << reg.correspondences
-                             << "," << outcome << "\n";
+      calibration_pairs_csv_
+          << std::setprecision(10) << nsToSeconds(kf.stamp_ns) << "," << now.distance_travelled_m << ","
+          << anchor->distance_travelled_m << "," << a.head<2>().norm() << "," << t.head<2>().norm() << ","
+          << (std::abs(moment) > 1e-9 ? a.head<2>().squaredNorm() / moment : std::numeric_limits<double>::quiet_NaN())
+          << "," << scale_before << "," << (reg.converged ? 1 : 0) << "," << reg.conditioning.unobservable_translation
+          << "," << along << "," << reg.correspondences << "," << outcome << "," << nsToSeconds(anchor->stamp_ns) << ","
+          << radToDeg(std::atan2(guess.linear()(1, 0), guess.linear()(0, 0))) << ","
+          << radToDeg(std::atan2(reg.T_target_source.linear()(1, 0), reg.T_target_source.linear()(0, 0))) << ","
+          << reg.conditioning.unobservable_rotation << "\n";
       calibration_pairs_csv_.flush();  // a run that fails later keeps what it had
     }
   }

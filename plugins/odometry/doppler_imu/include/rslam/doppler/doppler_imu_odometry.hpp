@@ -142,6 +142,7 @@ class DopplerImuOdometry : public Odometry {
     Eigen::Vector3d unscaled_position_world_m = Eigen::Vector3d::Zero();
     Eigen::Vector3d lever_position_world_m = Eigen::Vector3d::Zero();
     double distance_travelled_m = 0.0;
+    StampNs stamp_ns = 0;
     AlignmentInput input;
   };
   std::deque<PairKeyframe> pair_keyframes_;  // the last pair_distance_m and one more
