@@ -8,14 +8,18 @@
 # like every other seed's (calibration_pairs.csv, new). Training seeds 101-110:
 # configs/bench/calibration_estimator_train.yaml (where a first alternative, a consensus
 # estimator, failed and was removed).
+# Training (estimate -> prior gate, worst scale error after 200 m, mean +- sd): mine 1.172 +- 0.726 ->
+# 0.569 +- 0.204 % (seeds above 1 %: 4 -> 0), forest 0.182 +- 0.077 -> 0.206 +- 0.079 % (never above 1 %).
 # The rule, written down before this suite was first run (errors from
-# scripts/calibration_errors.py OUT/jobs/*; loop counts from scripts/loop_counts.py OUT):
-#   the prior gate becomes the gate of configs/radar4d/odometry.yaml (and so of tbv.yaml,
-#   tbv_mine.yaml and demo.yaml) if, in each of the three worlds, (a) the mean over seeds of the
-#   worst scale error after 200 m is not larger and no more seeds have one above 1 %; in the forest
-#   and the mine (b) the paired median SLAM ATE difference (prior - estimate) is at most +0.02 m and
-#   (c) no more loops are false (either truth rule) and no more are dangerous (either rule).
-#   Otherwise the gate about the estimate stays. Nothing is tuned on these seeds.
+# scripts/calibration_errors.py OUT/jobs/*; loop counts from scripts/loop_counts.py OUT), for each of
+# the two SLAM files on its own world:
+#   the prior gate is adopted in it if (a) the mean over seeds of the worst scale error after 200 m
+#   is not larger and no more seeds have one above 1 %, (b) the paired median SLAM ATE difference
+#   (prior - estimate) is at most +0.02 m and (c) no more loops are false (either truth rule) and
+#   no more are dangerous (either rule). Adopted for the forest: set in configs/radar4d/odometry.yaml
+#   (and so in tbv.yaml, tbv_mine.yaml, demo.yaml and the small world's odometry); for the mine
+#   only: set in tbv_mine.yaml. Otherwise the gate about the estimate stays. The small world's rows
+#   are reported, not decided on. Nothing is tuned on these seeds.
 #   rslam bench configs/bench/calibration_estimator_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
