@@ -24,6 +24,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -36,6 +37,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -48,6 +50,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -60,6 +63,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -72,6 +76,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -84,6 +89,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -96,6 +102,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -108,6 +115,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -120,6 +128,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -132,6 +141,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -144,6 +154,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=0
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
+      - nodes.odom.params.calibration_pair_gate=estimate
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -156,6 +167,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_max_yaw_disagreement_deg=2.5
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0] }
+      - nodes.odom.params.calibration_pair_gate=estimate
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

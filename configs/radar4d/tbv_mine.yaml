@@ -39,7 +39,15 @@ nodes:
     # (configs/bench/mine_nhc_default_fresh_seeds.yaml, for this file: false loops 57 -> 18, dangerous
     # 53 / 57 -> 17 / 18, opposite recall 0.191 -> 0.302, SLAM ATE 3.47 +- 5.38 -> 1.37 +- 0.96 m;
     # docs/results.md "Session 15"). Older suites pin it off so their rows reproduce.
-    params: { nonholonomic_max_off_axis_mps: 0.5 }
+    # The Doppler scale's pairs are gated about the prior's scale 1, not the current estimate: in
+    # the mine most 10 m pair registrations are poor, and on seed 290 a first pair 4.7 % short moved
+    # the estimate-following gate off the right pairs for good (1.080 for a true 1.005). Adopted
+    # under a rule written before seeds 291-300 were run (configs/bench/calibration_estimator_fresh_seeds.yaml):
+    # worst scale error after 200 m 0.726 +- 0.311 -> 0.588 +- 0.245 %, paired median SLAM ATE
+    # -0.24 m, false loops 1 / 2 -> 0 / 1 (distance / overlap rule); docs/results.md "Session 19".
+    # The forest keeps the gate about the estimate (its rule failed by 0.003 points). Older suites pin
+    # calibration_pair_gate=estimate so their rows reproduce.
+    params: { nonholonomic_max_off_axis_mps: 0.5, calibration_pair_gate: prior }
   - name: loops
     feedback: [graph.estimate]
     params:
