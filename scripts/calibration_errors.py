@@ -33,8 +33,8 @@ def truth(run):
 
 def run_errors(run, after_m):
     path = os.path.join(run, "calibration.csv")
-    if not os.path.exists(path):
-        return None
+    if not os.path.exists(path) or not os.path.exists(os.path.join(run, "metrics.json")):
+        return None  # not calibrating, or not finished (metrics.json is written at the end)
     m, t = truth(run)
     if "truth_radar_doppler_scale" not in t:
         sys.exit(f"{run}: metrics.json has no truth_radar_doppler_scale (not simulated data?)")
@@ -73,7 +73,8 @@ def main():
     for run in a.runs:
         e = run_errors(run, a.after_m)
         if e is None:
-            print(f"{run}: no calibration.csv rows after {a.after_m:g} m, skipped", file=sys.stderr)
+            print(f"{run}: no calibration.csv rows after {a.after_m:g} m (or no metrics.json: not finished), "
+                  "skipped", file=sys.stderr)
             continue
         name = os.path.basename(os.path.normpath(run))
         key = re.sub(r"__seed\d+$", "", name)
