@@ -2,14 +2,18 @@
 // estimates the radar's mounting yaw and Doppler scale online) on the small world (seed 303),
 // with the simulator's defaults (Doppler 0.5 % fast, mount 0.5 deg off) and with other true values
 // (1 % slow, −1 deg): the estimates follow the truth, whatever it is, and are written where the
-// docs say (metrics.json odometry.calibration, calibration.csv per keyframe). On this short,
+// docs say (metrics.json odometry.calibration, calibration.csv per keyframe, calibration_pairs.csv per
+// scale pair). On this short,
 // twisty route the scale comes out ~0.3 % low in both cases (docs/results.md): the bound is 0.5 %.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <boost/filesystem.hpp>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "rslam/testing/run_config.hpp"
 
@@ -45,6 +49,34 @@ void expectEstimatesFollow(double scale_error, double yaw_misalignment_deg) {
   for (std::getline(csv, line); std::getline(csv, line); ++rows) last = line;
   EXPECT_EQ(rows, static_cast<std::size_t>(r.counters.at("odom").at("keyframes")));
   EXPECT_NE(last.find(std::to_string(c["scale_pairs"].as<int>())), std::string::npos);
+  // calibration_pairs.csv: one row per pair registration, its outcome agreeing with the counters
+  // (used: the scale pairs; disagreement: the refused ones; the rest: unusable registrations).
+  std::ifstream pairs(r.run_dir + "/calibration_pairs.csv");
+  ASSERT_TRUE(pairs.good());
+  std::getline(pairs, line);
+  ASSERT_EQ(line.rfind("stamp_s,distance_m,anchor_distance_m,doppler_length_m,registered_length_m,pair_scale,", 0), 0u)
+      << line;
+  std::map<std::string, int> outcomes;
+  int pair_rows = 0;
+  while (std::getline(pairs, line)) {
+    ++pair_rows;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 16u) << line;
+    ++outcomes[cells[11]];
+  }
+  const auto& counters = r.counters.at("odom");
+  const auto counter = [&](const std::string& name) {  // a counter never incremented is absent
+    const auto it = counters.find(name);
+    return it == counters.end() ? 0 : static_cast<int>(it->second);
+  };
+  EXPECT_GT(pair_rows, 50);
+  EXPECT_EQ(pair_rows, counter("calibration_registrations"));
+  EXPECT_EQ(outcomes["used"], c["scale_pairs"].as<int>());
+  EXPECT_EQ(outcomes["disagreement"], c["rejected_pairs"].as<int>());
+  EXPECT_EQ(outcomes["not_converged"] + outcomes["unobservable"] + outcomes["weak_along_motion"],
+            counter("calibration_unusable_registrations"));
   boost::filesystem::remove_all(r.run_dir);
 }
 }  // namespace

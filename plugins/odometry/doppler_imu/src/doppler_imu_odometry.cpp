@@ -446,7 +446,9 @@ void DopplerImuOdometry::addScalePair(const Keyframe& kf) {
                           : !usable ? "weak_along_motion"
                                     : "used";
     if (usable) {
-      if (!calibration_.addPair(a, b, t, now.distance_travelled_m)) outcome = "disagreement";
+      const std::size_t refused = calibration_.rejectedScalePairs();
+      if (!calibration_.addPair(a, b, t, now.distance_travelled_m))
+        outcome = calibration_.rejectedScalePairs() > refused ? "disagreement" : "degenerate";  // e.g. no motion
     } else {
       ctx.count("calibration_unusable_registrations");
     }
