@@ -12,8 +12,12 @@ With --accepted only the accepted candidates count (the loops the node closed), 
 --by estimated they are binned by the separation the node knew — the length of the edge's
 relative translation (tx_m, ty_m, tz_m of loops.csv) — rather than the ground truth's: a gate on
 the separation can only use that one (session 18: the facing pairs the overlap rule calls false).
+With --by facing_overlap they are binned by the overlap the facing search estimated under the
+loop's pose (loops.csv facing_overlap, 0.05 wide bins): how far the node's own overlap can be
+trusted as a gate against the overlap rule's (session 20).
 
-Usage: facing_profile.py [--node NAME] [--max-m M] [--accepted] [--by {truth,estimated}] RUN_DIR [RUN_DIR ...]
+Usage: facing_profile.py [--node NAME] [--max-m M] [--accepted] [--by {truth,estimated,facing_overlap}]
+                         RUN_DIR [RUN_DIR ...]
   e.g. facing_profile.py runs/bench/mine_train_seeds/jobs/*
 """
 import argparse
@@ -29,8 +33,9 @@ def main():
     ap.add_argument("--node", default="loops_opposite", help="loop node (column 'node' of loops.csv)")
     ap.add_argument("--max-m", type=int, default=25, help="largest separation bin printed")
     ap.add_argument("--accepted", action="store_true", help="accepted candidates only")
-    ap.add_argument("--by", choices=("truth", "estimated"), default="truth",
-                    help="bin by the ground-truth separation (default) or by the edge's estimated one")
+    ap.add_argument("--by", choices=("truth", "estimated", "facing_overlap"), default="truth",
+                    help="bin by the ground-truth separation (default), the edge's estimated one, "
+                    "or the facing search's estimated overlap")
     a = ap.parse_args()
     bins = collections.defaultdict(list)
     for run in a.runs:
@@ -45,17 +50,25 @@ def main():
                     continue
                 if a.by == "truth":
                     d = float(r["gt_distance_m"])
+                elif a.by == "facing_overlap":
+                    if not r.get("facing_overlap"):
+                        continue  # judged without a facing search (no keyframe in its submap)
+                    d = float(r["facing_overlap"])
                 else:
                     d = sum(float(r[k]) ** 2 for k in ("tx_m", "ty_m", "tz_m")) ** 0.5
-                bins[int(d)].append(float(r["gt_overlap"]))
+                bins[int(d / 0.05 + 1e-9) if a.by == "facing_overlap" else int(d)].append(float(r["gt_overlap"]))
     if not bins:
         sys.exit(f"facing_profile: no opposite-direction candidates of node '{a.node}' with a ground-truth overlap")
-    print("separation_m,n,mean_overlap,share_at_least_0.3,below_0.3")
+    if a.by == "facing_overlap":
+        print("facing_overlap,n,mean_overlap,share_at_least_0.3,below_0.3")
+    else:
+        print("separation_m,n,mean_overlap,share_at_least_0.3,below_0.3")
     for k in sorted(bins):
-        if k > a.max_m:
+        if a.by != "facing_overlap" and k > a.max_m:
             break
         v = bins[k]
-        print(f"{k}-{k + 1},{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
+        label = f"{k * 0.05:.2f}-{(k + 1) * 0.05:.2f}" if a.by == "facing_overlap" else f"{k}-{k + 1}"
+        print(f"{label},{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
 
 
 if __name__ == "__main__":

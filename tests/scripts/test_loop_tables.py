@@ -17,7 +17,7 @@ import unittest
 
 SCRIPTS = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "../../scripts")
 FIELDS = ["node", "probability", "accepted", "label_distance", "label_overlap", "direction", "gt_overlap",
-          "gt_distance_m", "tx_m", "ty_m", "tz_m"]
+          "gt_distance_m", "tx_m", "ty_m", "tz_m", "facing_overlap"]
 
 
 def write_run(root, name, rows):
@@ -93,6 +93,19 @@ class FacingProfile(unittest.TestCase):
             # By the truth, every judged candidate: 3-4 m holds the accepted one, 4-5 m the rejected one.
             code, out, err = run("facing_profile.py", a)
             self.assertEqual(out.strip().splitlines()[1:3], ["3-4,1,0.180,0.000,1", "4-5,1,0.000,0.000,1"])
+
+    def test_judged_candidates_by_the_estimated_facing_overlap(self):
+        with tempfile.TemporaryDirectory() as d:
+            # Estimated 0.35 (a bin edge: 0.35-0.40, not 0.30-0.35) sharing 25 % and 0.37 sharing 40 %;
+            # 0.62 sharing 70 %; one judged without a facing search (no facing_overlap) must not count.
+            a = write_run(d, "r", [row("loops_opposite", 0.99, 1, 0, gt_overlap=0.25, facing_overlap=0.35),
+                                   row("loops_opposite", 0.99, 0, 1, gt_overlap=0.4, facing_overlap=0.37),
+                                   row("loops_opposite", 0.99, 1, 1, gt_overlap=0.7, facing_overlap=0.62),
+                                   row("loops_opposite", 0.99, 0, 0, gt_overlap=0.1)])
+            code, out, err = run("facing_profile.py", "--by", "facing_overlap", a)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(out.strip().splitlines(), ["facing_overlap,n,mean_overlap,share_at_least_0.3,below_0.3",
+                                                        "0.35-0.40,2,0.325,0.500,1", "0.60-0.65,1,0.700,1.000,0"])
 
 
 class RocOverSeeds(unittest.TestCase):

@@ -1,0 +1,24 @@
+# Training seeds 101-110 (session 20): the reach file (tbv_mine_reach.yaml) with the Doppler scale
+# calibrated online under the gate about the prior (calibration_pair_gate: prior, session 19),
+# against the reach file as shipped (calibration off) and the default file as shipped.
+# Why: the reach file turned calibration off (session 13) because the estimate then wandered
+# 0.5-2.6 % between a tunnel's two passes, which the anchored prior carries 800 m; with the prior
+# gate the training mine's worst scale error after 200 m is 0.57 +- 0.20 % (<= 0.98 %), so the
+# question is open again. The default's low opposite recall (0.19-0.25) comes from the 250 m reach;
+# the reach file's 0.68-0.73 from 800 m + anchor_deferred. Also read off these runs, on training
+# seeds only: how the facing search's estimated overlap (loops.csv facing_overlap) relates to the
+# overlap rule's (gt_overlap) — the reach file's last false opposite loops were placed right but
+# estimated at 35-52 % while sharing 24-27 % of their views.
+#   rslam bench configs/bench/mine_train_reach_calibration.yaml -j 2 --no-cache
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_train_reach_calibration
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml }
+  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
