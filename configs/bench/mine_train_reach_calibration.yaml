@@ -20,5 +20,12 @@ pipelines:
   - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml }
   - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true] }
   - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  # Added after the rows above were run: they showed the calibrated reach file accepting 14 false
+  # opposite loops (seed 110: 12, at 490-760 m of anchor path, candidates from the route's first
+  # 200 m, before the scale estimate settled). The default file keeps calibration and its 250 m
+  # reach; what loops that wait for an anchor (anchor_deferred, session 14: on the reach file
+  # 0.494 -> 0.722 recall on these seeds, no false opposite loop) do there was never measured.
+  - { name: tbv_mine_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=true] }
+  - { name: tbv_mine_deferred_400m, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=true, nodes.loops_opposite.params.anchor_max_path_m=400.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }
