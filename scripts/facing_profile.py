@@ -13,7 +13,8 @@ With --accepted only the accepted candidates count (the loops the node closed), 
 relative translation (tx_m, ty_m, tz_m of loops.csv) — rather than the ground truth's: a gate on
 the separation can only use that one (session 18: the facing pairs the overlap rule calls false).
 With --by facing_overlap they are binned by the overlap the facing search estimated under the
-loop's pose (loops.csv facing_overlap, 0.05 wide bins): how far the node's own overlap can be
+loop's pose (loops.csv facing_overlap, 0.05 wide bins; "none": the search found no keyframe in
+its window, the row's gt_overlap is then the candidate's own): how far the node's own overlap can be
 trusted as a gate against the overlap rule's (session 20).
 
 Usage: facing_profile.py [--node NAME] [--max-m M] [--accepted] [--by {truth,estimated,facing_overlap}]
@@ -54,6 +55,9 @@ def main():
                     if not r.get("facing_overlap"):
                         continue  # judged without a facing search (no keyframe in its submap)
                     d = float(r["facing_overlap"])
+                    if d < 0.0:
+                        bins[None].append(float(r["gt_overlap"]))  # -1: no keyframe in the window
+                        continue
                 else:
                     d = sum(float(r[k]) ** 2 for k in ("tx_m", "ty_m", "tz_m")) ** 0.5
                 bins[int(d / 0.05 + 1e-9) if a.by == "facing_overlap" else int(d)].append(float(r["gt_overlap"]))
@@ -63,6 +67,9 @@ def main():
         print("facing_overlap,n,mean_overlap,share_at_least_0.3,below_0.3")
     else:
         print("separation_m,n,mean_overlap,share_at_least_0.3,below_0.3")
+    if None in bins:
+        v = bins.pop(None)
+        print(f"none,{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
     for k in sorted(bins):
         if a.by != "facing_overlap" and k > a.max_m:
             break

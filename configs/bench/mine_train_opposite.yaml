@@ -14,6 +14,7 @@ pipelines:
   - name: axis_labels
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=odometry
       - "nodes.loops_opposite.feedback=[graph.estimate]"
@@ -28,6 +29,7 @@ pipelines:
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=100
@@ -41,6 +43,7 @@ pipelines:
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
@@ -54,6 +57,7 @@ pipelines:
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=100
@@ -67,6 +71,7 @@ pipelines:
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
@@ -80,6 +85,7 @@ pipelines:
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
@@ -93,6 +99,7 @@ pipelines:
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=200
@@ -106,6 +113,7 @@ pipelines:
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
@@ -119,6 +127,7 @@ pipelines:
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=500
@@ -132,6 +141,7 @@ pipelines:
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
@@ -145,6 +155,7 @@ pipelines:
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=500
@@ -158,6 +169,7 @@ pipelines:
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
       - nodes.loops_opposite.params.anchor_max_path_m=300
@@ -168,6 +180,6 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

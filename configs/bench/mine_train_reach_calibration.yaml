@@ -19,7 +19,7 @@ slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml }
   - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true] }
-  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=false] }
   # Added after the rows above were run: they showed the calibrated reach file accepting 14 false
   # opposite loops (seed 110: 12, at 490-760 m of anchor path, candidates from the route's first
   # 200 m, before the scale estimate settled). The default file keeps calibration and its 250 m

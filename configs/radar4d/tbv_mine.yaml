@@ -107,6 +107,13 @@ nodes:
       # caught every edge more than 5 deg wrong (25 of 6 041, at 139 right ones' cost).
       # Beyond ~260 m of path the anchored prior was 2-4 m off along the axis on seeds 108 and 110.
       anchor_max_path_m: 250.0
+      # A candidate judged without an anchor within that reach is judged again when one comes
+      # (session 14's option of tbv_mine_reach.yaml). Training seeds 101-110: opposite recall
+      # 0.246 -> 0.416, no false opposite loop, dangerous unchanged. Adopted under rules written
+      # before seeds 301-310 were run (configs/bench/mine_deferred_default_fresh_seeds.yaml, session
+      # 20): recall 0.215 -> 0.366, false opposite 2 -> 2, dangerous 2 / 2 -> 2 / 2, paired median SLAM
+      # ATE -0.016 m. Older suites pin it off.
+      anchor_deferred: true
       anchor_min_translation_fraction: 0.2
       anchor_max_yaw_disagreement_deg: 2.5
       # At junction turns (103-136 deg) facing pairs placed right to 0.5 m shared only 22-29 % of

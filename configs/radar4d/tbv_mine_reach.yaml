@@ -34,6 +34,10 @@
 # (0.97 %, 2, 0.85 m); over the ten seeds opposite loops 4 579 / 248 -> 4 999 / 3 (true / false),
 # recall 0.587 -> 0.626, dangerous 244 / 250 -> 1 / 4, SLAM ATE 2.62 +- 5.03 -> 0.95 +- 0.11 m
 # (docs/results.md, "Session 15").
+# Session 20, training seeds 101-110 (configs/bench/mine_train_reach_calibration.yaml): calibration
+# back on, with session 19's gate about the prior, lowers SLAM ATE 1.023 -> 0.807 m but accepts 14
+# false opposite loops (1 without), 12 on seed 110 whose candidates lie where the estimate was still
+# moving (1.000-1.016 in the route's first 200 m, truth 1.005): calibration stays off here.
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml

@@ -101,11 +101,14 @@ class FacingProfile(unittest.TestCase):
             a = write_run(d, "r", [row("loops_opposite", 0.99, 1, 0, gt_overlap=0.25, facing_overlap=0.35),
                                    row("loops_opposite", 0.99, 0, 1, gt_overlap=0.4, facing_overlap=0.37),
                                    row("loops_opposite", 0.99, 1, 1, gt_overlap=0.7, facing_overlap=0.62),
-                                   row("loops_opposite", 0.99, 0, 0, gt_overlap=0.1)])
+                                   row("loops_opposite", 0.99, 0, 0, gt_overlap=0.1),
+                                   row("loops_opposite", 0.99, 0, 0, gt_overlap=0.2, facing_overlap=-1)])
             code, out, err = run("facing_profile.py", "--by", "facing_overlap", a)
             self.assertEqual(code, 0, err)
+            # -1: the search found no keyframe in its window, a row of its own.
             self.assertEqual(out.strip().splitlines(), ["facing_overlap,n,mean_overlap,share_at_least_0.3,below_0.3",
-                                                        "0.35-0.40,2,0.325,0.500,1", "0.60-0.65,1,0.700,1.000,0"])
+                                                        "none,1,0.200,0.000,1", "0.35-0.40,2,0.325,0.500,1",
+                                                        "0.60-0.65,1,0.700,1.000,0"])
 
 
 class RocOverSeeds(unittest.TestCase):
