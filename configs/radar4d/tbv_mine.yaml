@@ -16,8 +16,9 @@
 #   pair whose own views overlap, also with the query moved 4 m either way along the axis),
 #   nearest 11 m and at most 14 m away. Along the axis the loop's position is the odometry
 #   chained through the nearest earlier opposite loop that observed every translation (an
-#   anchor, at a junction or bend) within 250 m of path, or it is rejected; its verifier is
-#   trained on labels taken across the axis (session 12, docs/results.md "Anchored").
+#   anchor, at a junction or bend) within 250 m of path, or it waits for one (anchor_deferred,
+#   session 20); its verifier is trained on labels taken across the axis (session 12,
+#   docs/results.md "Anchored").
 # Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
 # 101-110 (docs/results.md, "Along the axis from the pose graph"); session 9 the moved edges (both
 # nodes) and the same-direction registration's 0.05 threshold ("Moved edges").
