@@ -16,6 +16,10 @@
 #   OUT/C-samples.csv                   every held-out sample (measures, label, valid)
 # and, at the end, OUT/summary.md (the AUROC table) and OUT/alignment_roc_profiles.png/.pdf.
 # A cell whose OUT/C/roc_*.json already exist is skipped (rerun: delete OUT/C).
+# Over seeds (issue #17): EVAL_SEEDS="201 ... 210" evaluates each cell's models (trained on seed 101
+# as above, or already in OUT/models/C) on each of those seeds into OUT/C/seed-S/roc_<set>.json,
+# run folders OUT/C-eval-S/; a seed already there is skipped. Summary per cell:
+# scripts/roc_over_seeds.py OUT/C (the table, the figure and STAGES=pr are the single-seed layout's only).
 #
 # STAGES="roc pr" (default "roc") adds the loop-verification precision-recall of the sparse profile
 # (docs/results.md, "Loop verification"): in PR_WORLD (forest) with radar_profile PR_PROFILE
@@ -42,11 +46,31 @@ if [[ -z "${CELLS:-}" ]]; then
   done
 fi
 STAGES=${STAGES:-roc}
+EVAL_SEEDS=${EVAL_SEEDS:-202}
 mkdir -p "$OUT"
 [[ " $STAGES " == *" roc "* ]] || CELLS=""
 for cell in $CELLS; do
   IFS=: read -r world profile model <<<"$cell"
   c="${world}_${profile}_${model}"
+  if [[ "$EVAL_SEEDS" != 202 ]]; then
+    PARAMS=(--set "nodes.data.params.world=$world" --set "nodes.data.params.radar_profile=$profile"
+            --set "nodes.data.params.radar_detection_model=$model")
+    if [[ ! -f "$OUT/models/$c/alignment_combined.yaml" ]]; then
+      rm -rf "${OUT:?}/$c-train" "${OUT:?}/models/$c"
+      "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=101 \
+        --out "$OUT/models/$c" --run-dir "$OUT/$c-train"
+    fi
+    for seed in $EVAL_SEEDS; do
+      if compgen -G "$OUT/$c/seed-$seed/roc_*.json" >/dev/null; then continue; fi
+      rm -rf "${OUT:?}/$c/seed-$seed" "${OUT:?}/$c-eval-$seed"
+      t0=$(date +%s)
+      "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=$seed \
+        --evaluate "$OUT/models/$c" --out "$OUT/$c/seed-$seed" --run-dir "$OUT/$c-eval-$seed"
+      echo "$c seed-$seed $(($(date +%s) - t0))" >>"$OUT/timings.txt"
+      grep -h "AUROC" "$OUT/$c-eval-$seed/log.txt" || true
+    done
+    continue
+  fi
   if compgen -G "$OUT/$c/roc_*.json" >/dev/null; then
     echo "profile-roc.sh: $c done already (delete $OUT/$c to rerun)"
     continue
@@ -64,6 +88,7 @@ for cell in $CELLS; do
   echo "$c $((t1 - t0))" >>"$OUT/timings.txt"
   grep -h "AUROC" "$OUT/$c-eval/log.txt" || true
 done
+[[ "$EVAL_SEEDS" == 202 ]] || exit 0  # over seeds: roc_over_seeds.py OUT/<cell> per cell
 # The table and the figure (python3-matplotlib; a failure to draw does not fail the script).
 /usr/bin/python3 "$HERE/plot_profile_roc.py" --root "$OUT" --out "$OUT/alignment_roc_profiles" --summary "$OUT/summary.md" ||
   echo "profile-roc.sh: figure not drawn (python3-matplotlib missing?)" >&2
