@@ -26,6 +26,9 @@ pipelines:
   # reach; what loops that wait for an anchor (anchor_deferred, session 14: on the reach file
   # 0.494 -> 0.722 recall on these seeds, no false opposite loop) do there was never measured.
   - { name: tbv_mine_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=true] }
+  # Added last: the calibrated reach file with the estimate frozen after 200 m (the reasoning said
+  # it should not help: the stretch that disagrees is the one before the estimate settled).
+  - { name: tbv_mine_reach_calibrated_frozen_200m, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true, nodes.odom.params.calibration_freeze_after_m=200.0] }
   - { name: tbv_mine_deferred_400m, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=true, nodes.loops_opposite.params.anchor_max_path_m=400.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -37,7 +37,9 @@
 # Session 20, training seeds 101-110 (configs/bench/mine_train_reach_calibration.yaml): calibration
 # back on, with session 19's gate about the prior, lowers SLAM ATE 1.023 -> 0.807 m but accepts 14
 # false opposite loops (1 without), 12 on seed 110 whose candidates lie where the estimate was still
-# moving (1.000-1.016 in the route's first 200 m, truth 1.005): calibration stays off here.
+# moving (1.000-1.016 in the route's first 200 m, truth 1.005): calibration stays off here. Frozen
+# after 200 m (calibration_freeze_after_m) it accepts 2 false opposite loops and 2 / 4 dangerous
+# (SLAM ATE 0.950 m): nearer, still more false loops than this file.
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
