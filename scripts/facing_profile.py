@@ -50,33 +50,29 @@ def main():
                 if a.accepted and r.get("accepted") != "1":
                     continue
                 if a.by == "truth":
-                    d = float(r["gt_distance_m"])
+                    key = int(float(r["gt_distance_m"]))
                 elif a.by == "facing_overlap":
                     if not r.get("facing_overlap"):
                         continue  # judged without a facing search (no keyframe in its submap)
-                    d = float(r["facing_overlap"])
-                    if d < 0.0:
-                        bins[None].append(float(r["gt_overlap"]))  # -1: no keyframe in the window
-                        continue
+                    o = float(r["facing_overlap"])
+                    key = None if o < 0.0 else int(o / 0.05 + 1e-9)  # -1: no keyframe in the window
                 else:
-                    d = sum(float(r[k]) ** 2 for k in ("tx_m", "ty_m", "tz_m")) ** 0.5
-                bins[int(d / 0.05 + 1e-9) if a.by == "facing_overlap" else int(d)].append(float(r["gt_overlap"]))
+                    key = int(sum(float(r[k]) ** 2 for k in ("tx_m", "ty_m", "tz_m")) ** 0.5)
+                bins[key].append(float(r["gt_overlap"]))
     if not bins:
         sys.exit(f"facing_profile: no opposite-direction candidates of node '{a.node}' with a ground-truth overlap")
-    if a.by == "facing_overlap":
-        print("facing_overlap,n,mean_overlap,share_at_least_0.3,below_0.3")
-    else:
-        print("separation_m,n,mean_overlap,share_at_least_0.3,below_0.3")
-    if None in bins:
-        v = bins.pop(None)
-        print(f"none,{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
-    for k in sorted(bins):
-        if a.by != "facing_overlap" and k > a.max_m:
-            break
-        v = bins[k]
-        label = f"{k * 0.05:.2f}-{(k + 1) * 0.05:.2f}" if a.by == "facing_overlap" else f"{k}-{k + 1}"
+    by_overlap = a.by == "facing_overlap"
+    print(("facing_overlap" if by_overlap else "separation_m") + ",n,mean_overlap,share_at_least_0.3,below_0.3")
+
+    def row(label, v):
         print(f"{label},{len(v)},{sum(v) / len(v):.3f},{sum(x >= 0.3 for x in v) / len(v):.3f},{sum(x < 0.3 for x in v)}")
 
+    if None in bins:
+        row("none", bins.pop(None))
+    for k in sorted(bins):
+        if not by_overlap and k > a.max_m:
+            break
+        row(f"{k * 0.05:.2f}-{(k + 1) * 0.05:.2f}" if by_overlap else f"{k}-{k + 1}", bins[k])
 
 if __name__ == "__main__":
     main()
