@@ -49,25 +49,34 @@ STAGES=${STAGES:-roc}
 EVAL_SEEDS=${EVAL_SEEDS:-202}
 mkdir -p "$OUT"
 [[ " $STAGES " == *" roc "* ]] || CELLS=""
+# The models of cell $c (trained on seed 101), and their evaluation on one seed: SEED OUT RUN [more flags].
+train_cell() {
+  "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=101 \
+    --out "$OUT/models/$c" --run-dir "$OUT/$c-train"
+}
+evaluate_cell() {
+  local seed=$1 out=$2 run=$3
+  shift 3
+  "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed="$seed" \
+    --evaluate "$OUT/models/$c" --out "$out" --run-dir "$run" "$@"
+  grep -h "AUROC" "$run/log.txt" || true
+}
 for cell in $CELLS; do
   IFS=: read -r world profile model <<<"$cell"
   c="${world}_${profile}_${model}"
+  PARAMS=(--set "nodes.data.params.world=$world" --set "nodes.data.params.radar_profile=$profile"
+          --set "nodes.data.params.radar_detection_model=$model")
   if [[ "$EVAL_SEEDS" != 202 ]]; then
-    PARAMS=(--set "nodes.data.params.world=$world" --set "nodes.data.params.radar_profile=$profile"
-            --set "nodes.data.params.radar_detection_model=$model")
     if [[ ! -f "$OUT/models/$c/alignment_combined.yaml" ]]; then
       rm -rf "${OUT:?}/$c-train" "${OUT:?}/models/$c"
-      "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=101 \
-        --out "$OUT/models/$c" --run-dir "$OUT/$c-train"
+      train_cell
     fi
     for seed in $EVAL_SEEDS; do
       if compgen -G "$OUT/$c/seed-$seed/roc_*.json" >/dev/null; then continue; fi
       rm -rf "${OUT:?}/$c/seed-$seed" "${OUT:?}/$c-eval-$seed"
       t0=$(date +%s)
-      "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=$seed \
-        --evaluate "$OUT/models/$c" --out "$OUT/$c/seed-$seed" --run-dir "$OUT/$c-eval-$seed"
+      evaluate_cell "$seed" "$OUT/$c/seed-$seed" "$OUT/$c-eval-$seed"
       echo "$c seed-$seed $(($(date +%s) - t0))" >>"$OUT/timings.txt"
-      grep -h "AUROC" "$OUT/$c-eval-$seed/log.txt" || true
     done
     continue
   fi
@@ -75,18 +84,13 @@ for cell in $CELLS; do
     echo "profile-roc.sh: $c done already (delete $OUT/$c to rerun)"
     continue
   fi
-  PARAMS=(--set "nodes.data.params.world=$world" --set "nodes.data.params.radar_profile=$profile"
-          --set "nodes.data.params.radar_detection_model=$model")
   t0=$(date +%s)
   rm -rf "${OUT:?}/$c-train" "${OUT:?}/$c-eval" "${OUT:?}/models/$c" "${OUT:?}/$c" "${OUT:?}/$c-samples.csv"   # a half-done cell
-  "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=101 \
-    --out "$OUT/models/$c" --run-dir "$OUT/$c-train"
-  "$RSLAM" train alignment "$CONFIG" --quiet "${SETS[@]}" "${PARAMS[@]}" --set nodes.data.params.seed=202 \
-    --evaluate "$OUT/models/$c" --out "$OUT/$c" --run-dir "$OUT/$c-eval" --samples "$OUT/$c-samples.csv"
+  train_cell
+  evaluate_cell 202 "$OUT/$c" "$OUT/$c-eval" --samples "$OUT/$c-samples.csv"
   t1=$(date +%s)
   echo "profile-roc.sh: $c: $((t1 - t0)) s"
   echo "$c $((t1 - t0))" >>"$OUT/timings.txt"
-  grep -h "AUROC" "$OUT/$c-eval/log.txt" || true
 done
 [[ "$EVAL_SEEDS" == 202 ]] || exit 0  # over seeds: roc_over_seeds.py OUT/<cell> per cell
 # The table and the figure (python3-matplotlib; a failure to draw does not fail the script).
