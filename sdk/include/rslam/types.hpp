@@ -139,6 +139,12 @@ struct Keyframe {
   Eigen::Isometry3d T_prev_this = Eigen::Isometry3d::Identity();
   Eigen::Matrix<double, 6, 6> covariance_prev_this = Eigen::Matrix<double, 6, 6>::Identity();
   double distance_travelled_m = 0.0;  // odometry path length from the start
+  // The velocity scale k the odometry divided its measured velocities by while integrating
+  // T_prev_this (an odometry that estimates it online, e.g. odometry.doppler_imu calibrate_scale,
+  // changes it along the run; 1 otherwise). k · (this position − previous position) is that motion
+  // as measured, so a consumer chaining odometry over hundreds of metres can re-integrate earlier
+  // stretches with a newer estimate instead of mixing the estimates of different times.
+  double velocity_scale = 1.0;
   // Gravity direction estimate (roll/pitch) at the keyframe, world ← base rotation without yaw.
   Eigen::Quaterniond levelling = Eigen::Quaterniond::Identity();
   std::shared_ptr<const RadarCloud> cloud;   // e.g. the RANSAC inliers, base frame

@@ -251,6 +251,15 @@ class TbvLoopNode : public LoopDetector {
         "after its query the decision came). Kept until no later anchor can reach it. Counted as "
         "candidates_deferred and deferred_accepted. Such a loop is not moved by reanchor_on_estimate.");
     b.add(
+        "anchor_prior_rescaled", [](auto& o) -> auto& { return o.anchor_prior_rescaled_; }, "",
+        "along_axis_prior: anchored — both odometry pieces of the anchored prior (and of the prior-error "
+        "measurement, anchor_max_prior_error_m) are re-integrated with the newest keyframe's velocity scale "
+        "(Keyframe::velocity_scale: an odometry that calibrates its Doppler scale online moves it along the run) "
+        "instead of chaining the keyframe poses, each integrated with the estimate of its own time. A constant "
+        "scale error cancels between the two passes; one that changed between their times does not (over "
+        "hundreds of metres of anchor path a 1 % change is metres along a tunnel). No effect when the odometry's "
+        "scale never changes.");
+    b.add(
         "reanchor_opposite", [](auto& o) -> auto& { return o.reanchor_opposite_; }, "",
         "opposite_edge: facing — reanchor an opposite-direction loop too (reanchor_distance_m > 0): the facing "
         "keyframe is searched in the submap ending at the keyframe nearest the query instead of at the retrieved "
@@ -356,6 +365,7 @@ class TbvLoopNode : public LoopDetector {
     estimate_changed_ = false;
     auto kf = msg.share<Keyframe>();
     keyframes_[kf->id] = kf;
+    rescaled_odometry_.add(*kf);
     by_stamp_[kf->stamp_ns] = kf.get();
     submap_.push_back(kf);
     if (submap_spec_.distance_m > 0.0) {
@@ -465,7 +475,7 @@ class TbvLoopNode : public LoopDetector {
     Eigen::Isometry3d T_prior_qc = priorRelativePose(query, candidate, T_odom_qc);
     bool deferrable = false;  // accepted but for the want of an anchor within reach (anchor_deferred)
     if (prior_ == AlongAxisPrior::Anchored) {
-      const loop::AnchoredPrior a = loop::anchoredPrior(anchors_, query, candidate);
+      const loop::AnchoredPrior a = loop::anchoredPrior(anchors_, query, candidate, rescaledOdometry());
       r.features.emplace_back("anchor_path_m", a.found ? a.path_m : -1.0);
       if (anchor_max_prior_error_m_ > 0.0) r.features.emplace_back("anchor_reach_m", anchorReach());
       const bool needs_prior = reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
@@ -510,6 +520,12 @@ class TbvLoopNode : public LoopDetector {
     return judged;
   }
 
+  // What the anchored prior chains the odometry with: the keyframe poses, or re-integrated with the
+  // newest scale (anchor_prior_rescaled).
+  const loop::RescaledOdometry* rescaledOdometry() const {
+    return anchor_prior_rescaled_ ? &rescaled_odometry_ : nullptr;
+  }
+
   // The path over which the anchored prior is trusted: anchor_max_path_m, or less where the run has
   // measured the prior's error rate (anchor_max_prior_error_m).
   double anchorReach() const {
@@ -521,7 +537,7 @@ class TbvLoopNode : public LoopDetector {
   // long enough path their difference is the anchored prior's error there.
   void measurePriorError(const Keyframe& query, const Keyframe& candidate, const RegistrationResult& reg) {
     if (!(anchor_max_prior_error_m_ > 0.0) || anchors_.empty()) return;
-    const loop::AnchoredPrior p = loop::anchoredPrior(anchors_, query, candidate);
+    const loop::AnchoredPrior p = loop::anchoredPrior(anchors_, query, candidate, rescaledOdometry());
     if (!p.found || p.path_m < anchor_drift_min_path_m_ || !(p.path_m > 0.0)) return;
     const double error_m = (p.T_qc.inverse() * reg.T_target_source).translation().norm();
     prior_error_rate_ = std::max(prior_error_rate_, error_m / p.path_m);
@@ -567,7 +583,7 @@ class TbvLoopNode : public LoopDetector {
       }
       ++it;
       if (!new_anchor) continue;
-      const loop::AnchoredPrior a = loop::anchoredPrior(anchors_, *d.query, *d.candidate);
+      const loop::AnchoredPrior a = loop::anchoredPrior(anchors_, *d.query, *d.candidate, rescaledOdometry());
       if (!a.found || a.path_m > anchorReach() || !(a.path_m < d.tried_path_m)) continue;
       d.tried_path_m = a.path_m;
       Judged judged = d.held;
@@ -822,6 +838,8 @@ class TbvLoopNode : public LoopDetector {
   double anchor_drift_min_path_m_ = 100.0;
   double prior_error_rate_ = 0.0;  // the largest measured error of the anchored prior per metre of path
   bool anchor_deferred_ = false;
+  bool anchor_prior_rescaled_ = false;
+  loop::RescaledOdometry rescaled_odometry_;  // every keyframe's (anchor_prior_rescaled)
   std::vector<DeferredLoop> deferred_;        // candidates waiting for an anchor (anchor_deferred)
   std::size_t anchors_judged_ = 0;            // anchors_ the deferred candidates were judged again under
   std::set<std::int64_t> queries_with_loop_;  // queries this node gave a loop (at most one each)
@@ -836,5 +854,5 @@ class TbvLoopNode : public LoopDetector {
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.3.0",
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.4.0",
              "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")

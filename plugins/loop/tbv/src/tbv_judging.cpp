@@ -285,7 +285,29 @@ FacingKeyframe facingKeyframe(const std::vector<std::shared_ptr<const Keyframe>>
   return best;
 }
 
-AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate) {
+void RescaledOdometry::add(const Keyframe& kf) {
+  if (measured_position_.count(kf.id)) return;
+  const double k = std::isfinite(kf.velocity_scale) && kf.velocity_scale > 0.0 ? kf.velocity_scale : 1.0;
+  const Eigen::Vector3d p = kf.T_world_base.translation();
+  // The first keyframe's position is where the odometry started (a chain only takes differences).
+  const Eigen::Vector3d measured =
+      measured_position_.empty() ? p : Eigen::Vector3d(last_measured_ + k * (p - last_position_));
+  measured_position_.emplace(kf.id, measured);
+  last_position_ = p;
+  last_measured_ = measured;
+  newest_scale_ = k;
+}
+
+Eigen::Isometry3d RescaledOdometry::relative(const Keyframe& a, const Keyframe& b, double velocity_scale) const {
+  Eigen::Isometry3d T_ab = a.T_world_base.inverse() * b.T_world_base;
+  const auto ia = measured_position_.find(a.id), ib = measured_position_.find(b.id);
+  if (ia == measured_position_.end() || ib == measured_position_.end() || !(velocity_scale > 0.0)) return T_ab;
+  T_ab.translation() = a.T_world_base.linear().transpose() * ((ib->second - ia->second) / velocity_scale);
+  return T_ab;
+}
+
+AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate,
+                            const RescaledOdometry* rescaled) {
   AnchoredPrior best;
   const AnchorLoop* nearest = nullptr;
   for (const AnchorLoop& a : anchors) {
@@ -298,6 +320,12 @@ AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyfra
   }
   if (!nearest) return best;
   best.found = true;
+  if (rescaled) {
+    const double k = rescaled->newestScale();
+    best.T_qc = rescaled->relative(query, *nearest->query, k) * nearest->T_qc *
+                rescaled->relative(*nearest->candidate, candidate, k);
+    return best;
+  }
   best.T_qc = query.T_world_base.inverse() * nearest->query->T_world_base * nearest->T_qc *
               nearest->candidate->T_world_base.inverse() * candidate.T_world_base;
   return best;

@@ -664,6 +664,8 @@ void DopplerImuOdometry::addKeyframe(StampNs t_ns, const Eigen::Isometry3d& T_wo
     kf.covariance_prev_this = covariance_since_keyframe_ + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
   }
   kf.distance_travelled_m = distance_travelled_m_;
+  // The scale of the motion since the previous keyframe: addScalePair below may change it for the next.
+  kf.velocity_scale = calibration_options_.scale ? calibration_.scale() : 1.0;
   kf.levelling = levellingOf(R_world_base);
   kf.cloud = inliers;
   if (surface_points_enabled_)

@@ -425,4 +425,49 @@ TEST(TbvLoopJudging, AnchoredPriorChainsTheOdometryThroughTheNearestFullyObserve
   EXPECT_TRUE(a.T_qc.linear().isApprox(pose(0, 0, 0, 180).linear(), 1e-12));
 }
 
+TEST(TbvLoopJudging, RescaledAnchoredPriorReintegratesBothPassesWithTheNewestScale) {
+  // True motion as measured (the Doppler's scale is 1). The candidate pass drove +x from x = 0
+  // (travelled = x) while the odometry's online scale estimate was still 1.25, so its keyframes lie
+  // at 0.8 x; the query pass drives back (-x) from true x = 100 at travelled 200 (true x = 300 -
+  // travelled) with the estimate settled at 1. An anchor tied the passes at true x = 80 (query
+  // travelled 220, candidate travelled 80) with a turn by 180 deg in place.
+  std::vector<std::shared_ptr<Keyframe>> kfs;
+  for (int t = 0; t <= 100; t += 10) {
+    kfs.push_back(keyframeAt(t, t, pose(0.8 * t, 0, 0, 0)));
+    kfs.back()->velocity_scale = 1.25;
+  }
+  for (int t = 200; t <= 300; t += 10)
+    kfs.push_back(keyframeAt(1000 + t, t, pose(80.0 + 100.0 - (t - 200), 0, 0, 180)));
+  auto at = [&](std::int64_t id) {
+    for (const auto& k : kfs)
+      if (k->id == id) return k;
+    return std::shared_ptr<Keyframe>();
+  };
+  const auto q = at(1240), c = at(50), qa = at(1220), ca = at(80);
+  const std::vector<loop::AnchorLoop> anchors = {{qa.get(), ca.get(), pose(0, 0, 0, 180)}};
+  loop::RescaledOdometry odometry;
+  EXPECT_DOUBLE_EQ(odometry.newestScale(), 1.0);
+  for (const auto& k : kfs) odometry.add(*k);
+  odometry.add(*kfs.front());  // seen again: ignored
+  EXPECT_DOUBLE_EQ(odometry.newestScale(), 1.0);
+  // Truth: the query (true x = 60, facing -x) has the candidate (x = 50) 10 m ahead. Chaining the
+  // keyframe poses takes the candidate pass's 30 m as 24 m: 4 m ahead.
+  const loop::AnchoredPrior plain = loop::anchoredPrior(anchors, *q, *c);
+  ASSERT_TRUE(plain.found);
+  EXPECT_NEAR(plain.T_qc.translation().x(), 4.0, 1e-9);
+  const loop::AnchoredPrior rescaled = loop::anchoredPrior(anchors, *q, *c, &odometry);
+  ASSERT_TRUE(rescaled.found);
+  EXPECT_DOUBLE_EQ(rescaled.path_m, plain.path_m);
+  EXPECT_NEAR(rescaled.T_qc.translation().x(), 10.0, 1e-9);
+  EXPECT_NEAR(rescaled.T_qc.translation().y(), 0.0, 1e-9);
+  EXPECT_TRUE(rescaled.T_qc.linear().isApprox(plain.T_qc.linear(), 1e-12));
+  // Within one pass of one scale it is the odometry's own; a keyframe never added falls back to it.
+  EXPECT_TRUE(odometry.relative(*q, *qa, 1.0).isApprox(q->T_world_base.inverse() * qa->T_world_base, 1e-12));
+  const auto stranger = keyframeAt(7, 7, pose(5, 0, 0, 0));
+  EXPECT_TRUE(
+      odometry.relative(*stranger, *c, 1.0).isApprox(stranger->T_world_base.inverse() * c->T_world_base, 1e-12));
+  // The candidate pass re-integrated with its own scale is again its keyframe poses.
+  EXPECT_NEAR(odometry.relative(*ca, *c, 1.25).translation().x(), -24.0, 1e-9);
+}
+
 }  // namespace

@@ -166,7 +166,35 @@ struct AnchoredPrior {
   double path_m = 0.0;
   Eigen::Isometry3d T_qc = Eigen::Isometry3d::Identity();
 };
-AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate);
+
+// The keyframes' odometry re-integrated with one velocity scale. Each keyframe's motion since the
+// previous one was integrated with its Keyframe::velocity_scale k_i; an odometry that estimates the
+// scale online moves k along the run, so a chain of odometry over hundreds of metres — the anchored
+// prior's two pieces lie on passes minutes apart — mixes the estimates of different times, and an
+// early estimate's error does not cancel between the passes the way a constant one does. Keeps
+// P_i = Σ k_j · (p_j − p_{j−1}), the motion as measured; P_b − P_a divided by one scale is the
+// displacement a → b as that scale would have integrated it. Approximate where the odometry
+// subtracted a lever-arm velocity (ω × r, centimetres per turn) before scaling.
+class RescaledOdometry {
+ public:
+  // In keyframe order; a keyframe seen again is ignored. A scale that is not finite and > 0 counts as 1.
+  void add(const Keyframe& kf);
+  // The newest keyframe's scale (1 before any): the run's best estimate so far.
+  double newestScale() const { return newest_scale_; }
+  // T_a_b with its translation re-integrated with velocity_scale; the odometry's own
+  // (a.T_world_base⁻¹ · b.T_world_base) when either keyframe was not added.
+  Eigen::Isometry3d relative(const Keyframe& a, const Keyframe& b, double velocity_scale) const;
+
+ private:
+  std::map<std::int64_t, Eigen::Vector3d> measured_position_;  // P_i by keyframe id
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_measured_ = Eigen::Vector3d::Zero();
+  double newest_scale_ = 1.0;
+};
+
+// With `rescaled`, both odometry pieces are re-integrated with its newest scale.
+AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate,
+                            const RescaledOdometry* rescaled = nullptr);
 
 // The classifier's features, by name, from the measures of a candidate; throws
 // std::runtime_error naming what is measured when a feature is not.

@@ -1,0 +1,27 @@
+# Training seeds 101-110 (session 21): the anchored prior re-integrated with the newest scale
+# estimate (loop.tbv anchor_prior_rescaled, new) — in the reach file with the Doppler scale
+# calibrated online, and in the default file, which calibrates already.
+# Why: session 20 measured the reach file with calibration (prior gate) at SLAM ATE 0.807 +- 0.104 m
+# (0.298 of odometry, the best map of any mine row) but 14 false opposite loops, 12 on seed 110:
+# facing edges 2.3-3 m short at 490-760 m of anchor path, whose first-pass stretch had been
+# integrated while the scale estimate moved (1.000-1.016; truth 1.005). The anchored prior chains
+# the keyframe poses of two passes minutes apart, each integrated with the estimate of its own
+# time: a constant scale error cancels between the passes, a changed one does not. Re-integrating
+# both pieces with the newest estimate (Keyframe::velocity_scale) should remove that part.
+# The first two rows repeat session 20's (the code path is unchanged when the option is off: they
+# must reproduce configs/bench/mine_train_reach_calibration.yaml's rows to every digit).
+#   rslam bench configs/bench/mine_train_rescaled_prior.yaml -j 2 --no-cache
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_train_rescaled_prior
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml }
+  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true] }
+  - { name: tbv_mine_reach_calibrated_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true, nodes.loops_opposite.params.anchor_prior_rescaled=true] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  - { name: tbv_mine_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=true] }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
