@@ -10,6 +10,7 @@
 #include <rslam/sdk.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "rslam/pose_graph/ceres_pose_graph.hpp"
@@ -29,6 +30,7 @@ struct Options {
   bool odometry_information_from_keyframes = false;
   double loop_information_scale = 2e-6;
   bool measured_loop_information = false;
+  bool rescale_odometry = false;
 };
 
 class CeresPoseGraph : public rslam::Optimizer {
@@ -78,8 +80,14 @@ class CeresPoseGraph : public rslam::Optimizer {
   void finish(rslam::Emitter& out) override {
     // With a robust loop loss the problem is not convex: solved from the online state the final
     // answer can land in another minimum than batch mode's (one mine seed: 1.16 vs 2.08 m ATE).
-    if (o_.incremental && o_.final_from_odometry)
+    if (o_.rescale_odometry) {
+      // Started from the odometry re-integrated with the final scale (batch mode too: its nodes were
+      // chained from the edges as they came).
+      rescaleOdometryEdges();
+      if (!o_.incremental || o_.final_from_odometry) chainFromOdometryEdges();
+    } else if (o_.incremental && o_.final_from_odometry) {
       for (std::size_t i = 0; i < graph_.nodes.size(); ++i) graph_.nodes[i].T_world_node = odometry_chain_[i];
+    }
     solve();
     emitPoses(out, 0);
   }
@@ -97,8 +105,12 @@ class CeresPoseGraph : public rslam::Optimizer {
       e.to_id = kf.id;
       e.T_from_to = kf.T_prev_this;
       e.information = odomInformation(kf);
+      odometry_edges_.push_back({graph_.edges.size(), kf.T_prev_this, validScale(kf.velocity_scale)});
       graph_.edges.push_back(e);
+    } else {
+      first_pose_ = kf.T_world_base;
     }
+    newest_scale_ = validScale(kf.velocity_scale);
     graph_.nodes.push_back(node);
     if (o_.incremental) {
       odometry_chain_.push_back(odometry_chain_.empty() ? kf.T_world_base : odometry_chain_.back() * kf.T_prev_this);
@@ -172,8 +184,30 @@ class CeresPoseGraph : public rslam::Optimizer {
     ctx_->count("moved_loop_edges");
   }
 
+  static double validScale(double k) { return std::isfinite(k) && k > 0.0 ? k : 1.0; }
+
+  // rescale_odometry: each odometry edge's translation as the newest scale estimate would have
+  // integrated it (Keyframe::velocity_scale k_i: the motion as measured is k_i · t, so t · k_i / k).
+  void rescaleOdometryEdges() {
+    for (const OdometryEdge& r : odometry_edges_) {
+      Eigen::Isometry3d T = r.T_prev_this;
+      T.translation() *= r.velocity_scale / newest_scale_;
+      graph_.edges[r.edge].T_from_to = T;
+    }
+  }
+
+  // Every node chained from the first keyframe's pose through the odometry edges as they are now.
+  void chainFromOdometryEdges() {
+    if (graph_.nodes.empty()) return;
+    graph_.nodes[0].T_world_node = first_pose_;
+    for (std::size_t i = 1; i < graph_.nodes.size(); ++i)
+      graph_.nodes[i].T_world_node =
+          graph_.nodes[i - 1].T_world_node * graph_.edges[odometry_edges_[i - 1].edge].T_from_to;
+  }
+
   void solve() {
     if (graph_.edges.empty()) return;
+    if (o_.rescale_odometry) rescaleOdometryEdges();
     const auto s = rslam::pose_graph::optimize(graph_, o_.solver);
     ctx_->count("optimisations");
     if (!s.usable) {
@@ -222,6 +256,13 @@ class CeresPoseGraph : public rslam::Optimizer {
           std::vector<std::pair<std::string, bool>>{{"scaled_odometry", false}, {"measured", true}},
           "scaled_odometry: odometry information x loop_information_scale (TBV); measured: the information the "
           "loop's registration measured (none along its unobservable directions) x loop_information_scale.");
+      b.add(
+          "rescale_odometry", [](auto& o) -> auto& { return o.rescale_odometry; }, "",
+          "Odometry edges re-integrated with the newest keyframe's velocity scale at every optimisation "
+          "(Keyframe::velocity_scale: an odometry that calibrates its Doppler scale online integrated its early "
+          "keyframes with early estimates); the final optimisation then starts from that odometry. No effect "
+          "when the odometry's scale never changes. Approximate where the odometry subtracted a lever-arm "
+          "velocity before scaling (centimetres per turn).");
       b.addChoice(
           "loop_loss", [](auto& o) -> auto& { return o.solver.loop_loss; },
           std::vector<std::pair<std::string, std::string>>{{"cauchy", "cauchy"}, {"huber", "huber"}, {"none", "none"}},
@@ -245,10 +286,19 @@ class CeresPoseGraph : public rslam::Optimizer {
   bool pending_loops_ = false;
   rslam::StampNs period_ns_ = 0, last_optimised_ns_ = 0;
   std::vector<Eigen::Isometry3d> odometry_chain_;  // mode incremental: each node's pose chained by odometry alone
+  // Every odometry edge as it came (node i + 1's is odometry_edges_[i]), for rescale_odometry.
+  struct OdometryEdge {
+    std::size_t edge = 0;  // in graph_.edges
+    Eigen::Isometry3d T_prev_this = Eigen::Isometry3d::Identity();
+    double velocity_scale = 1.0;
+  };
+  std::vector<OdometryEdge> odometry_edges_;
+  Eigen::Isometry3d first_pose_ = Eigen::Isometry3d::Identity();
+  double newest_scale_ = 1.0;
   rslam::Context* ctx_ = nullptr;
 };
 
 }  // namespace
 
-RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.1.0",
+RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.2.0",
              "Ceres pose graph (SE(3) or SE(2)) over odometry keyframes and loop constraints")
