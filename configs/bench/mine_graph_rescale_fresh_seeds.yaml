@@ -10,6 +10,9 @@
 # node if the second row (a) has a paired median SLAM ATE difference below 0, (b) accepts no more
 # false loops of either direction under the overlap rule, and (c) has no more dangerous failures
 # under either truth rule than the first row. Otherwise the file stays as it is.
+# Result (session 21): SLAM ATE 1.167 +- 0.350 -> 1.076 +- 0.323 m, paired median -0.058 m (lower on
+# 7 of 10, p 0.064), the same 2 771 loops, none false or dangerous in either row: the rule held and
+# tbv_mine.yaml sets it; the first row pins it off (the file as shipped before).
 #   rslam bench configs/bench/mine_graph_rescale_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
@@ -18,7 +21,7 @@ seeds: 311-320
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.rescale_odometry=false] }
   - { name: tbv_mine_graph_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.rescale_odometry=true] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

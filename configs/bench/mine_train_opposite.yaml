@@ -14,6 +14,7 @@ pipelines:
   - name: axis_labels
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=odometry
@@ -29,6 +30,7 @@ pipelines:
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -43,6 +45,7 @@ pipelines:
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -57,6 +60,7 @@ pipelines:
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -71,6 +75,7 @@ pipelines:
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -85,6 +90,7 @@ pipelines:
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -99,6 +105,7 @@ pipelines:
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -113,6 +120,7 @@ pipelines:
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -127,6 +135,7 @@ pipelines:
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -141,6 +150,7 @@ pipelines:
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -155,6 +165,7 @@ pipelines:
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -169,6 +180,7 @@ pipelines:
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
       - nodes.loops_opposite.params.along_axis_prior=anchored
@@ -180,6 +192,6 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

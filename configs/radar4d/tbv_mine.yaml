@@ -145,4 +145,14 @@ nodes:
     # median 45.6 % measured, 49.8 % TBV's.
     # mode incremental: optimised every 5 s of data (~7 m) after a loop, the estimate fed back to
     # the same-direction loop node.
-    params: { loop_information: measured, loop_information_scale: 1.0e-2, mode: incremental, incremental_period_s: 5.0 }
+    # rescale_odometry (session 21): the odometry edges re-integrated with the newest Doppler scale
+    # estimate at every optimisation (the first few hundred metres were integrated while it moved).
+    # Training seeds 101-110: SLAM ATE 0.899 -> 0.861 m, the same loops; adopted under a rule written
+    # before seeds 311-320 were run (configs/bench/mine_graph_rescale_fresh_seeds.yaml): there
+    # 1.167 -> 1.076 m, paired median -0.058 m, no false or dangerous loop either way.
+    params:
+      loop_information: measured
+      loop_information_scale: 1.0e-2
+      mode: incremental
+      incremental_period_s: 5.0
+      rescale_odometry: true

@@ -40,6 +40,11 @@
 # moving (1.000-1.016 in the route's first 200 m, truth 1.005): calibration stays off here. Frozen
 # after 200 m (calibration_freeze_after_m) it accepts 2 false opposite loops and 2 / 4 dangerous
 # (SLAM ATE 0.950 m): nearer, still more false loops than this file.
+# Session 21 (configs/bench/mine_train_rescaled_prior.yaml): with the anchored prior re-integrated
+# with the newest scale estimate (loop.tbv anchor_prior_rescaled) the calibrated file's false opposite
+# loops fall 14 -> 5, its map stays (0.807 m; 0.705 m with the pose graph's rescale_odometry too):
+# still more than this file's 1, so calibration stays off. tbv_mine.yaml's rescale_odometry, which
+# this file inherits, does nothing without calibration (every keyframe's velocity_scale is 1).
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
