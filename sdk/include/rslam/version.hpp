@@ -5,7 +5,7 @@
 #include <cstdint>
 
 namespace rslam {
-constexpr std::uint32_t kApiVersion = 7;
+constexpr std::uint32_t kApiVersion = 8;  // 8: Keyframe::velocity_scale
 constexpr const char* kSdkVersion = "0.1.0";
 }  // namespace rslam
 

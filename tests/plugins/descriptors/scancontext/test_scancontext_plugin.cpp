@@ -5,27 +5,10 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include "rslam/testing/null_context.hpp"
 #include "rslam/testing/sc_world.hpp"
 
-namespace {
-
-class NullContext : public rslam::Context {
- public:
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(rslam::LogLevel, const std::string&) override {}
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<rslam::Plugin> createPlugin(const std::string&, rslam::Role, const std::string&) override {
-    return nullptr;
-  }
-  void count(const std::string&, double) override {}
-
- private:
-  std::string name_ = "test";
-};
-
-}  // namespace
+using rslam::testing::NullContext;
 
 TEST(ScanContextPlugin, LoadsConfiguresAndMatches) {
   boost::dll::shared_library lib(std::string(RSLAM_PLUGIN_DIR) + "/descriptor_scancontext.so",

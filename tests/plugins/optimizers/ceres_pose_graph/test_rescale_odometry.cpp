@@ -9,24 +9,9 @@
 #include <vector>
 
 #include "rslam/plugin.hpp"
+#include "rslam/testing/null_context.hpp"
 
 namespace {
-
-class QuietContext : public rslam::Context {
- public:
-  std::uint64_t seed() const override { return 1; }
-  const std::string& nodeName() const override { return name_; }
-  void log(rslam::LogLevel, const std::string&) override {}
-  std::string resolvePath(const std::string& p) const override { return p; }
-  std::string runDirectory() const override { return ""; }
-  std::shared_ptr<rslam::Plugin> createPlugin(const std::string&, rslam::Role, const std::string&) override {
-    return nullptr;
-  }
-  void count(const std::string&, double) override {}
-
- private:
-  std::string name_ = "slam";
-};
 
 class PoseEmitter : public rslam::Emitter {
  public:
@@ -57,7 +42,7 @@ std::map<rslam::StampNs, double> optimise(bool rescale) {
     rslam::Params p;
     for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
     p.set("rescale_odometry", rescale);
-    QuietContext ctx;
+    rslam::testing::NullContext ctx("slam");
     node->configure(p, ctx);
     const double xs[] = {0.0, 10.0, 20.0}, scales[] = {1.25, 1.25, 1.0};
     for (int i = 0; i < 3; ++i) {
