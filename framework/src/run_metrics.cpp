@@ -1,6 +1,7 @@
 #include "run_metrics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -81,18 +82,30 @@ std::optional<double> gtDistance(const std::vector<StampedPose>& gt, StampNs a, 
   return (*pa - *pb).norm();
 }
 
-// Fraction of the query keyframe's points near the candidate's, under the true relative pose.
+// The overlap rule's match side: the keyframe's whole cloud, or without one its subsample; moved by
+// T (the candidate's frame into the query's). Empty when the keyframe has no points at all.
+std::vector<Eigen::Vector3d> matchPoints(const RunResult& r, std::int64_t id, const Eigen::Isometry3d& T) {
+  std::vector<Eigen::Vector3d> out;
+  if (auto c = r.keyframe_clouds.find(id); c != r.keyframe_clouds.end() && c->second && !c->second->empty()) {
+    out.reserve(c->second->size());
+    for (const auto& p : c->second->xyz_m) out.push_back(T * p.cast<double>());
+  } else if (auto k = r.keyframe_points.find(id); k != r.keyframe_points.end()) {
+    out.reserve(k->second.size());
+    for (const auto& p : k->second) out.push_back(T * p);
+  }
+  return out;
+}
+
+// Fraction of the query keyframe's points (its subsample: an estimate of the fraction) within the
+// radius of the candidate's points (all of them), under the true relative pose.
 std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, std::int64_t query_id,
                                 StampNs query_stamp_ns, std::int64_t candidate_id, StampNs candidate_stamp_ns) {
-  auto q = r.keyframe_points.find(query_id), k = r.keyframe_points.find(candidate_id);
+  auto q = r.keyframe_points.find(query_id);
   const StampedPose* gq = gtNearest(gt, query_stamp_ns);
   const StampedPose* gc = gtNearest(gt, candidate_stamp_ns);
-  if (q == r.keyframe_points.end() || k == r.keyframe_points.end() || !gq || !gc) return std::nullopt;
+  if (q == r.keyframe_points.end() || !r.keyframe_points.count(candidate_id) || !gq || !gc) return std::nullopt;
   const Eigen::Isometry3d T = gq->T_world_base.inverse() * gc->T_world_base;
-  std::vector<Eigen::Vector3d> moved;
-  moved.reserve(k->second.size());
-  for (const auto& p : k->second) moved.push_back(T * p);
-  return eval::overlapFraction(q->second, moved, kOverlapRadiusM);
+  return eval::overlapFraction(q->second, matchPoints(r, candidate_id, T), kOverlapRadiusM);
 }
 
 std::optional<double> gtOverlap(const RunResult& r, const std::vector<StampedPose>& gt, const LoopCandidate& c) {
@@ -315,8 +328,9 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
   struct Kf {
     const Keyframe* kf;
     const StampedPose* gt;
-    const std::vector<Eigen::Vector3d>* points;
-    Eigen::AlignedBox3d world_box;
+    const std::vector<Eigen::Vector3d>* points;  // the query side: the subsample
+    Eigen::AlignedBox3d world_box;               // of those points
+    Eigen::AlignedBox3d match_box;               // of the match side, the whole cloud
   };
   std::vector<Kf> kfs;
   double max_range = 0.0;
@@ -324,10 +338,11 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
     const StampedPose* g = gtNearest(gt, kf.stamp_ns);
     auto pts = r.keyframe_points.find(kf.id);
     if (!g || pts == r.keyframe_points.end() || pts->second.empty()) continue;
-    Kf k{&kf, g, &pts->second, {}};
-    for (const auto& p : pts->second) {
+    Kf k{&kf, g, &pts->second, {}, {}};
+    for (const auto& p : pts->second) k.world_box.extend(g->T_world_base * p);
+    for (const auto& p : matchPoints(r, kf.id, Eigen::Isometry3d::Identity())) {
       max_range = std::max(max_range, p.norm());
-      k.world_box.extend(g->T_world_base * p);
+      k.match_box.extend(g->T_world_base * p);
     }
     kfs.push_back(k);
   }
@@ -340,29 +355,37 @@ LoopDirectionMetrics computeLoopDirectionMetrics(const RunResult& r) {
   // small world and 248 of 826 in the forest were such same-pass pairs 10–50 m back). So the
   // earlier keyframe must lie at least the largest point range further back than the 10 m rule.
   m.min_travel_m = kLoopOpportunityMinTravelM + max_range;
-  std::vector<std::unique_ptr<eval::OverlapIndex>> grids(kfs.size());  // each built at most once
+  // Candidate by candidate, so that one whole-cloud index lives at a time (the opportunity of a
+  // query needs any one earlier keyframe; the order does not change which queries have one).
+  std::vector<std::array<bool, 2>> found(kfs.size(), {false, false});
   std::set<std::int64_t> opportunity[2];
-  for (std::size_t q = 0; q < kfs.size(); ++q) {
-    bool found[2] = {false, false};
-    const Eigen::Isometry3d& T_world_q = kfs[q].gt->T_world_base;
-    for (std::size_t c = 0; c < q && !(found[0] && found[1]); ++c) {
-      if (kfs[q].kf->distance_travelled_m - kfs[c].kf->distance_travelled_m < m.min_travel_m) break;
-      const Eigen::Isometry3d& T_world_c = kfs[c].gt->T_world_base;
+  std::size_t first_query = 0;  // the first keyframe far enough along the path from candidate c
+  for (std::size_t c = 0; c < kfs.size(); ++c) {
+    while (first_query < kfs.size() &&
+           kfs[first_query].kf->distance_travelled_m - kfs[c].kf->distance_travelled_m < m.min_travel_m)
+      ++first_query;
+    const Eigen::Isometry3d& T_world_c = kfs[c].gt->T_world_base;
+    // No query point can be within the radius of a candidate point outside the candidate's box
+    // grown by the radius.
+    Eigen::AlignedBox3d grown = kfs[c].match_box;
+    grown.min().array() -= kOverlapRadiusM;
+    grown.max().array() += kOverlapRadiusM;
+    std::unique_ptr<eval::OverlapIndex> grid;  // built when a pair first needs it
+    for (std::size_t q = std::max(first_query, c + 1); q < kfs.size(); ++q) {
+      if (found[q][0] && found[q][1]) continue;
+      const Eigen::Isometry3d& T_world_q = kfs[q].gt->T_world_base;
       if ((T_world_q.translation() - T_world_c.translation()).norm() > m.pair_bound_m) continue;
       const LoopDirection direction = directionOf(T_world_q.inverse() * T_world_c);
-      if (found[index(direction)]) continue;
-      // No query point can be within the radius of a candidate point outside the candidate's box
-      // grown by the radius.
-      Eigen::AlignedBox3d grown = kfs[c].world_box;
-      grown.min().array() -= kOverlapRadiusM;
-      grown.max().array() += kOverlapRadiusM;
+      if (found[q][index(direction)]) continue;
       if (!grown.intersects(kfs[q].world_box)) continue;
-      if (!grids[c]) grids[c] = std::make_unique<eval::OverlapIndex>(*kfs[c].points, kOverlapRadiusM);
+      if (!grid)
+        grid = std::make_unique<eval::OverlapIndex>(matchPoints(r, kfs[c].kf->id, Eigen::Isometry3d::Identity()),
+                                                    kOverlapRadiusM);
       ++m.pairs_tested;
       // The overlap rule's fraction with the query's points moved into the candidate's frame
       // (distances are the same in either frame).
-      if (grids[c]->fractionAtLeast(*kfs[q].points, T_world_c.inverse() * T_world_q, kOverlapThreshold)) {
-        found[index(direction)] = true;
+      if (grid->fractionAtLeast(*kfs[q].points, T_world_c.inverse() * T_world_q, kOverlapThreshold)) {
+        found[q][index(direction)] = true;
         opportunity[index(direction)].insert(kfs[q].kf->id);
       }
     }

@@ -101,6 +101,7 @@ void RunRecorder::recordKeyframe(Keyframe kf) {
     const std::size_t step = std::max<std::size_t>(1, kf.cloud->size() / 400);
     for (std::size_t i = 0; i < kf.cloud->size(); i += step) pts.push_back(kf.cloud->xyz_m[i].cast<double>());
     kept = &pts;
+    result_.keyframe_clouds[kf.id] = kf.cloud;
   }
   const auto& pts = *kept;
   if (keyframes_file_.isOpen()) {
@@ -126,7 +127,9 @@ void RunRecorder::recordKeyframe(Keyframe kf) {
       for (int k = 0; k < 3; ++k) appendLittleEndian(record, static_cast<float>(p[k]));
     if (!keyframe_clouds_file_.write(record)) throw RunError(keyframe_clouds_file_.describe(), "");
   }
-  kf.cloud.reset();  // metadata only: the run keeps no clouds alive
+  // Metadata only: the cloud lives on in keyframe_clouds (the nodes that keep keyframes hold it
+  // anyway), the surface points nowhere.
+  kf.cloud.reset();
   kf.surface_points.clear();
   result_.keyframes.push_back(std::move(kf));
 }

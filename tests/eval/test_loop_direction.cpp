@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -258,6 +259,45 @@ TEST(LoopDirection, LoopsCsvDirectionColumn) {
   // E: unknown ground truth, empty cells.
   EXPECT_EQ(rows[5][dir], "");
   EXPECT_EQ(rows[5][label], "");
+}
+
+// The overlap rule's query points are a subsample (keyframe_points), its match side the keyframe's
+// whole cloud (keyframe_clouds): a thinned match cloud is a different test. Keyframe 4 (facing -x,
+// 20 m from keyframe 1) sees a wall 0.8 m beside keyframe 1's: its points lie within 1 m of
+// a match point only where one is within 0.6 m along the wall. Keyframe 1's whole cloud has a
+// point every 0.1 m (every query point covered); its subsample one every 6 m (a fifth covered).
+TEST(LoopDirection, OverlapRuleMatchesAgainstTheWholeCloud) {
+  Scenario s;
+  const Eigen::Isometry3d T1 = s.r.ground_truth[1].T_world_base, T4 = s.r.ground_truth[4].T_world_base;
+  auto cloud = std::make_shared<RadarCloud>();
+  std::vector<Eigen::Vector3d> thinned, query;
+  for (int i = 0; i <= 600; ++i) {
+    const Eigen::Vector3d p(80.0 + 0.1 * i, 4.0, 1.0);  // the wall x 80..140 at y = 4
+    cloud->push_back((T1.inverse() * p).cast<float>(), 0.0F, 0.0F);
+    if (i % 60 == 0) thinned.push_back(T1.inverse() * p);
+    query.push_back(T4.inverse() * Eigen::Vector3d(80.0 + 0.1 * i, 4.8, 1.0));
+  }
+  s.r.keyframe_points[1] = thinned;
+  s.r.keyframe_points[4] = query;
+  // Without whole clouds the subsample is both sides, as before: B is false.
+  {
+    const LoopDirectionMetrics m = computeLoopDirectionMetrics(s.r);
+    EXPECT_EQ(m.opposite.accepted_true, 0u);
+    EXPECT_EQ(m.opposite.accepted_false, 2u);  // B and C
+    EXPECT_EQ(m.opposite.opportunities, 0u);
+  }
+  s.r.keyframe_clouds[1] = cloud;
+  const LoopDirectionMetrics m = computeLoopDirectionMetrics(s.r);
+  EXPECT_EQ(m.opposite.accepted_true, 1u);  // B
+  EXPECT_EQ(m.opposite.accepted_false, 1u);  // C
+  EXPECT_EQ(m.opposite.opportunities, 1u);
+  const auto rows = parseCsv(loopsCsv(s.r));
+  const std::size_t q = column(rows[0], "query_id"), o = column(rows[0], "gt_overlap");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][q] == "4") {
+      EXPECT_DOUBLE_EQ(std::stod(rows[i][o]), 1.0);
+    }
+  }
 }
 
 TEST(OverlapIndex, AgreesWithOverlapFraction) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,8 +91,14 @@ struct RunResult {
   std::vector<StampedPose> slam;          // poses from the optimizer node (last emission per stamp)
   std::vector<StampedPose> ground_truth;  // from sources
   std::vector<Keyframe> keyframes;        // metadata only (no clouds), from the odometry node
-  // A subsample of each odometry keyframe's cloud (base frame), for the overlap loop-truth rule.
+  // A subsample (every n-th point, at most ~400) of each odometry keyframe's cloud (base frame):
+  // the overlap loop-truth rule's query points, keyframe_clouds.bin and drawings.
   std::map<std::int64_t, std::vector<Eigen::Vector3d>> keyframe_points;
+  // Each odometry keyframe's whole cloud (base frame; shared with the nodes that hold it): what the
+  // overlap rule's query points must lie near. A thinned match cloud is not the same test — at
+  // a 13th of a mine keyframe's 5 000 points a facing pair placed right to 0.2 m shared 26 % of its
+  // view instead of 72 %. A keyframe without an entry here falls back on keyframe_points.
+  std::map<std::int64_t, std::shared_ptr<const RadarCloud>> keyframe_clouds;
   std::vector<LoopConstraint> loops;                                   // accepted constraints
   std::vector<std::pair<std::string, LoopCandidate>> loop_candidates;  // (node, candidate), all judged
   // Accepted records a moved edge replaced (LoopCandidate::replaces_candidate_id), in the order
