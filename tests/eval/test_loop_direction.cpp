@@ -288,7 +288,7 @@ TEST(LoopDirection, OverlapRuleMatchesAgainstTheWholeCloud) {
   }
   s.r.keyframe_clouds[1] = cloud;
   const LoopDirectionMetrics m = computeLoopDirectionMetrics(s.r);
-  EXPECT_EQ(m.opposite.accepted_true, 1u);  // B
+  EXPECT_EQ(m.opposite.accepted_true, 1u);   // B
   EXPECT_EQ(m.opposite.accepted_false, 1u);  // C
   EXPECT_EQ(m.opposite.opportunities, 1u);
   const auto rows = parseCsv(loopsCsv(s.r));
