@@ -545,8 +545,8 @@ void writeLoops(io::JsonWriter& j, const RunResult& r) {
   j.key("precision").value(m.overlap_precision);
   j.key("definition")
       .value(
-          "true loop when >= 30 % of the query keyframe's points have a candidate point within 1 m "
-          "under the ground-truth relative pose");
+          "true loop when >= 30 % of the query keyframe's points (its thinned cloud, <= ~800 points) have a "
+          "point of the candidate keyframe's whole cloud within 1 m under the ground-truth relative pose");
   j.endObject();
   j.key("recall_rule")
       .value(

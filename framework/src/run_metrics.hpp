@@ -17,7 +17,8 @@ constexpr double kLoopTruthDistanceM = 6.0;
 // along the odometry path (TBV excludes the most recent 10 m from retrieval).
 constexpr double kLoopOpportunityMinTravelM = 10.0;
 // Overlap rule: a candidate is a true loop when at least this fraction of the query keyframe's
-// points have a candidate point within kOverlapRadiusM after the ground-truth relative transform.
+// points (RunResult::keyframe_points, its thinned cloud) have a point of the candidate's whole
+// cloud (RunResult::keyframe_clouds) within kOverlapRadiusM after the ground-truth relative transform.
 constexpr double kOverlapRadiusM = 1.0;
 constexpr double kOverlapThreshold = 0.3;
 // Direction of a keyframe pair: opposite when the absolute ground-truth relative yaw (yaw of
