@@ -18,7 +18,7 @@
 # translation > 2 m or rotation > 5 deg, over all accepted edges, summed over the seeds) at most
 # 1.5 x the shipped row's (training: 1.10 x). Otherwise tbv_mine.yaml stays as it is. Row
 # tbv_mine_reach is measured, not decided on (its training map is worse than the shipped one).
-# Counts: scripts/loop_counts.py OUT; paired: scripts/paired_seeds.py OUT tbv_mine ROW.
+# Counts: scripts/loop_counts.py OUT; paired: OUT/summary.md (against the first row, tbv_mine).
 #   rslam bench configs/bench/mine_whole_cloud_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

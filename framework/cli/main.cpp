@@ -162,11 +162,16 @@ void addEvalAndBenchCommands(CLI::App& app, Commands& c) {
                    "~/.cache/rslam)")
       ->envname("RSLAM_CACHE_DIR");
   c.bench->add_flag("--no-cache", c.bench_no_cache, "Every job simulates its own sequence (no cache)");
+  c.bench->add_option("--baseline", c.bench_args.baseline,
+                      "The pipeline every other one is paired with on seeds in summary.md and pipelines.csv "
+                      "(default: the suite's `baseline:`, else its first pipeline)");
   c.bench_collect =
       c.bench->add_subcommand("collect", "Tables of a suite whose jobs ran elsewhere (Slurm --no-wait, --emit-jobs)");
   c.bench_collect->add_option("out", c.bench_collect_out, "The suite's output folder")->required();
   c.bench_collect->add_flag("--quiet", c.bench_args.quiet, "Only errors");
   c.bench_collect->add_flag("--no-plot", c.bench_no_plot, "Do not draw the suite figures");
+  c.bench_collect->add_option("--baseline", c.bench_args.baseline,
+                              "Pair every other pipeline with this one in these tables (default: the plan's)");
   c.bench_task = c.bench->add_subcommand("task", "Run one job of a planned suite (what every executor runs)");
   c.bench_task->add_option("out", c.bench_collect_out, "The suite's output folder (holding plan.json)")->required();
   c.bench_task->add_option("index", c.bench_task_index, "Job index in plan.json")->required();
@@ -314,7 +319,7 @@ int runCommand(Commands& c) {
     if (*c.bench_task) return rslam::commandBenchTask(c.bench_collect_out, c.bench_task_index, std::cerr);
     if (*c.bench_collect)
       return rslam::commandBenchCollect(c.bench_collect_out, c.bench_args.quiet, c.bench_args.plot, std::cout,
-                                        std::cerr);
+                                        std::cerr, c.bench_args.baseline);
     // Suites cache by default: k pipelines on one sequence simulate it once instead of k times.
     if (c.bench_no_cache)
       c.bench_args.cache_dir.clear();

@@ -113,6 +113,7 @@ void writePlan(const Plan& plan) {
   p["suite"] = plan.suite_path;
   p["name"] = plan.suite_name;
   p["has_seeds"] = plan.has_seeds;
+  p["baseline"] = plan.baseline;
   p["slurm"] = {{"partition", plan.slurm.partition},
                 {"time_limit", plan.slurm.time_limit},
                 {"cpus_per_task", plan.slurm.cpus_per_task},
@@ -135,6 +136,7 @@ Plan readPlan(const std::string& out_dir) {
   plan.suite_path = p.value("suite", std::string());
   plan.suite_name = p.value("name", std::string());
   plan.has_seeds = p.value("has_seeds", false);
+  plan.baseline = p.value("baseline", std::string());
   if (p.contains("slurm") && p["slurm"].is_object()) {
     plan.slurm.partition = p["slurm"].value("partition", std::string());
     plan.slurm.time_limit = p["slurm"].value("time_limit", std::string());
@@ -180,6 +182,7 @@ struct Suite {
   std::vector<std::int64_t> seeds;  // empty: no seed axis
   std::string seed_key = "seed";
   bench::SlurmSettings slurm;
+  std::string baseline;  // empty: the first pipeline
 };
 
 std::vector<std::string> stringList(const ConfigNode* n, const std::string& what, std::vector<std::string>& problems) {
@@ -289,8 +292,8 @@ std::string safeName(const std::string& s) {
 // Reads the suite file's keys into `suite`; what is wrong goes to `problems`.
 void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& suite,
                std::vector<std::string>& problems) {
-  static const std::vector<std::string> keys = {"rslam_suite", "name",  "description", "pipelines",
-                                                "sequences",   "seeds", "seed_key",    "slurm"};
+  static const std::vector<std::string> keys = {"rslam_suite", "name",     "description", "pipelines", "sequences",
+                                                "seeds",       "seed_key", "slurm",       "baseline"};
   for (const auto& [k, v] : root.entries)
     if (std::find(keys.begin(), keys.end(), k) == keys.end())
       problems.push_back(v.loc.str() + ": unknown suite key '" + k + "';" + didYouMean(k, keys) +
@@ -308,6 +311,9 @@ void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& sui
       suite.seed_key = k->scalar;
   }
   if (const ConfigNode* s = root.find("slurm")) readSlurm(*s, suite.slurm, problems);
+  const ConfigNode* baseline = root.find("baseline");
+  if (baseline && (!baseline->isScalar() || baseline->scalar.empty()))
+    problems.push_back(baseline->loc.str() + ": 'baseline' must name one of the suite's pipelines");
   const fs::path suite_dir = fs::path(suite_path).parent_path();
   auto entries = [&](const char* key, auto&& add) {
     const ConfigNode* list = root.find(key);
@@ -350,6 +356,15 @@ void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& sui
         problems.push_back(v.loc.str() + ": unknown key '" + k + "' in a sequence (valid: name, set, seeds)");
     suite.sequences.push_back(s);
   });
+  if (baseline && baseline->isScalar() && !baseline->scalar.empty()) {
+    std::vector<std::string> pipelines;
+    for (const auto& p : suite.pipelines) pipelines.push_back(p.name);
+    if (std::find(pipelines.begin(), pipelines.end(), baseline->scalar) == pipelines.end())
+      problems.push_back(baseline->loc.str() + ": 'baseline' names no pipeline of the suite: '" + baseline->scalar +
+                         "';" + didYouMean(baseline->scalar, pipelines) + " pipelines: " + joinQuoted(pipelines));
+    else
+      suite.baseline = baseline->scalar;
+  }
   std::map<std::string, int> names;
   for (const auto& p : suite.pipelines)
     if (++names["p:" + safeName(p.name)] == 2)
@@ -368,6 +383,7 @@ Plan planJobs(const Suite& suite, const std::string& suite_path, const std::stri
   plan.suite_name = suite.name;
   plan.out_dir = out_dir;
   plan.slurm = suite.slurm;
+  plan.baseline = suite.baseline;
   for (const auto& s : suite.sequences) plan.has_seeds = plan.has_seeds || !s.seeds.empty();
   plan.has_seeds = plan.has_seeds || !suite.seeds.empty();
   for (const auto& p : suite.pipelines)
@@ -754,52 +770,72 @@ void writeSummary(const Plan& plan, std::ostream& out, bool quiet) {
   line(std::vector<std::string>(headers.size(), "---"));
   for (const auto& row : grid) line(row);
 
-  // Every other pipeline against the suite's first one (an ablation's "full", a method's
-  // baseline), paired on the seeds both finished: whether a difference is more than seed noise.
+  // Every other pipeline against the suite's baseline (`baseline:` / --baseline; by default its
+  // first pipeline: an ablation's "full", a method's baseline), paired on the seeds both finished: whether a difference
+  // is more than seed noise.
   std::ostringstream bcsv;
   bcsv << "sequence,pipeline,baseline,metric,n_pairs,n_nonzero,median_difference,w_plus,w_minus,p_two_sided,exact\n";
-  const std::string baseline = groups.empty() ? std::string() : groups.front().pipeline;
-  std::ostringstream bmd;
+  const std::string baseline = !plan.baseline.empty() ? plan.baseline
+                               : groups.empty()       ? std::string()
+                                                      : groups.front().pipeline;
+  // The SLAM metrics, then the odometry's (a suite of odometry methods has only those).
+  struct BaselineMetric {
+    std::string label;
+    std::function<std::optional<double>(const nlohmann::json&)> get;
+  };
+  std::vector<BaselineMetric> compared;
+  for (const auto& p : paired) compared.push_back({std::string("SLAM ") + p.name, p.slam});
+  for (const auto& p : paired) compared.push_back({std::string("odom ") + p.name, p.odom});
+  std::vector<bool> used(compared.size(), false);
+  std::vector<std::vector<std::string>> brows;
   for (const auto& g : groups) {
     if (g.pipeline == baseline) continue;
     const auto b = std::find_if(groups.begin(), groups.end(),
                                 [&](const Group& x) { return x.pipeline == baseline && x.sequence == g.sequence; });
     if (b == groups.end()) continue;
-    std::ostringstream row;
+    std::vector<std::string> row = {g.pipeline, g.sequence};
     bool any = false;
-    row << "| " << g.pipeline << " | " << g.sequence;
-    for (const auto& p : paired) {
+    for (std::size_t m = 0; m < compared.size(); ++m) {
       std::vector<double> x, y;
       for (std::size_t i = 0; i < g.metrics.size(); ++i) {
         const auto k = std::find(b->seeds.begin(), b->seeds.end(), g.seeds[i]);
         if (k == b->seeds.end()) continue;
-        const auto v = p.slam(g.metrics[i]), w = p.slam(b->metrics[static_cast<std::size_t>(k - b->seeds.begin())]);
+        const auto v = compared[m].get(g.metrics[i]);
+        const auto w = compared[m].get(b->metrics[static_cast<std::size_t>(k - b->seeds.begin())]);
         if (v && w) {
           x.push_back(*v);
           y.push_back(*w);
         }
       }
       if (x.empty()) {
-        row << " | ";
+        row.emplace_back();
         continue;
       }
-      any = true;
+      any = used[m] = true;
       const eval::WilcoxonResult w = eval::wilcoxonSignedRank(x, y);
-      row << " | " << pairedCell(w, x.size());
-      bcsv << g.sequence << "," << g.pipeline << "," << baseline << ",SLAM " << p.name << "," << x.size() << "," << w.n
-           << "," << w.median_difference << "," << w.w_plus << "," << w.w_minus << "," << w.p_two_sided << ","
+      row.push_back(pairedCell(w, x.size()));
+      bcsv << g.sequence << "," << g.pipeline << "," << baseline << "," << compared[m].label << "," << x.size() << ","
+           << w.n << "," << w.median_difference << "," << w.w_plus << "," << w.w_minus << "," << w.p_two_sided << ","
            << (w.exact ? "true" : "false") << "\n";
     }
-    if (any) bmd << row.str() << " |\n";
+    if (any) brows.push_back(row);
   }
-  if (!bmd.str().empty()) {
-    md << "\nAgainst the first pipeline (" << baseline
-       << "), paired on seeds: median difference of the SLAM metric (pipeline − " << baseline
+  if (!brows.empty()) {
+    md << "\nAgainst the " << (plan.baseline.empty() ? "first pipeline" : "baseline") << " (" << baseline
+       << "), paired on seeds: median difference of each metric (pipeline − " << baseline
        << ") and the Wilcoxon signed-rank p.\n\n| pipeline | sequence";
-    for (const auto& p : paired) md << " | SLAM " << p.name << " − " << baseline << " (p)";
+    for (std::size_t m = 0; m < compared.size(); ++m)
+      if (used[m]) md << " | " << compared[m].label << " − " << baseline << " (p)";
     md << " |\n| --- | ---";
-    for (std::size_t k = 0; k < paired.size(); ++k) md << " | ---";
-    md << " |\n" << bmd.str();
+    for (std::size_t m = 0; m < compared.size(); ++m)
+      if (used[m]) md << " | ---";
+    md << " |\n";
+    for (const auto& row : brows) {
+      md << "| " << row[0] << " | " << row[1];
+      for (std::size_t m = 0; m < compared.size(); ++m)
+        if (used[m]) md << " | " << row[2 + m];
+      md << " |\n";
+    }
   }
   std::ofstream(plan.out_dir + "/summary.md") << md.str();
   std::ofstream(plan.out_dir + "/summary.csv") << csv.str();
@@ -848,6 +884,15 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   }
   Suite suite;
   readSuite(root, args.suite, suite, problems);
+  if (!args.baseline.empty()) {
+    std::vector<std::string> pipelines;
+    for (const auto& p : suite.pipelines) pipelines.push_back(p.name);
+    if (std::find(pipelines.begin(), pipelines.end(), args.baseline) == pipelines.end())
+      problems.push_back("--baseline names no pipeline of the suite: '" + args.baseline + "';" +
+                         didYouMean(args.baseline, pipelines) + " pipelines: " + joinQuoted(pipelines));
+    else
+      suite.baseline = args.baseline;
+  }
   if (args.executor != "local" && args.executor != "slurm")
     problems.push_back("--executor must be 'local' or 'slurm', got '" + args.executor + "'");
   if (!problems.empty()) {
@@ -934,13 +979,25 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   return finish(plan, args.quiet, args.plot, out, err);
 }
 
-int commandBenchCollect(const std::string& out_dir, bool quiet, bool plot, std::ostream& out, std::ostream& err) {
+int commandBenchCollect(const std::string& out_dir, bool quiet, bool plot, std::ostream& out, std::ostream& err,
+                        const std::string& baseline) {
   Plan plan;
   try {
     plan = bench::readPlan(fs::absolute(out_dir).lexically_normal().string());
   } catch (const std::exception& e) {
     err << "rslam: " << e.what() << "\n";
     return 2;
+  }
+  if (!baseline.empty()) {
+    std::vector<std::string> pipelines;
+    for (const auto& j : plan.jobs)
+      if (std::find(pipelines.begin(), pipelines.end(), j.pipeline) == pipelines.end()) pipelines.push_back(j.pipeline);
+    if (std::find(pipelines.begin(), pipelines.end(), baseline) == pipelines.end()) {
+      err << "rslam: --baseline names no pipeline of " << out_dir << ": '" << baseline << "';"
+          << didYouMean(baseline, pipelines) << " pipelines: " << joinQuoted(pipelines) << "\n";
+      return 2;
+    }
+    plan.baseline = baseline;  // these tables only; plan.json keeps the suite's
   }
   std::string running;
   if (bench::slurmStillRunning(plan, &running)) {

@@ -41,6 +41,9 @@ struct Plan {
   bool has_seeds = false;
   std::vector<Job> jobs;
   SlurmSettings slurm;
+  // The pipeline every other one is paired with on seeds in summary.md / pipelines.csv (the suite's
+  // `baseline:`, or --baseline); empty = the suite's first pipeline.
+  std::string baseline;
 };
 
 void writePlan(const Plan& plan);

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <sys/wait.h>
 
 #include "test_util.hpp"
@@ -202,6 +204,46 @@ TEST(Cli, BenchSeedAxisGivesOneJobPerSeedAndStatisticsOverThem) {
   const std::string md = rslam::test::readFile(out + "/summary.md");
   EXPECT_NE(md.find("| noisy | two_seeds | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find(" ± "), std::string::npos) << md;
+}
+
+// The paired comparison of summary.md / pipelines.csv (SLAM metrics, then the odometry's — these
+// test pipelines have only those) pairs every pipeline with the baseline:
+// --baseline (or the suite's `baseline:`), by default the first pipeline; `bench collect
+// --baseline` tabulates the same jobs against another one.
+TEST(Cli, BenchPairsWithTheBaselineItIsGiven) {
+  const std::string out = rslam::test::tempDir("bench_baseline");
+  const Output o = rslamCli("bench " + cfg("suite_seeds.yaml") + " -j 2 --no-plot --baseline biased --out " + out);
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto diff = [&](const std::string& pipeline, const std::string& baseline) -> std::optional<double> {
+    const auto rows = csvRows(rslam::test::readFile(out + "/pipelines.csv"));
+    const auto& h = rows.at(0);
+    for (const auto& r : rows)
+      if (r.size() == h.size() && r[column(h, "sequence")] == "r20" && r[column(h, "pipeline")] == pipeline &&
+          r[column(h, "baseline")] == baseline && r[column(h, "metric")] == "odom ATE m")
+        return std::stod(r[column(h, "median_difference")]);
+    return std::nullopt;
+  };
+  const auto noisy_minus_biased = diff("noisy", "biased");
+  ASSERT_TRUE(noisy_minus_biased) << rslam::test::readFile(out + "/pipelines.csv");
+  EXPECT_FALSE(diff("biased", "noisy"));
+  EXPECT_NE(rslam::test::readFile(out + "/summary.md").find("Against the baseline (biased)"), std::string::npos);
+  // The same jobs against the other pipeline: the opposite differences (three seeds, so the
+  // median of the negated differences is the negated median).
+  const Output c = rslamCli("bench collect " + out + " --no-plot --baseline noisy");
+  ASSERT_EQ(c.code, 0) << c.text;
+  const auto biased_minus_noisy = diff("biased", "noisy");
+  ASSERT_TRUE(biased_minus_noisy) << rslam::test::readFile(out + "/pipelines.csv");
+  EXPECT_NEAR(*biased_minus_noisy, -*noisy_minus_biased, 1e-6);
+  EXPECT_FALSE(diff("noisy", "biased"));
+  // A name that is no pipeline: refused, naming the pipelines there are.
+  const Output bad = rslamCli("bench collect " + out + " --no-plot --baseline noisey");
+  EXPECT_EQ(bad.code, 2) << bad.text;
+  EXPECT_NE(bad.text.find("did you mean 'noisy'"), std::string::npos) << bad.text;
+  const Output bad_suite = rslamCli("bench " + cfg("suite_bad_baseline.yaml") + " --no-plot --out " + out + "-bad");
+  EXPECT_EQ(bad_suite.code, 2) << bad_suite.text;
+  EXPECT_NE(bad_suite.text.find("'baseline' names no pipeline of the suite: 'noisey'"), std::string::npos)
+      << bad_suite.text;
+  EXPECT_FALSE(std::filesystem::exists(out + "-bad/jobs"));
 }
 
 TEST(Cli, BenchEmitsJobsForAnotherRunnerThenCollects) {

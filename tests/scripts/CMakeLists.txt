@@ -3,5 +3,3 @@ add_test(NAME Scripts.LoopTablesFromHandMadeRunFolders
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_loop_tables.py ${PROJECT_SOURCE_DIR}/scripts)
 add_test(NAME Scripts.CalibrationErrorsFromHandMadeRunFolders
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_errors.py ${PROJECT_SOURCE_DIR}/scripts)
-add_test(NAME Scripts.PairedSeedsFromAHandMadeBenchFolder
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_seeds.py ${PROJECT_SOURCE_DIR}/scripts)

@@ -58,6 +58,9 @@ struct BenchArgs {
   int slurm_cpus_per_task = 0, slurm_mem_per_task_mb = 0;
   double poll_s = 5.0;    // slurm: seconds between squeue polls
   std::string cache_dir;  // passed to every job's `rslam run --cache-dir` (empty: no cache)
+  // The pipeline the others are paired with on seeds (empty: the suite's `baseline:`, else its
+  // first pipeline); also for `bench collect`.
+  std::string baseline;
 };
 
 // Runs share/rslam/<script_name> (beside the binary's ../share/rslam) with /usr/bin/python3 on
@@ -110,7 +113,8 @@ int commandTrain(const TrainArgs& args, std::ostream& out, std::ostream& err);
 int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err);
 // `rslam bench collect OUT`: the tables of a suite run by Slurm (--no-wait) or by --emit-jobs
 // (3 while Slurm tasks are still queued or running).
-int commandBenchCollect(const std::string& out_dir, bool quiet, bool plot, std::ostream& out, std::ostream& err);
+int commandBenchCollect(const std::string& out_dir, bool quiet, bool plot, std::ostream& out, std::ostream& err,
+                        const std::string& baseline = "");
 // `rslam bench task OUT INDEX`: runs job INDEX of OUT/plan.json into its folder (job.log, and
 // task.json recording how it ended); what every executor runs for a job.
 int commandBenchTask(const std::string& out_dir, std::size_t index, std::ostream& err);
