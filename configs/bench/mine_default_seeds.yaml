@@ -1,8 +1,9 @@
 # The mine's default file as shipped, over the ten held-out seeds 201-210 (the README's headline
 # row "mine, tbv_mine.yaml as shipped"): no parameter pinned, so it measures whatever the file says
 # now — rerun it when the file changes (session 21: rescale_odometry, anchor_deferred, the
-# prior gate, the facing pairs' separation, the non-holonomic odometry). Evaluation only: nothing
-# is chosen on these seeds.
+# prior gate, the facing pairs' separation, the non-holonomic odometry; session 22: the 800 m
+# reach of the anchored prior, re-integrated with the newest scale estimate, and the whole-cloud
+# overlap rule). Evaluation only: nothing is chosen on these seeds.
 #   rslam bench configs/bench/mine_default_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

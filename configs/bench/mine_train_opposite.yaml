@@ -14,6 +14,8 @@ pipelines:
   - name: axis_labels
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_max_path_m=250.0
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -30,6 +32,7 @@ pipelines:
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -45,6 +48,7 @@ pipelines:
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -60,6 +64,7 @@ pipelines:
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -75,6 +80,7 @@ pipelines:
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -90,6 +96,7 @@ pipelines:
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -105,6 +112,7 @@ pipelines:
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -120,6 +128,7 @@ pipelines:
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -135,6 +144,7 @@ pipelines:
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -150,6 +160,7 @@ pipelines:
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -165,6 +176,7 @@ pipelines:
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -180,6 +192,7 @@ pipelines:
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
+      - nodes.loops_opposite.params.anchor_prior_rescaled=false
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -192,6 +205,6 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -16,8 +16,8 @@
 #   pair whose own views overlap, also with the query moved 4 m either way along the axis),
 #   nearest 11 m and at most 14 m away. Along the axis the loop's position is the odometry
 #   chained through the nearest earlier opposite loop that observed every translation (an
-#   anchor, at a junction or bend) within 250 m of path, or it waits for one (anchor_deferred,
-#   session 20); its verifier is trained on labels taken across the axis (session 12,
+#   anchor, at a junction or bend) within 800 m of path (session 22; 250 m before), re-integrated
+#   with the newest Doppler scale estimate, or it waits for one (anchor_deferred, session 20); its verifier is trained on labels taken across the axis (session 12,
 #   docs/results.md "Anchored").
 # Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
 # 101-110 (docs/results.md, "Along the axis from the pose graph"); session 9 the moved edges (both
@@ -106,8 +106,22 @@ nodes:
       # the translation information were up to 5.8 m off along the axis (>= 0.2: at most 0.8 m); a
       # registered yaw > 2.5 deg (+ 0.5 deg/100 m of the anchor's path) from the anchored prior's
       # caught every edge more than 5 deg wrong (25 of 6 041, at 139 right ones' cost).
-      # Beyond ~260 m of path the anchored prior was 2-4 m off along the axis on seeds 108 and 110.
-      anchor_max_path_m: 250.0
+      # Beyond ~260 m of path the anchored prior was 2-4 m off along the axis on seeds 108 and 110
+      # (session 12): 250 m until session 22. With both pieces of the prior re-integrated with the
+      # newest scale estimate (anchor_prior_rescaled, below) the reach of tbv_mine_reach.yaml, 800 m,
+      # held on the training seeds 101-110 too (configs/bench/mine_train_whole_cloud_truth.yaml:
+      # SLAM ATE 0.861 -> 0.705 m, opposite recall 0.415 -> 0.712, 0 false opposite loops under the
+      # whole-cloud overlap rule, dangerous 2 / 1 -> 2 / 1). Adopted with it under rule G, written
+      # before seeds 321-330 were run (configs/bench/mine_whole_cloud_fresh_seeds.yaml): SLAM ATE
+      # 0.966 -> 0.750 m (paired median -0.161 m, p 0.02), 40.0 -> 31.5 % of odometry, opposite
+      # recall 0.387 -> 0.700, no false loop and no dangerous failure in either row, wrong edges
+      # 13 of 2 675 -> 13 of 4 009. Older suites pin 250 m and the prior unrescaled.
+      anchor_max_path_m: 800.0
+      # The anchored prior's two odometry pieces re-integrated with the newest Doppler scale estimate
+      # (Keyframe::velocity_scale, session 21): the passes are minutes apart and the online estimate
+      # moves in the route's first few hundred metres; a scale that changed between them does not
+      # cancel in the prior the way a constant one does. Adopted with the 800 m reach (above).
+      anchor_prior_rescaled: true
       # A candidate judged without an anchor within that reach is judged again when one comes
       # (session 14's option of tbv_mine_reach.yaml). Training seeds 101-110: opposite recall
       # 0.246 -> 0.416, no false opposite loop, dangerous unchanged. Adopted under rules written

@@ -45,6 +45,12 @@
 # loops fall 14 -> 5, its map stays (0.807 m; 0.705 m with the pose graph's rescale_odometry too):
 # still more than this file's 1, so calibration stays off. tbv_mine.yaml's rescale_odometry, which
 # this file inherits, does nothing without calibration (every keyframe's velocity_scale is 1).
+# Session 22: the overlap rule matched thinned clouds (docs/results.md "Session 22"); under the
+# whole-cloud rule the calibrated file with the rescaled prior has no false opposite loop on the
+# training seeds, and tbv_mine.yaml took its 800 m reach and rescaled prior under rule G
+# (configs/bench/mine_whole_cloud_fresh_seeds.yaml). This file is now tbv_mine.yaml with the
+# Doppler scale not calibrated (on seeds 321-330: SLAM ATE 1.005 m against 0.750 m, opposite recall
+# 0.714 against 0.700, both without false loops): the variant for odometry without a settled scale.
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
