@@ -4,7 +4,9 @@
 # here before the run: SLAM ATE <= 50 % of odometry (mean and the 95 % interval's top), 0 dangerous
 # failures under both truth rules, >= 50 % of the opposite-direction opportunities closed with 0
 # false loops (scripts/loop_counts.py OUT). Nothing is chosen on these seeds; a miss is reported.
-# Result (session 22): see docs/results.md "Session 22".
+# Result (session 22): SLAM ATE 0.721 +- 0.231 m, 29.5 +- 13.2 % [20, 39] of odometry; opposite
+# 5 894 true / 0 false, recall 0.708; dangerous 0 / 1 (missed by one same-direction loop of seed
+# 334, placed 4 m off along a tunnel by the fed-back estimate); docs/results.md "Session 22".
 #   rslam bench configs/bench/mine_default_confirm_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
