@@ -8,8 +8,8 @@
 # scale estimate) has placed ~5 800 opposite loops per ten training seeds without a false one; here
 # the same node settings are tried for the same-direction node, with and without its edges then
 # moving with each new estimate (reanchor_on_estimate).
-# Result (session 22): the two anchored rows are identical (reanchor_on_estimate follows the
-# estimate prior only); SLAM ATE 0.705 -> 0.708 m, the same dangerous loops (2 / 1: seed 103's
+# Result (session 22): the two anchored rows are identical (no edge moved in either: no
+# moved_edges counter); SLAM ATE 0.705 -> 0.708 m, the same dangerous loops (2 / 1: seed 103's
 # 7.5 m / 4.5 % loop with a 0.07 m edge, seed 109's placed right but 6.49 m apart),
 # same-direction recall 0.691 -> 0.584 +- 0.211: not a candidate.
 #   rslam bench configs/bench/mine_train_same_anchored.yaml -j 2 --no-cache
