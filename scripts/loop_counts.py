@@ -42,11 +42,19 @@ def main():
                 opportunities[d] += b["opportunities"]
                 found[d] += (b["recall"] or 0.0) * b["opportunities"]
             n["edges"] += loops["accepted"]
-            n["fp"] += loops["false_positive"]
-            n["dang"] += loops["dangerous_failures"]
-            n["ofp"] += loops["overlap_rule"]["false_positive"]
-            n["odang"] += loops["overlap_rule"]["dangerous_failures"]
-            n["wrong"] += sum(e["wrong"] for e in (loops["edge_error"]["same"], loops["edge_error"]["opposite"]))
+
+            def count(key, value):
+                # null: no accepted loop (no precision to count from; 0 false) or no ground truth.
+                if value is None and loops["accepted"]:
+                    print(f"loop_counts.py: {job}: {key} unknown (no ground truth?), counted as 0", file=sys.stderr)
+                n[key] += value or 0
+
+            count("fp", loops["false_positive"])
+            count("dang", loops["dangerous_failures"])
+            count("ofp", loops["overlap_rule"]["false_positive"])
+            count("odang", loops["overlap_rule"]["dangerous_failures"])
+            edge_error = loops.get("edge_error", {})  # absent without accepted loops
+            n["wrong"] += sum(edge_error.get(d, {}).get("wrong", 0) for d in ("same", "opposite"))
             with open(os.path.join(job, "loops.csv")) as f:
                 for c in csv.DictReader(f):
                     if c["accepted"] != "1":

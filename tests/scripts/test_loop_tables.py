@@ -3,12 +3,14 @@
 (one row per bench job name without its seed, mean ± sd over the seeds, a node's candidates only,
 the node's own decisions counted apart from the verifier's), facing_profile.py --accepted
 --by estimated (accepted loops binned by their edge's length, not the truth's) and
-roc_over_seeds.py (the alignment classifiers' AUROC over seed folders).
+roc_over_seeds.py (the alignment classifiers' AUROC over seed folders) and loop_counts.py (a bench row's
+loop counts, a job without accepted loops among them).
 
 Usage: test_loop_tables.py SCRIPTS_DIR
 """
 import csv
 import io
+import json
 import os
 import subprocess
 import sys
@@ -17,7 +19,7 @@ import unittest
 
 SCRIPTS = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "../../scripts")
 FIELDS = ["node", "probability", "accepted", "label_distance", "label_overlap", "direction", "gt_overlap",
-          "gt_distance_m", "tx_m", "ty_m", "tz_m", "facing_overlap"]
+          "gt_distance_m", "tx_m", "ty_m", "tz_m", "facing_overlap", "yaw_disagreement_deg", "yaw_deg", "gt_yaw_deg"]
 
 
 def write_run(root, name, rows):
@@ -128,6 +130,30 @@ class RocOverSeeds(unittest.TestCase):
             self.assertEqual(rows, ["| cfear | 3 | 0.8500 ± 0.1323 | 0.7000 | 0.9500 | 1 |",
                                     "| coral | 2 | 0.8000 ± 0.0000 | 0.8000 | 0.8000 | 1 |"])
             self.assertIn("seed-203/roc_coral.json: missing", err)
+
+
+class LoopCounts(unittest.TestCase):
+    def test_a_run_without_accepted_loops_counts_zero(self):
+        # loop_counts.py sums a bench row's jobs; a run that accepted no loop has null false-positive
+        # counts (no precision) and no loops.edge_error: zero, not a crash (session 22: a spinning
+        # run that spun out).
+        with tempfile.TemporaryDirectory() as d:
+            def job(name, loops, rows):
+                path = write_run(os.path.join(d, "jobs"), name, rows)
+                by_direction = {k: {"accepted_true": 0, "accepted_false": 0, "opportunities": 4, "recall": 0.0}
+                                for k in ("same", "opposite")}
+                with open(os.path.join(path, "metrics.json"), "w") as f:
+                    json.dump({"loops": {**loops, "by_direction": by_direction}}, f)
+            job("p__mine__seed1", {"accepted": 0, "false_positive": None, "dangerous_failures": 0,
+                                   "overlap_rule": {"false_positive": None, "dangerous_failures": 0}}, [])
+            job("p__mine__seed2", {"accepted": 1, "false_positive": 1, "dangerous_failures": 1,
+                                   "overlap_rule": {"false_positive": 1, "dangerous_failures": 1},
+                                   "edge_error": {"same": {"wrong": 1}, "opposite": {"wrong": 0}}},
+                [row("loops", 0.95, 1, 0, yaw_disagreement_deg=1.0, yaw_deg=0.0, gt_yaw_deg=0.0)])
+            code, out, err = run("loop_counts.py", d)
+            self.assertEqual(code, 0, err)
+            for part in ("'edges': 1", "'fp': 1", "'ofp': 1", "'wrong': 1", "'cand': 1", "'jobs': 2"):
+                self.assertIn(part, out)
 
 
 if __name__ == "__main__":
