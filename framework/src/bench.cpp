@@ -289,6 +289,19 @@ std::string safeName(const std::string& s) {
   return o;
 }
 
+// Empty when `name` is one of `pipelines`; else what follows "names no pipeline of X: " in the
+// message (the name, a suggestion, the pipelines there are).
+std::string unknownPipeline(const std::string& name, const std::vector<std::string>& pipelines) {
+  if (std::find(pipelines.begin(), pipelines.end(), name) != pipelines.end()) return "";
+  return "'" + name + "';" + didYouMean(name, pipelines) + " pipelines: " + joinQuoted(pipelines);
+}
+
+std::vector<std::string> pipelineNames(const Suite& suite) {
+  std::vector<std::string> names;
+  for (const auto& p : suite.pipelines) names.push_back(p.name);
+  return names;
+}
+
 // Reads the suite file's keys into `suite`; what is wrong goes to `problems`.
 void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& suite,
                std::vector<std::string>& problems) {
@@ -357,11 +370,9 @@ void readSuite(const ConfigNode& root, const std::string& suite_path, Suite& sui
     suite.sequences.push_back(s);
   });
   if (baseline && baseline->isScalar() && !baseline->scalar.empty()) {
-    std::vector<std::string> pipelines;
-    for (const auto& p : suite.pipelines) pipelines.push_back(p.name);
-    if (std::find(pipelines.begin(), pipelines.end(), baseline->scalar) == pipelines.end())
-      problems.push_back(baseline->loc.str() + ": 'baseline' names no pipeline of the suite: '" + baseline->scalar +
-                         "';" + didYouMean(baseline->scalar, pipelines) + " pipelines: " + joinQuoted(pipelines));
+    const std::string unknown = unknownPipeline(baseline->scalar, pipelineNames(suite));
+    if (!unknown.empty())
+      problems.push_back(baseline->loc.str() + ": 'baseline' names no pipeline of the suite: " + unknown);
     else
       suite.baseline = baseline->scalar;
   }
@@ -885,11 +896,9 @@ int commandBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   Suite suite;
   readSuite(root, args.suite, suite, problems);
   if (!args.baseline.empty()) {
-    std::vector<std::string> pipelines;
-    for (const auto& p : suite.pipelines) pipelines.push_back(p.name);
-    if (std::find(pipelines.begin(), pipelines.end(), args.baseline) == pipelines.end())
-      problems.push_back("--baseline names no pipeline of the suite: '" + args.baseline + "';" +
-                         didYouMean(args.baseline, pipelines) + " pipelines: " + joinQuoted(pipelines));
+    const std::string unknown = unknownPipeline(args.baseline, pipelineNames(suite));
+    if (!unknown.empty())
+      problems.push_back("--baseline names no pipeline of the suite: " + unknown);
     else
       suite.baseline = args.baseline;
   }
@@ -992,9 +1001,8 @@ int commandBenchCollect(const std::string& out_dir, bool quiet, bool plot, std::
     std::vector<std::string> pipelines;
     for (const auto& j : plan.jobs)
       if (std::find(pipelines.begin(), pipelines.end(), j.pipeline) == pipelines.end()) pipelines.push_back(j.pipeline);
-    if (std::find(pipelines.begin(), pipelines.end(), baseline) == pipelines.end()) {
-      err << "rslam: --baseline names no pipeline of " << out_dir << ": '" << baseline << "';"
-          << didYouMean(baseline, pipelines) << " pipelines: " << joinQuoted(pipelines) << "\n";
+    if (const std::string unknown = unknownPipeline(baseline, pipelines); !unknown.empty()) {
+      err << "rslam: --baseline names no pipeline of " << out_dir << ": " << unknown << "\n";
       return 2;
     }
     plan.baseline = baseline;  // these tables only; plan.json keeps the suite's
