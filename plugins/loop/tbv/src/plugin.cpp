@@ -276,6 +276,32 @@ class TbvLoopNode : public LoopDetector {
         "where each loop ended, loop_revisions.csv the records replaced, metrics.json loops.moved_edges the "
         "dangerous failures had no edge moved.");
     b.add(
+         "consistency_window_m", [](auto& o) -> auto& { return o.consistency_.window_m; }, "m",
+         "0 = off. Otherwise an accepted candidate must agree with this node's loops whose queries lie within this "
+         "path before its own (pairwise consistency, PCM-like): each such loop chained with the odometry on both "
+         "passes predicts the new loop's relative pose; with at least consistency_min_loops of them and fewer "
+         "than half agreeing within consistency_tolerance_m + consistency_drift_per_m per metre of odometry "
+         "chained, the candidate is rejected (candidates_inconsistent_with_recent_loops; the features "
+         "recent_loops_comparable, recent_loops_consistent). Along a tunnel a registration can lock onto the "
+         "wrong stretch, or keep a prior metres off, with every other measure of a good loop. Edges moved later "
+         "(reanchor_on_estimate) and deferred loops are not judged again.")
+        .min(0.0);
+    b.add(
+         "consistency_tolerance_m", [](auto& o) -> auto& { return o.consistency_.tolerance_m; }, "m",
+         "consistency_window_m: disagreement in translation allowed between a loop and a recent loop's "
+         "prediction of it before any odometry is chained.")
+        .min(0.0);
+    b.add(
+         "consistency_drift_per_m", [](auto& o) -> auto& { return o.consistency_.drift_per_m; }, "",
+         "consistency_window_m: disagreement allowed per metre of odometry chained between the two loops "
+         "(both passes; TBV's odom_sigma is 0.05).")
+        .min(0.0);
+    b.add(
+         "consistency_min_loops", [](auto& o) -> auto& { return o.consistency_.min_loops; }, "",
+         "consistency_window_m: with fewer recent loops to compare with, a candidate is not judged (one loop "
+         "against one cannot say which is wrong).")
+        .range(1, 1000);
+    b.add(
          "moved_edge_min_change_m", [](auto& o) -> auto& { return o.moved_edge_min_change_m_; }, "m",
          "reanchor_on_estimate: an edge is placed again only when the estimate has moved its query and candidate "
          "relative to each other by more than this since it was last placed (the facing search is the costly part; "
@@ -411,6 +437,7 @@ class TbvLoopNode : public LoopDetector {
       ctx_->count("loops_accepted");
       out.emit(0, makeMessage(kf->stamp_ns, *best));
       if (best_movable) movable_[*best_movable].is_loop = true;
+      rememberLoop(*kf, *best);
       queries_with_loop_.insert(kf->id);
     }
     if (anchor_deferred_) resolveDeferred(*kf, out);
@@ -495,9 +522,10 @@ class TbvLoopNode : public LoopDetector {
     const bool accepted = r.accepted;
     const Judged unplaced = judged;
     placeEdge(judged, reg, query, candidate, T_prior_qc, true);
+    const bool consistent_with_recent = judgeConsistency(judged, query);
     // An anchor is a verified registration: its loop may still find no facing keyframe (e.g. at a
-    // junction turn), and the passes are tied all the same.
-    if (prior_ == AlongAxisPrior::Anchored && accepted && reg.conditioning.analysed &&
+    // junction turn), and the passes are tied all the same — unless its own revisit contradicts it.
+    if (prior_ == AlongAxisPrior::Anchored && accepted && consistent_with_recent && reg.conditioning.analysed &&
         reg.conditioning.unobservable_translation == 0 &&
         reg.conditioning.translation_eigenvalues(0) >= anchor_min_translation_fraction_) {
       measurePriorError(query, candidate, reg);
@@ -629,6 +657,37 @@ class TbvLoopNode : public LoopDetector {
     return l;
   }
 
+  // The placed edge against the node's recent loops (consistency_window_m); false when that rejects
+  // an accepted candidate.
+  bool judgeConsistency(Judged& judged, const Keyframe& query) {
+    if (!(consistency_.window_m > 0.0)) return true;
+    LoopCandidate& r = judged.record;
+    const auto it = keyframes_.find(r.candidate_id);
+    if (it == keyframes_.end()) return true;
+    const loop::LoopConsistency c =
+        loop::loopConsistency(consistency_, recent_loops_, query, *it->second, r.T_query_candidate);
+    r.features.emplace_back("recent_loops_comparable", c.comparable);
+    r.features.emplace_back("recent_loops_consistent", c.consistent);
+    if (c.passed || !r.accepted) return true;
+    r.accepted = false;
+    ctx_->count("candidates_inconsistent_with_recent_loops");
+    return false;
+  }
+
+  // The query's loop joins the recent loops (consistency_window_m); those beyond the window go.
+  void rememberLoop(const Keyframe& query, const LoopConstraint& l) {
+    if (!(consistency_.window_m > 0.0)) return;
+    const auto it = keyframes_.find(l.to_id);
+    if (it == keyframes_.end()) return;
+    recent_loops_.push_back({&query, it->second.get(), l.T_from_to});
+    recent_loops_.erase(std::remove_if(recent_loops_.begin(), recent_loops_.end(),
+                                       [&](const loop::AnchorLoop& a) {
+                                         return query.distance_travelled_m - a.query->distance_travelled_m >
+                                                consistency_.window_m;
+                                       }),
+                        recent_loops_.end());
+  }
+
   bool slides(const RegistrationResult& reg) const {
     return reanchor_distance_m_ > 0.0 && reg.conditioning.analysed && reg.conditioning.unobservable_translation > 0;
   }
@@ -690,6 +749,8 @@ class TbvLoopNode : public LoopDetector {
         LoopConstraint l = loopOf(*m.query, judged);
         l.replaces_to_id = m.anchor_id;
         out.emit(0, makeMessage(m.query->stamp_ns, l));
+        for (loop::AnchorLoop& a : recent_loops_)
+          if (a.query == m.query) a = {m.query, keyframes_.at(judged.record.candidate_id).get(), l.T_from_to};
       }
       m.anchor_id = judged.record.candidate_id;
       ctx_->count("moved_edges");
@@ -846,6 +907,8 @@ class TbvLoopNode : public LoopDetector {
   bool reanchor_opposite_ = false;
   bool reanchor_on_estimate_ = false;
   double moved_edge_min_change_m_ = 0.5;
+  loop::LoopConsistencyConfig consistency_;         // consistency_window_m and its companions
+  std::vector<loop::AnchorLoop> recent_loops_;      // this node's loops within consistency_window_m of the newest query
   bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
   std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp

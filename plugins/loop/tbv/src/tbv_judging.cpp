@@ -306,6 +306,37 @@ Eigen::Isometry3d RescaledOdometry::relative(const Keyframe& a, const Keyframe& 
   return T_ab;
 }
 
+namespace {
+// T_qc through loop a: the odometry from the query to a's query, a's pose, the odometry from a's
+// candidate to the candidate (re-integrated with the newest scale with `rescaled`).
+Eigen::Isometry3d chainedThrough(const AnchorLoop& a, const Keyframe& query, const Keyframe& candidate,
+                                 const RescaledOdometry* rescaled) {
+  if (rescaled) {
+    const double k = rescaled->newestScale();
+    return rescaled->relative(query, *a.query, k) * a.T_qc * rescaled->relative(*a.candidate, candidate, k);
+  }
+  return query.T_world_base.inverse() * a.query->T_world_base * a.T_qc * a.candidate->T_world_base.inverse() *
+         candidate.T_world_base;
+}
+}  // namespace
+
+LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::vector<AnchorLoop>& recent,
+                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc) {
+  LoopConsistency r;
+  if (!(config.window_m > 0.0)) return r;
+  for (const AnchorLoop& j : recent) {
+    const double query_path_m = std::abs(query.distance_travelled_m - j.query->distance_travelled_m);
+    if (j.query == &query || query_path_m > config.window_m) continue;
+    ++r.comparable;
+    const double path_m = query_path_m + std::abs(candidate.distance_travelled_m - j.candidate->distance_travelled_m);
+    const Eigen::Isometry3d predicted = chainedThrough(j, query, candidate, nullptr);
+    if ((predicted.translation() - T_qc.translation()).norm() <= config.tolerance_m + config.drift_per_m * path_m)
+      ++r.consistent;
+  }
+  r.passed = r.comparable < config.min_loops || 2 * r.consistent >= r.comparable;
+  return r;
+}
+
 AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate,
                             const RescaledOdometry* rescaled) {
   AnchoredPrior best;
@@ -320,14 +351,7 @@ AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyfra
   }
   if (!nearest) return best;
   best.found = true;
-  if (rescaled) {
-    const double k = rescaled->newestScale();
-    best.T_qc = rescaled->relative(query, *nearest->query, k) * nearest->T_qc *
-                rescaled->relative(*nearest->candidate, candidate, k);
-    return best;
-  }
-  best.T_qc = query.T_world_base.inverse() * nearest->query->T_world_base * nearest->T_qc *
-              nearest->candidate->T_world_base.inverse() * candidate.T_world_base;
+  best.T_qc = chainedThrough(*nearest, query, candidate, rescaled);
   return best;
 }
 

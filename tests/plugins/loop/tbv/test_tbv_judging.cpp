@@ -470,4 +470,69 @@ TEST(TbvLoopJudging, RescaledAnchoredPriorReintegratesBothPassesWithTheNewestSca
   EXPECT_NEAR(odometry.relative(*ca, *c, 1.25).translation().x(), -24.0, 1e-9);
 }
 
+TEST(TbvLoopJudging, LoopConsistencyRejectsALoopItsRevisitsRecentLoopsContradict) {
+  // A same-direction revisit of a tunnel along +x. The first pass: keyframe i at x = i (travelled
+  // i). The second pass from travelled 1000, its odometry 5 m ahead along the axis by then (odometry
+  // x = true x + 5; the offset cancels between loops of the same revisit). The loops of queries at
+  // true x = 10 … 18 tie each query to the first-pass keyframe at its x: T_qc in truth.
+  auto first = [](int x) { return keyframeAt(x, x, pose(x, 0, 0, 0)); };
+  auto second = [](int x) { return keyframeAt(1000 + x, 1000 + x, pose(x + 5.0, 0.3, 0, 0)); };
+  std::vector<std::shared_ptr<Keyframe>> keep;
+  auto truthLoop = [&](int qx, int cx) {
+    keep.push_back(second(qx));
+    keep.push_back(first(cx));
+    const auto& q = keep[keep.size() - 2];
+    const auto& c = keep.back();
+    // In truth the query at x = qx sees the candidate at x = cx ahead by cx − qx.
+    return loop::AnchorLoop{q.get(), c.get(), pose(cx - qx, 0, 0, 0)};
+  };
+  std::vector<loop::AnchorLoop> recent;
+  for (int x = 10; x <= 18; x += 2) recent.push_back(truthLoop(x, x));
+  const auto q = second(20), right = first(20), wrong = first(27);
+  loop::LoopConsistencyConfig off;
+  const loop::LoopConsistency none = loop::loopConsistency(off, recent, *q, *wrong, pose(0, 0, 0, 0));
+  EXPECT_EQ(none.comparable, 0);
+  EXPECT_TRUE(none.passed);
+
+  loop::LoopConsistencyConfig config;
+  config.window_m = 10.0;  // queries at x = 10 … 18: all five within 10 m of path
+  // The right loop agrees with every recent one.
+  const loop::LoopConsistency ok = loop::loopConsistency(config, recent, *q, *right, pose(0, 0, 0, 0));
+  EXPECT_EQ(ok.comparable, 5);
+  EXPECT_EQ(ok.consistent, 5);
+  EXPECT_TRUE(ok.passed);
+  // A registration locked onto the stretch 7 m ahead says the query sits at keyframe 27: every
+  // recent loop predicts it 7 m behind there, beyond 2 m + 5 % of the ≤ 2 · 10 m chained.
+  const loop::LoopConsistency bad = loop::loopConsistency(config, recent, *q, *wrong, pose(0, 0, 0, 0));
+  EXPECT_EQ(bad.comparable, 5);
+  EXPECT_EQ(bad.consistent, 0);
+  EXPECT_FALSE(bad.passed);
+  // The same loop placed right on keyframe 27 (7 m ahead) is consistent.
+  EXPECT_TRUE(loop::loopConsistency(config, recent, *q, *wrong, pose(7, 0, 0, 0)).passed);
+
+  // A shorter window compares with fewer loops; below min_loops there is no judgement.
+  config.window_m = 3.0;  // x = 18 only
+  const loop::LoopConsistency one = loop::loopConsistency(config, recent, *q, *wrong, pose(0, 0, 0, 0));
+  EXPECT_EQ(one.comparable, 1);
+  EXPECT_TRUE(one.passed);
+  config.min_loops = 1;
+  EXPECT_FALSE(loop::loopConsistency(config, recent, *q, *wrong, pose(0, 0, 0, 0)).passed);
+
+  // One wrong recent loop does not veto the next right one: a majority must disagree.
+  config = loop::LoopConsistencyConfig{};
+  config.window_m = 10.0;
+  recent[4] = truthLoop(18, 18);
+  recent[4].T_qc = pose(-7, 0, 0, 0);  // the loop of x = 18 placed 7 m wrong
+  const loop::LoopConsistency after = loop::loopConsistency(config, recent, *q, *right, pose(0, 0, 0, 0));
+  EXPECT_EQ(after.comparable, 5);
+  EXPECT_EQ(after.consistent, 4);
+  EXPECT_TRUE(after.passed);
+  // The drift allowance grows with the odometry chained: 20 m of it allow 3 m.
+  config.tolerance_m = 0.0;
+  config.drift_per_m = 0.15;
+  const loop::LoopConsistency drift = loop::loopConsistency(config, recent, *q, *right, pose(2.5, 0, 0, 0));
+  EXPECT_EQ(drift.consistent, 1);  // only the loop of x = 10 (2 · 10 m chained: 3 m ≥ 2.5 m)
+  EXPECT_FALSE(drift.passed);
+}
+
 }  // namespace

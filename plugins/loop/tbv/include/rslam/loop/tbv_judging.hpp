@@ -8,6 +8,7 @@
 //                    with an unobservable translation trusted only over so much path;
 //   loopPose       — the registration's relative pose, along its unobservable axes the odometry's;
 //   anchoredPrior  — along the axis, the odometry chained through the nearest fully observed loop;
+//   loopConsistency — the placed edge against the node's loops of the last metres, chained likewise;
 //   reanchorTarget, facingKeyframe — which keyframe of the candidate's pass the edge goes to;
 //   moveEdge, edgeInformation — the edge's pose and information on that keyframe.
 #pragma once
@@ -195,6 +196,32 @@ class RescaledOdometry {
 // With `rescaled`, both odometry pieces are re-integrated with its newest scale.
 AnchoredPrior anchoredPrior(const std::vector<AnchorLoop>& anchors, const Keyframe& query, const Keyframe& candidate,
                             const RescaledOdometry* rescaled = nullptr);
+
+// Consistency with the node's own recent loops (pairwise consistency, as PCM — Mangelson, Dominic,
+// Eustice & Vasudevan, ICRA 2018 — checks it, restricted to the loops just before: the queries
+// within window_m of path). Loop j chained with the odometry on both passes predicts the new loop's
+// relative pose, T_odom(q, q_j) · T_j · T_odom(c_j, c) (anchoredPrior's chain with j as the anchor);
+// the new loop is consistent with j when its translation is within tolerance_m + drift_per_m ·
+// (|travelled(q) − travelled(q_j)| + |travelled(c) − travelled(c_j)|) of the prediction. Along a
+// tunnel a registration can lock onto the wrong stretch, or keep a prior that is metres off, with
+// every other measure of a good loop; the loops of the same revisit a few metres before did not.
+// Compared in full translation, not weighted by the loops' information: a loop that claims no
+// information along the axis still says which keyframe it ties.
+struct LoopConsistencyConfig {
+  double window_m = 0.0;      // 0 = off
+  double tolerance_m = 2.0;   // disagreement allowed with no odometry between the loops
+  double drift_per_m = 0.05;  // more per metre of odometry chained (TBV's odom_sigma)
+  int min_loops = 2;          // fewer comparable recent loops: no judgement (passed)
+};
+struct LoopConsistency {
+  int comparable = 0;  // recent loops whose query lies within window_m of path before this query
+  int consistent = 0;
+  // Passed unless there are at least min_loops comparable loops and fewer than half agree: one
+  // wrong loop cannot veto the next right one, a run of right loops vetoes a wrong one.
+  bool passed = true;
+};
+LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::vector<AnchorLoop>& recent,
+                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc);
 
 // The classifier's features, by name, from the measures of a candidate; throws
 // std::runtime_error naming what is measured when a feature is not.

@@ -1,0 +1,24 @@
+# Seeds 341-350, never used before (session 23): tbv_mine.yaml as shipped against the same file
+# with the same-direction node's consistency check (consistency_window_m: 20; chosen on training
+# seeds 101-110, configs/bench/mine_train_consistency.yaml, where it removes seed 103's false
+# same-direction loop and no true one).
+# Rule H, written before this suite was run: `consistency_window_m: 20` goes into tbv_mine.yaml's
+# `loops` node if, against the file as shipped, on these seeds
+#   (1) no more loops of either direction are accepted false, under either truth rule;
+#   (2) no more dangerous failures under either truth rule;
+#   (3) same-direction recall (loops.by_direction.same) falls by at most 0.02;
+#   (4) opposite-direction recall falls by at most 0.02;
+#   (5) the paired median SLAM ATE difference is at most +0.02 m.
+# Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+#   rslam bench configs/bench/mine_consistency_fresh_seeds.yaml -j 2 --no-cache
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_consistency_fresh_seeds
+seeds: 341-350
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
+  - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0] }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }

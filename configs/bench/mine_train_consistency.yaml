@@ -1,0 +1,25 @@
+# Training seeds 101-110 (session 23): the same-direction loop node of tbv_mine.yaml with the
+# consistency check against its own recent loops (consistency_window_m; loop.tbv).
+# Why: the dangerous failure left in the default file on the training seeds (seed 103, query 693,
+# candidate 89: 7.5 m apart in truth sharing 4.5 % of the view, its edge saying 0.07 m) breaks the
+# sequence of its revisit: the loops of queries 681-691 tie each query to the keyframe ~609 before
+# it, 693 to the one 604 before, 7 m further along the tunnel than the odometry puts it. Every
+# loop of the node chained with the odometry on both passes predicts where the next one goes.
+# Settings chosen before any run: 20 m of recent queries (~13 loops), 2 m + 5 % of the odometry
+# chained (the edge-error line of loops.edge_error; TBV's odom_sigma), at least 2 loops to compare.
+# Replayed on this file's training runs from session 22 (loops.csv + keyframes.csv, the accepted
+# loops in order, yaw-only rotations): seed 103's loop inconsistent with all 11 recent loops, none
+# of the 1 003 true same-direction loops rejected; seed 109's (placed right, 6.49 m apart) passes;
+# insensitive to the window (10 / 20 / 40 m) and min_loops 1 / 2; at 1 m + 2 % 5 true ones go.
+#   rslam bench configs/bench/mine_train_consistency.yaml -j 2 --no-cache
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_train_consistency
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
+  - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0] }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
