@@ -10,6 +10,12 @@
 #   (4) opposite-direction recall falls by at most 0.02;
 #   (5) the paired median SLAM ATE difference is at most +0.02 m.
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+# Result (session 23): rule H holds on all five — (1) false loops 1 / 1 -> 1 / 1 (distance / overlap
+# rule), (2) dangerous 1 / 1 -> 1 / 1, (3) same-direction recall 0.677 -> 0.677 (1 010 -> 1 009
+# true), (4) opposite 0.714 -> 0.714, (5) paired median SLAM ATE 0.000 m (0.727 m both) -> adopted.
+# It did not catch the one dangerous loop here (seed 346, query 609 -> candidate 6, 7.0 m apart,
+# sharing 5 % of the view: the second loop of its revisit, one loop to compare with, below
+# consistency_min_loops 2) and rejected one true loop (seed 343).
 #   rslam bench configs/bench/mine_consistency_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

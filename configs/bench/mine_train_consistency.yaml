@@ -11,6 +11,21 @@
 # loops in order, yaw-only rotations): seed 103's loop inconsistent with all 11 recent loops, none
 # of the 1 003 true same-direction loops rejected; seed 109's (placed right, 6.49 m apart) passes;
 # insensitive to the window (10 / 20 / 40 m) and min_loops 1 / 2; at 1 m + 2 % 5 true ones go.
+# consistent_deferred (added after the fresh seeds 341-350 of rule H, whose one dangerous loop —
+# seed 346, query 609 — came second in its revisit, with one loop to compare with, below
+# consistency_min_loops 2): such a candidate is held until enough of the node's loops, later ones
+# included, lie within the window (consistency_defer), then judged.
+# Result (session 23; counts /usr/bin/python3 scripts/loop_counts.py OUT): `consistent` rejects one
+# candidate in ten runs, seed 103's false loop; SLAM ATE 0.705 m in both rows to the last digit
+# shown, same-direction 1 004 true / 1 false -> 1 004 / 0, dangerous (distance / overlap) 2 / 1 ->
+# 1 / 0 (seed 109's, placed right 6.49 m apart, false by the 6 m line only) -> the candidate for
+# rule H. `consistent_deferred`: worse — same-direction 978 true / 2 false, recall 0.691 -> 0.673,
+# SLAM ATE 0.708 m: on seed 101 the first two loops of a revisit (603, 604 -> 4), 4 m off, were held
+# together, confirmed each other and then vetoed 11 true loops; the file without deferral moves
+# those two edges with later estimates (reanchor_on_estimate), held loops do not move. Not a candidate.
+# consistent_min1 (added with consistent_deferred, for the same seed 346): one loop to compare with is
+# enough to judge by (consistency_min_loops 1). Replayed offline on session 22's runs of this file,
+# the same as min_loops 2.
 #   rslam bench configs/bench/mine_train_consistency.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
@@ -21,5 +36,7 @@ slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
   - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0] }
+  - { name: consistent_min1, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=1] }
+  - { name: consistent_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_defer=true] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -16,6 +16,7 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -33,6 +34,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -49,6 +51,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -65,6 +68,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -81,6 +85,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -97,6 +102,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -113,6 +119,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -129,6 +136,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -145,6 +153,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -161,6 +170,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -177,6 +187,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -193,6 +204,7 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
+      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -205,6 +217,6 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -71,6 +71,15 @@ nodes:
       # odometry's yaw drifts ~0.4 deg/100 m here, so a loop may disagree by 10 deg + 0.5 deg/100 m.
       max_yaw_disagreement_deg: 10.0
       yaw_drift_deg_per_100m: 0.5
+      # A loop must agree with the loops of its revisit's last 20 m of queries, each chained with
+      # the odometry (2 m + 5 % of the odometry chained; at least 2 to compare with): along a tunnel
+      # a registration can lock onto the wrong stretch with every other measure of a good loop
+      # (training seed 103: a loop 7.5 m off among loops a keyframe apart). Chosen on training
+      # seeds 101-110 (the one false same-direction loop rejected, no true one), adopted under rule H
+      # on fresh seeds 341-350 (configs/bench/mine_consistency_fresh_seeds.yaml: the same SLAM ATE,
+      # one true loop fewer, seed 346's dangerous loop not caught — second in its revisit, one loop
+      # to compare with); docs/results.md "Session 23". Older suites pin it off.
+      consistency_window_m: 20.0
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
