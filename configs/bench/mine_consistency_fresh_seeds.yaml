@@ -16,6 +16,8 @@
 # It did not catch the one dangerous loop here (seed 346, query 609 -> candidate 6, 7.0 m apart,
 # sharing 5 % of the view: the second loop of its revisit, one loop to compare with, below
 # consistency_min_loops 2) and rejected one true loop (seed 343).
+# Row consistent_min1 was added after rule H had been decided and rule J adopted (seeds 351-360): a
+# measurement on these seen seeds of the file as shipped now, not a decision.
 #   rslam bench configs/bench/mine_consistency_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
@@ -25,6 +27,7 @@ seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
-  - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0] }
+  - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2] }
+  - { name: consistent_min1, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=1] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -7,7 +7,8 @@
 #   registration that keeps its initial guess along a tunnel's unobservable axis; along that axis
 #   the loop takes the position the pose graph currently estimates (fed back from the graph,
 #   which optimises while running; the odometry's until the first optimisation) and goes to the
-#   keyframe nearest the query (re-anchoring), and its edge claims no information there;
+#   keyframe nearest the query (re-anchoring), and its edge claims no information there; each
+#   loop must agree with its revisit's loops of the last 20 m, chained with the odometry (session 23);
 # - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
 #   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
 #   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
@@ -72,14 +73,17 @@ nodes:
       max_yaw_disagreement_deg: 10.0
       yaw_drift_deg_per_100m: 0.5
       # A loop must agree with the loops of its revisit's last 20 m of queries, each chained with
-      # the odometry (2 m + 5 % of the odometry chained; at least 2 to compare with): along a tunnel
-      # a registration can lock onto the wrong stretch with every other measure of a good loop
-      # (training seed 103: a loop 7.5 m off among loops a keyframe apart). Chosen on training
-      # seeds 101-110 (the one false same-direction loop rejected, no true one), adopted under rule H
-      # on fresh seeds 341-350 (configs/bench/mine_consistency_fresh_seeds.yaml: the same SLAM ATE,
-      # one true loop fewer, seed 346's dangerous loop not caught — second in its revisit, one loop
-      # to compare with); docs/results.md "Session 23". Older suites pin it off.
+      # the odometry (2 m + 5 % of the odometry chained): along a tunnel a registration can lock
+      # onto the wrong stretch with every other measure of a good loop (training seed 103: a loop
+      # 7.5 m off among loops a keyframe apart). Chosen on training seeds 101-110 (the one false
+      # same-direction loop rejected, no true one), adopted under rule H on fresh seeds 341-350
+      # (configs/bench/mine_consistency_fresh_seeds.yaml: the same SLAM ATE, one true loop fewer,
+      # seed 346's dangerous loop not caught: second in its revisit, one loop to compare with, then
+      # below the minimum of 2). One loop to compare with is enough since rule J on fresh seeds
+      # 351-360 (configs/bench/mine_consistency_min1_fresh_seeds.yaml: the rows identical; training
+      # identical too); docs/results.md "Session 23". Older suites pin the check off.
       consistency_window_m: 20.0
+      consistency_min_loops: 1
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
