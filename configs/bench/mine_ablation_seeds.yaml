@@ -11,13 +11,12 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
   - name: no_degeneracy_handling
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -30,7 +29,6 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -45,13 +43,12 @@ pipelines:
       - nodes.loops_opposite.params.reanchor_on_estimate=false
   - name: tbv_loop_information
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
+    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
   - name: conditioning_features
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -62,6 +59,6 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
   - name: no_opposite_submaps
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.threshold=1.0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
+    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.threshold=1.0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

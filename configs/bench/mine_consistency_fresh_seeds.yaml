@@ -17,7 +17,10 @@
 # sharing 5 % of the view: the second loop of its revisit, one loop to compare with, below
 # consistency_min_loops 2) and rejected one true loop (seed 343).
 # Row consistent_min1 was added after rule H had been decided and rule J adopted (seeds 351-360): a
-# measurement on these seen seeds of the file as shipped now, not a decision.
+# measurement on these seen seeds of the file as it was then (commit e5fde3f), not a decision: seed
+# 346's loop rejected too, dangerous 1 / 1 -> 0 / 0. The held-out seeds 201-210 then took the check
+# out of tbv_mine.yaml again (configs/bench/mine_consistency_default_seeds.yaml: seed 204).
+# The row tbv_mine pins the check off: it is this suite's baseline whatever the file says.
 #   rslam bench configs/bench/mine_consistency_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

@@ -16,6 +16,11 @@
 # and on the training seeds the row consistent_min1 has no more false or dangerous loops than
 # consistent and a same-direction recall at most 0.02 lower.
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+# Result (session 23): the two rows identical (SLAM ATE 0.614 +- 0.154 m, 0 / 0 dangerous, the check
+# firing once, seed 360, in both), the training rows identical too: rule J held, and min_loops 1 went
+# into tbv_mine.yaml (commit e5fde3f) — until the held-out seeds 201-210 took the whole check out
+# again (configs/bench/mine_consistency_default_seeds.yaml: on seed 204 a revisit's loops placed ~6 m
+# off by one prior outvoted the right ones; SLAM ATE 0.64 -> 2.31 m, 40 loops false by the 6 m rule).
 #   rslam bench configs/bench/mine_consistency_min1_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

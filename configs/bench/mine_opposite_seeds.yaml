@@ -9,7 +9,7 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
   # Session 11's opposite-direction node: TBV labels (the verifier remade on today's simulator, its
   # no-false threshold 0.960 rounded up), the odometry along the axis and edges moved with the
   # graph's estimate, the largest-overlap facing keyframe, every opposite angle.
@@ -18,7 +18,6 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -38,7 +37,6 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -52,7 +50,6 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -62,6 +59,6 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
   - name: all_opposite_angles
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
+    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -7,9 +7,10 @@
 # loop of the node chained with the odometry on both passes predicts where the next one goes.
 # Settings chosen before any run: 20 m of recent queries (~13 loops), 2 m + 5 % of the odometry
 # chained (the edge-error line of loops.edge_error; TBV's odom_sigma), at least 2 loops to compare.
-# Replayed on this file's training runs from session 22 (loops.csv + keyframes.csv, the accepted
-# loops in order, yaw-only rotations): seed 103's loop inconsistent with all 11 recent loops, none
-# of the 1 003 true same-direction loops rejected; seed 109's (placed right, 6.49 m apart) passes;
+# Pre-checked by a throwaway replay (not in the repository; this suite's runs supersede it) on this
+# file's training runs from session 22 (loops.csv + keyframes.csv, the accepted loops in order):
+# seed 103's loop inconsistent with all 11 recent loops, none of the 1 003 true same-direction loops
+# rejected; seed 109's (placed right, 6.49 m apart) passes;
 # insensitive to the window (10 / 20 / 40 m) and min_loops 1 / 2; at 1 m + 2 % 5 true ones go.
 # consistent_deferred (added after the fresh seeds 341-350 of rule H, whose one dangerous loop —
 # seed 346, query 609 — came second in its revisit, with one loop to compare with, below
@@ -24,8 +25,9 @@
 # together, confirmed each other and then vetoed 11 true loops; the file without deferral moves
 # those two edges with later estimates (reanchor_on_estimate), held loops do not move. Not a candidate.
 # consistent_min1 (added with consistent_deferred, for the same seed 346): one loop to compare with is
-# enough to judge by (consistency_min_loops 1). Replayed offline on session 22's runs of this file,
-# the same as min_loops 2.
+# enough to judge by (consistency_min_loops 1). Result: the same runs as `consistent`.
+# The check went into tbv_mine.yaml under rules H and J (fresh seeds 341-360) and came out again on
+# the held-out seeds 201-210 (configs/bench/mine_consistency_default_seeds.yaml, seed 204).
 #   rslam bench configs/bench/mine_train_consistency.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

@@ -16,7 +16,6 @@ pipelines:
     set:
       - nodes.loops_opposite.params.anchor_max_path_m=250.0
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -34,7 +33,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -51,7 +49,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -68,7 +65,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -85,7 +81,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -102,7 +97,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -119,7 +113,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -136,7 +129,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -153,7 +145,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -170,7 +161,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -187,7 +177,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -204,7 +193,6 @@ pipelines:
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_prior_rescaled=false
-      - nodes.loops.params.consistency_window_m=0.0
       - nodes.graph.params.rescale_odometry=false
       - nodes.loops_opposite.params.anchor_deferred=false
       - nodes.odom.params.nonholonomic_max_off_axis_mps=0
@@ -217,6 +205,6 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.loops.params.consistency_window_m=0.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

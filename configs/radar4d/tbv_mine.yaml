@@ -7,8 +7,7 @@
 #   registration that keeps its initial guess along a tunnel's unobservable axis; along that axis
 #   the loop takes the position the pose graph currently estimates (fed back from the graph,
 #   which optimises while running; the odometry's until the first optimisation) and goes to the
-#   keyframe nearest the query (re-anchoring), and its edge claims no information there; each
-#   loop must agree with its revisit's loops of the last 20 m, chained with the odometry (session 23);
+#   keyframe nearest the query (re-anchoring), and its edge claims no information there;
 # - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
 #   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
 #   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
@@ -72,18 +71,11 @@ nodes:
       # odometry's yaw drifts ~0.4 deg/100 m here, so a loop may disagree by 10 deg + 0.5 deg/100 m.
       max_yaw_disagreement_deg: 10.0
       yaw_drift_deg_per_100m: 0.5
-      # A loop must agree with the loops of its revisit's last 20 m of queries, each chained with
-      # the odometry (2 m + 5 % of the odometry chained): along a tunnel a registration can lock
-      # onto the wrong stretch with every other measure of a good loop (training seed 103: a loop
-      # 7.5 m off among loops a keyframe apart). Chosen on training seeds 101-110 (the one false
-      # same-direction loop rejected, no true one), adopted under rule H on fresh seeds 341-350
-      # (configs/bench/mine_consistency_fresh_seeds.yaml: the same SLAM ATE, one true loop fewer,
-      # seed 346's dangerous loop not caught: second in its revisit, one loop to compare with, then
-      # below the minimum of 2). One loop to compare with is enough since rule J on fresh seeds
-      # 351-360 (configs/bench/mine_consistency_min1_fresh_seeds.yaml: the rows identical; training
-      # identical too); docs/results.md "Session 23". Older suites pin the check off.
-      consistency_window_m: 20.0
-      consistency_min_loops: 1
+      # No consistency check against the revisit's recent loops (consistency_window_m, session 23):
+      # adopted under rules H and J on fresh seeds 341-360, then off again — on held-out seed 204 a
+      # revisit's loops, all placed ~6 m off along the tunnel by the prior, outvoted the right loops
+      # that came later, and SLAM ATE went 0.64 -> 2.31 m with 40 dangerous loops; without it those
+      # edges move to the right keyframes with later estimates (docs/results.md "Session 23").
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]

@@ -284,7 +284,9 @@ class TbvLoopNode : public LoopDetector {
          "chained, the candidate is rejected (candidates_inconsistent_with_recent_loops; the features "
          "recent_loops_comparable, recent_loops_consistent). Along a tunnel a registration can lock onto the "
          "wrong stretch, or keep a prior metres off, with every other measure of a good loop. Edges moved later "
-         "(reanchor_on_estimate) and deferred loops are not judged again.")
+         "(reanchor_on_estimate) and deferred loops are not judged again. Off in the shipped files: loops that rest "
+         "on one prior along a tunnel's axis agree because they share it, and in the simulated mine such a run "
+         "outvoted the right loops after it (docs/results.md, session 23).")
         .min(0.0);
     b.add(
         "consistency_defer", [](auto& o) -> auto& { return o.consistency_defer_; }, "",
