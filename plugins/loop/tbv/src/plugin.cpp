@@ -1009,9 +1009,10 @@ class TbvLoopNode : public LoopDetector {
     Judged judged;
   };
   std::vector<HeldLoop> held_;
-  std::vector<loop::AnchorLoop> recent_loops_;      // this node's loops within consistency_window_m of the newest query
-  bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
-  std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
+  std::vector<loop::AnchorLoop>
+      recent_loops_;                  // this node's loops within 2 consistency_window_m of the newest keyframe
+  bool estimate_changed_ = false;     // an estimate arrived since the edges were last placed
+  std::vector<MovableLoop> movable_;  // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp
   std::map<StampNs, const Keyframe*> by_stamp_;     // keyframes_ by stamp (they live there)
 };
