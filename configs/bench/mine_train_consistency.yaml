@@ -15,7 +15,8 @@
 # consistent_deferred (added after the fresh seeds 341-350 of rule H, whose one dangerous loop —
 # seed 346, query 609 — came second in its revisit, with one loop to compare with, below
 # consistency_min_loops 2): such a candidate is held until enough of the node's loops, later ones
-# included, lie within the window (consistency_defer), then judged.
+# included, lie within the window (consistency_defer), then judged. That option and its row were
+# removed after this result; to rerun them: git checkout faa9fdc, this suite there.
 # Result (session 23; counts /usr/bin/python3 scripts/loop_counts.py OUT): `consistent` rejects one
 # candidate in ten runs, seed 103's false loop; SLAM ATE 0.705 m in both rows to the last digit
 # shown, same-direction 1 004 true / 1 false -> 1 004 / 0, dangerous (distance / overlap) 2 / 1 ->
@@ -39,6 +40,5 @@ pipelines:
   - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
   - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2] }
   - { name: consistent_min1, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=1] }
-  - { name: consistent_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2, nodes.loops.params.consistency_defer=true] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -289,14 +289,6 @@ class TbvLoopNode : public LoopDetector {
          "outvoted the right loops after it (docs/results.md, session 23).")
         .min(0.0);
     b.add(
-        "consistency_defer", [](auto& o) -> auto& { return o.consistency_defer_; }, "",
-        "consistency_window_m: an accepted candidate with fewer than consistency_min_loops loops to compare with "
-        "(the first of a revisit) is held instead of accepted unjudged, and judged once enough of the node's "
-        "loops — later ones, and the other held ones — lie within consistency_window_m of its query; "
-        "it goes out then, late, like a deferred anchor loop (candidates_held_for_consistency, "
-        "held_accepted, held_inconsistent). One whose window passes without them is accepted as it would "
-        "have been. A held loop does not move with later estimates and is no anchor.");
-    b.add(
          "consistency_tolerance_m", [](auto& o) -> auto& { return o.consistency_.tolerance_m; }, "m",
          "consistency_window_m: disagreement in translation allowed between a loop and a recent loop's "
          "prediction of it before any odometry is chained.")
@@ -376,7 +368,6 @@ class TbvLoopNode : public LoopDetector {
   void finish(Emitter& out) override {
     if (estimate_changed_ && reanchor_on_estimate_) moveEdges(out);
     estimate_changed_ = false;
-    if (!held_.empty()) resolveHeld(*keyframes_.rbegin()->second, out, true);
   }
 
   std::vector<PortSpec> inputs() const override {
@@ -448,11 +439,10 @@ class TbvLoopNode : public LoopDetector {
       ctx_->count("loops_accepted");
       out.emit(0, makeMessage(kf->stamp_ns, *best));
       if (best_movable) movable_[*best_movable].is_loop = true;
-      rememberLoop(*kf, *best, *kf);
+      rememberLoop(*kf, *best);
       queries_with_loop_.insert(kf->id);
     }
     if (anchor_deferred_) resolveDeferred(*kf, out);
-    if (!held_.empty()) resolveHeld(*kf, out, false);
     retriever_->add(std::move(stored), position, kf->distance_travelled_m);
   }
 
@@ -534,11 +524,7 @@ class TbvLoopNode : public LoopDetector {
     const bool accepted = r.accepted;
     const Judged unplaced = judged;
     placeEdge(judged, reg, query, candidate, T_prior_qc, true);
-    const Consistency consistency = judgeConsistency(judged, query);
-    // Too few loops to judge it by yet (consistency_defer): held, not accepted, until there are.
-    const bool hold = consistency == Consistency::Undecided && consistency_defer_ && judged.record.accepted;
-    if (hold) judged.record.accepted = false;
-    const bool consistent_with_recent = consistency != Consistency::Failed && !hold;
+    const bool consistent_with_recent = judgeConsistency(judged, query);
     // An anchor is a verified registration: its loop may still find no facing keyframe (e.g. at a
     // junction turn), and the passes are tied all the same — unless its own revisit contradicts it.
     if (prior_ == AlongAxisPrior::Anchored && accepted && consistent_with_recent && reg.conditioning.analysed &&
@@ -553,12 +539,6 @@ class TbvLoopNode : public LoopDetector {
       // Along the axis this edge rests on a prior: kept, to be placed again under later estimates.
       judged.movable = movable_.size();
       movable_.push_back({&query, &candidate, reg, unplaced, std::move(features), r.candidate_id, false, T_prior_qc});
-    }
-    if (hold) {
-      Judged held = judged;
-      held.record.accepted = true;
-      held_.push_back({&query, std::move(held)});
-      ctx_->count("candidates_held_for_consistency");
     }
     if (deferrable) {
       Judged held = unplaced;
@@ -679,104 +659,33 @@ class TbvLoopNode : public LoopDetector {
     return l;
   }
 
-  enum class Consistency { Passed, Failed, Undecided };
-
-  // The loops a loop is judged against: the node's recent loops and (consistency_defer) the held ones.
-  std::vector<loop::AnchorLoop> comparableLoops() const {
-    std::vector<loop::AnchorLoop> loops = recent_loops_;
-    for (const HeldLoop& h : held_) {
-      const auto it = keyframes_.find(h.judged.record.candidate_id);
-      if (it != keyframes_.end()) loops.push_back({h.query, it->second.get(), h.judged.record.T_query_candidate});
-    }
-    return loops;
-  }
-
-  // The placed edge against the node's recent (and held) loops, consistency_window_m: Failed rejects
-  // an accepted candidate; Undecided = fewer than consistency_min_loops to compare with.
-  Consistency judgeConsistency(Judged& judged, const Keyframe& query) {
-    if (!(consistency_.window_m > 0.0)) return Consistency::Passed;
+  // The placed edge against the node's recent loops (consistency_window_m); false when that rejects
+  // an accepted candidate.
+  bool judgeConsistency(Judged& judged, const Keyframe& query) {
+    if (!(consistency_.window_m > 0.0)) return true;
     LoopCandidate& r = judged.record;
     const auto it = keyframes_.find(r.candidate_id);
-    if (it == keyframes_.end()) return Consistency::Passed;
+    if (it == keyframes_.end()) return true;
     const loop::LoopConsistency c =
-        loop::loopConsistency(consistency_, comparableLoops(), query, *it->second, r.T_query_candidate);
+        loop::loopConsistency(consistency_, recent_loops_, query, *it->second, r.T_query_candidate);
     r.features.emplace_back("recent_loops_comparable", c.comparable);
     r.features.emplace_back("recent_loops_consistent", c.consistent);
-    if (c.comparable < consistency_.min_loops) return Consistency::Undecided;
-    if (c.passed || !r.accepted) return Consistency::Passed;
+    if (c.passed || !r.accepted) return true;
     r.accepted = false;
     ctx_->count("candidates_inconsistent_with_recent_loops");
-    return Consistency::Failed;
+    return false;
   }
 
-  // After keyframe `now` (consistency_defer): every held loop with enough loops within the window
-  // now, or whose window has passed (`all`: the run ended), is decided; the passed ones go out, per
-  // query the one of highest probability as the query's loop, their records replacing the held ones
-  // (same query and rank).
-  void resolveHeld(const Keyframe& now, Emitter& out, bool all) {
-    std::map<std::int64_t, std::vector<Judged>> passed;  // by query id: deterministic order
-    std::map<std::int64_t, const Keyframe*> queries;
-    for (std::size_t i = 0; i < held_.size();) {
-      HeldLoop& h = held_[i];
-      const auto it = keyframes_.find(h.judged.record.candidate_id);
-      if (it == keyframes_.end()) {
-        held_.erase(held_.begin() + static_cast<std::ptrdiff_t>(i));
-        continue;
-      }
-      const bool expired = all || now.distance_travelled_m - h.query->distance_travelled_m > consistency_.window_m;
-      std::vector<loop::AnchorLoop> others = comparableLoops();
-      const loop::LoopConsistency c =
-          loop::loopConsistency(consistency_, others, *h.query, *it->second, h.judged.record.T_query_candidate);
-      if (c.comparable < consistency_.min_loops && !expired) {
-        ++i;
-        continue;
-      }
-      LoopCandidate& r = h.judged.record;
-      for (auto& [name, value] : r.features)
-        if (name == "recent_loops_comparable")
-          value = c.comparable;
-        else if (name == "recent_loops_consistent")
-          value = c.consistent;
-      r.features.emplace_back("decided_after_s", 1e-9 * static_cast<double>(now.stamp_ns - h.query->stamp_ns));
-      if (c.passed) {
-        queries[h.query->id] = h.query;
-        passed[h.query->id].push_back(std::move(h.judged));
-      } else {
-        ctx_->count("held_inconsistent");
-      }
-      held_.erase(held_.begin() + static_cast<std::ptrdiff_t>(i));
-    }
-    for (auto& [query_id, judged] : passed) {
-      const Keyframe& query = *queries.at(query_id);
-      const auto best = std::max_element(judged.begin(), judged.end(), [](const Judged& a, const Judged& b) {
-        return a.record.probability < b.record.probability;
-      });
-      if (!queries_with_loop_.count(query_id)) {
-        queries_with_loop_.insert(query_id);
-        const LoopConstraint l = loopOf(query, *best);
-        ctx_->count("loops_accepted");
-        out.emit(0, makeMessage(now.stamp_ns, l));
-        rememberLoop(query, l, now);
-      }
-      for (Judged& j : judged) {
-        ctx_->count("held_accepted");
-        out.emit(1, makeMessage(now.stamp_ns, std::move(j.record)));
-      }
-    }
-  }
-
-  // The query's loop joins the recent loops (consistency_window_m); those farther than twice the
-  // window behind the newest keyframe `now` go (a held loop compares with loops up to one window
-  // either side of its query).
-  void rememberLoop(const Keyframe& query, const LoopConstraint& l, const Keyframe& now) {
+  // The query's loop joins the recent loops (consistency_window_m); those beyond the window go.
+  void rememberLoop(const Keyframe& query, const LoopConstraint& l) {
     if (!(consistency_.window_m > 0.0)) return;
     const auto it = keyframes_.find(l.to_id);
     if (it == keyframes_.end()) return;
     recent_loops_.push_back({&query, it->second.get(), l.T_from_to});
     recent_loops_.erase(std::remove_if(recent_loops_.begin(), recent_loops_.end(),
                                        [&](const loop::AnchorLoop& a) {
-                                         return now.distance_travelled_m - a.query->distance_travelled_m >
-                                                2.0 * consistency_.window_m;
+                                         return query.distance_travelled_m - a.query->distance_travelled_m >
+                                                consistency_.window_m;
                                        }),
                         recent_loops_.end());
   }
@@ -1000,19 +909,10 @@ class TbvLoopNode : public LoopDetector {
   bool reanchor_opposite_ = false;
   bool reanchor_on_estimate_ = false;
   double moved_edge_min_change_m_ = 0.5;
-  loop::LoopConsistencyConfig consistency_;  // consistency_window_m and its companions
-  bool consistency_defer_ = false;
-  // An accepted candidate held for want of loops to judge it by (consistency_defer): its query and
-  // its judged record (accepted, edge placed, features).
-  struct HeldLoop {
-    const Keyframe* query = nullptr;
-    Judged judged;
-  };
-  std::vector<HeldLoop> held_;
-  std::vector<loop::AnchorLoop>
-      recent_loops_;                  // this node's loops within 2 consistency_window_m of the newest keyframe
-  bool estimate_changed_ = false;     // an estimate arrived since the edges were last placed
-  std::vector<MovableLoop> movable_;  // accepted loops resting on a prior along an axis
+  loop::LoopConsistencyConfig consistency_;         // consistency_window_m and its companions
+  std::vector<loop::AnchorLoop> recent_loops_;      // this node's loops within consistency_window_m of the newest query
+  bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
+  std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp
   std::map<StampNs, const Keyframe*> by_stamp_;     // keyframes_ by stamp (they live there)
 };
