@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <boost/filesystem.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -93,6 +94,45 @@ TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
   for (const std::int64_t q : revised_queries)
     EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(), [&](const LoopConstraint& l) { return l.from_id == q; }), 1)
         << "query " << q;
+  boost::filesystem::remove_all(r.run_dir);
+}
+
+// The same half mine through tbv_mine.yaml with the same-direction node's consistency check on
+// (consistency_window_m; off in the shipped file, docs/results.md session 23): the real node records,
+// for every candidate it judges, how many of its recent loops it compared with and how many agreed,
+// and accepts none that most of them contradict.
+TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRecentLoops) {
+  const RunResult r = rslam::testing::runConfig(
+      "configs/radar4d/tbv_mine.yaml",
+      {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.5",
+       "nodes.loops.params.consistency_window_m=20.0", "nodes.loops.params.consistency_min_loops=1"},
+      "rslam-mine-consistency");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_GT(r.metrics.loops_accepted, 0u);
+  const auto feature = [](const LoopCandidate& c, const std::string& name) -> std::optional<double> {
+    for (const auto& [k, v] : c.features)
+      if (k == name) return v;
+    return std::nullopt;
+  };
+  std::size_t judged = 0, compared = 0, accepted_compared = 0;
+  for (const auto& [node, c] : r.loop_candidates) {
+    const auto comparable = feature(c, "recent_loops_comparable"), consistent = feature(c, "recent_loops_consistent");
+    if (node != "loops") {
+      EXPECT_FALSE(comparable) << node << " has the check off but records it";
+      continue;
+    }
+    ASSERT_TRUE(comparable && consistent) << "query " << c.query_id << " rank " << c.rank;
+    ++judged;
+    EXPECT_LE(*consistent, *comparable);
+    if (*comparable > 0) ++compared;
+    if (c.accepted && *comparable >= 1) {
+      ++accepted_compared;
+      EXPECT_GE(2.0 * *consistent, *comparable) << "accepted against its recent loops: query " << c.query_id;
+    }
+  }
+  EXPECT_GT(judged, 0u);
+  EXPECT_GT(compared, 0u) << "no candidate had a recent loop to compare with: the test shows nothing";
+  EXPECT_GT(accepted_compared, 0u);
   boost::filesystem::remove_all(r.run_dir);
 }
 

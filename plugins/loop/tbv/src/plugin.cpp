@@ -537,6 +537,9 @@ class TbvLoopNode : public LoopDetector {
     r.features.insert(r.features.end(), features.begin(), features.end());
     if (accepted && r.accepted && reanchor_on_estimate_ && slides(reg)) {
       // Along the axis this edge rests on a prior: kept, to be placed again under later estimates.
+      // Its records then carry what the consistency check found when it was accepted.
+      for (const auto& f : r.features)
+        if (f.first == "recent_loops_comparable" || f.first == "recent_loops_consistent") features.push_back(f);
       judged.movable = movable_.size();
       movable_.push_back({&query, &candidate, reg, unplaced, std::move(features), r.candidate_id, false, T_prior_qc});
     }
