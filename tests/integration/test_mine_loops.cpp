@@ -21,6 +21,7 @@
 #include <boost/filesystem.hpp>
 #include <optional>
 #include <set>
+#include <vector>
 #include <string>
 #include <tuple>
 
@@ -33,11 +34,13 @@ using namespace rslam;
 
 namespace {
 // The short mine (seed 303, route scaled by `route_length_scale`) through `config` (relative to the
-// source tree).
-RunResult runShortMine(const std::string& relative_config, const std::string& route_length_scale) {
-  return rslam::testing::runConfig(
-      relative_config, {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=" + route_length_scale},
-      "rslam-mine");
+// source tree), with `extra` overrides.
+RunResult runShortMine(const std::string& relative_config, const std::string& route_length_scale,
+                       const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> overrides = {"nodes.data.params.seed=303",
+                                        "nodes.data.params.route_length_scale=" + route_length_scale};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return rslam::testing::runConfig(relative_config, overrides, "rslam-mine");
 }
 
 // Loops were accepted, and none is dangerous under either truth rule.
@@ -102,11 +105,9 @@ TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
 // for every candidate it judges, how many of its recent loops it compared with and how many agreed,
 // and accepts none that most of them contradict.
 TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRecentLoops) {
-  const RunResult r = rslam::testing::runConfig(
-      "configs/radar4d/tbv_mine.yaml",
-      {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.5",
-       "nodes.loops.params.consistency_window_m=20.0", "nodes.loops.params.consistency_min_loops=1"},
-      "rslam-mine-consistency");
+  const RunResult r =
+      runShortMine("configs/radar4d/tbv_mine.yaml", "0.5",
+                   {"nodes.loops.params.consistency_window_m=20.0", "nodes.loops.params.consistency_min_loops=1"});
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_GT(r.metrics.loops_accepted, 0u);
   const auto feature = [](const LoopCandidate& c, const std::string& name) -> std::optional<double> {
