@@ -101,13 +101,16 @@ TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
 }
 
 // The same half mine through tbv_mine.yaml with the same-direction node's consistency check on
-// (consistency_window_m; off in the shipped file, docs/results.md session 23): the real node records,
-// for every candidate it judges, how many of its recent loops it compared with and how many agreed,
-// and accepts none that most of them contradict.
+// (consistency_window_m; off in the shipped file, docs/results.md session 23), the rejected kept as
+// contenders (consistency_contenders): the real node records, for every candidate it judges, how
+// many of its recent loops it compared with, how many agreed and how many contenders did, and
+// accepts none that the disagreeing outnumber; a contender accepted late is the node's revised
+// decision on the record it had rejected (one record per query and rank, one loop per query).
 TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRecentLoops) {
   const RunResult r =
       runShortMine("configs/radar4d/tbv_mine.yaml", "0.5",
-                   {"nodes.loops.params.consistency_window_m=20.0", "nodes.loops.params.consistency_min_loops=1"});
+                   {"nodes.loops.params.consistency_window_m=20.0", "nodes.loops.params.consistency_min_loops=1",
+                    "nodes.loops.params.consistency_contenders=true"});
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_GT(r.metrics.loops_accepted, 0u);
   const auto feature = [](const LoopCandidate& c, const std::string& name) -> std::optional<double> {
@@ -116,24 +119,45 @@ TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRece
     return std::nullopt;
   };
   std::size_t judged = 0, compared = 0, accepted_compared = 0;
+  std::set<std::pair<std::string, std::pair<std::int64_t, int>>> seen;
+  std::set<std::int64_t> late_queries;
   for (const auto& [node, c] : r.loop_candidates) {
+    EXPECT_TRUE(seen.insert({node, {c.query_id, c.rank}}).second)
+        << node << " query " << c.query_id << " rank " << c.rank << " recorded twice";
     const auto comparable = feature(c, "recent_loops_comparable"), consistent = feature(c, "recent_loops_consistent");
     if (node != "loops") {
       EXPECT_FALSE(comparable) << node << " has the check off but records it";
       continue;
     }
     ASSERT_TRUE(comparable && consistent) << "query " << c.query_id << " rank " << c.rank;
+    const auto contenders = feature(c, "recent_contenders_consistent");
+    ASSERT_TRUE(contenders) << "query " << c.query_id << " rank " << c.rank;
     ++judged;
     EXPECT_LE(*consistent, *comparable);
     if (*comparable > 0) ++compared;
-    if (c.accepted && *comparable >= 1) {
+    if (feature(c, "decided_after_s")) {
+      // Rejected when judged, accepted when a later candidate it agreed with passed.
+      EXPECT_TRUE(c.accepted);
+      EXPECT_GT(*feature(c, "decided_after_s"), 0.0);
+      late_queries.insert(c.query_id);
+    } else if (c.accepted && *comparable >= 1) {
       ++accepted_compared;
-      EXPECT_GE(2.0 * *consistent, *comparable) << "accepted against its recent loops: query " << c.query_id;
+      EXPECT_GE(*consistent + *contenders, *comparable - *consistent)
+          << "accepted against its recent loops: query " << c.query_id;
     }
   }
   EXPECT_GT(judged, 0u);
   EXPECT_GT(compared, 0u) << "no candidate had a recent loop to compare with: the test shows nothing";
   EXPECT_GT(accepted_compared, 0u);
+  const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
+  const YAML::Node late = j["counters"]["loops"]["contenders_accepted"];
+  EXPECT_EQ(late ? static_cast<std::size_t>(late.as<double>()) : 0u, late_queries.size());
+  // One loop per query; moved edges (reanchor_on_estimate) replace it and are not counted.
+  for (const std::int64_t q : late_queries)
+    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(),
+                            [&](const LoopConstraint& l) { return l.from_id == q && l.replaces_to_id < 0; }),
+              1)
+        << "query " << q;
   boost::filesystem::remove_all(r.run_dir);
 }
 

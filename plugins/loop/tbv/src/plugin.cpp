@@ -304,6 +304,16 @@ class TbvLoopNode : public LoopDetector {
          "against one cannot say which is wrong).")
         .range(1, 1000);
     b.add(
+        "consistency_contenders", [](auto& o) -> auto& { return o.consistency_.contenders; }, "",
+        "consistency_window_m: a candidate the check rejects stays a contender while its query lies within the "
+        "window: a later candidate it agrees with counts it as support against the recent loops that disagree, "
+        "and one that passes so accepts its supporting contenders late (per query the most probable; "
+        "contenders_accepted, their records with decided_after_s). Without, the loops accepted first outvote "
+        "every later one within the window, right or wrong; with, a run of rejected loops that agree with each "
+        "other wins once it outnumbers them there. The loops they outvote stay; those resting on a prior "
+        "move with later estimates (reanchor_on_estimate). A contender accepted late is not an anchor "
+        "(along_axis_prior: anchored).");
+    b.add(
          "moved_edge_min_change_m", [](auto& o) -> auto& { return o.moved_edge_min_change_m_; }, "m",
          "reanchor_on_estimate: an edge is placed again only when the estimate has moved its query and candidate "
          "relative to each other by more than this since it was last placed (the facing search is the costly part; "
@@ -315,6 +325,14 @@ class TbvLoopNode : public LoopDetector {
          "this path distance of the retrieved one that lies nearest the query under the loop's relative pose: in a "
          "uniform tunnel retrieval cannot tell neighbours along the axis apart, the odometry can.")
         .min(0.0);
+    b.add(
+         "reanchor_steps", [](auto& o) -> auto& { return o.reanchor_steps_; }, "",
+         "reanchor_distance_m: how many reach-lengths a newly accepted loop's edge may follow its relative pose "
+         "along the path (each step goes to the keyframe nearest the query within reanchor_distance_m of the "
+         "last). 1 = within reach of the retrieved keyframe only: a candidate retrieved more than "
+         "reanchor_distance_m from the query's place, but registered right, keeps an edge between keyframes "
+         "metres apart. Edges placed again under an estimate (reanchor_on_estimate) always follow up to 3.")
+        .range(1, 10);
     b.addChoice(
         "initial_translation", [](auto& o) -> auto& { return o.odometry_translation_; },
         std::vector<std::pair<std::string, bool>>{{"descriptor", false}, {"odometry", true}},
@@ -442,6 +460,7 @@ class TbvLoopNode : public LoopDetector {
       rememberLoop(*kf, *best);
       queries_with_loop_.insert(kf->id);
     }
+    if (consistency_.contenders) acceptContenders(*kf, out);
     if (anchor_deferred_) resolveDeferred(*kf, out);
     retriever_->add(std::move(stored), position, kf->distance_travelled_m);
   }
@@ -538,10 +557,22 @@ class TbvLoopNode : public LoopDetector {
     if (accepted && r.accepted && reanchor_on_estimate_ && slides(reg)) {
       // Along the axis this edge rests on a prior: kept, to be placed again under later estimates.
       // Its records then carry what the consistency check found when it was accepted.
-      for (const auto& f : r.features)
-        if (f.first == "recent_loops_comparable" || f.first == "recent_loops_consistent") features.push_back(f);
+      appendCheckFeatures(r, features);
       judged.movable = movable_.size();
       movable_.push_back({&query, &candidate, reg, unplaced, std::move(features), r.candidate_id, false, T_prior_qc});
+    }
+    if (!consistent_with_recent && consistency_.contenders) {
+      // Rejected by the check alone: a contender (judged again by no one; later candidates count it).
+      Contender k{{&query, keyframes_.at(r.candidate_id).get(), r.T_query_candidate},
+                  &candidate,
+                  reg,
+                  unplaced,
+                  {},
+                  judged,
+                  T_prior_qc};
+      appendCheckFeatures(r, features);
+      k.features = features;
+      contenders_.push_back(std::move(k));
     }
     if (deferrable) {
       Judged held = unplaced;
@@ -650,6 +681,58 @@ class TbvLoopNode : public LoopDetector {
     }
   }
 
+  // A candidate rejected by the consistency check alone (consistency_contenders).
+  struct Contender {
+    loop::AnchorLoop loop;                // query, the keyframe its edge was placed on, the edge
+    const Keyframe* retrieved = nullptr;  // the candidate retrieval gave
+    RegistrationResult reg;
+    Judged unplaced;                                       // before its edge was placed (reanchor_on_estimate)
+    std::vector<std::pair<std::string, double>> features;  // the measures and the check's counts
+    Judged judged;                                         // placed, rejected by the check
+    Eigen::Isometry3d placed_under;                        // the prior it was placed under
+  };
+
+  // After keyframe `now`'s candidates: the contenders an accepted candidate of `now` counted as
+  // support are accepted (per query the most probable, if the query has no loop yet), their records
+  // replacing the rejected ones (same query and rank: RunRecorder keeps the later record); then
+  // contenders whose query has a loop or lies beyond the window go.
+  void acceptContenders(const Keyframe& now, Emitter& out) {
+    std::map<std::int64_t, std::size_t> best;  // by query id: deterministic order
+    for (const std::size_t i : supported_) {
+      const Contender& k = contenders_[i];
+      if (queries_with_loop_.count(k.loop.query->id)) continue;
+      auto [slot, inserted] = best.try_emplace(k.loop.query->id, i);
+      if (!inserted && k.judged.record.probability > contenders_[slot->second].judged.record.probability)
+        slot->second = i;
+    }
+    supported_.clear();
+    for (const auto& [query_id, i] : best) {
+      Contender& k = contenders_[i];
+      Judged judged = k.judged;
+      judged.record.accepted = true;
+      judged.record.features.emplace_back("decided_after_s",
+                                          1e-9 * static_cast<double>(now.stamp_ns - k.loop.query->stamp_ns));
+      const LoopConstraint l = loopOf(*k.loop.query, judged);
+      if (reanchor_on_estimate_ && slides(k.reg)) {
+        movable_.push_back({k.loop.query, k.retrieved, k.reg, k.unplaced, k.features, judged.record.candidate_id, true,
+                            k.placed_under});
+      }
+      queries_with_loop_.insert(query_id);
+      rememberLoop(*k.loop.query, l);
+      ctx_->count("contenders_accepted");
+      ctx_->count("loops_accepted");
+      out.emit(0, makeMessage(now.stamp_ns, l));
+      out.emit(1, makeMessage(now.stamp_ns, std::move(judged.record)));
+    }
+    contenders_.erase(std::remove_if(contenders_.begin(), contenders_.end(),
+                                     [&](const Contender& k) {
+                                       return queries_with_loop_.count(k.loop.query->id) ||
+                                              now.distance_travelled_m - k.loop.query->distance_travelled_m >
+                                                  consistency_.window_m;
+                                     }),
+                      contenders_.end());
+  }
+
   // The loop constraint of a judged candidate from `query`.
   static LoopConstraint loopOf(const Keyframe& query, const Judged& judged) {
     LoopConstraint l;
@@ -662,6 +745,14 @@ class TbvLoopNode : public LoopDetector {
     return l;
   }
 
+  // What the consistency check found when `r` was judged, for the records of its edge placed again.
+  static void appendCheckFeatures(const LoopCandidate& r, std::vector<std::pair<std::string, double>>& features) {
+    for (const auto& f : r.features)
+      if (f.first == "recent_loops_comparable" || f.first == "recent_loops_consistent" ||
+          f.first == "recent_contenders_consistent")
+        features.push_back(f);
+  }
+
   // The placed edge against the node's recent loops (consistency_window_m); false when that rejects
   // an accepted candidate.
   bool judgeConsistency(Judged& judged, const Keyframe& query) {
@@ -669,10 +760,15 @@ class TbvLoopNode : public LoopDetector {
     LoopCandidate& r = judged.record;
     const auto it = keyframes_.find(r.candidate_id);
     if (it == keyframes_.end()) return true;
+    std::vector<loop::AnchorLoop> contenders;
+    for (const Contender& k : contenders_) contenders.push_back(k.loop);
     const loop::LoopConsistency c =
-        loop::loopConsistency(consistency_, recent_loops_, query, *it->second, r.T_query_candidate);
+        loop::loopConsistency(consistency_, recent_loops_, query, *it->second, r.T_query_candidate, contenders);
     r.features.emplace_back("recent_loops_comparable", c.comparable);
     r.features.emplace_back("recent_loops_consistent", c.consistent);
+    if (consistency_.contenders)
+      r.features.emplace_back("recent_contenders_consistent", static_cast<double>(c.supporting_contenders.size()));
+    if (c.passed && r.accepted) supported_.insert(c.supporting_contenders.begin(), c.supporting_contenders.end());
     if (c.passed || !r.accepted) return true;
     r.accepted = false;
     ctx_->count("candidates_inconsistent_with_recent_loops");
@@ -812,10 +908,8 @@ class TbvLoopNode : public LoopDetector {
     // Placed again under an estimate (not counting), the edge may follow it beyond reach of the
     // retrieved keyframe: the estimate can be metres from the odometry the retrieval coupled to.
     const Keyframe* nearest =
-        counting
-            ? loop::reanchorTarget(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m)
-            : loop::reanchorTargetFollowing(keyframes_, query, candidate, T_qc, reanchor_distance_m_,
-                                            submap_spec_.distance_m, kMovedEdgeSteps);
+        loop::reanchorTargetFollowing(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m,
+                                      counting ? reanchor_steps_ : kMovedEdgeSteps);
     if (nearest != &candidate) {
       moveEdge(judged, reg, T_qc, candidate, *nearest);
       if (counting) ctx_->count("reanchored_edges");
@@ -893,6 +987,7 @@ class TbvLoopNode : public LoopDetector {
   double facing_min_separation_m_ = 0.0;
   bool along_axis_from_odometry_ = false;
   double reanchor_distance_m_ = 0.0;
+  int reanchor_steps_ = 1;
   AlongAxisPrior prior_ = AlongAxisPrior::Odometry;
   double anchor_max_path_m_ = 100.0;
   double anchor_max_yaw_disagreement_deg_ = 0.0;
@@ -912,15 +1007,17 @@ class TbvLoopNode : public LoopDetector {
   bool reanchor_opposite_ = false;
   bool reanchor_on_estimate_ = false;
   double moved_edge_min_change_m_ = 0.5;
-  loop::LoopConsistencyConfig consistency_;         // consistency_window_m and its companions
-  std::vector<loop::AnchorLoop> recent_loops_;      // this node's loops within consistency_window_m of the newest query
-  bool estimate_changed_ = false;                   // an estimate arrived since the edges were last placed
-  std::vector<MovableLoop> movable_;                // accepted loops resting on a prior along an axis
+  loop::LoopConsistencyConfig consistency_;     // consistency_window_m and its companions
+  std::vector<loop::AnchorLoop> recent_loops_;  // this node's loops within consistency_window_m of the newest query
+  std::vector<Contender> contenders_;           // rejected by the check alone (consistency_contenders)
+  std::set<std::size_t> supported_;             // contenders_ counted as support by an accepted candidate of this query
+  bool estimate_changed_ = false;               // an estimate arrived since the edges were last placed
+  std::vector<MovableLoop> movable_;            // accepted loops resting on a prior along an axis
   std::map<StampNs, Eigen::Isometry3d> estimates_;  // the fed-back estimate, by keyframe stamp
   std::map<StampNs, const Keyframe*> by_stamp_;     // keyframes_ by stamp (they live there)
 };
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.4.0",
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.5.0",
              "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")

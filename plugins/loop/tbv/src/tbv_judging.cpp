@@ -321,19 +321,29 @@ Eigen::Isometry3d chainedThrough(const AnchorLoop& a, const Keyframe& query, con
 }  // namespace
 
 LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::vector<AnchorLoop>& recent,
-                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc) {
+                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc,
+                                const std::vector<AnchorLoop>& contenders) {
   LoopConsistency r;
   if (!(config.window_m > 0.0)) return r;
-  for (const AnchorLoop& j : recent) {
+  // 0: j is not of this query or beyond the window; 1: it agrees; -1: it does not.
+  const auto agrees = [&](const AnchorLoop& j) {
     const double query_path_m = std::abs(query.distance_travelled_m - j.query->distance_travelled_m);
-    if (j.query == &query || query_path_m > config.window_m) continue;
-    ++r.comparable;
+    if (j.query == &query || query_path_m > config.window_m) return 0;
     const double path_m = query_path_m + std::abs(candidate.distance_travelled_m - j.candidate->distance_travelled_m);
     const Eigen::Isometry3d predicted = chainedThrough(j, query, candidate, nullptr);
-    if ((predicted.translation() - T_qc.translation()).norm() <= config.tolerance_m + config.drift_per_m * path_m)
-      ++r.consistent;
+    return (predicted.translation() - T_qc.translation()).norm() <= config.tolerance_m + config.drift_per_m * path_m
+               ? 1
+               : -1;
+  };
+  for (const AnchorLoop& j : recent) {
+    const int a = agrees(j);
+    r.comparable += a != 0 ? 1 : 0;
+    r.consistent += a > 0 ? 1 : 0;
   }
-  r.passed = r.comparable < config.min_loops || 2 * r.consistent >= r.comparable;
+  for (std::size_t i = 0; i < contenders.size(); ++i)
+    if (agrees(contenders[i]) > 0) r.supporting_contenders.push_back(i);
+  const int support = r.consistent + static_cast<int>(r.supporting_contenders.size());
+  r.passed = r.comparable < config.min_loops || support >= r.comparable - r.consistent;
   return r;
 }
 

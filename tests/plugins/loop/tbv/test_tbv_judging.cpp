@@ -535,4 +535,61 @@ TEST(TbvLoopJudging, LoopConsistencyRejectsALoopItsRevisitsRecentLoopsContradict
   EXPECT_FALSE(drift.passed);
 }
 
+TEST(TbvLoopJudging, ContendersThatAgreeOutvoteTheOlderLoopsTheyContradict) {
+  // The revisit of the test above, its first loops (queries at x = 10 … 14) all placed 6 m wrong
+  // along the axis by one prior: each ties its query to the first-pass keyframe 6 m ahead of its
+  // place while saying the two are co-located. From x = 16 the right loops come; each is rejected
+  // by the wrong ones before it until the rejected ones, counted as contenders, outnumber them.
+  auto first = [](int x) { return keyframeAt(x, x, pose(x, 0, 0, 0)); };
+  auto second = [](int x) { return keyframeAt(1000 + x, 1000 + x, pose(x + 5.0, 0.3, 0, 0)); };
+  std::vector<std::shared_ptr<Keyframe>> keep;
+  auto loopOf = [&](int qx, int cx, double edge_x) {
+    keep.push_back(second(qx));
+    keep.push_back(first(cx));
+    return loop::AnchorLoop{keep[keep.size() - 2].get(), keep.back().get(), pose(edge_x, 0, 0, 0)};
+  };
+  std::vector<loop::AnchorLoop> recent;
+  for (int x = 10; x <= 14; x += 2) recent.push_back(loopOf(x, x + 6, 0.0));  // wrong: 6 m off
+  loop::LoopConsistencyConfig config;
+  config.window_m = 9.0;  // the wrong loop of x = 10 leaves the window at x = 20
+  std::vector<loop::AnchorLoop> contenders;
+  // x = 16: three wrong recent loops disagree, no contender agrees: rejected (either rule).
+  const loop::AnchorLoop right16 = loopOf(16, 16, 0.0);
+  const loop::LoopConsistency c16 =
+      loop::loopConsistency(config, recent, *right16.query, *right16.candidate, right16.T_qc, contenders);
+  EXPECT_EQ(c16.comparable, 3);
+  EXPECT_EQ(c16.consistent, 0);
+  EXPECT_TRUE(c16.supporting_contenders.empty());
+  EXPECT_FALSE(c16.passed);
+  contenders.push_back(right16);
+  // A wrong loop between two wrong ones is not helped by a contender that contradicts it.
+  const loop::AnchorLoop wrong17 = loopOf(17, 23, 0.0);
+  EXPECT_TRUE(loop::loopConsistency(config, recent, *wrong17.query, *wrong17.candidate, wrong17.T_qc, contenders)
+                  .supporting_contenders.empty());
+  // x = 18: one contender agrees, three recent loops disagree: still rejected.
+  const loop::AnchorLoop right18 = loopOf(18, 18, 0.0);
+  EXPECT_FALSE(
+      loop::loopConsistency(config, recent, *right18.query, *right18.candidate, right18.T_qc, contenders).passed);
+  contenders.push_back(right18);
+  // x = 20: two contenders agree; the wrong loop of x = 10 has left the window (two remain): passed,
+  // naming both contenders. Without contenders the same loop is rejected.
+  const loop::AnchorLoop right20 = loopOf(20, 20, 0.0);
+  const loop::LoopConsistency c20 =
+      loop::loopConsistency(config, recent, *right20.query, *right20.candidate, right20.T_qc, contenders);
+  EXPECT_EQ(c20.comparable, 2);
+  EXPECT_EQ(c20.consistent, 0);
+  EXPECT_EQ(c20.supporting_contenders, (std::vector<std::size_t>{0, 1}));
+  EXPECT_TRUE(c20.passed);
+  EXPECT_FALSE(loop::loopConsistency(config, recent, *right20.query, *right20.candidate, right20.T_qc).passed);
+  // A lone wrong loop amid right ones (the recent loops right, itself 7 m off) gains nothing from
+  // contenders that are right too.
+  std::vector<loop::AnchorLoop> right_recent;
+  for (int x = 10; x <= 18; x += 2) right_recent.push_back(loopOf(x, x, 0.0));
+  const loop::AnchorLoop wrong20 = loopOf(20, 27, 0.0);
+  const loop::LoopConsistency w =
+      loop::loopConsistency(config, right_recent, *wrong20.query, *wrong20.candidate, wrong20.T_qc, contenders);
+  EXPECT_TRUE(w.supporting_contenders.empty());
+  EXPECT_FALSE(w.passed);
+}
+
 }  // namespace

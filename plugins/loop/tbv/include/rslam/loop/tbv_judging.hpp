@@ -212,16 +212,24 @@ struct LoopConsistencyConfig {
   double tolerance_m = 2.0;   // disagreement allowed with no odometry between the loops
   double drift_per_m = 0.05;  // more per metre of odometry chained (TBV's odom_sigma)
   int min_loops = 2;          // fewer comparable recent loops: no judgement (passed)
+  bool contenders = false;    // the node keeps rejected candidates as contenders (consistency_contenders)
 };
 struct LoopConsistency {
   int comparable = 0;  // recent loops whose query lies within window_m of path before this query
   int consistent = 0;
-  // Passed unless there are at least min_loops comparable loops and fewer than half agree: one
-  // wrong loop cannot veto the next right one, a run of right loops vetoes a wrong one.
+  // `contenders` (candidates this check rejected earlier, of other queries within the window) that
+  // agree with the new loop, by index.
+  std::vector<std::size_t> supporting_contenders;
+  // Passed unless there are at least min_loops comparable loops and the agreeing ones, supporting
+  // contenders included, are fewer than the disagreeing recent loops: one wrong loop cannot veto
+  // the next right one, a run of right loops vetoes a wrong one, and a run of rejected loops that
+  // agree with each other outvotes the older accepted ones it contradicts once it outnumbers them
+  // within the window. Without contenders: fewer than half of the comparable agreeing.
   bool passed = true;
 };
 LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::vector<AnchorLoop>& recent,
-                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc);
+                                const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc,
+                                const std::vector<AnchorLoop>& contenders = {});
 
 // The classifier's features, by name, from the measures of a candidate; throws
 // std::runtime_error naming what is measured when a feature is not.
