@@ -14,6 +14,9 @@
 # (seed 103's lone wrong loop must still be rejected). The decision is taken on fresh seeds
 # (configs/bench/mine_contenders_fresh_seeds.yaml) under a rule written before they are run;
 # seeds 201-210 are run too, as a check on the known failure, not as a clean evaluation.
+# Result (session 24): the same runs as the check alone, trajectories equal to the last digit on all
+# ten seeds — one candidate rejected (seed 103's), no contender ever supported; SLAM ATE 0.705 m,
+# same-direction 1 004 true / 0 false, dangerous 1 / 0 (seed 109's) in both rows.
 #   rslam bench configs/bench/mine_train_contenders.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -7,6 +7,11 @@
 # reanchor_distance_m from the keyframe retrieval gave; the keyframes of the query's own place lie
 # beyond reach. Its neighbours 654 -> 50 (3.9 m) and 676 -> 73 (3.5 m) look the same.
 # Setting chosen before any run: 3 steps (kMovedEdgeSteps of reanchor_on_estimate).
+# Result (session 24): 7 of 6 851 accepted loops go to another keyframe (seed 109: 654, 666, 676,
+# 691, 697; seed 110: 685, 687), each nearer its query in truth (697: 6.49 -> 0.17 m, 654: 3.91 ->
+# 0.67 m); dangerous (distance / overlap rule) 2 / 1 -> 1 / 1 (seed 103's left), false 2 / 1 -> 1 / 1;
+# SLAM ATE 0.705 m both (paired median 0.000 m), recall unchanged -> the candidate for rule K
+# (configs/bench/mine_reanchor_contenders_fresh_seeds.yaml).
 #   rslam bench configs/bench/mine_train_reanchor_steps.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
