@@ -307,8 +307,9 @@ class TbvLoopNode : public LoopDetector {
         "consistency_contenders", [](auto& o) -> auto& { return o.consistency_.contenders; }, "",
         "consistency_window_m: a candidate the check rejects stays a contender while its query lies within the "
         "window: a later candidate it agrees with counts it as support against the recent loops that disagree, "
-        "and one that passes so accepts its supporting contenders late (per query the most probable; "
-        "contenders_accepted, their records with decided_after_s). Without, the loops accepted first outvote "
+        "and one that passes only so (most of the recent loops disagreeing with it) accepts its supporting "
+        "contenders late (per query the most probable; contenders_accepted, their records with "
+        "decided_after_s). Without, the loops accepted first outvote "
         "every later one within the window, right or wrong; with, a run of rejected loops that agree with each "
         "other wins once it outnumbers them there. The loops they outvote stay; those resting on a prior "
         "move with later estimates (reanchor_on_estimate). A contender accepted late is not an anchor "
@@ -768,7 +769,8 @@ class TbvLoopNode : public LoopDetector {
     r.features.emplace_back("recent_loops_consistent", c.consistent);
     if (consistency_.contenders)
       r.features.emplace_back("recent_contenders_consistent", static_cast<double>(c.supporting_contenders.size()));
-    if (c.passed && r.accepted) supported_.insert(c.supporting_contenders.begin(), c.supporting_contenders.end());
+    if (c.decided_by_contenders && r.accepted)
+      supported_.insert(c.supporting_contenders.begin(), c.supporting_contenders.end());
     if (c.passed || !r.accepted) return true;
     r.accepted = false;
     ctx_->count("candidates_inconsistent_with_recent_loops");
@@ -907,6 +909,7 @@ class TbvLoopNode : public LoopDetector {
                 const Keyframe& candidate, bool counting) {
     // Placed again under an estimate (not counting), the edge may follow it beyond reach of the
     // retrieved keyframe: the estimate can be metres from the odometry the retrieval coupled to.
+    // Newly accepted, as far as reanchor_steps says (1: within reach).
     const Keyframe* nearest =
         loop::reanchorTargetFollowing(keyframes_, query, candidate, T_qc, reanchor_distance_m_, submap_spec_.distance_m,
                                       counting ? reanchor_steps_ : kMovedEdgeSteps);

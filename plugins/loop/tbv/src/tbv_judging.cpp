@@ -343,7 +343,9 @@ LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::
   for (std::size_t i = 0; i < contenders.size(); ++i)
     if (agrees(contenders[i]) > 0) r.supporting_contenders.push_back(i);
   const int support = r.consistent + static_cast<int>(r.supporting_contenders.size());
-  r.passed = r.comparable < config.min_loops || support >= r.comparable - r.consistent;
+  const bool judged = r.comparable >= config.min_loops;
+  r.passed = !judged || support >= r.comparable - r.consistent;
+  r.decided_by_contenders = judged && r.passed && 2 * r.consistent < r.comparable;
   return r;
 }
 

@@ -580,6 +580,8 @@ TEST(TbvLoopJudging, ContendersThatAgreeOutvoteTheOlderLoopsTheyContradict) {
   EXPECT_EQ(c20.consistent, 0);
   EXPECT_EQ(c20.supporting_contenders, (std::vector<std::size_t>{0, 1}));
   EXPECT_TRUE(c20.passed);
+  EXPECT_TRUE(c20.decided_by_contenders);
+  EXPECT_FALSE(c16.decided_by_contenders);
   EXPECT_FALSE(loop::loopConsistency(config, recent, *right20.query, *right20.candidate, right20.T_qc).passed);
   // A lone wrong loop amid right ones (the recent loops right, itself 7 m off) gains nothing from
   // contenders that are right too.
@@ -590,6 +592,21 @@ TEST(TbvLoopJudging, ContendersThatAgreeOutvoteTheOlderLoopsTheyContradict) {
       loop::loopConsistency(config, right_recent, *wrong20.query, *wrong20.candidate, wrong20.T_qc, contenders);
   EXPECT_TRUE(w.supporting_contenders.empty());
   EXPECT_FALSE(w.passed);
+  // A right loop that the recent loops agree with passes by them, not by the contenders that agree
+  // too: it accepts none of them (a contender within the tolerance of both may be metres off).
+  const loop::AnchorLoop right20b = loopOf(20, 20, 0.0);
+  const loop::LoopConsistency both =
+      loop::loopConsistency(config, right_recent, *right20b.query, *right20b.candidate, right20b.T_qc, contenders);
+  EXPECT_EQ(both.consistent, both.comparable);
+  EXPECT_EQ(both.supporting_contenders.size(), 2u);
+  EXPECT_TRUE(both.passed);
+  EXPECT_FALSE(both.decided_by_contenders);
+  // Below min_loops there is no judgement, and nothing is decided by contenders.
+  config.min_loops = 5;
+  const loop::LoopConsistency few =
+      loop::loopConsistency(config, recent, *right20.query, *right20.candidate, right20.T_qc, contenders);
+  EXPECT_TRUE(few.passed);
+  EXPECT_FALSE(few.decided_by_contenders);
 }
 
 }  // namespace

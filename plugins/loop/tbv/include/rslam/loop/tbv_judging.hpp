@@ -226,6 +226,11 @@ struct LoopConsistency {
   // agree with each other outvotes the older accepted ones it contradicts once it outnumbers them
   // within the window. Without contenders: fewer than half of the comparable agreeing.
   bool passed = true;
+  // Passed against the recent loops (fewer than half of at least min_loops agreeing) thanks to the
+  // supporting contenders: the new loop sides with them, and they are accepted late. A loop that
+  // passes because most recent loops agree with it does not accept a contender that also agrees
+  // within the tolerance (fresh seed 361, session 24: such a contender, 3.8 m off, was accepted).
+  bool decided_by_contenders = false;
 };
 LoopConsistency loopConsistency(const LoopConsistencyConfig& config, const std::vector<AnchorLoop>& recent,
                                 const Keyframe& query, const Keyframe& candidate, const Eigen::Isometry3d& T_qc,
