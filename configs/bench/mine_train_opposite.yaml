@@ -29,6 +29,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -45,6 +46,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -61,6 +63,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -77,6 +80,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -93,6 +97,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -109,6 +114,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -125,6 +131,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -141,6 +148,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -157,6 +165,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -173,6 +182,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -189,6 +199,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
+      - nodes.loops.params.reanchor_steps=1
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -205,6 +216,7 @@ pipelines:
       - nodes.loops_opposite.params.opposite_min_yaw_deg=90
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate] }
+      - nodes.loops.params.reanchor_steps=1
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

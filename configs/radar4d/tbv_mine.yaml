@@ -56,6 +56,15 @@ nodes:
       along_axis_from_odometry: true
       along_axis_prior: estimate
       reanchor_distance_m: 10.0
+      # A newly accepted loop's edge follows its relative pose along the path to the keyframe nearest
+      # the query, up to 3 reach-lengths from the one retrieval gave (session 24; before, within one:
+      # a candidate retrieved 16 m along the tunnel and registered right kept an edge 6.5 m long, on
+      # training seed 109 a dangerous failure by the 6 m line). Training seeds 101-110: 7 of 6 851
+      # loops moved, each nearer its query in truth, dangerous 2 / 1 -> 1 / 1; adopted under rule K
+      # written before seeds 361-370 were run (configs/bench/mine_reanchor_contenders_fresh_seeds.yaml:
+      # 16 loops nearer, every count and the paired SLAM ATE unchanged) and then measured on 201-210
+      # (configs/bench/mine_reanchor_contenders_default_seeds.yaml: 7 nearer, the same). Older suites pin 1.
+      reanchor_steps: 3
       # Accepted loops resting on the prior along the axis move with each new estimate (session 9).
       reanchor_on_estimate: true
       # The spinning mine's threshold (session 6): at 0.02 the 11 false same-direction loops of seeds
