@@ -20,6 +20,10 @@
 # which for this option is a check on the known failure that suggested it (seed 204, session 23),
 # not a clean evaluation.
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+# Result (session 24): rule K' holds, with nothing to show — the check rejected no candidate on these
+# ten seeds, and the rows are the same runs: false 0 / 0, dangerous 0 / 0, same-direction 996 true
+# (recall 0.669), opposite 5 749 (0.713), SLAM ATE 0.670 ± 0.125 m (29.0 % of odometry), paired
+# median 0.000 m.
 #   rslam bench configs/bench/mine_contenders_strict_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
