@@ -30,8 +30,8 @@ slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   - { name: forest_estimate_gate, config: ../radar4d/tbv.yaml, set: [nodes.odom.params.calibration_pair_gate=estimate] }
   - { name: forest_prior_gate, config: ../radar4d/tbv.yaml, set: [nodes.odom.params.calibration_pair_gate=prior] }
-  - { name: mine_estimate_gate, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1] }
-  - { name: mine_prior_gate, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.calibration_pair_gate=prior, nodes.loops.params.reanchor_steps=1] }
+  - { name: mine_estimate_gate, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: mine_prior_gate, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.calibration_pair_gate=prior, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
   - name: small_estimate_gate
     config: ../radar4d/odometry.yaml
     set: [nodes.data.params.world=small, nodes.odom.params.calibration_pair_gate=estimate]

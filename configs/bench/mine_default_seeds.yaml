@@ -3,7 +3,10 @@
 # now — rerun it when the file changes (session 21: rescale_odometry, anchor_deferred, the
 # prior gate, the facing pairs' separation, the non-holonomic odometry; session 22: the 800 m
 # reach of the anchored prior, re-integrated with the newest scale estimate, and the whole-cloud
-# overlap rule). Evaluation only: nothing is chosen on these seeds.
+# overlap rule; session 24: reanchor_steps 3 and the consistency check with contenders — the
+# figures of the README row since are those of row `contenders` of
+# configs/bench/mine_contenders_strict_default_seeds.yaml, the same configuration). Evaluation
+# only: nothing is chosen on these seeds.
 #   rslam bench configs/bench/mine_default_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1

@@ -30,6 +30,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -47,6 +48,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -64,6 +66,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -81,6 +84,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -98,6 +102,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -115,6 +120,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -132,6 +138,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -149,6 +156,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -166,6 +174,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -183,6 +192,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -200,6 +210,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
+      - nodes.loops.params.consistency_window_m=0.0
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -217,6 +228,7 @@ pipelines:
       - nodes.loops_opposite.params.facing_min_separation_m=0
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1] }
+      - nodes.loops.params.consistency_window_m=0.0
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -17,18 +17,18 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
   # Added after the rows above were run: they showed the calibrated reach file accepting 14 false
   # opposite loops (seed 110: 12, at 490-760 m of anchor path, candidates from the route's first
   # 200 m, before the scale estimate settled). The default file keeps calibration and its 250 m
   # reach; what loops that wait for an anchor (anchor_deferred, session 14: on the reach file
   # 0.494 -> 0.722 recall on these seeds, no false opposite loop) do there was never measured.
-  - { name: tbv_mine_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=true, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_deferred, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
   # Added last: the calibrated reach file with the estimate frozen after 200 m (the reasoning said
   # it should not help: the stretch that disagrees is the one before the estimate settled).
-  - { name: tbv_mine_reach_calibrated_frozen_200m, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.odom.params.calibration_freeze_after_m=200.0, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_deferred_400m, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=true, nodes.loops_opposite.params.anchor_max_path_m=400.0, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_reach_calibrated_frozen_200m, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.odom.params.calibration_freeze_after_m=200.0, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_deferred_400m, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=true, nodes.loops_opposite.params.anchor_max_path_m=400.0, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -18,20 +18,20 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_reach_calibrated_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_reach, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_reach_calibrated, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_reach_calibrated_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
   # Added after the rows above were run: rescaled, the calibrated reach file's false opposite loops
   # fell 14 -> 5 (seed 110: 12 -> 2) and its map stayed (SLAM ATE 0.807 m), still more than the
   # reach file's 1. Session 20's estimate frozen after 200 m had 2 (one pair judged twice); both
   # together were not measured.
-  - { name: tbv_mine_reach_calibrated_frozen_200m_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.odom.params.calibration_freeze_after_m=200.0, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_reach_calibrated_frozen_200m_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.graph.params.rescale_odometry=false, nodes.odom.params.calibrate_scale=true, nodes.odom.params.calibration_freeze_after_m=200.0, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
   # Added last, the same idea in the pose graph (optimizer.ceres_pose_graph rescale_odometry, new):
   # every odometry edge re-integrated with the newest scale estimate at each optimisation, so the
   # route's first few hundred metres, integrated while the estimate moved, stop bending the map.
-  - { name: tbv_mine_graph_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=true, nodes.loops.params.reanchor_steps=1] }
-  - { name: tbv_mine_reach_calibrated_rescaled_graph_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.graph.params.rescale_odometry=true, nodes.loops.params.reanchor_steps=1] }
+  - { name: tbv_mine_graph_rescaled, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine_reach_calibrated_rescaled_graph_rescaled, config: ../radar4d/tbv_mine_reach.yaml, set: [nodes.odom.params.calibrate_scale=true, nodes.loops_opposite.params.anchor_prior_rescaled=true, nodes.graph.params.rescale_odometry=true, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -80,11 +80,21 @@ nodes:
       # odometry's yaw drifts ~0.4 deg/100 m here, so a loop may disagree by 10 deg + 0.5 deg/100 m.
       max_yaw_disagreement_deg: 10.0
       yaw_drift_deg_per_100m: 0.5
-      # No consistency check against the revisit's recent loops (consistency_window_m, session 23):
-      # adopted under rules H and J on fresh seeds 341-360, then off again — on held-out seed 204 a
-      # revisit's loops, all placed ~6 m off along the tunnel by the prior, outvoted the right loops
-      # that came later, and SLAM ATE went 0.64 -> 2.31 m with 40 dangerous loops; without it those
-      # edges move to the right keyframes with later estimates (docs/results.md "Session 23").
+      # Each accepted loop is checked against the revisit's recent loops (consistency_window_m): one
+      # that most of the loops of the last 20 m of queries contradict is rejected, and kept as a
+      # contender; a later loop that agrees with the contenders and passes only by their support
+      # accepts them (consistency_contenders). Session 23's check alone was adopted under rules H and
+      # J (fresh seeds 341-360) and came out again on held-out seed 204, where a revisit's loops, all
+      # placed ~6 m off along the tunnel by one prior, outvoted the right loops after them (SLAM ATE
+      # 0.64 -> 2.31 m, 40 dangerous). With contenders (session 24) the right ones win once they
+      # outnumber the wrong ones in the window. Training seeds 101-110: seed 103's wrong loop
+      # rejected, nothing else; adopted under rule K' written before seeds 371-380 were run
+      # (configs/bench/mine_contenders_strict_fresh_seeds.yaml: nothing rejected there) and then the
+      # same conditions on 201-210 (configs/bench/mine_contenders_strict_default_seeds.yaml: seed 204
+      # 0.641 m as without the check, seed 201 5 true loops rejected; 201-210 were seen, and 204
+      # suggested the option: a check, not a clean evaluation). Older suites pin it off.
+      consistency_window_m: 20.0
+      consistency_contenders: true
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]

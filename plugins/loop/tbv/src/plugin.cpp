@@ -284,9 +284,10 @@ class TbvLoopNode : public LoopDetector {
          "chained, the candidate is rejected (candidates_inconsistent_with_recent_loops; the features "
          "recent_loops_comparable, recent_loops_consistent). Along a tunnel a registration can lock onto the "
          "wrong stretch, or keep a prior metres off, with every other measure of a good loop. Edges moved later "
-         "(reanchor_on_estimate) and deferred loops are not judged again. Off in the shipped files: loops that rest "
-         "on one prior along a tunnel's axis agree because they share it, and in the simulated mine such a run "
-         "outvoted the right loops after it (docs/results.md, session 23).")
+         "(reanchor_on_estimate) and deferred loops are not judged again. Use it with consistency_contenders "
+         "(as tbv_mine.yaml does): alone, loops that rest on one prior along a tunnel's axis agree because they "
+         "share it, and in the simulated mine such a run outvoted the right loops after it (docs/results.md, "
+         "session 23).")
         .min(0.0);
     b.add(
          "consistency_tolerance_m", [](auto& o) -> auto& { return o.consistency_.tolerance_m; }, "m",
