@@ -1,0 +1,18 @@
+# Seen seeds 334, 346 and 361 (session 24; a measurement, not a decision): the three fresh seeds on
+# which a same-direction dangerous loop was found in sessions 22-24 (334: 646 -> 40, 4.3 m; 346:
+# 609 -> 6, 7.0 m, second of its revisit; 361: 615 -> 8, 3.8 m), through tbv_mine.yaml as shipped
+# since session 24 (the consistency check with contenders, reanchor_steps 3) and the same file
+# without the check.
+# Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+#   rslam bench configs/bench/mine_contenders_seen_seeds.yaml -j 2 --no-cache
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_contenders_seen_seeds
+seeds: [334, 346, 361]
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: without_check, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=0.0] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
