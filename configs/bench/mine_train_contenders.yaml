@@ -31,5 +31,6 @@ pipelines:
   - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_contenders=false] }
   - { name: contenders, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2, nodes.loops.params.consistency_contenders=true, nodes.loops.params.reanchor_steps=1] }
   - { name: shipped_session24, config: ../radar4d/tbv_mine.yaml }
+  - { name: shipped_min1, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_min_loops=1] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }
