@@ -17,6 +17,10 @@
 # and then the same five hold on seeds 201-210 (row contenders_min1 of
 # configs/bench/mine_contenders_strict_default_seeds.yaml).
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT; the paired figures: OUT/summary.md.
+# Result (session 24): rule L holds here and on training, with nothing to show — on 381-390 the check
+# rejected no candidate in either row (the same runs: false 0 / 0, dangerous 0 / 0, same-direction
+# 1 013 true, recall 0.669, opposite 4 880, 0.628, SLAM ATE 0.779 ± 0.223 m, 34.2 ± 17.4 % of
+# odometry); on training shipped_min1 = shipped_session24 (seed 103's loop rejected, nothing else).
 #   rslam bench configs/bench/mine_contenders_min1_fresh_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
