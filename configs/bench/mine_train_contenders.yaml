@@ -18,7 +18,8 @@
 # ten seeds — one candidate rejected (seed 103's), no contender ever supported; SLAM ATE 0.705 m,
 # same-direction 1 004 true / 0 false, dangerous 1 / 0 (seed 109's) in both rows.
 # Row shipped_session24 (added after rule K' and the seeds 201-210 had put reanchor_steps 3, the check
-# and its contenders into tbv_mine.yaml): the file as shipped then, on the training seeds.
+# and its contenders into tbv_mine.yaml): the file as shipped then, on the training seeds (it pins
+# consistency_min_loops 2 since rule L put 1 into the file; shipped_min1 is the file since).
 #   rslam bench configs/bench/mine_train_contenders.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
@@ -30,7 +31,7 @@ slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
   - { name: consistent, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_contenders=false] }
   - { name: contenders, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_window_m=20.0, nodes.loops.params.consistency_min_loops=2, nodes.loops.params.consistency_contenders=true, nodes.loops.params.reanchor_steps=1] }
-  - { name: shipped_session24, config: ../radar4d/tbv_mine.yaml }
+  - { name: shipped_session24, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_min_loops=2] }
   - { name: shipped_min1, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops.params.consistency_min_loops=1] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

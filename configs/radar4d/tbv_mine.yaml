@@ -95,6 +95,12 @@ nodes:
       # suggested the option: a check, not a clean evaluation). Older suites pin it off.
       consistency_window_m: 20.0
       consistency_contenders: true
+      # One recent loop is enough to judge by (session 23's rule J, for the check alone): with
+      # contenders one wrong loop's veto is not final — the next loop that agrees with the rejected
+      # one accepts it. Seed 346's dangerous loop came second in its revisit, one loop to compare
+      # with. Adopted under rule L (configs/bench/mine_contenders_min1_fresh_seeds.yaml: fresh seeds
+      # 381-390 and training the same runs as with 2; 201-210 the same). Older suites pin 2.
+      consistency_min_loops: 1
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
