@@ -3,8 +3,8 @@
 # now — rerun it when the file changes (session 21: rescale_odometry, anchor_deferred, the
 # prior gate, the facing pairs' separation, the non-holonomic odometry; session 22: the 800 m
 # reach of the anchored prior, re-integrated with the newest scale estimate, and the whole-cloud
-# overlap rule; session 24: reanchor_steps 3 and the consistency check with contenders — the
-# figures of the README row since are those of row `contenders` of
+# overlap rule; session 24: reanchor_steps 3 and the consistency check with contenders, min 1 — the
+# figures of the README row since are those of row `contenders_min1` of
 # configs/bench/mine_contenders_strict_default_seeds.yaml, the same configuration). Evaluation
 # only: nothing is chosen on these seeds.
 #   rslam bench configs/bench/mine_default_seeds.yaml -j 2 --no-cache
