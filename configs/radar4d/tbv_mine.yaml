@@ -7,7 +7,9 @@
 #   registration that keeps its initial guess along a tunnel's unobservable axis; along that axis
 #   the loop takes the position the pose graph currently estimates (fed back from the graph,
 #   which optimises while running; the odometry's until the first optimisation) and goes to the
-#   keyframe nearest the query (re-anchoring), and its edge claims no information there;
+#   keyframe nearest the query (re-anchoring), and its edge claims no information there; each loop
+#   must agree with the revisit's loops of the last 20 m, chained with the odometry, unless the loops
+#   it was rejected by are outnumbered later by those it agrees with (session 24);
 # - loops_opposite: opposite-direction revisits. A forward-looking radar passing a spot in the
 #   other direction sees a disjoint scene, but the stretch behind one pass is the stretch ahead of
 #   the other: descriptors and registration use the keyframes of the last 30 m (360° ScanContext),
