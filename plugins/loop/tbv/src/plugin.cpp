@@ -251,6 +251,20 @@ class TbvLoopNode : public LoopDetector {
         "after its query the decision came). Kept until no later anchor can reach it. Counted as "
         "candidates_deferred and deferred_accepted. Such a loop is not moved by reanchor_on_estimate.");
     b.add(
+         "anchor_fallback_after_m", [](auto& o) -> auto& { return o.anchor_fallback_after_m_; }, "m",
+         "anchor_deferred — 0 = off. Otherwise a deferred candidate that no anchor has brought within reach by the "
+         "time the vehicle has travelled this far past its query is judged once more with the pose graph's current "
+         "estimate as the prior along the axis (the `estimate` input, e.g. `feedback: [graph.estimate]`; the "
+         "odometry where no estimate has arrived, counted as fallback_priors_from_odometry): the edge placed and the "
+         "facing search under that prior, as for any candidate; the odometry gates it passed when judged still "
+         "hold. A route on which no junction registration is ever verified has no anchor, and without this its "
+         "opposite-direction candidates wait to the end (fresh seed 389, session 24: 959 verified, none closed). "
+         "The edge's information along the unobservable axis is the registration's (near zero): the loop ties the "
+         "passes across the axis only. Such a loop is neither an anchor nor moved by reanchor_on_estimate; a later "
+         "anchor still decides the candidates the fallback placed no edge for. Counted as deferred_fallback_judged "
+         "and deferred_fallback_accepted; loops.csv: fallback_prior 1 (with decided_after_s).")
+        .min(0.0);
+    b.add(
         "anchor_prior_rescaled", [](auto& o) -> auto& { return o.anchor_prior_rescaled_; }, "",
         "along_axis_prior: anchored — both odometry pieces of the anchored prior (and of the prior-error "
         "measurement, anchor_max_prior_error_m) are re-integrated with the newest keyframe's velocity scale "
@@ -364,6 +378,10 @@ class TbvLoopNode : public LoopDetector {
     descriptor_ = ctx.create<Descriptor>(descriptor_spec_.plugin, descriptor_spec_.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     binding().readInto(p, *this);
+    if (anchor_fallback_after_m_ > 0.0 && !anchor_deferred_)
+      throw std::invalid_argument(
+          "anchor_fallback_after_m needs anchor_deferred: true (it judges the candidates deferred for want of an "
+          "anchor)");
     if (reanchor_on_estimate_ && !(reanchor_distance_m_ > 0.0))
       throw std::invalid_argument(
           "reanchor_on_estimate needs reanchor_distance_m > 0 (only reanchored edges rest on a prior that can "
@@ -628,7 +646,8 @@ class TbvLoopNode : public LoopDetector {
     RegistrationResult reg;
     Judged held;  // its judged record before its edge was placed, accepted, features but anchor_path_m apart
     std::vector<std::pair<std::string, double>> features;  // the measures
-    double tried_path_m;  // the shortest anchor path it was judged again under (infinity: none yet)
+    double tried_path_m;          // the shortest anchor path it was judged again under (infinity: none yet)
+    bool fallback_tried = false;  // judged under the estimate once (anchor_fallback_after_m)
   };
 
   // After keyframe `now`: every deferred candidate that a new anchor brings within reach is judged
@@ -673,14 +692,56 @@ class TbvLoopNode : public LoopDetector {
       auto [slot, inserted] = best.try_emplace(d.query->id, judged, d.query);
       if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
     }
+    const std::set<std::int64_t> by_fallback =
+        anchor_fallback_after_m_ > 0.0 ? fallbackDeferred(now, best) : std::set<std::int64_t>{};
     for (auto& [query_id, entry] : best) {
       auto& [judged, query] = entry;
       queries_with_loop_.insert(query_id);
-      ctx_->count("deferred_accepted");
+      ctx_->count(by_fallback.count(query_id) ? "deferred_fallback_accepted" : "deferred_accepted");
       ctx_->count("loops_accepted");
       out.emit(0, makeMessage(now.stamp_ns, loopOf(*query, judged)));
       out.emit(1, makeMessage(now.stamp_ns, std::move(judged.record)));
     }
+  }
+
+  // After the anchors of resolveDeferred: each deferred candidate anchor_fallback_after_m past its query,
+  // of a query that got no loop there, is judged once under the graph's estimate along the axis; per
+  // query the most probable one that finds its facing keyframe joins `best` (which the anchored
+  // decisions of this keyframe already hold first). Returns the queries it added.
+  std::set<std::int64_t> fallbackDeferred(const Keyframe& now,
+                                          std::map<std::int64_t, std::pair<Judged, const Keyframe*>>& best) {
+    std::map<std::int64_t, std::pair<Judged, const Keyframe*>> fallback;  // by query id
+    for (DeferredLoop& d : deferred_) {
+      if (d.fallback_tried || best.count(d.query->id) ||
+          now.distance_travelled_m - d.query->distance_travelled_m < anchor_fallback_after_m_)
+        continue;
+      d.fallback_tried = true;
+      ctx_->count("deferred_fallback_judged");
+      const auto Eq = estimatedPose(*d.query), Ec = estimatedPose(*d.candidate);
+      Eigen::Isometry3d T_prior_qc = d.query->T_world_base.inverse() * d.candidate->T_world_base;
+      if (Eq && Ec)
+        T_prior_qc = Eq->inverse() * *Ec;
+      else
+        ctx_->count("fallback_priors_from_odometry");
+      Judged judged = d.held;
+      placeEdge(judged, d.reg, *d.query, *d.candidate, T_prior_qc, true);
+      if (!judged.record.accepted) {
+        ctx_->count("deferred_without_facing_keyframe");
+        continue;
+      }
+      auto& r = judged.record;
+      r.features.insert(r.features.end(), d.features.begin(), d.features.end());
+      r.features.emplace_back("fallback_prior", 1.0);
+      r.features.emplace_back("decided_after_s", 1e-9 * static_cast<double>(now.stamp_ns - d.query->stamp_ns));
+      auto [slot, inserted] = fallback.try_emplace(d.query->id, judged, d.query);
+      if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
+    }
+    std::set<std::int64_t> added;
+    for (auto& [query_id, entry] : fallback) {
+      added.insert(query_id);
+      best.emplace(query_id, std::move(entry));
+    }
+    return added;
   }
 
   // A candidate rejected by the consistency check alone (consistency_contenders).
@@ -1003,6 +1064,7 @@ class TbvLoopNode : public LoopDetector {
   double anchor_drift_min_path_m_ = 100.0;
   double prior_error_rate_ = 0.0;  // the largest measured error of the anchored prior per metre of path
   bool anchor_deferred_ = false;
+  double anchor_fallback_after_m_ = 0.0;
   bool anchor_prior_rescaled_ = false;
   loop::RescaledOdometry rescaled_odometry_;  // every keyframe's (anchor_prior_rescaled)
   std::vector<DeferredLoop> deferred_;        // candidates waiting for an anchor (anchor_deferred)
@@ -1023,5 +1085,5 @@ class TbvLoopNode : public LoopDetector {
 
 }  // namespace
 
-RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.5.0",
+RSLAM_PLUGIN(TbvLoopNode, "loop.tbv", "1.6.0",
              "TBV loop closure: descriptor + odometry retrieval, registration, introspective verification")

@@ -1,0 +1,45 @@
+# Training seeds 101-110 (session 25): opposite-direction candidates deferred for want of an anchor
+# judged, after a wait, with the pose graph's estimate along the axis (loop.tbv anchor_fallback_after_m).
+# Why: on fresh seed 389 (session 24, configs/bench/mine_contenders_min1_fresh_seeds.yaml) no
+# junction registration was verified, so the opposite node had no anchor: 959 verified candidates
+# waited to the end and no opposite loop closed (recall 0, SLAM 48 % of odometry). In 50 seeds run
+# with the file it is the only one, but a route without a verified junction (an out-and-back
+# tunnel) is the same case, and the anchored prior has nothing to give there.
+# The training reproduction: rows no_anchors* raise anchor_min_translation_fraction to 1.0 (a weakest
+# translation direction holding all of the largest's information: never met), so no loop becomes an
+# anchor on any training seed — every seed is seed 389's case.
+# The wait, chosen before any run from the training runs of the file (configs/bench/mine_train_contenders.yaml,
+# row shipped_min1): its 976 deferred opposite loops were decided 60 s (median) to 116 s (max) after
+# their query, ~90-175 m of path at the route's ~1.5 m/s; 200 m leaves those decisions to the anchors.
+# Rows: file (tbv_mine.yaml as shipped), fallback (+ the estimate fed back to loops_opposite, wait 200 m),
+# no_anchors, no_anchors_fallback.
+# Decision (written before the run): the fallback goes on to fresh seeds only if on these seeds
+# (a) row fallback has no more false / dangerous loops than row file (either truth rule) and
+# (b) row no_anchors_fallback closes opposite loops (recall > 0) with 0 false opposite loops and no
+# more dangerous failures than no_anchors.
+#   rslam bench configs/bench/mine_train_anchor_fallback.yaml -j 2 --no-cache
+# Counts: /usr/bin/python3 scripts/loop_counts.py OUT
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_train_anchor_fallback
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: file, config: ../radar4d/tbv_mine.yaml }
+  - name: fallback
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+  - name: no_anchors
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0]
+  - name: no_anchors_fallback
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
