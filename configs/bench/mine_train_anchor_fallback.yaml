@@ -17,6 +17,12 @@
 # (a) row fallback has no more false / dangerous loops than row file (either truth rule) and
 # (b) row no_anchors_fallback closes opposite loops (recall > 0) with 0 false opposite loops and no
 # more dangerous failures than no_anchors.
+# Result (session 25): both parts held. Row fallback: 2 opposite loops more (seed 105, both true, decided
+# ~130 s after their query), nothing else changed (SLAM ATE 0.705 m both; the other nine seeds' trajectories
+# equal to the file's). no_anchors: opposite recall 0.009, SLAM ATE 1.254 m (47.6 % of odometry, as seed
+# 389's 48 %); no_anchors_fallback: opposite recall 0.518 (2 245 true, 0 false under either rule), 0 / 0
+# dangerous, 7 wrong edges of 3 228 (the file: 7 of 4 063), SLAM ATE 0.934 m (34.9 %; paired median
+# +0.064 m against the file, -0.320 m against no_anchors).
 #   rslam bench configs/bench/mine_train_anchor_fallback.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -161,6 +161,56 @@ TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRece
   boost::filesystem::remove_all(r.run_dir);
 }
 
+// The half mine through tbv_mine.yaml: no junction registration is verified there, so its
+// opposite-direction node has no anchor and every verified opposite candidate waits (see the header).
+// With anchor_fallback_after_m each waiting candidate is judged, once it is that far behind, with the
+// graph's estimate (fed back) along the axis: the real node closes opposite loops without an anchor,
+// each as its revised decision on a record it had rejected, marked as placed by the fallback and
+// decided after at least the wait; none false under either truth rule, none dangerous.
+TEST(MineLoops, AnchorFallbackClosesOppositeLoopsOnARouteWithoutAnchors) {
+  const double wait_m = 200.0;
+  const RunResult r = runShortMine("configs/radar4d/tbv_mine.yaml", "0.5",
+                                   {"nodes.loops_opposite.feedback=[graph.estimate]",
+                                    "nodes.loops_opposite.params.anchor_fallback_after_m=" + std::to_string(wait_m)});
+  ASSERT_TRUE(r.ok) << r.error;
+  expectLoopsWithoutDangerousFailures(r.metrics);
+  const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
+  const YAML::Node counters = j["counters"]["loops_opposite"];
+  EXPECT_FALSE(counters["priors_from_anchor"]) << "the half mine had an anchor: the test shows nothing new";
+  ASSERT_TRUE(counters["deferred_fallback_accepted"]) << "no opposite loop was closed by the fallback";
+  const auto by_fallback = static_cast<std::size_t>(counters["deferred_fallback_accepted"].as<double>());
+  EXPECT_GT(by_fallback, 0u);
+  EXPECT_GE(counters["deferred_fallback_judged"].as<double>(), static_cast<double>(by_fallback));
+  EXPECT_FALSE(counters["fallback_priors_from_odometry"]) << "the estimate was fed back: it must be used";
+  const YAML::Node opposite = j["loops"]["by_direction"]["opposite"];
+  EXPECT_GE(opposite["accepted_true"].as<int>(), 1);
+  EXPECT_EQ(opposite["accepted_false"].as<int>(), 0);
+  // Records: one per query and rank; the fallback's accepted, marked, decided at least the wait after
+  // their query (the route's speed is below 2 m/s: 200 m take more than 100 s).
+  std::set<std::tuple<std::string, std::int64_t, int>> seen;
+  std::set<std::int64_t> fallback_queries;
+  for (const auto& [node, c] : r.loop_candidates) {
+    EXPECT_TRUE(seen.emplace(node, c.query_id, c.rank).second)
+        << node << " query " << c.query_id << " rank " << c.rank << " recorded twice";
+    std::optional<double> fallback, late;
+    for (const auto& [k, v] : c.features) {
+      if (k == "fallback_prior") fallback = v;
+      if (k == "decided_after_s") late = v;
+    }
+    if (!fallback) continue;
+    EXPECT_EQ(node, "loops_opposite");
+    EXPECT_TRUE(c.accepted);
+    ASSERT_TRUE(late) << "query " << c.query_id;
+    EXPECT_GT(*late, wait_m / 2.0) << "query " << c.query_id;
+    fallback_queries.insert(c.query_id);
+  }
+  EXPECT_EQ(fallback_queries.size(), by_fallback);
+  for (const std::int64_t q : fallback_queries)
+    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(), [&](const LoopConstraint& l) { return l.from_id == q; }), 1)
+        << "query " << q;
+  boost::filesystem::remove_all(r.run_dir);
+}
+
 // The same short mine (route scaled to 30 %, seed 303) with the spinning pipeline,
 // configs/spinning/tbv_mine.yaml (mine models trained on seed 101, the degenerate-loop gate set on
 // seeds 101–105). A 360° radar sees the same walls from both directions: this is where the
