@@ -8,9 +8,10 @@
 // opposite-direction loop in a tunnel needs an anchor — an earlier verified opposite loop at a
 // junction or bend that observed every translation — and on the 0.3 route of the other short-mine
 // tests the revisits come before any anchor (scripts/opposite_stages.py on that run: 48 queries
-// without an anchor, the rest rejected by the verifier). The default tbv_mine.yaml verifies no
-// anchor on the half route either (130 of its opposite queries with a candidate within 15 m wait
-// for one, 0 opposite loops; docs/results.md "Session 14"). Measured with tbv_mine_reach.yaml
+// without an anchor, the rest rejected by the verifier). In session 14 the default tbv_mine.yaml
+// verified no anchor on the half route either (130 of its opposite queries with a candidate within
+// 15 m waited for one, 0 opposite loops; docs/results.md "Session 14"); with its 800 m reach since
+// session 22 it has anchors there. Measured with tbv_mine_reach.yaml
 // (anchor_deferred on): 231 opposite-direction loops, 44 of them accepted late, when an anchor
 // came; none false, 0 / 0 dangerous (187 without anchor_deferred). Session 18, with the odometry's
 // non-holonomic constraint and the facing gate: 235, 45 late, none false, 0 / 0 dangerous.
@@ -161,8 +162,9 @@ TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRece
   boost::filesystem::remove_all(r.run_dir);
 }
 
-// The half mine through tbv_mine.yaml: no junction registration is verified there, so its
-// opposite-direction node has no anchor and every verified opposite candidate waits (see the header).
+// The half mine through tbv_mine.yaml with no loop allowed to become an anchor
+// (anchor_min_translation_fraction 1: never met), as on a route where no junction registration is
+// verified (fresh seed 389, session 24): every verified opposite candidate waits for an anchor.
 // With anchor_fallback_after_m each waiting candidate is judged, once it is that far behind, with the
 // graph's estimate (fed back) along the axis: the real node closes opposite loops without an anchor,
 // each as its revised decision on a record it had rejected, marked as placed by the fallback and
@@ -170,13 +172,14 @@ TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRece
 TEST(MineLoops, AnchorFallbackClosesOppositeLoopsOnARouteWithoutAnchors) {
   const double wait_m = 200.0;
   const RunResult r = runShortMine("configs/radar4d/tbv_mine.yaml", "0.5",
-                                   {"nodes.loops_opposite.feedback=[graph.estimate]",
+                                   {"nodes.loops_opposite.params.anchor_min_translation_fraction=1.0",
+                                    "nodes.loops_opposite.feedback=[graph.estimate]",
                                     "nodes.loops_opposite.params.anchor_fallback_after_m=" + std::to_string(wait_m)});
   ASSERT_TRUE(r.ok) << r.error;
   expectLoopsWithoutDangerousFailures(r.metrics);
   const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
   const YAML::Node counters = j["counters"]["loops_opposite"];
-  EXPECT_FALSE(counters["priors_from_anchor"]) << "the half mine had an anchor: the test shows nothing new";
+  EXPECT_FALSE(counters["priors_from_anchor"]) << "a loop became an anchor";
   ASSERT_TRUE(counters["deferred_fallback_accepted"]) << "no opposite loop was closed by the fallback";
   const auto by_fallback = static_cast<std::size_t>(counters["deferred_fallback_accepted"].as<double>());
   EXPECT_GT(by_fallback, 0u);

@@ -1,0 +1,32 @@
+# Training seeds 101-110 on half the mine's route (route_length_scale 0.5; session 25): the anchor
+# fallback where the revisits are shorter and fewer. Why: on the half mine of the integration test
+# (seed 303, MineLoops.AnchorFallbackClosesOppositeLoopsOnARouteWithoutAnchors) the fallback closed
+# 45 opposite loops, all true, none dangerous, yet SLAM ATE went 0.507 -> 0.805 m (odometry 0.786 m;
+# with anchors 0.286 m); this asks on training seeds whether that is the rule on short routes.
+# Rows as in configs/bench/mine_train_anchor_fallback.yaml.
+#   rslam bench configs/bench/mine_train_anchor_fallback_half.yaml -j 2 --no-cache
+# Counts: /usr/bin/python3 scripts/loop_counts.py OUT
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_train_anchor_fallback_half
+seeds: 101-110
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: file, config: ../radar4d/tbv_mine.yaml }
+  - name: fallback
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+  - name: no_anchors
+    config: ../radar4d/tbv_mine.yaml
+    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0]
+  - name: no_anchors_fallback
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+sequences:
+  - { name: mine_half, set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5] }
