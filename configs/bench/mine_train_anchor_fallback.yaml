@@ -23,6 +23,14 @@
 # 389's 48 %); no_anchors_fallback: opposite recall 0.518 (2 245 true, 0 false under either rule), 0 / 0
 # dangerous, 7 wrong edges of 3 228 (the file: 7 of 4 063), SLAM ATE 0.934 m (34.9 %; paired median
 # +0.064 m against the file, -0.320 m against no_anchors).
+# Rows fallback_end and no_anchors_fallback_end (added after that result): + anchor_fallback_at_end, the
+# candidates still waiting when the input ends judged then. Why: on the integration test's half mine
+# (seed 303) the fallback's loops came only for queries 200 m before the route's end; the last pass had
+# none and SLAM ATE went 0.507 -> 0.805 m; with the flush 0.268 m (127 opposite loops, none false).
+# Decision for it (written before these rows were run): as (a) and (b) above, rows fallback_end and
+# no_anchors_fallback_end in place of fallback and no_anchors_fallback, here and on the half route
+# (configs/bench/mine_train_anchor_fallback_half.yaml), and there no_anchors_fallback_end's paired
+# median SLAM ATE no higher than no_anchors'.
 #   rslam bench configs/bench/mine_train_anchor_fallback.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
@@ -47,5 +55,18 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+  - name: fallback_end
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.loops_opposite.params.anchor_fallback_at_end=true
+  - name: no_anchors_fallback_end
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.loops_opposite.params.anchor_fallback_at_end=true
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

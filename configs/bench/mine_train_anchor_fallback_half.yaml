@@ -3,7 +3,9 @@
 # (seed 303, MineLoops.AnchorFallbackClosesOppositeLoopsOnARouteWithoutAnchors) the fallback closed
 # 45 opposite loops, all true, none dangerous, yet SLAM ATE went 0.507 -> 0.805 m (odometry 0.786 m;
 # with anchors 0.286 m); this asks on training seeds whether that is the rule on short routes.
-# Rows as in configs/bench/mine_train_anchor_fallback.yaml.
+# Rows as in configs/bench/mine_train_anchor_fallback.yaml, with fallback_end and no_anchors_fallback_end
+# (anchor_fallback_at_end: the candidates still waiting when the input ends judged then; its decision
+# is written in that file).
 #   rslam bench configs/bench/mine_train_anchor_fallback_half.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
@@ -28,5 +30,18 @@ pipelines:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+  - name: fallback_end
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.loops_opposite.params.anchor_fallback_at_end=true
+  - name: no_anchors_fallback_end
+    config: ../radar4d/tbv_mine.yaml
+    set:
+      - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
+      - "nodes.loops_opposite.feedback=[graph.estimate]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.loops_opposite.params.anchor_fallback_at_end=true
 sequences:
   - { name: mine_half, set: [nodes.data.params.world=mine, nodes.data.params.route_length_scale=0.5] }

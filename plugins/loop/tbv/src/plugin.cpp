@@ -265,6 +265,12 @@ class TbvLoopNode : public LoopDetector {
          "and deferred_fallback_accepted; loops.csv: fallback_prior 1 (with decided_after_s).")
         .min(0.0);
     b.add(
+        "anchor_fallback_at_end", [](auto& o) -> auto& { return o.anchor_fallback_at_end_; }, "",
+        "anchor_fallback_after_m — when the input ends, every candidate still waiting is judged under the last "
+        "estimate, however recent its query: no anchor can come any more, and without this the queries of a "
+        "route's last anchor_fallback_after_m get no fallback loop (the loops go to the graph's final "
+        "optimisation, stamped with the last keyframe).");
+    b.add(
         "anchor_prior_rescaled", [](auto& o) -> auto& { return o.anchor_prior_rescaled_; }, "",
         "along_axis_prior: anchored — both odometry pieces of the anchored prior (and of the prior-error "
         "measurement, anchor_max_prior_error_m) are re-integrated with the newest keyframe's velocity scale "
@@ -406,6 +412,13 @@ class TbvLoopNode : public LoopDetector {
   void finish(Emitter& out) override {
     if (estimate_changed_ && reanchor_on_estimate_) moveEdges(out);
     estimate_changed_ = false;
+    // No anchor comes after the input: what still waits is judged under the last estimate.
+    if (anchor_fallback_at_end_ && anchor_fallback_after_m_ > 0.0 && !by_stamp_.empty()) {
+      std::map<std::int64_t, std::pair<Judged, const Keyframe*>> best;
+      const Keyframe& last = *by_stamp_.rbegin()->second;
+      const std::set<std::int64_t> by_fallback = fallbackDeferred(last, best, true);
+      emitDeferred(last, best, by_fallback, out);
+    }
   }
 
   std::vector<PortSpec> inputs() const override {
@@ -693,7 +706,14 @@ class TbvLoopNode : public LoopDetector {
       if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
     }
     const std::set<std::int64_t> by_fallback =
-        anchor_fallback_after_m_ > 0.0 ? fallbackDeferred(now, best) : std::set<std::int64_t>{};
+        anchor_fallback_after_m_ > 0.0 ? fallbackDeferred(now, best, false) : std::set<std::int64_t>{};
+    emitDeferred(now, best, by_fallback, out);
+  }
+
+  // The late loops of keyframe `now` (resolveDeferred, fallbackDeferred): per query its loop and its
+  // revised record.
+  void emitDeferred(const Keyframe& now, std::map<std::int64_t, std::pair<Judged, const Keyframe*>>& best,
+                    const std::set<std::int64_t>& by_fallback, Emitter& out) {
     for (auto& [query_id, entry] : best) {
       auto& [judged, query] = entry;
       queries_with_loop_.insert(query_id);
@@ -707,13 +727,15 @@ class TbvLoopNode : public LoopDetector {
   // After the anchors of resolveDeferred: each deferred candidate anchor_fallback_after_m past its query,
   // of a query that got no loop there, is judged once under the graph's estimate along the axis; per
   // query the most probable one that finds its facing keyframe joins `best` (which the anchored
-  // decisions of this keyframe already hold first). Returns the queries it added.
+  // decisions of this keyframe already hold first). Returns the queries it added. `at_end`: the input
+  // has ended (anchor_fallback_at_end), every candidate still waiting is judged, however recent.
   std::set<std::int64_t> fallbackDeferred(const Keyframe& now,
-                                          std::map<std::int64_t, std::pair<Judged, const Keyframe*>>& best) {
+                                          std::map<std::int64_t, std::pair<Judged, const Keyframe*>>& best,
+                                          bool at_end) {
     std::map<std::int64_t, std::pair<Judged, const Keyframe*>> fallback;  // by query id
     for (DeferredLoop& d : deferred_) {
-      if (d.fallback_tried || best.count(d.query->id) ||
-          now.distance_travelled_m - d.query->distance_travelled_m < anchor_fallback_after_m_)
+      if (d.fallback_tried || best.count(d.query->id) || queries_with_loop_.count(d.query->id) ||
+          (!at_end && now.distance_travelled_m - d.query->distance_travelled_m < anchor_fallback_after_m_))
         continue;
       d.fallback_tried = true;
       ctx_->count("deferred_fallback_judged");
@@ -1065,6 +1087,7 @@ class TbvLoopNode : public LoopDetector {
   double prior_error_rate_ = 0.0;  // the largest measured error of the anchored prior per metre of path
   bool anchor_deferred_ = false;
   double anchor_fallback_after_m_ = 0.0;
+  bool anchor_fallback_at_end_ = false;
   bool anchor_prior_rescaled_ = false;
   loop::RescaledOdometry rescaled_odometry_;  // every keyframe's (anchor_prior_rescaled)
   std::vector<DeferredLoop> deferred_;        // candidates waiting for an anchor (anchor_deferred)
