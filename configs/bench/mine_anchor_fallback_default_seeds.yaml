@@ -7,7 +7,8 @@
 # become an anchor: every seed is seed 389's case), no_anchors_fallback.
 # The check before the file changes (rule M's last clause, written in
 # configs/bench/mine_anchor_fallback_fresh_seeds.yaml before either suite was run): rows file and
-# fallback must meet its part (1) here too. The no_anchors rows are measurements.
+# fallback must meet its part (1) here too. (Rows no_anchors and no_anchors_fallback taken out before
+# the run, for time: the anchor-less case has its fresh seeds 391-400 and the training seeds.)
 #   rslam bench configs/bench/mine_anchor_fallback_default_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
@@ -21,15 +22,6 @@ pipelines:
   - name: fallback
     config: ../radar4d/tbv_mine.yaml
     set:
-      - "nodes.loops_opposite.feedback=[graph.estimate]"
-      - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
-  - name: no_anchors
-    config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0]
-  - name: no_anchors_fallback
-    config: ../radar4d/tbv_mine.yaml
-    set:
-      - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
 sequences:
