@@ -15,7 +15,7 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: file, config: ../radar4d/tbv_mine.yaml }
+  - { name: file, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
   - name: fallback
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -23,7 +23,7 @@ pipelines:
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
   - name: no_anchors
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0]
+    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0]
   - name: no_anchors_fallback
     config: ../radar4d/tbv_mine.yaml
     set:

@@ -31,6 +31,7 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -49,6 +50,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -67,6 +70,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -85,6 +90,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -103,6 +110,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -121,6 +130,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -139,6 +150,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -157,6 +170,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -175,6 +190,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -193,6 +210,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -211,6 +230,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -229,6 +250,8 @@ pipelines:
       - nodes.odom.params.calibration_pair_gate=estimate
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0] }
+      - "nodes.loops_opposite.feedback=[]"
+      - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -252,7 +252,8 @@ class TbvLoopNode : public LoopDetector {
         "candidates_deferred and deferred_accepted. Such a loop is not moved by reanchor_on_estimate.");
     b.add(
          "anchor_fallback_after_m", [](auto& o) -> auto& { return o.anchor_fallback_after_m_; }, "m",
-         "anchor_deferred — 0 = off. Otherwise a deferred candidate that no anchor has brought within reach by the "
+         "anchor_deferred (without it nothing waits and this has no effect) — 0 = off. Otherwise a deferred candidate "
+         "that no anchor has brought within reach by the "
          "time the vehicle has travelled this far past its query is judged once more with the pose graph's current "
          "estimate as the prior along the axis (the `estimate` input, e.g. `feedback: [graph.estimate]`; the "
          "odometry where no estimate has arrived, counted as fallback_priors_from_odometry): the edge placed and the "
@@ -384,10 +385,6 @@ class TbvLoopNode : public LoopDetector {
     descriptor_ = ctx.create<Descriptor>(descriptor_spec_.plugin, descriptor_spec_.params_yaml);
     retriever_ = std::make_unique<loop::PlaceRetriever>(*descriptor_, loop::retrievalConfigFromParams(p));
     binding().readInto(p, *this);
-    if (anchor_fallback_after_m_ > 0.0 && !anchor_deferred_)
-      throw std::invalid_argument(
-          "anchor_fallback_after_m needs anchor_deferred: true (it judges the candidates deferred for want of an "
-          "anchor)");
     if (reanchor_on_estimate_ && !(reanchor_distance_m_ > 0.0))
       throw std::invalid_argument(
           "reanchor_on_estimate needs reanchor_distance_m > 0 (only reanchored edges rest on a prior that can "
