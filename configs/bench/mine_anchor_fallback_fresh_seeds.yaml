@@ -18,7 +18,7 @@
 # loops (5 506 -> 5 508; 0 false under either rule, 0 / 0 dangerous, 20 wrong edges each), paired median
 # SLAM ATE 0.000 m (0.664 +- 0.190 m both). (2) no_anchors_fallback against no_anchors: opposite recall
 # 0.005 -> 0.500, 0 false opposite loops under either rule, 0 / 0 dangerous both, SLAM ATE 1.395 +- 0.658
-# -> 0.796 +- 0.208 m, lower on 10 of 10 seeds (paired median -0.23 m).
+# -> 0.796 +- 0.208 m, lower on 10 of 10 seeds (paired median -0.267 m).
 #   rslam bench configs/bench/mine_anchor_fallback_fresh_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -22,7 +22,7 @@
 # equal to the file's). no_anchors: opposite recall 0.009, SLAM ATE 1.254 m (47.6 % of odometry, as seed
 # 389's 48 %); no_anchors_fallback: opposite recall 0.518 (2 245 true, 0 false under either rule), 0 / 0
 # dangerous, 7 wrong edges of 3 228 (the file: 7 of 4 063), SLAM ATE 0.934 m (34.9 %; paired median
-# +0.064 m against the file, -0.320 m against no_anchors).
+# -0.426 m against no_anchors, higher on 3 of 10 seeds).
 # Rows fallback_end and no_anchors_fallback_end (added after that result): + anchor_fallback_at_end, the
 # candidates still waiting when the input ends judged then. Why: on the integration test's half mine
 # (seed 303) the fallback's loops came only for queries 200 m before the route's end; the last pass had
