@@ -9,6 +9,9 @@
 # configs/bench/mine_anchor_fallback_fresh_seeds.yaml before either suite was run): rows file and
 # fallback must meet its part (1) here too. (Rows no_anchors and no_anchors_fallback taken out before
 # the run, for time: the anchor-less case has its fresh seeds 391-400 and the training seeds.)
+# Result (session 25): the fallback was never reached on these seeds — every run equal to the file's
+# (SLAM ATE 0.752 +- 0.192 m, opposite recall 0.706, 0 false, 0 / 0 dangerous in both rows): (1) holds,
+# and anchor_fallback_after_m 200 went into tbv_mine.yaml.
 #   rslam bench configs/bench/mine_anchor_fallback_default_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -31,6 +31,11 @@
 # no_anchors_fallback_end in place of fallback and no_anchors_fallback, here and on the half route
 # (configs/bench/mine_train_anchor_fallback_half.yaml), and there no_anchors_fallback_end's paired
 # median SLAM ATE no higher than no_anchors'.
+# Result for them (session 25): that decision held (fallback_end: 6 096 true opposite loops, 0 false, 0 / 0
+# dangerous; no_anchors_fallback_end: recall 0.781, 0 false, SLAM ATE 0.738 m; half route in its file), but
+# with anchors fallback_end cost 0.044 m of paired median SLAM ATE (0.705 -> 0.740 m, worse on 8 of 10
+# seeds): the flushed loops' edges are 0.39 m off along the axis (median; anchored ones 0.13 m,
+# scripts/opposite_edge_errors.py --edges). So at_end was not taken to fresh seeds; it stays an option.
 #   rslam bench configs/bench/mine_train_anchor_fallback.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -6,6 +6,11 @@
 # Rows as in configs/bench/mine_train_anchor_fallback.yaml, with fallback_end and no_anchors_fallback_end
 # (anchor_fallback_at_end: the candidates still waiting when the input ends judged then; its decision
 # is written in that file).
+# Result (session 25): with anchors the fallback closed 40 opposite loops more (1 424 -> 1 464 true, the
+# file's one false and one dangerous loop under the overlap rule in every row), wrong edges 8 -> 19, paired
+# median SLAM ATE +0.002 m; at_end added nothing there. Without anchors the 200 m wait made SLAM worse, as on
+# seed 303: 0.825 +- 0.407 -> 0.979 +- 0.448 m (recall 0.009 -> 0.161); with at_end 0.485 +- 0.445 m (recall
+# 0.416, 0 false, 62 wrong edges of 1 441), about the file's 0.466 m.
 #   rslam bench configs/bench/mine_train_anchor_fallback_half.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

@@ -19,7 +19,8 @@
 #   nearest 11 m and at most 14 m away. Along the axis the loop's position is the odometry
 #   chained through the nearest earlier opposite loop that observed every translation (an
 #   anchor, at a junction or bend) within 800 m of path (session 22; 250 m before), re-integrated
-#   with the newest Doppler scale estimate, or it waits for one (anchor_deferred, session 20); its verifier is trained on labels taken across the axis (session 12,
+#   with the newest Doppler scale estimate, or it waits for one (anchor_deferred, session 20) — for
+#   200 m of path, then it takes the pose graph's estimate (anchor_fallback_after_m, session 25); its verifier is trained on labels taken across the axis (session 12,
 #   docs/results.md "Anchored").
 # Session 8 chose the feedback (same-direction node only) and the 4 m margin on training seeds
 # 101-110 (docs/results.md, "Along the axis from the pose graph"); session 9 the moved edges (both
@@ -106,6 +107,8 @@ nodes:
   - name: loops_opposite
     plugin: loop.tbv
     inputs: [odom.keyframe]
+    # The graph's estimate, for the candidates no anchor ever reaches (anchor_fallback_after_m, below).
+    feedback: [graph.estimate]
     # Along the axis: the anchored prior (session 12; before: the odometry, and each accepted edge
     # moved with the graph's estimate, session 9 — both were metres off where the passes were far
     # apart along the path, and the facing pairs they chose missed each other's view).
@@ -161,6 +164,21 @@ nodes:
       # 20): recall 0.215 -> 0.366, false opposite 2 -> 2, dangerous 2 / 2 -> 2 / 2, paired median SLAM
       # ATE -0.016 m. Older suites pin it off.
       anchor_deferred: true
+      # A candidate still waiting 200 m of path after its query is judged with the graph's estimate along
+      # the axis (session 25): on a route where no junction registration is verified there is no anchor,
+      # and fresh seed 389 closed no opposite loop (959 verified candidates waited to the end). 200 m: the
+      # training runs' anchors decided their deferred candidates within 175 m. Training seeds 101-110: 2 true
+      # loops more, nothing else; with anchors withheld opposite recall 0.009 -> 0.518, 0 false, SLAM ATE
+      # 1.25 -> 0.93 m. Adopted under rule M written before seeds 391-400 were run
+      # (configs/bench/mine_anchor_fallback_fresh_seeds.yaml: 2 true loops more, SLAM the same; anchors
+      # withheld: recall 0.005 -> 0.500, 0 false, SLAM ATE 1.40 -> 0.80 m, lower on 10 of 10 seeds), then
+      # checked on 201-210 (configs/bench/mine_anchor_fallback_default_seeds.yaml: never reached, the same
+      # runs). Older suites pin it off. On a short route without anchors the wait leaves the last 200 m
+      # without loops and made SLAM worse (training seeds, half route: 0.83 -> 0.98 m); there set
+      # anchor_fallback_at_end: true (what still waits when the input ends, judged then: 0.49 m). It stays
+      # off here: with anchors it cost 0.044 m of paired median SLAM ATE on the training seeds' full route
+      # (docs/results.md "Session 25").
+      anchor_fallback_after_m: 200.0
       anchor_min_translation_fraction: 0.2
       anchor_max_yaw_disagreement_deg: 2.5
       # At junction turns (103-136 deg) facing pairs placed right to 0.5 m shared only 22-29 % of
