@@ -1,0 +1,18 @@
+# Seed 389 (session 25; seen in session 24, where it closed no opposite-direction loop): the shipped
+# tbv_mine.yaml before and after anchor_fallback_after_m, and with anchor_fallback_at_end. A measurement
+# on a seen seed after the decision (rule M, configs/bench/mine_anchor_fallback_fresh_seeds.yaml), not a
+# choice: nothing was set by it.
+#   rslam bench configs/bench/mine_anchor_fallback_seen_seeds.yaml -j 2 --no-cache
+# Counts: /usr/bin/python3 scripts/loop_counts.py OUT
+# Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
+rslam_suite: 1
+name: mine_anchor_fallback_seen_seeds
+seeds: [389]
+seed_key: nodes.data.params.seed
+slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
+pipelines:
+  - { name: before, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
+  - { name: at_end, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_fallback_at_end=true] }
+sequences:
+  - { name: mine, set: [nodes.data.params.world=mine] }
