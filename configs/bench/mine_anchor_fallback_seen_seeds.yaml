@@ -2,6 +2,9 @@
 # tbv_mine.yaml before and after anchor_fallback_after_m, and with anchor_fallback_at_end. A measurement
 # on a seen seed after the decision (rule M, configs/bench/mine_anchor_fallback_fresh_seeds.yaml), not a
 # choice: nothing was set by it.
+# Result (session 25): before = session 24's run (trajectory equal): 0 opposite loops, SLAM ATE 1.227 m;
+# tbv_mine: 212 opposite loops (recall 0.499), 0 false, 0 / 0 dangerous, SLAM ATE 0.688 m; at_end: 327
+# (0.769), 0 false, 0 / 0, 0.645 m.
 #   rslam bench configs/bench/mine_anchor_fallback_seen_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
