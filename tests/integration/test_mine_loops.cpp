@@ -52,6 +52,15 @@ void expectLoopsWithoutDangerousFailures(const RunMetrics& m) {
   ASSERT_TRUE(m.overlap_dangerous_failures.has_value());
   EXPECT_EQ(*m.overlap_dangerous_failures, 0u);
 }
+// Each of `queries` has exactly one loop constraint (edges moved later, reanchor_on_estimate, replace
+// it and are not counted).
+void expectOneLoopPerQuery(const RunResult& r, const std::set<std::int64_t>& queries) {
+  for (const std::int64_t q : queries)
+    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(),
+                            [&](const LoopConstraint& l) { return l.from_id == q && l.replaces_to_id < 0; }),
+              1)
+        << "query " << q;
+}
 }  // namespace
 
 TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
@@ -95,9 +104,7 @@ TEST(MineLoops, HalfMineClosesLoopsInBothDirectionsWithoutDangerousFailures) {
     revised_queries.insert(c.query_id);
   }
   EXPECT_EQ(revised_queries.size(), deferred_accepted);
-  for (const std::int64_t q : revised_queries)
-    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(), [&](const LoopConstraint& l) { return l.from_id == q; }), 1)
-        << "query " << q;
+  expectOneLoopPerQuery(r, revised_queries);
   boost::filesystem::remove_all(r.run_dir);
 }
 
@@ -153,12 +160,7 @@ TEST(MineLoops, ConsistencyCheckJudgesSameDirectionLoopsAgainstTheirRevisitsRece
   const YAML::Node j = YAML::LoadFile(r.run_dir + "/metrics.json");
   const YAML::Node late = j["counters"]["loops"]["contenders_accepted"];
   EXPECT_EQ(late ? static_cast<std::size_t>(late.as<double>()) : 0u, late_queries.size());
-  // One loop per query; moved edges (reanchor_on_estimate) replace it and are not counted.
-  for (const std::int64_t q : late_queries)
-    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(),
-                            [&](const LoopConstraint& l) { return l.from_id == q && l.replaces_to_id < 0; }),
-              1)
-        << "query " << q;
+  expectOneLoopPerQuery(r, late_queries);
   boost::filesystem::remove_all(r.run_dir);
 }
 
@@ -208,9 +210,7 @@ TEST(MineLoops, AnchorFallbackClosesOppositeLoopsOnARouteWithoutAnchors) {
     fallback_queries.insert(c.query_id);
   }
   EXPECT_EQ(fallback_queries.size(), by_fallback);
-  for (const std::int64_t q : fallback_queries)
-    EXPECT_EQ(std::count_if(r.loops.begin(), r.loops.end(), [&](const LoopConstraint& l) { return l.from_id == q; }), 1)
-        << "query " << q;
+  expectOneLoopPerQuery(r, fallback_queries);
   boost::filesystem::remove_all(r.run_dir);
 }
 
