@@ -8,6 +8,9 @@
 # accepts nothing). Every model and threshold was chosen on training seeds 101-110; nothing here is
 # chosen, it is a measurement. Row full is the file (its runs are those of row fallback of
 # configs/bench/mine_anchor_fallback_default_seeds.yaml, the same resolved configuration).
+# Result (session 25, docs/results.md "Session 25"): no_opposite_submaps +0.921 m paired median SLAM ATE
+# (10 of 10 higher); no_prior_along_axis -0.168 m but 2 781 false / 1 130 dangerous loops; tbv_loop_information
+# -0.205 m, SLAM t_rel 0.703 -> 0.543 %; no_degeneracy_handling and conditioning_features within 0.012 m.
 #   rslam bench configs/bench/mine_ablation_current_seeds.yaml -j 2 --no-cache      (60 runs)
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data and models: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (defaults).
