@@ -5,6 +5,10 @@
 # evaluation seeds; the choice belongs here, then to a rule on fresh seeds >= 401.
 # Row file is tbv_mine.yaml as shipped since session 25 (its runs: row fallback of
 # configs/bench/mine_train_anchor_fallback.yaml, the same configuration).
+# Result (session 25): TBV's weight: SLAM ATE 0.705 +- 0.127 -> 0.650 +- 0.135 m (paired median -0.091 m,
+# p 0.38), SLAM t_rel 0.663 -> 0.537 % (-0.116, p 0.002), the same loops (4 065 -> 4 064 edges, 0 false,
+# 0 / 0 dangerous either rule). Not adopted yet: next is a rule written before fresh seeds >= 401 are run,
+# then the 201-210 check.
 #   rslam bench configs/bench/mine_train_loop_weight.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
