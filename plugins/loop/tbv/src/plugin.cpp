@@ -691,20 +691,29 @@ class TbvLoopNode : public LoopDetector {
         ctx_->count("deferred_inconsistent_with_anchor");
         continue;
       }
-      placeEdge(judged, d.reg, *d.query, *d.candidate, a.T_qc, true);
-      if (!judged.record.accepted) {
-        ctx_->count("deferred_without_facing_keyframe");
-        continue;
-      }
-      auto& r = judged.record;
-      r.features.insert(r.features.end(), d.features.begin(), d.features.end());
-      r.features.emplace_back("decided_after_s", 1e-9 * static_cast<double>(now.stamp_ns - d.query->stamp_ns));
-      auto [slot, inserted] = best.try_emplace(d.query->id, judged, d.query);
-      if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
+      offerLate(d, std::move(judged), a.T_qc, false, now, best);
     }
     const std::set<std::int64_t> by_fallback =
         anchor_fallback_after_m_ > 0.0 ? fallbackDeferred(now, best, false) : std::set<std::int64_t>{};
     emitDeferred(now, best, by_fallback, out);
+  }
+
+  // A deferred candidate judged again under T_prior_qc: placed (facing search); if it still holds, its record
+  // gets the measures and when it was decided, and it becomes its query's entry in `best` unless that
+  // holds a more probable one.
+  void offerLate(const DeferredLoop& d, Judged judged, const Eigen::Isometry3d& T_prior_qc, bool by_fallback,
+                 const Keyframe& now, std::map<std::int64_t, std::pair<Judged, const Keyframe*>>& best) {
+    placeEdge(judged, d.reg, *d.query, *d.candidate, T_prior_qc, true);
+    if (!judged.record.accepted) {
+      ctx_->count("deferred_without_facing_keyframe");
+      return;
+    }
+    auto& r = judged.record;
+    r.features.insert(r.features.end(), d.features.begin(), d.features.end());
+    if (by_fallback) r.features.emplace_back("fallback_prior", 1.0);
+    r.features.emplace_back("decided_after_s", 1e-9 * static_cast<double>(now.stamp_ns - d.query->stamp_ns));
+    auto [slot, inserted] = best.try_emplace(d.query->id, judged, d.query);
+    if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
   }
 
   // The late loops of keyframe `now` (resolveDeferred, fallbackDeferred): per query its loop and its
@@ -742,18 +751,7 @@ class TbvLoopNode : public LoopDetector {
         T_prior_qc = Eq->inverse() * *Ec;
       else
         ctx_->count("fallback_priors_from_odometry");
-      Judged judged = d.held;
-      placeEdge(judged, d.reg, *d.query, *d.candidate, T_prior_qc, true);
-      if (!judged.record.accepted) {
-        ctx_->count("deferred_without_facing_keyframe");
-        continue;
-      }
-      auto& r = judged.record;
-      r.features.insert(r.features.end(), d.features.begin(), d.features.end());
-      r.features.emplace_back("fallback_prior", 1.0);
-      r.features.emplace_back("decided_after_s", 1e-9 * static_cast<double>(now.stamp_ns - d.query->stamp_ns));
-      auto [slot, inserted] = fallback.try_emplace(d.query->id, judged, d.query);
-      if (!inserted && r.probability > slot->second.first.record.probability) slot->second.first = judged;
+      offerLate(d, d.held, T_prior_qc, true, now, fallback);
     }
     std::set<std::int64_t> added;
     for (auto& [query_id, entry] : fallback) {
