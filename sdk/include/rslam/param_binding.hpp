@@ -109,7 +109,9 @@ class ParamBinding {
           get(o) = c.second;
           return;
         }
-      throw std::invalid_argument(key + ": '" + text + "' is not one of the declared choices");
+      std::string names;
+      for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c.first;
+      throw std::invalid_argument(key + ": '" + text + "' is not one of the declared choices (" + names + ")");
     };
     return e;
   }

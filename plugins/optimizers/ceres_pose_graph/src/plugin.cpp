@@ -9,6 +9,7 @@
 #include <rslam/param_binding.hpp>
 #include <rslam/sdk.hpp>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,6 +21,8 @@ namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
+enum class LoopInformation { ScaledOdometry, Measured, ScaledOdometryObserved };
+
 // Every parameter, bound once: the defaults are these initial values.
 struct Options {
   rslam::pose_graph::Options solver;  // dof (planar), loop_loss, loop_loss_scale, max_iterations
@@ -29,7 +32,7 @@ struct Options {
   std::vector<double> odometry_information{100, 100, 100, 1000, 1000, 1000};
   bool odometry_information_from_keyframes = false;
   double loop_information_scale = 2e-6;
-  bool measured_loop_information = false;
+  LoopInformation loop_information = LoopInformation::ScaledOdometry;
   bool rescale_odometry = false;
 };
 
@@ -149,15 +152,22 @@ class CeresPoseGraph : public rslam::Optimizer {
     e.from_id = l.from_id;
     e.to_id = l.to_id;
     e.T_from_to = l.T_from_to;
-    if (o_.measured_loop_information) {
+    if (o_.loop_information == LoopInformation::ScaledOdometry) {
+      e.information = odom_info_ * o_.loop_information_scale;
+    } else {
       if (!l.information.allFinite() || l.information.isZero(0.0)) {
         // A loop without measured information cannot be weighted by it: say so and skip it.
         ctx_->count("loops_without_measured_information");
         return;
       }
-      e.information = 0.5 * (l.information + l.information.transpose()) * o_.loop_information_scale;
-    } else {
-      e.information = odom_info_ * o_.loop_information_scale;
+      const Mat6 measured = 0.5 * (l.information + l.information.transpose());
+      if (o_.loop_information == LoopInformation::Measured) {
+        e.information = measured * o_.loop_information_scale;
+      } else {
+        const Mat6 Q = observedProjector(measured);
+        e.information = Q * odom_info_ * Q * o_.loop_information_scale;
+        if (!Q.isIdentity(0.0)) ctx_->count("loop_edges_with_unobserved_directions");
+      }
     }
     pending_loops_ = true;
     if (l.replaces_to_id >= 0) {
@@ -166,6 +176,23 @@ class CeresPoseGraph : public rslam::Optimizer {
     }
     graph_.edges.push_back(e);
     ctx_->count("loop_edges");
+  }
+
+  // The orthogonal projector onto the directions a loop's registration observed: its measured
+  // information is P^T H P with the unobservable directions projected out (rslam/conditioning.hpp),
+  // so they are its null space. Eigenvalues this far below the largest are that null space: the
+  // weakest observed direction sits orders of magnitude higher (>= 0.02 of trace(H_tt) against
+  // rotation eigenvalues of trace(H_tt) L^2 with L tens of metres).
+  static Mat6 observedProjector(const Mat6& information) {
+    constexpr double kNullFraction = 1e-9;
+    const Eigen::SelfAdjointEigenSolver<Mat6> es(information);
+    Mat6 Q = Mat6::Identity();
+    if (es.info() != Eigen::Success) return Q;
+    const double top = es.eigenvalues().cwiseAbs().maxCoeff();
+    for (int i = 0; i < 6; ++i)
+      if (std::abs(es.eigenvalues()(i)) <= kNullFraction * top)
+        Q -= es.eigenvectors().col(i) * es.eigenvectors().col(i).transpose();
+    return Q;
   }
 
   // A detector moved one of its loops (LoopConstraint::replaces_to_id): the edge changes in place,
@@ -252,10 +279,17 @@ class CeresPoseGraph : public rslam::Optimizer {
            "down-weights loops).")
           .min(0.0);
       b.addChoice(
-          "loop_information", [](auto& o) -> auto& { return o.measured_loop_information; },
-          std::vector<std::pair<std::string, bool>>{{"scaled_odometry", false}, {"measured", true}},
+          "loop_information", [](auto& o) -> auto& { return o.loop_information; },
+          std::vector<std::pair<std::string, LoopInformation>>{
+              {"scaled_odometry", LoopInformation::ScaledOdometry},
+              {"measured", LoopInformation::Measured},
+              {"scaled_odometry_observed", LoopInformation::ScaledOdometryObserved}},
           "scaled_odometry: odometry information x loop_information_scale (TBV); measured: the information the "
-          "loop's registration measured (none along its unobservable directions) x loop_information_scale.");
+          "loop's registration measured (none along its unobservable directions) x loop_information_scale; "
+          "scaled_odometry_observed: TBV's odometry information x loop_information_scale on the directions the "
+          "registration observed, none along its unobservable ones (a tunnel's axis, where the edge rests on a "
+          "prior), counted as loop_edges_with_unobserved_directions. The last two skip a loop without measured "
+          "information (loops_without_measured_information).");
       b.add(
           "rescale_odometry", [](auto& o) -> auto& { return o.rescale_odometry; }, "",
           "Odometry edges re-integrated with the newest keyframe's velocity scale at every optimisation "
@@ -300,5 +334,5 @@ class CeresPoseGraph : public rslam::Optimizer {
 
 }  // namespace
 
-RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.2.0",
+RSLAM_PLUGIN(CeresPoseGraph, "optimizer.ceres_pose_graph", "1.3.0",
              "Ceres pose graph (SE(3) or SE(2)) over odometry keyframes and loop constraints")
