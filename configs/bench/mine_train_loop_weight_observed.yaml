@@ -6,6 +6,10 @@
 # Row tbv_observed: optimizer.ceres_pose_graph 1.3.0 loop_information: scaled_odometry_observed (TBV's
 # odometry information x 2e-6 projected onto the observed directions). file and tbv_loop_information
 # are mine_train_loop_weight.yaml's rows (the same configurations and runs).
+# Result (session 26): the same loops in all three rows (4 064-4 065 edges, 0 false, 0 / 0 dangerous either
+# rule). SLAM ATE file 0.705 +- 0.127, tbv_loop_information 0.650 +- 0.135, tbv_observed 0.475 +- 0.078 m
+# (paired median against file -0.242 m, p 0.002, lower on 10 of 10); SLAM t_rel 0.663 / 0.537 / 0.487 %
+# (-0.149, p 0.002). Next: rule O on fresh seeds 401-410 (configs/bench/mine_loop_weight_fresh_seeds.yaml).
 #   rslam bench configs/bench/mine_train_loop_weight_observed.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
