@@ -12,6 +12,12 @@
 # (2) paired median SLAM ATE difference <= 0 and paired median SLAM t_rel difference <= 0;
 # and then (1) and (2) hold on seeds 201-210 (configs/bench/mine_loop_weight_default_seeds.yaml, whose
 # tbv_observed row was never run there), run before the file changes.
+# Result (session 26): rule O held. (1) tbv_observed against file: 0 false loops under either rule, 0 / 0
+# dangerous (both rows), 6 565 against 6 566 true loops; (2) SLAM ATE 0.680 +- 0.221 -> 0.437 +- 0.135 m,
+# paired median -0.173 m (p 0.004, lower on 9 of 10), SLAM t_rel 0.644 -> 0.445 % (-0.154, p 0.002),
+# SLAM / odometry ATE 21.6 -> 14.3 %. tbv_loop_information (not in the rule): 0.646 +- 0.225 m (-0.011,
+# higher on 5 of 10), t_rel 0.508 %, and 5 same-direction loops false under the overlap rule, all 5
+# dangerous (the loops are judged under the graph's fed-back estimate, so the weight changes them).
 #   rslam bench configs/bench/mine_loop_weight_fresh_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

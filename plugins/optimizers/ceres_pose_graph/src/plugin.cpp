@@ -288,8 +288,8 @@ class CeresPoseGraph : public rslam::Optimizer {
           "loop's registration measured (none along its unobservable directions) x loop_information_scale; "
           "scaled_odometry_observed: TBV's odometry information x loop_information_scale on the directions the "
           "registration observed, none along its unobservable ones (a tunnel's axis, where the edge rests on a "
-          "prior), counted as loop_edges_with_unobserved_directions. The last two skip a loop without measured "
-          "information (loops_without_measured_information).");
+          "prior; counted as loop_edges_with_unobserved_directions each time such an edge is placed, a moved edge "
+          "again). The last two skip a loop without measured information (loops_without_measured_information).");
       b.add(
           "rescale_odometry", [](auto& o) -> auto& { return o.rescale_odometry; }, "",
           "Odometry edges re-integrated with the newest keyframe's velocity scale at every optimisation "
