@@ -20,12 +20,14 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   - name: no_degeneracy_handling
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops.params.registration.params.remap_degenerate_directions=false
       - nodes.loops_opposite.params.registration.params.remap_degenerate_directions=false
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_prior_along_axis
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -34,6 +36,8 @@ pipelines:
       - nodes.loops.params.reanchor_on_estimate=false
       - nodes.loops_opposite.params.along_axis_from_odometry=false
       - nodes.loops_opposite.params.reanchor_distance_m=0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: tbv_loop_information
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6]
@@ -42,8 +46,10 @@ pipelines:
     set:
       - nodes.loops.params.verifier.params.model=models/radar4d/mine/same_loop_verifier_conditioning.yaml
       - "nodes.loops.params.verifier.params.features=[d_odom, d_sc, d_align, reg_log_min_fraction, reg_constrained_dof]"
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_opposite_submaps
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.threshold=1.0]
+    set: [nodes.loops_opposite.params.threshold=1.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

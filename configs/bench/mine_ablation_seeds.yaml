@@ -11,7 +11,7 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   - name: no_degeneracy_handling
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -28,6 +28,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_odometry_along_axis
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -46,6 +48,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
       # without reanchoring there is no prior to move (a config error otherwise, since session 9)
       - nodes.loops.params.reanchor_on_estimate=false
       - nodes.loops_opposite.params.reanchor_on_estimate=false
@@ -69,8 +73,10 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_opposite_submaps
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.threshold=1.0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0]
+    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.threshold=1.0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -28,20 +28,24 @@ seeds: 391-400
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: file, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+  - { name: file, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   - name: fallback
     config: ../radar4d/tbv_mine.yaml
     set:
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_anchors
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0]
+    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
   - name: no_anchors_fallback
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

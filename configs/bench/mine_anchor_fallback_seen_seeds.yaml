@@ -14,8 +14,8 @@ seeds: [389]
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: before, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
-  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml }
-  - { name: at_end, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_fallback_at_end=true] }
+  - { name: before, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
+  - { name: tbv_mine, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
+  - { name: at_end, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_fallback_at_end=true, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -13,6 +13,11 @@
 # and then (1) and (2) hold on seeds 201-210 (this suite: its tbv_observed row was never run there; its
 # file and tbv_loop_information rows are configs/bench/mine_ablation_current_seeds.yaml's full and
 # tbv_loop_information), run before the file changes.
+# Result (session 26): rule O held here too. tbv_observed against file: 0 false loops under either rule,
+# 0 / 0 dangerous (both rows), 6 677 against 6 672 true loops; SLAM ATE 0.752 +- 0.192 -> 0.481 +- 0.089 m,
+# paired median -0.200 m (p 0.002, lower on 10 of 10), SLAM t_rel 0.703 -> 0.481 % (-0.191, p 0.002),
+# SLAM / odometry ATE 28.5 -> 17.1 %. tbv_loop_information: 0.696 +- 0.371 m (seed 204 0.641 -> 1.549 m),
+# t_rel 0.543 %. The file row's seed 204, rerun, equals the ablation's to the last digit.
 #   rslam bench configs/bench/mine_loop_weight_default_seeds.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).

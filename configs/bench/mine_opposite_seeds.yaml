@@ -9,7 +9,7 @@ seeds: 201-210
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+  - { name: full, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   # Session 11's opposite-direction node: TBV labels (the verifier remade on today's simulator, its
   # no-false threshold 0.960 rounded up), the odometry along the axis and edges moved with the
   # graph's estimate, the largest-overlap facing keyframe, every opposite angle.
@@ -34,6 +34,8 @@ pipelines:
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   # The along-axis prior as in session 11 (odometry, edges moved with the estimate), all else shipped.
   - name: no_anchored_prior
     config: ../radar4d/tbv_mine.yaml
@@ -51,6 +53,8 @@ pipelines:
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: distance_labels
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -67,8 +71,10 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: all_opposite_angles
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0]
+    set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.opposite_min_yaw_deg=90, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

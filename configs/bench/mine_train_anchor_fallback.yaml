@@ -45,27 +45,33 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: file, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+  - { name: file, config: ../radar4d/tbv_mine.yaml, set: ["nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   - name: fallback
     config: ../radar4d/tbv_mine.yaml
     set:
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_anchors
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0]
+    set: [nodes.loops_opposite.params.anchor_min_translation_fraction=1.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
   - name: no_anchors_fallback
     config: ../radar4d/tbv_mine.yaml
     set:
       - nodes.loops_opposite.params.anchor_min_translation_fraction=1.0
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: fallback_end
     config: ../radar4d/tbv_mine.yaml
     set:
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
       - nodes.loops_opposite.params.anchor_fallback_at_end=true
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: no_anchors_fallback_end
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -73,5 +79,7 @@ pipelines:
       - "nodes.loops_opposite.feedback=[graph.estimate]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=200.0
       - nodes.loops_opposite.params.anchor_fallback_at_end=true
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -21,16 +21,16 @@ seeds: 101-110
 seed_key: nodes.data.params.seed
 slurm: { cpus_per_task: 1, mem_per_task_mb: 3000, time_limit: "01:00:00" }
 pipelines:
-  - { name: file, config: ../radar4d/tbv_mine.yaml }
+  - { name: file, config: ../radar4d/tbv_mine.yaml, set: [nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
   - name: tbv_loop_information
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6]
   - name: measured_loss_1
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.graph.params.loop_loss_scale=1.0]
+    set: [nodes.graph.params.loop_loss_scale=1.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
   - name: measured_no_loss
     config: ../radar4d/tbv_mine.yaml
-    set: [nodes.graph.params.loop_loss=none]
+    set: [nodes.graph.params.loop_loss=none, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2]
   - name: tbv_loss_0.01
     config: ../radar4d/tbv_mine.yaml
     set: [nodes.graph.params.loop_information=scaled_odometry, nodes.graph.params.loop_information_scale=2e-6, nodes.graph.params.loop_loss_scale=0.01]

@@ -32,6 +32,8 @@ pipelines:
       - nodes.loops.params.reanchor_steps=1
       - nodes.loops.params.consistency_window_m=0.0
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_100
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -52,6 +54,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_200
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -72,6 +76,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_100_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -92,6 +98,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_200_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -112,6 +120,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_300_target11
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -132,6 +142,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_200_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -152,6 +164,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_300_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -172,6 +186,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: anchored_500_t11_max14
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -192,6 +208,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: a300_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -212,6 +230,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: a500_t11_max14_tf02
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -232,6 +252,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
   - name: a300_t11_max14_tf02_yaw25
     config: ../radar4d/tbv_mine.yaml
     set:
@@ -252,6 +274,8 @@ pipelines:
       - nodes.loops.params.consistency_window_m=0.0
       - "nodes.loops_opposite.feedback=[]"
       - nodes.loops_opposite.params.anchor_fallback_after_m=0.0
-  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0] }
+      - nodes.graph.params.loop_information=measured
+      - nodes.graph.params.loop_information_scale=1e-2
+  - { name: shipped, config: ../radar4d/tbv_mine.yaml, set: [nodes.loops_opposite.params.anchor_max_path_m=250.0, nodes.loops_opposite.params.anchor_prior_rescaled=false, nodes.graph.params.rescale_odometry=false, nodes.loops_opposite.params.anchor_deferred=false, nodes.odom.params.nonholonomic_max_off_axis_mps=0, nodes.loops_opposite.params.facing_min_separation_m=0, nodes.odom.params.calibration_pair_gate=estimate, nodes.loops.params.reanchor_steps=1, nodes.loops.params.consistency_window_m=0.0, "nodes.loops_opposite.feedback=[]", nodes.loops_opposite.params.anchor_fallback_after_m=0.0, nodes.graph.params.loop_information=measured, nodes.graph.params.loop_information_scale=1e-2] }
 sequences:
   - { name: mine, set: [nodes.data.params.world=mine] }

@@ -204,9 +204,16 @@ nodes:
       yaw_drift_deg_per_100m: 0.5
   - name: graph
     inputs: [odom.keyframe, loops.loop, loops_opposite.loop]
-    # Scale chosen on seed 101: SLAM ATE 1.174 m at 1e-2, 1.262 at 1e-3, 1.281 with TBV's odometry
-    # information × 2e-6; rechecked on seeds 101-110 with this file's loop nodes: SLAM / odometry ATE
-    # median 45.6 % measured, 49.8 % TBV's.
+    # Loop weight (session 26): TBV's odometry information x 2e-6 on the directions each loop's
+    # registration observed, none along its unobservable ones (loop_information:
+    # scaled_odometry_observed). The measured information x 1e-2 (sessions 11-25; its scale chosen on
+    # seed 101 then) is believed only under the tight Cauchy loss (loss 1.0 or none: SLAM ATE 0.705 ->
+    # 2.30 / 2.42 m on the training seeds, configs/bench/mine_train_loop_loss.yaml); TBV's isotropic
+    # weight believes a degenerate loop's position along the axis, where its edge rests on a prior.
+    # Training seeds 101-110: SLAM ATE 0.705 -> 0.475 m, lower on 10 of 10, the same loops
+    # (configs/bench/mine_train_loop_weight_observed.yaml); adopted under rule O, written before fresh
+    # seeds 401-410 were run (configs/bench/mine_loop_weight_fresh_seeds.yaml: 0.680 -> 0.437 m), and
+    # held on 201-210 (configs/bench/mine_loop_weight_default_seeds.yaml: 0.752 -> 0.481 m).
     # mode incremental: optimised every 5 s of data (~7 m) after a loop, the estimate fed back to
     # the same-direction loop node.
     # rescale_odometry (session 21): the odometry edges re-integrated with the newest Doppler scale
@@ -215,8 +222,8 @@ nodes:
     # before seeds 311-320 were run (configs/bench/mine_graph_rescale_fresh_seeds.yaml): there
     # 1.167 -> 1.076 m, paired median -0.058 m, no false or dangerous loop either way.
     params:
-      loop_information: measured
-      loop_information_scale: 1.0e-2
+      loop_information: scaled_odometry_observed
+      loop_information_scale: 2.0e-6
       mode: incremental
       incremental_period_s: 5.0
       rescale_odometry: true
