@@ -11,7 +11,7 @@
   runs only).
 --edges: the accepted loops, split by how their edge was placed along the axis — by the graph's
   estimate (loops.csv fallback_prior 1, loop.tbv anchor_fallback_after_m) or otherwise — with the
-  median and 95th percentile of the edge's planar translation error along the query's x (the
+  median, 95th percentile and largest of the edge's planar translation error along the query's x (the
   travel direction: along a tunnel) and y (across), and of its yaw error.
 
 The registered pose of a candidate is the record's T_query_candidate (tx_m, ty_m, yaw_deg); for a
@@ -110,13 +110,15 @@ def main():
                 continue
             key = "estimate (fallback_prior)" if r.get("fallback_prior") == "1" else "other"
             groups[key].append([abs(e[0]), abs(e[1]), abs(yaw)])
-    print("| placed along the axis by | edges | along x m: median / p95 | across y m: median / p95 | yaw deg: median / p95 |")
+    print("| placed along the axis by | edges | along x m: median / p95 / max | across y m: median / p95 / max | "
+          "yaw deg: median / p95 / max |")
     print("| --- | --- | --- | --- | --- |")
     for k, v in groups.items():
         if not v:
             continue
         v = np.array(v)
-        cells = " | ".join(f"{np.median(v[:, i]):.2f} / {np.percentile(v[:, i], 95):.2f}" for i in range(3))
+        cells = " | ".join(
+            f"{np.median(v[:, i]):.2f} / {np.percentile(v[:, i], 95):.2f} / {v[:, i].max():.2f}" for i in range(3))
         print(f"| {k} | {len(v)} | {cells} |")
 
 

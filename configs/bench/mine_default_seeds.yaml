@@ -5,8 +5,10 @@
 # reach of the anchored prior, re-integrated with the newest scale estimate, and the whole-cloud
 # overlap rule; session 24: reanchor_steps 3 and the consistency check with contenders, min 1 — the
 # figures of the README row since are those of row `contenders_min1` of
-# configs/bench/mine_contenders_strict_default_seeds.yaml, the same configuration). Evaluation
-# only: nothing is chosen on these seeds.
+# configs/bench/mine_contenders_strict_default_seeds.yaml, the same configuration; session 26: the
+# loop weight scaled_odometry_observed — the README row's figures since are row tbv_observed of
+# configs/bench/mine_loop_weight_default_seeds.yaml, the same configuration by rslam validate --print).
+# Evaluation only: nothing is chosen on these seeds.
 #   rslam bench configs/bench/mine_default_seeds.yaml -j 2 --no-cache
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
 rslam_suite: 1
