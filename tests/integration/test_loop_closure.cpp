@@ -200,16 +200,14 @@ TEST(LoopClosure, FedBackEstimateChangesWhereLoopsPointNotHowCandidatesAreJudged
 // centimetres: neither would show the mechanism.
 TEST(LoopClosure, MovedEdgesReplaceTheLoopsTheyMoveInTheGraphAndTheRecords) {
   const std::string mine = std::string(RSLAM_SOURCE_DIR) + "/configs/radar4d/tbv_mine.yaml";
-  const std::vector<std::string> short_mine = {"nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3",
-                                               "nodes.odom.params.calibrate_scale=false",
-                                               "nodes.odom.params.calibrate_mount_yaw=false",
-                                               "nodes.odom.params.T_base_radar=[0,0,0,0,0,0,1]",
-                                               // The file's loop weight before session 26: under the
-                                               // observed-directions weight the estimate moves no edge
-                                               // here (the full mine's seed 202: 2 moved edges, 53
-                                               // before), and this test is about moving them.
-                                               "nodes.graph.params.loop_information=measured",
-                                               "nodes.graph.params.loop_information_scale=1e-2"};
+  const std::vector<std::string> short_mine = {
+      "nodes.data.params.seed=303", "nodes.data.params.route_length_scale=0.3",
+      "nodes.odom.params.calibrate_scale=false", "nodes.odom.params.calibrate_mount_yaw=false",
+      "nodes.odom.params.T_base_radar=[0,0,0,0,0,0,1]",
+      // The file's loop weight before session 26: under the observed-directions weight the estimate
+      // moves no edge here (the full mine's seed 202: 2 moved edges, 53 before), and this test is
+      // about moving them.
+      "nodes.graph.params.loop_information=measured", "nodes.graph.params.loop_information_scale=1e-2"};
   std::vector<std::string> fed = short_mine;
   for (const char* node : {"loops", "loops_opposite"})
     fed.push_back(std::string("nodes.") + node + ".params.reanchor_on_estimate=false");

@@ -3,7 +3,6 @@
 // offset and the rotations but not the position along the axis (x), where the edge rests on a
 // prior that is 1 m off. TBV's isotropic weight believes that metre; the measured information and
 // TBV's weight restricted to the observed directions do not, and all three believe the lateral 0.5 m.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <map>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "rslam/plugin.hpp"
+#include "rslam/testing/loaded_plugin.hpp"
 #include "rslam/testing/null_context.hpp"
 
 namespace {
@@ -30,22 +30,15 @@ class PoseEmitter : public rslam::Emitter {
 // 0.5 m to the left of 2 (x: the prior; y: measured). Its measured information holds nothing along x.
 // Returns keyframe 2's optimised position.
 Eigen::Vector3d optimise(const std::string& loop_information) {
-  const std::string path = std::string(RSLAM_PLUGIN_DIR) + "/optimizer_ceres_pose_graph.so";
-  void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  EXPECT_NE(lib, nullptr) << dlerror();
-  if (!lib) return Eigen::Vector3d::Constant(std::nan(""));
-  auto* alias = static_cast<const rslam::PluginInfo**>(dlsym(lib, "rslam_plugin_info"));
-  EXPECT_NE(alias, nullptr);
-  const rslam::PluginInfo* info = *alias;
-  rslam::ParamSchema schema;
-  info->schema(schema);
+  const rslam::testing::LoadedPlugin lib("optimizer_ceres_pose_graph.so");
+  EXPECT_TRUE(lib.ok()) << lib.error();
+  if (!lib.ok()) return Eigen::Vector3d::Constant(std::nan(""));
   PoseEmitter em;
   {
-    std::unique_ptr<rslam::Plugin> plugin(info->create());
+    std::unique_ptr<rslam::Plugin> plugin = lib.create();
     auto* node = dynamic_cast<rslam::Node*>(plugin.get());
     EXPECT_NE(node, nullptr);
-    rslam::Params p;
-    for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
+    rslam::Params p = lib.defaults();
     p.set("loop_information", loop_information);
     // Loops as strong as the odometry and no robust loss, so that what each weight believes shows
     // in full (the measured information is 1e4 per metre here: scaled to the odometry's 100).
@@ -76,7 +69,6 @@ Eigen::Vector3d optimise(const std::string& loop_information) {
     }
     node->finish(em);
   }
-  dlclose(lib);
   EXPECT_EQ(em.pose_by_stamp.count(3000), 1u);
   return em.pose_by_stamp.count(3000) ? em.pose_by_stamp.at(3000) : Eigen::Vector3d::Constant(std::nan(""));
 }
@@ -97,29 +89,21 @@ TEST(PoseGraphLoopInformation, OnlyTheIsotropicWeightBelievesThePriorAlongTheAxi
 }
 
 TEST(PoseGraphLoopInformation, UnknownChoiceIsRejected) {
-  const std::string path = std::string(RSLAM_PLUGIN_DIR) + "/optimizer_ceres_pose_graph.so";
-  void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  ASSERT_NE(lib, nullptr) << dlerror();
-  const rslam::PluginInfo* info = *static_cast<const rslam::PluginInfo**>(dlsym(lib, "rslam_plugin_info"));
-  rslam::ParamSchema schema;
-  info->schema(schema);
-  {
-    std::unique_ptr<rslam::Plugin> plugin(info->create());
-    auto* node = dynamic_cast<rslam::Node*>(plugin.get());
-    ASSERT_NE(node, nullptr);
-    rslam::Params p;
-    for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
-    p.set("loop_information", std::string("observed"));
-    rslam::testing::NullContext ctx("graph");
-    try {
-      node->configure(p, ctx);
-      ADD_FAILURE() << "configure accepted loop_information: observed";
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("scaled_odometry_observed"), std::string::npos) << what;
-    }
+  const rslam::testing::LoadedPlugin lib("optimizer_ceres_pose_graph.so");
+  ASSERT_TRUE(lib.ok()) << lib.error();
+  std::unique_ptr<rslam::Plugin> plugin = lib.create();
+  auto* node = dynamic_cast<rslam::Node*>(plugin.get());
+  ASSERT_NE(node, nullptr);
+  rslam::Params p = lib.defaults();
+  p.set("loop_information", std::string("observed"));
+  rslam::testing::NullContext ctx("graph");
+  try {
+    node->configure(p, ctx);
+    ADD_FAILURE() << "configure accepted loop_information: observed";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scaled_odometry_observed"), std::string::npos) << what;
   }
-  dlclose(lib);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // optimizer.ceres_pose_graph loaded like the runtime does (dlopen + the exported PluginInfo):
 // rescale_odometry re-integrates the odometry edges with the newest keyframe's velocity scale.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <map>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "rslam/plugin.hpp"
+#include "rslam/testing/loaded_plugin.hpp"
 #include "rslam/testing/null_context.hpp"
 
 namespace {
@@ -24,23 +24,16 @@ class PoseEmitter : public rslam::Emitter {
 // The odometry drove +x: 10 m with its scale estimate at 1.25 (the motion as measured was 12.5 m),
 // then 10 m with it settled at 1. No loops: the result is the odometry, rescaled or not.
 std::map<rslam::StampNs, double> optimise(bool rescale) {
-  const std::string path = std::string(RSLAM_PLUGIN_DIR) + "/optimizer_ceres_pose_graph.so";
-  void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  EXPECT_NE(lib, nullptr) << dlerror();
-  if (!lib) return {};
-  auto* alias = static_cast<const rslam::PluginInfo**>(dlsym(lib, "rslam_plugin_info"));
-  EXPECT_NE(alias, nullptr);
-  const rslam::PluginInfo* info = *alias;
-  rslam::ParamSchema schema;
-  info->schema(schema);
-  EXPECT_NE(schema.find("rescale_odometry"), nullptr);
+  const rslam::testing::LoadedPlugin lib("optimizer_ceres_pose_graph.so");
+  EXPECT_TRUE(lib.ok()) << lib.error();
+  if (!lib.ok()) return {};
+  EXPECT_NE(lib.schema().find("rescale_odometry"), nullptr);
   PoseEmitter em;
   {
-    std::unique_ptr<rslam::Plugin> plugin(info->create());
+    std::unique_ptr<rslam::Plugin> plugin = lib.create();
     auto* node = dynamic_cast<rslam::Node*>(plugin.get());
     EXPECT_NE(node, nullptr);
-    rslam::Params p;
-    for (const auto& s : schema.specs()) p.set(s.key, s.default_value);
+    rslam::Params p = lib.defaults();
     p.set("rescale_odometry", rescale);
     rslam::testing::NullContext ctx("slam");
     node->configure(p, ctx);
@@ -56,7 +49,6 @@ std::map<rslam::StampNs, double> optimise(bool rescale) {
     }
     node->finish(em);
   }
-  dlclose(lib);
   return em.x_by_stamp;
 }
 
