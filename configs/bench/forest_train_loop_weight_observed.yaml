@@ -4,6 +4,11 @@
 # configs/bench/mine_train_loop_weight_observed.yaml) and the measured information x 1e-2 (issue #12 item 2:
 # both weights compared on forest and mine). Few forest loops are degenerate, so the first two should
 # differ little; that is what this measures.
+# Result (session 26, run with --cache-dir: each sequence simulated once): the same 5 751 loops in every row,
+# all true. tbv_observed = file within 1.2 mm on every seed (SLAM ATE 0.315 +- 0.057 m both, t_rel 0.487 /
+# 0.488 %), though all 572 of seed 101's loop edges leave one or two rotations unobservable (no forest loop
+# leaves a translation unobservable). measured_1e-2: t_rel 0.441 % (paired -0.052, p 0.002), SLAM ATE
+# 0.327 +- 0.081 m (paired median -0.001 m, p 0.62) - as session 11 found on 201-210. tbv.yaml unchanged.
 #   rslam bench configs/bench/forest_train_loop_weight_observed.yaml -j 2 --no-cache
 # Counts: /usr/bin/python3 scripts/loop_counts.py OUT
 # Data: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent (the defaults).
