@@ -51,6 +51,9 @@
 # (configs/bench/mine_whole_cloud_fresh_seeds.yaml). This file is now tbv_mine.yaml with the
 # Doppler scale not calibrated (on seeds 321-330: SLAM ATE 1.005 m against 0.750 m, opposite recall
 # 0.714 against 0.700, both without false loops): the variant for odometry without a settled scale.
+# Session 26: it inherits tbv_mine.yaml's loop weight (loop_information: scaled_odometry_observed); on
+# the training seeds (configs/bench/mine_train_reach_loop_weight.yaml) SLAM ATE 1.023 -> 0.830 m against
+# the measured information, the same loops, none false (the figures above are with the measured one).
 #   build/bin/rslam run configs/radar4d/tbv_mine_reach.yaml --out runs/mine_reach
 # Sensor: simulated 4D radar, radar_profile hugin_a3, radar_detection_model independent; models trained on it.
 include: tbv_mine.yaml
