@@ -14,8 +14,7 @@ namespace rslam::testing {
 
 class LoadedPlugin {
  public:
-  explicit LoadedPlugin(const std::string& library_file)
-      : path_(std::string(RSLAM_PLUGIN_DIR) + "/" + library_file) {
+  explicit LoadedPlugin(const std::string& library_file) : path_(std::string(RSLAM_PLUGIN_DIR) + "/" + library_file) {
     lib_ = dlopen(path_.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!lib_) {
       error_ = dlerror();
